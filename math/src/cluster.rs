@@ -1,0 +1,278 @@
+//! Clustering a pixel's samples into at most two aggregates, and the metadata.
+//!
+//! The seed gives the goal (separate shading models; "maximize spatial
+//! locality while avoiding aggregating together very divergent normal
+//! directions") but not the metric. Ours:
+//!
+//! `d(a, b) = Δz_rel / CLUSTER_DEPTH_TOL + (1 − n_a·n_b)/2 / CLUSTER_NORMAL_TOL`,
+//! `Δz_rel = |z_a − z_b| / max(|z_a|, |z_b|)` clamped to 1,
+//!
+//! and `CLUSTER_INCOMPATIBLE` between different shading models. Relative
+//! depth is the perspective-invariant measure of a silhouette (what is
+//! behind is farther in proportion to its distance); `(1 − cos)/2` measures
+//! how far apart two lobes point. With the tolerances below `d ≤ 1` means
+//! "one surface": samples of a plane tilted 80° at 1080p and 60° fov differ
+//! by ~0.6% in depth across a pixel; normals within ~25°.
+//!
+//! [`assign_clusters`] seeds the two aggregates with the farthest pair of
+//! samples and gives each sample to its nearer seed: the classic
+//! farthest-point heuristic for the 2-centre problem, a 2-approximation of
+//! the smallest possible largest in-aggregate distance, which is the error
+//! that pre-filtering an aggregate makes. When all pairs are within
+//! `split_threshold` the pixel gets a single aggregate and is lit once.
+//!
+//! Metadata, as the seed's `R16_UINT` for N ≤ 8: bits 0..8 one bit per
+//! sample (its aggregate), bits 8..12 and 12..16 the two aggregates' shading
+//! models. For N = 16 a `u32`: bits 0..16, 16..24, 24..32.
+//!
+//! WGSL twin: `wgsl/cluster.wgsl`.
+
+use crate::gbuffer::GSample;
+
+crate::twin::twin! {
+    /// Relative depth difference that counts as one unit of distance: 1%.
+    pub const CLUSTER_DEPTH_TOL: F = 0.01;
+    /// Normal divergence `(1 − cos)/2` that counts as one unit: 0.05 (≈ 25°).
+    pub const CLUSTER_NORMAL_TOL: F = 0.05;
+    /// Distance between samples of different shading models: 2²⁰, above the
+    /// largest compatible distance `1/0.01 + 1/0.05 = 120`.
+    pub const CLUSTER_INCOMPATIBLE: F = 1048576.0;
+    /// Floor of `max(|z_a|, |z_b|)`: 2⁻¹²⁶, so two zero depths are distance 0.
+    pub const MIN_CLUSTER_DEPTH: F = 1.0 / 85070591730234615865843651857942052864.0;
+
+    /// Distance between two G-buffer samples (module docs for the formula).
+    ///
+    /// Source: this crate's design (the seed states only the goal). Domain:
+    /// unit normals; the result is in `[0, 120]` for the same shading model,
+    /// [`CLUSTER_INCOMPATIBLE`] otherwise. Non-finite depths saturate the
+    /// depth term (NaN maps to 0). WGSL twin: `wgsl/cluster.wgsl`.
+    #[inline]
+    pub fn cluster_distance(model_a: u32, depth_a: F, normal_a: V3, model_b: u32, depth_b: F, normal_b: V3) -> F {
+        if model_a != model_b {
+            return CLUSTER_INCOMPATIBLE;
+        }
+        let scale = depth_a.abs().max(depth_b.abs()).max(MIN_CLUSTER_DEPTH);
+        let dz = saturate((depth_a - depth_b).abs() / scale);
+        let dn = saturate(0.5 - 0.5 * normal_a.dot(normal_b));
+        dz / CLUSTER_DEPTH_TOL + dn / CLUSTER_NORMAL_TOL
+    }
+
+    /// Packs the per-sample aggregate bits and the two shading models.
+    ///
+    /// Layout in the module docs; `sample_count ≤ 8` gives the 16-bit layout
+    /// (the seed's R16_UINT), larger counts the 32-bit one. Bits of `mask`
+    /// past `sample_count` and model bits past the field width are dropped.
+    /// WGSL twin: `wgsl/cluster.wgsl`.
+    #[inline]
+    pub fn meta_pack(sample_count: u32, mask: u32, model0: u32, model1: u32) -> u32 {
+        let wide = sample_count > 8;
+        let mask_bits: u32 = if wide { 16 } else { 8 };
+        let model_bits: u32 = if wide { 8 } else { 4 };
+        let n = sample_count.min(mask_bits);
+        let keep = if n >= 32 { u32::MAX } else { (1u32 << n) - 1 };
+        let model_mask = (1u32 << model_bits) - 1;
+        (mask & keep) | ((model0 & model_mask) << mask_bits) | ((model1 & model_mask) << (mask_bits + model_bits))
+    }
+
+    /// The aggregate (0 or 1) that `sample` belongs to. WGSL twin: `wgsl/cluster.wgsl`.
+    #[inline]
+    pub fn meta_aggregate(meta: u32, sample: u32) -> u32 {
+        (meta >> (sample & 31)) & 1
+    }
+
+    /// The shading model of `aggregate` (0 or 1) in a layout for `sample_count`.
+    /// WGSL twin: `wgsl/cluster.wgsl`.
+    #[inline]
+    pub fn meta_model(meta: u32, sample_count: u32, aggregate: u32) -> u32 {
+        let wide = sample_count > 8;
+        let mask_bits: u32 = if wide { 16 } else { 8 };
+        let model_bits: u32 = if wide { 8 } else { 4 };
+        (meta >> (mask_bits + model_bits * (aggregate & 1))) & ((1u32 << model_bits) - 1)
+    }
+}
+
+/// Sample counts per pixel the pipeline supports.
+pub const SAMPLE_COUNTS: [usize; 5] = [1, 2, 4, 8, 16];
+
+/// Shading-model ids that fit the 16-bit metadata (4 bits).
+pub const MAX_SHADING_MODELS16: u32 = 16;
+/// Shading-model ids that fit the 32-bit metadata (8 bits).
+pub const MAX_SHADING_MODELS32: u32 = 256;
+
+/// Tuning of [`assign_clusters`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ClusterParams {
+    /// Largest [`cluster_distance`] between any two samples for which the
+    /// pixel keeps a single aggregate (lit once). 0 splits every pixel whose
+    /// samples differ; `f32::INFINITY` never splits a one-model pixel.
+    pub split_threshold: f32,
+}
+
+impl Default for ClusterParams {
+    /// `split_threshold = 1`: split only what the metric calls two surfaces.
+    fn default() -> Self {
+        ClusterParams { split_threshold: 1.0 }
+    }
+}
+
+/// The assignment of one pixel's samples to aggregates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Clusters {
+    /// Number of samples.
+    pub sample_count: u32,
+    /// Bit `i` is the aggregate of sample `i`.
+    pub mask: u32,
+    /// Shading model of each aggregate (equal when aggregate 1 is empty).
+    pub models: [u32; 2],
+    /// Samples in each aggregate.
+    pub counts: [u32; 2],
+    /// Samples whose shading model matches neither aggregate: only when a
+    /// pixel holds more than two models (the seed: "untested"); they join
+    /// the nearer aggregate and are shaded with its model.
+    pub demoted: u32,
+}
+
+impl Clusters {
+    /// The aggregate of `sample`.
+    pub fn aggregate_of(&self, sample: usize) -> usize {
+        ((self.mask >> sample) & 1) as usize
+    }
+
+    /// Packed metadata (see [`meta_pack`]): a `u16` value for N ≤ 8.
+    pub fn meta(&self) -> u32 {
+        meta_pack(self.sample_count, self.mask, self.models[0], self.models[1])
+    }
+}
+
+/// Why a pixel's samples could not be clustered.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum ClusterError {
+    /// The sample count is not one of [`SAMPLE_COUNTS`].
+    SampleCount(usize),
+    /// A shading model does not fit the metadata for this sample count.
+    ShadingModel {
+        /// The offending id.
+        model: u32,
+        /// The exclusive limit for this sample count.
+        limit: u32,
+    },
+}
+
+impl core::fmt::Display for ClusterError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            ClusterError::SampleCount(n) => write!(f, "{n} samples per pixel; supported: 1, 2, 4, 8, 16"),
+            ClusterError::ShadingModel { model, limit } => {
+                write!(f, "shading model {model} does not fit the metadata (ids below {limit})")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ClusterError {}
+
+/// Total order on samples used only to break ties, so that the result does
+/// not depend on the order the samples come in.
+fn tie_key(s: &GSample) -> [u32; 5] {
+    let ord = |x: f32| {
+        let b = x.to_bits();
+        if b >> 31 == 1 { !b } else { b | 0x8000_0000 }
+    };
+    [s.shading_model, ord(s.depth), ord(s.normal.x), ord(s.normal.y), ord(s.normal.z)]
+}
+
+fn distance(a: &GSample, b: &GSample) -> f32 {
+    cluster_distance(a.shading_model, a.depth, a.normal, b.shading_model, b.depth, b.normal)
+}
+
+/// Assigns `samples` (one pixel) to at most two aggregates.
+///
+/// Rules, in order: (1) different shading models never share an aggregate
+/// while a pixel has at most two; aggregate 0 takes the smaller id. (2) With
+/// one model, if every pair is within `params.split_threshold` all samples
+/// form aggregate 0; otherwise the farthest pair seeds the two aggregates and
+/// each sample joins its nearer seed (module docs). (3) With more than two
+/// models the two most frequent (ties: smaller id) get the aggregates and the
+/// rest join the aggregate holding their nearest sample by the depth-normal
+/// metric; they are counted in `demoted`. Ties are broken by the samples'
+/// values, never their order, so permuting the input permutes the mask bits
+/// and nothing else.
+pub fn assign_clusters(samples: &[GSample], params: ClusterParams) -> Result<Clusters, ClusterError> {
+    let n = samples.len();
+    if !SAMPLE_COUNTS.contains(&n) {
+        return Err(ClusterError::SampleCount(n));
+    }
+    let limit = if n > 8 { MAX_SHADING_MODELS32 } else { MAX_SHADING_MODELS16 };
+    if let Some(s) = samples.iter().find(|s| s.shading_model >= limit) {
+        return Err(ClusterError::ShadingModel { model: s.shading_model, limit });
+    }
+    let mut models: Vec<(u32, u32)> = Vec::new(); // (model, count)
+    for s in samples {
+        match models.iter_mut().find(|(m, _)| *m == s.shading_model) {
+            Some((_, c)) => *c += 1,
+            None => models.push((s.shading_model, 1)),
+        }
+    }
+    let mut mask = 0u32;
+    let mut demoted = 0u32;
+    let pair: [u32; 2];
+    if models.len() == 1 {
+        let model = models[0].0;
+        pair = [model, model];
+        let mut seeds: Option<(usize, usize, f32)> = None;
+        for i in 0..n {
+            for j in i + 1..n {
+                let d = distance(&samples[i], &samples[j]);
+                let (a, b) = if tie_key(&samples[i]) <= tie_key(&samples[j]) { (i, j) } else { (j, i) };
+                let better = match seeds {
+                    None => true,
+                    Some((sa, sb, sd)) => {
+                        d > sd
+                            || (d == sd
+                                && (tie_key(&samples[a]), tie_key(&samples[b]))
+                                    < (tie_key(&samples[sa]), tie_key(&samples[sb])))
+                    }
+                };
+                if better {
+                    seeds = Some((a, b, d));
+                }
+            }
+        }
+        if let Some((a, b, _)) = seeds.filter(|&(_, _, d)| d > params.split_threshold) {
+            for (i, s) in samples.iter().enumerate() {
+                if distance(s, &samples[b]) < distance(s, &samples[a]) {
+                    mask |= 1 << i;
+                }
+            }
+        }
+    } else {
+        models.sort_by(|x, y| y.1.cmp(&x.1).then(x.0.cmp(&y.0)));
+        pair = if models[0].0 < models[1].0 {
+            [models[0].0, models[1].0]
+        } else {
+            [models[1].0, models[0].0]
+        };
+        for (i, s) in samples.iter().enumerate() {
+            if s.shading_model == pair[1] {
+                mask |= 1 << i;
+            }
+        }
+        for (i, s) in samples.iter().enumerate() {
+            if s.shading_model != pair[0] && s.shading_model != pair[1] {
+                demoted += 1;
+                let nearest = |m: u32| {
+                    samples
+                        .iter()
+                        .filter(|o| o.shading_model == m)
+                        .map(|o| cluster_distance(0, s.depth, s.normal, 0, o.depth, o.normal))
+                        .fold(f32::INFINITY, f32::min)
+                };
+                if nearest(pair[1]) < nearest(pair[0]) {
+                    mask |= 1 << i;
+                }
+            }
+        }
+    }
+    let ones = mask.count_ones();
+    Ok(Clusters { sample_count: n as u32, mask, models: pair, counts: [n as u32 - ones, ones], demoted })
+}

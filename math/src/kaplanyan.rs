@@ -1,0 +1,98 @@
+//! Kaplanyan's geometric-curvature filtering, as the seed's three listings.
+//!
+//! Kaplanyan et al. 2016, "Filtering Distributions of Normals for Shading"
+//! (HPG), §4; the UE4 listings are in the seed (Bavoil & Crassin 2016). The
+//! GPU computes fine derivatives (`dpdxFine`) in the G-buffer fill; here they
+//! are inputs, so the functions are pure:
+//!
+//! 1. [`average_quad_normal`]: the 2×2 quad's mean normal from the fragment's
+//!    normal and its derivatives (`GetAgaAverageQuadNormal`);
+//! 2. [`kaplanyan_hpp`] then [`kaplanyan_rect`]: the half vector in the
+//!    parallel plane and the filtering rectangle from its derivatives
+//!    (`GetAgaKaplanyanFilteringRect`; the listing's `ddd_fine` is `ddx_fine`);
+//! 3. [`kaplanyan_a2`]: the widened α² (`GetAgaKaplanyanRoughness`).
+//!
+//! Departure from the listing: it returns `sqrt(R² + v)` on perceptual
+//! roughness R. Variance adds in slope space, to α² (DESIGN.md: filtering R
+//! under-filters exactly the smooth surfaces that alias), so here
+//! `α'² = α² + v`, i.e. `α' = √(α² + v)`: the listing's formula applied on α.
+//!
+//! WGSL twin: `wgsl/kaplanyan.wgsl`.
+
+/// The seed's `AgaKaplanyanRoughnessMaxFootprint`.
+pub const KAPLANYAN_MAX_FOOTPRINT: f32 = 0.3;
+/// The seed's `AgaKaplanyanRoughnessBoost`.
+pub const KAPLANYAN_BOOST: f32 = 2.0;
+
+crate::twin::twin! {
+    /// Floor of `N·N̄_quad` before projecting onto the parallel plane: 2⁻¹⁰.
+    ///
+    /// `hpp` is a slope `tan θ` of the quad normal seen from the fragment's
+    /// frame; the filtering rectangle is clamped at a 0.3 slope footprint, so
+    /// slopes past 1024 (θ > 89.94°) carry nothing, and the floor keeps `hpp`
+    /// and its screen derivatives finite when the quad normal is at or beyond
+    /// 90° from the fragment's.
+    pub const MIN_HPP_DOT: F = 1.0 / 1024.0;
+
+    /// Mean normal of the 2×2 pixel quad: `N − ∂N/∂x ((x & 1) − ½) − ∂N/∂y ((y & 1) − ½)`.
+    ///
+    /// Source: the seed's `GetAgaAverageQuadNormal`. `ddx_n`, `ddy_n` are
+    /// the fine derivatives of the geometric normal (no normal map);
+    /// `pixel_x`, `pixel_y` the pixel's integer position. Unnormalized, as in
+    /// the listing. WGSL twin: `wgsl/kaplanyan.wgsl`.
+    #[inline]
+    pub fn average_quad_normal(n: V3, ddx_n: V3, ddy_n: V3, pixel_x: u32, pixel_y: u32) -> V3 {
+        let ox = (pixel_x & 1) as F - 0.5;
+        let oy = (pixel_y & 1) as F - 0.5;
+        n - ddx_n * ox - ddy_n * oy
+    }
+
+    /// Half vector in the parallel plane: the quad normal as a slope in the
+    /// fragment's shading frame.
+    ///
+    /// `N = n/|n|`, `S = normalize(t − N (N·t))`, `T = N × S`,
+    /// `h = q / (N·q)`, `hpp = (h·S, h·T)`
+    ///
+    /// Source: the seed's `GetAgaKaplanyanFilteringRect`, first half;
+    /// Kaplanyan et al. 2016, eq. 12. Guards: a zero `n` becomes +Z; a tangent
+    /// parallel to the normal is replaced by Duff et al.'s tangent; `N·q` is
+    /// floored at [`MIN_HPP_DOT`]. WGSL twin: `wgsl/kaplanyan.wgsl`.
+    #[inline]
+    pub fn kaplanyan_hpp(normal: V3, tangent: V3, quad_normal: V3) -> V2 {
+        let frame_n = normalize_or(normal, V3::new(0.0, 0.0, 1.0));
+        let frame_s = normalize_or(tangent - frame_n * frame_n.dot(tangent), orthonormal_tangent(frame_n));
+        let frame_t = frame_n.cross(frame_s);
+        let h = quad_normal / frame_n.dot(quad_normal).max(MIN_HPP_DOT);
+        V2::new(h.dot(frame_s), h.dot(frame_t))
+    }
+
+    /// Filtering rectangle from the fine derivatives of `hpp`:
+    /// `min(max_footprint, (|∂hpp/∂x| + |∂hpp/∂y|) / 2)`.
+    ///
+    /// Source: the seed's `GetAgaKaplanyanFilteringRect`, second half (its
+    /// `ddd_fine` is `ddx_fine`). `max_footprint` (the seed uses 0.3) bounds
+    /// the first-order footprint at grazing angles; it is floored at 0, and a
+    /// NaN extent becomes `max_footprint`. WGSL twin: `wgsl/kaplanyan.wgsl`.
+    #[inline]
+    pub fn kaplanyan_rect(dhpp_dx: V2, dhpp_dy: V2, max_footprint: F) -> V2 {
+        let cap = max_footprint.max(0.0);
+        let r = (dhpp_dx.abs() + dhpp_dy.abs()) * 0.5;
+        V2::new(r.x.min(cap), r.y.min(cap))
+    }
+
+    /// α² widened by the curvature inside the filtering rectangle.
+    ///
+    /// `v = max(2 b r.x², 2 b r.y²)`, `α'² = α² + v`
+    ///
+    /// Source: the seed's `GetAgaKaplanyanRoughness` (the 2 converts the
+    /// pixel filter's σ to roughness, `b` is `AgaKaplanyanRoughnessBoost`,
+    /// 2 in the seed; the larger edge keeps it isotropic), applied on α
+    /// rather than R (module docs). Domain: `a2` clamped to `[MIN_A2, 1]`,
+    /// `boost` floored at 0; the result is clamped to `[MIN_A2, 1]`; a zero
+    /// rectangle returns `a2`. WGSL twin: `wgsl/kaplanyan.wgsl`.
+    #[inline]
+    pub fn kaplanyan_a2(a2: F, rect: V2, boost: F) -> F {
+        let cov = rect * rect * (2.0 * boost.max(0.0));
+        clamp_a2(clamp_a2(a2) + cov.x.max(cov.y))
+    }
+}

@@ -1,0 +1,596 @@
+//! The one table of every mirrored function (libm's habit).
+//!
+//! Each [`Entry`] names a function that exists with the same name and
+//! parameter order in Rust (`agaa_math::<module>::<name>`) and in WGSL
+//! (`wgsl/<module>.wgsl`), gives its parameters with their types and
+//! domains, its output type, an f32 and an f64 evaluation over flat inputs,
+//! the allowed error against f64 with its reason, and its hard cases. The
+//! tests, the WGSL coverage check, the GPU harness, the benches and
+//! `agaa-bench eval --list` all read this table.
+//!
+//! Flat values: every input and output is a row of f64. `f32` and `u32` take
+//! one slot (a `u32` as its integer value), `vec2`/`vec3` two/three, a struct
+//! its fields in order.
+
+use crate::sggx::{GgxAniso, GgxLobe, Sggx, reference as sggx64};
+use glam::{DVec2, DVec3, Vec2, Vec3};
+
+/// A WGSL-compatible parameter or result type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ty {
+    /// `f32`
+    F32,
+    /// `u32`
+    U32,
+    /// `vec2<f32>`
+    Vec2,
+    /// `vec3<f32>`
+    Vec3,
+    /// A WGSL struct of the given name whose fields are all of these types.
+    Struct(&'static str, &'static [(&'static str, Ty)]),
+}
+
+impl Ty {
+    /// Number of flat scalar slots.
+    pub const fn width(&self) -> usize {
+        match self {
+            Ty::F32 | Ty::U32 => 1,
+            Ty::Vec2 => 2,
+            Ty::Vec3 => 3,
+            Ty::Struct(_, fields) => {
+                let mut n = 0;
+                let mut i = 0;
+                while i < fields.len() {
+                    n += fields[i].1.width();
+                    i += 1;
+                }
+                n
+            }
+        }
+    }
+
+    /// The WGSL spelling of the type.
+    pub fn wgsl(&self) -> &'static str {
+        match self {
+            Ty::F32 => "f32",
+            Ty::U32 => "u32",
+            Ty::Vec2 => "vec2<f32>",
+            Ty::Vec3 => "vec3<f32>",
+            Ty::Struct(name, _) => name,
+        }
+    }
+
+    /// Names of the flat slots of a value called `name`: `n.x`, `s.diag.y`, ...
+    pub fn slot_names(&self, name: &str) -> Vec<String> {
+        match self {
+            Ty::F32 | Ty::U32 => vec![name.to_string()],
+            Ty::Vec2 => ["x", "y"].iter().map(|c| format!("{name}.{c}")).collect(),
+            Ty::Vec3 => ["x", "y", "z"].iter().map(|c| format!("{name}.{c}")).collect(),
+            Ty::Struct(_, fields) => {
+                fields.iter().flat_map(|(f, t)| t.slot_names(&format!("{name}.{f}"))).collect()
+            }
+        }
+    }
+
+    /// Whether each flat slot holds a `u32` (exact) rather than an `f32`.
+    pub fn slot_is_u32(&self) -> Vec<bool> {
+        match self {
+            Ty::U32 => vec![true],
+            Ty::Struct(_, fields) => fields.iter().flat_map(|(_, t)| t.slot_is_u32()).collect(),
+            t => vec![false; t.width()],
+        }
+    }
+}
+
+/// `struct Sggx { diag: vec3<f32>, off: vec3<f32> }`
+pub const SGGX: Ty = Ty::Struct("Sggx", &[("diag", Ty::Vec3), ("off", Ty::Vec3)]);
+/// `struct GgxLobe { normal: vec3<f32>, a2: f32 }`
+pub const GGX_LOBE: Ty = Ty::Struct("GgxLobe", &[("normal", Ty::Vec3), ("a2", Ty::F32)]);
+/// `struct GgxAniso { normal: vec3<f32>, tangent: vec3<f32>, a2_t: f32, a2_b: f32 }`
+pub const GGX_ANISO: Ty = Ty::Struct(
+    "GgxAniso",
+    &[("normal", Ty::Vec3), ("tangent", Ty::Vec3), ("a2_t", Ty::F32), ("a2_b", Ty::F32)],
+);
+
+/// Where a parameter's random cases are drawn from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Domain {
+    /// Uniform in `[lo, hi]` (each component, for vectors).
+    Uniform(f64, f64),
+    /// Log-uniform in `[lo, hi]`, `0 < lo < hi`.
+    LogUniform(f64, f64),
+    /// Uniform on the unit sphere (a `vec3`).
+    UnitSphere,
+    /// Uniform on the cap of the unit sphere with `z ≥ min_z` (a `vec3`).
+    UnitCap(f64),
+    /// Uniform on the band of the unit sphere with `|z| ≤ max_z` (a `vec3`):
+    /// tangents of normals drawn from a `UnitCap`.
+    UnitBand(f64),
+    /// Integers uniform in `[lo, hi]` (a `u32`).
+    Integer(u32, u32),
+    /// A surface-like SGGX matrix from a uniform normal and α² log-uniform in `[lo, hi]`.
+    SggxSurface(f64, f64),
+    /// Mean of two surface-like SGGX matrices with normals within 60° of each
+    /// other (an aggregate of two surfaces), α² log-uniform in `[lo, hi]`.
+    SggxPair(f64, f64),
+    /// An SGGX matrix `R diag(α_t², α_b², 1) Rᵀ`, uniform rotation, with
+    /// α_t² log-uniform in `[lo, hi]` and `α_b² = 4 α_t²`: all three
+    /// eigenvalues separated while `4 hi < 1`.
+    SggxAniso(f64, f64),
+}
+
+/// Rounds to the nearest f32, and flushes subnormals to zero (lavapipe
+/// flushes them anyway, and WGSL allows it), so GPU and CPU see one input.
+pub fn to_gpu_f32(x: f64) -> f64 {
+    let f = x as f32;
+    if f.is_subnormal() { 0.0 } else { f as f64 }
+}
+
+impl Domain {
+    /// Appends one random value of type `ty` to `out`, drawing uniforms in
+    /// `[0, 1)` from `u`. Every value is an f32 (or u32), finite and normal.
+    pub fn sample(&self, ty: Ty, u: &mut dyn FnMut() -> f64, out: &mut Vec<f64>) {
+        let start = out.len();
+        match *self {
+            Domain::Uniform(lo, hi) => (0..ty.width()).for_each(|_| out.push(lo + (hi - lo) * u())),
+            Domain::LogUniform(lo, hi) => {
+                (0..ty.width()).for_each(|_| out.push((lo.ln() + (hi.ln() - lo.ln()) * u()).exp()))
+            }
+            Domain::UnitSphere => out.extend(unit_sphere(u).to_array()),
+            Domain::UnitCap(min_z) => out.extend(unit_zone(min_z, 1.0, u).to_array()),
+            Domain::UnitBand(max_z) => out.extend(unit_zone(-max_z, max_z, u).to_array()),
+            Domain::Integer(lo, hi) => {
+                out.push((lo as f64 + ((hi as f64 - lo as f64 + 1.0) * u()).floor()).min(hi as f64))
+            }
+            Domain::SggxSurface(lo, hi) => {
+                let a2 = log_uniform(lo, hi, u);
+                push_sggx(out, sggx64::sggx_from_normal(unit_sphere(u), a2));
+            }
+            Domain::SggxPair(lo, hi) => {
+                let n0 = unit_sphere(u);
+                let n1 = (n0 + unit_sphere(u) * 0.9).normalize_or(n0);
+                let s = sggx64::sggx_add(Default::default(), sggx64::sggx_from_normal(n0, log_uniform(lo, hi, u)), 0.5);
+                push_sggx(out, sggx64::sggx_add(s, sggx64::sggx_from_normal(n1, log_uniform(lo, hi, u)), 0.5));
+            }
+            Domain::SggxAniso(lo, hi) => {
+                let a2_t = log_uniform(lo, hi, u);
+                let n = unit_sphere(u);
+                let t = (unit_sphere(u) - n * n.dot(unit_sphere(u))).cross(n).normalize_or(n.any_orthonormal_vector());
+                let b = n.cross(t);
+                let m = |x: DVec3, y: DVec3| t.dot(x) * t.dot(y) * a2_t + b.dot(x) * b.dot(y) * 4.0 * a2_t + n.dot(x) * n.dot(y);
+                let (ex, ey, ez) = (DVec3::X, DVec3::Y, DVec3::Z);
+                out.extend([m(ex, ex), m(ey, ey), m(ez, ez), m(ex, ey), m(ex, ez), m(ey, ez)]);
+            }
+        }
+        out[start..].iter_mut().for_each(|x| *x = to_gpu_f32(*x));
+    }
+}
+
+fn log_uniform(lo: f64, hi: f64, u: &mut dyn FnMut() -> f64) -> f64 {
+    (lo.ln() + (hi.ln() - lo.ln()) * u()).exp()
+}
+
+fn unit_sphere(u: &mut dyn FnMut() -> f64) -> DVec3 {
+    unit_zone(-1.0, 1.0, u)
+}
+
+/// Uniform on the zone `lo ≤ z ≤ hi` of the unit sphere (Archimedes: uniform z).
+fn unit_zone(lo: f64, hi: f64, u: &mut dyn FnMut() -> f64) -> DVec3 {
+    let z = lo + (hi - lo) * u();
+    let phi = 2.0 * core::f64::consts::PI * u();
+    let r = (1.0 - z * z).max(0.0).sqrt();
+    DVec3::new(r * phi.cos(), r * phi.sin(), z)
+}
+
+fn push_sggx(out: &mut Vec<f64>, s: sggx64::Sggx) {
+    out.extend(s.diag.to_array());
+    out.extend(s.off.to_array());
+}
+
+/// A parameter of a mirrored function.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Param {
+    /// Name, the same in Rust and WGSL.
+    pub name: &'static str,
+    /// Type.
+    pub ty: Ty,
+    /// Where random cases come from.
+    pub domain: Domain,
+}
+
+/// The allowed error of a function against its f64 reference.
+///
+/// A result passes when its ULP distance (in f32 ULPs of the reference) is
+/// within the bound for its target, or its absolute error is within `abs`
+/// (for outputs that cross or touch zero, where ULPs of the reference shrink
+/// to nothing while the error of an operand does not).
+///
+/// How the bounds are derived: a correctly rounded operation adds at most
+/// u = 2⁻²⁴ relative error, and one f32 ULP is between u and 2u relative, so
+/// k roundings that do not cancel cost at most k ULP; errors of operands add
+/// with the operation's condition (×2 through a square, ×½ through √).
+/// GPU targets add what WGSL allows per operation: ÷ 2.5 ULP, `inverseSqrt`
+/// 2 ULP with `sqrt` inherited from it, `exp2`/`log2` 3 + 2|x| ULP, the
+/// trigonometric functions an absolute 2⁻¹¹ on lavapipe's polynomials (inside
+/// WGSL's "inherited" rules), and fused or unfused `a·b + c` alike.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bound {
+    /// ULPs allowed for the Rust f32 function (correctly rounded `+ − × ÷ √`).
+    pub cpu_ulp: f64,
+    /// ULPs allowed on a GPU target (WGSL's accuracy rules, lavapipe's lowerings).
+    pub gpu_ulp: f64,
+    /// Absolute error allowed instead; 0 when none.
+    pub abs: f64,
+    /// Why: the operations the bound is derived from.
+    pub reason: &'static str,
+}
+
+/// One mirrored function.
+#[derive(Debug, Clone, Copy)]
+pub struct Entry {
+    /// Name, the same in Rust and WGSL.
+    pub name: &'static str,
+    /// Module: `agaa_math::<module>` and `wgsl/<module>.wgsl`.
+    pub module: &'static str,
+    /// Parameters in order.
+    pub params: &'static [Param],
+    /// Result type.
+    pub output: Ty,
+    /// The Rust f32 function over flat inputs (inputs rounded to f32).
+    pub cpu: fn(&[f64]) -> Vec<f64>,
+    /// The f64 reference: the same formula and guards in f64.
+    pub reference: fn(&[f64]) -> Vec<f64>,
+    /// Allowed error against the reference.
+    pub bound: Bound,
+    /// Hard inputs, one flat row each (edges of the domain, degenerate cases).
+    pub hard_cases: &'static [&'static [f64]],
+}
+
+impl Entry {
+    /// Number of flat input slots.
+    pub fn input_width(&self) -> usize {
+        self.params.iter().map(|p| p.ty.width()).sum()
+    }
+
+    /// Number of flat output slots.
+    pub fn output_width(&self) -> usize {
+        self.output.width()
+    }
+
+    /// Names of the flat input slots, e.g. `["a2", "n.x", "n.y", "n.z"]`.
+    pub fn input_names(&self) -> Vec<String> {
+        self.params.iter().flat_map(|p| p.ty.slot_names(p.name)).collect()
+    }
+
+    /// Names of the flat output slots (`out`, `out.x`, `out.diag.x`, ...).
+    pub fn output_names(&self) -> Vec<String> {
+        self.output.slot_names("out")
+    }
+
+    /// Appends one random input row to `out`.
+    pub fn sample(&self, u: &mut dyn FnMut() -> f64, out: &mut Vec<f64>) {
+        for p in self.params {
+            p.domain.sample(p.ty, u, out);
+        }
+    }
+
+    /// Whether each flat input slot is a `u32`.
+    pub fn input_is_u32(&self) -> Vec<bool> {
+        self.params.iter().flat_map(|p| p.ty.slot_is_u32()).collect()
+    }
+}
+
+/// A read cursor over one flat input row.
+#[doc(hidden)]
+pub struct Cursor<'a>(&'a [f64]);
+
+/// Values that read themselves from a flat row.
+#[doc(hidden)]
+pub trait FromFlat: Sized {
+    fn read(c: &mut Cursor<'_>) -> Self;
+}
+
+/// Values that write themselves as a flat row.
+#[doc(hidden)]
+pub trait ToFlat {
+    fn flat(&self, out: &mut Vec<f64>);
+}
+
+impl Cursor<'_> {
+    fn next(&mut self) -> f64 {
+        let (x, rest) = self.0.split_first().expect("registry: input row shorter than the parameters");
+        self.0 = rest;
+        *x
+    }
+}
+
+impl FromFlat for f32 {
+    fn read(c: &mut Cursor<'_>) -> Self {
+        c.next() as f32
+    }
+}
+impl FromFlat for f64 {
+    fn read(c: &mut Cursor<'_>) -> Self {
+        c.next() as f32 as f64
+    }
+}
+impl FromFlat for u32 {
+    fn read(c: &mut Cursor<'_>) -> Self {
+        c.next() as u32
+    }
+}
+impl ToFlat for f32 {
+    fn flat(&self, out: &mut Vec<f64>) {
+        out.push(*self as f64)
+    }
+}
+impl ToFlat for f64 {
+    fn flat(&self, out: &mut Vec<f64>) {
+        out.push(*self)
+    }
+}
+impl ToFlat for u32 {
+    fn flat(&self, out: &mut Vec<f64>) {
+        out.push(*self as f64)
+    }
+}
+
+macro_rules! flat_struct {
+    ($t:ty { $($f:ident),* }) => {
+        impl FromFlat for $t {
+            fn read(c: &mut Cursor<'_>) -> Self {
+                Self { $($f: FromFlat::read(c)),* }
+            }
+        }
+        impl ToFlat for $t {
+            fn flat(&self, out: &mut Vec<f64>) {
+                $(self.$f.flat(out);)*
+            }
+        }
+    };
+}
+flat_struct!(Vec2 { x, y });
+flat_struct!(DVec2 { x, y });
+flat_struct!(Vec3 { x, y, z });
+flat_struct!(DVec3 { x, y, z });
+flat_struct!(Sggx { diag, off });
+flat_struct!(sggx64::Sggx { diag, off });
+flat_struct!(GgxLobe { normal, a2 });
+flat_struct!(sggx64::GgxLobe { normal, a2 });
+flat_struct!(GgxAniso { normal, tangent, a2_t, a2_b });
+flat_struct!(sggx64::GgxAniso { normal, tangent, a2_t, a2_b });
+
+/// Both evaluations of `$module::$f` over flat rows.
+macro_rules! eval_pair {
+    ($module:ident :: $f:ident ( $($p:ident),* )) => {
+        (
+            |x: &[f64]| {
+                let mut c = Cursor(x);
+                $(let $p = FromFlat::read(&mut c);)*
+                let mut out = Vec::new();
+                crate::$module::$f($($p),*).flat(&mut out);
+                out
+            },
+            |x: &[f64]| {
+                let mut c = Cursor(x);
+                $(let $p = FromFlat::read(&mut c);)*
+                let mut out = Vec::new();
+                crate::$module::reference::$f($($p),*).flat(&mut out);
+                out
+            },
+        )
+    };
+}
+
+macro_rules! entry {
+    (
+        $module:ident :: $f:ident ( $($p:ident : $ty:expr => $dom:expr),* $(,)? ) -> $out:expr,
+        bound: $bound:expr,
+        hard: [$($hard:expr),* $(,)?] $(,)?
+    ) => {{
+        const PAIR: (fn(&[f64]) -> Vec<f64>, fn(&[f64]) -> Vec<f64>) = eval_pair!($module::$f($($p),*));
+        Entry {
+            name: stringify!($f),
+            module: stringify!($module),
+            params: &[$(Param { name: stringify!($p), ty: $ty, domain: $dom }),*],
+            output: $out,
+            cpu: PAIR.0,
+            reference: PAIR.1,
+            bound: $bound,
+            hard_cases: &[$(&$hard),*],
+        }
+    }};
+}
+
+use Domain::*;
+use Ty::{F32, U32, Vec2 as V2, Vec3 as V3};
+
+const SUB: f64 = 1.0e-40; // an f32 subnormal: hard cases probe the flush edge
+const NEAR1: f64 = 0.99999994; // 1 − 2⁻²⁴, the f32 just below 1
+const A2: Domain = LogUniform(1.0e-4, 1.0);
+const DOT: Domain = Uniform(-0.05, 1.0);
+const COLOR: Domain = Uniform(0.0, 1.0);
+
+static REGISTRY: &[Entry] = &[
+    entry!(brdf::fd_lambert(diffuse_color: V3 => COLOR) -> V3,
+        bound: Bound { cpu_ulp: 3.0, gpu_ulp: 3.0, abs: 0.0,
+            reason: "three roundings: π to f32, 1/π, the product" },
+        hard: [[0.0, 0.0, 0.0], [1.0, 1.0, 1.0], [SUB, 1.0e30, 65504.0]]),
+    entry!(brdf::clamp_a2(a2: F32 => Uniform(-1.0, 2.0)) -> F32,
+        bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "a clamp is exact" },
+        hard: [[0.0], [SUB], [1.0], [-1.0], [2.0]]),
+    entry!(brdf::d_ggx(a2: F32 => A2, n_dot_h: F32 => DOT) -> F32,
+        bound: Bound { cpu_ulp: 8.0, gpu_ulp: 12.0, abs: 0.0,
+            reason: "d: 1−x and 1+x exact or 0.5 ULP, two products and a sum ≤ 2 ULP relative (no cancellation: both terms ≥ 0); d² doubles it to 4, π·d² and the division add 1 (GPU: ÷ is 2.5 ULP)" },
+        hard: [[0.0, 1.0], [SUB, 1.0], [1.0, 1.0], [1.0, 0.0], [1.0e-4, NEAR1], [1.0e-4, 1.0], [0.5, -1.0e-3]]),
+    entry!(brdf::vis_smith(a2: F32 => A2, n_dot_v: F32 => DOT, n_dot_l: F32 => DOT) -> F32,
+        bound: Bound { cpu_ulp: 8.0, gpu_ulp: 14.0, abs: 0.0,
+            reason: "each factor: x(x − x·α²) + α² ≤ 2 ULP (terms ≥ 0), √ halves it, + x adds 0.5; product and reciprocal add 1.5. GPU: √ inherits inverseSqrt (2 ULP) and ÷ is 2.5 ULP" },
+        hard: [[0.0, 0.0, 0.0], [SUB, 0.0, 0.0], [1.0, 1.0, 1.0], [1.0e-4, 1.0, 0.0], [0.5, -1.0e-3, -2.0e-3], [1.0e-4, 1.0e-3, NEAR1]]),
+    entry!(brdf::vis_smith_joint_approx(a2: F32 => A2, n_dot_v: F32 => DOT, n_dot_l: F32 => DOT) -> F32,
+        bound: Bound { cpu_ulp: 8.0, gpu_ulp: 12.0, abs: 0.0,
+            reason: "√α² 0.5 ULP; 1 − α loses relative accuracy only where α·(…) dominates; two nested mul-adds of non-negative terms ≤ 3 ULP each, sum and 0.5/x add 1 (GPU ÷ 2.5, √ from inverseSqrt 2)" },
+        hard: [[0.0, 0.0, 0.0], [1.0, 1.0, 1.0], [1.0e-4, 0.0, 1.0], [0.5, -1.0e-3, 0.5], [SUB, 1.0, 1.0]]),
+    entry!(brdf::f_schlick(specular_color: V3 => COLOR, v_dot_h: F32 => DOT) -> V3,
+        bound: Bound { cpu_ulp: 6.0, gpu_ulp: 8.0, abs: 2.4e-7,
+            reason: "(1 − v·h)⁵: 0.5 ULP in, ×5 through pow5, +2 for its multiplies; the blend adds 1.5. abs: 1 − Fc near Fc = 1 carries an absolute error of ε/2 = 6e-8 into a result that can be ~0; allow 4 of them" },
+        hard: [[0.04, 0.04, 0.04, 1.0], [0.04, 0.04, 0.04, 0.0], [1.0, 1.0, 1.0, 0.0], [0.0, 0.0, 0.0, 0.5], [0.5, 0.01, 0.2, -1.0e-3], [0.9, 0.6, 0.3, NEAR1]]),
+    entry!(brdf::diffuse_color(base_color: V3 => COLOR, metallic: F32 => COLOR) -> V3,
+        bound: Bound { cpu_ulp: 2.0, gpu_ulp: 2.0, abs: 1.2e-7,
+            reason: "b − b·m: one product and one subtraction; at m → 1 it cancels, leaving the product's absolute rounding (≤ ε = 1.2e-7 for b ≤ 1)" },
+        hard: [[1.0, 0.5, 0.0, 0.0], [1.0, 0.5, 0.0, 1.0], [1.0, 1.0, 1.0, NEAR1], [0.2, 0.3, 0.4, -1.0]]),
+    entry!(brdf::specular_color(base_color: V3 => COLOR, metallic: F32 => COLOR, specular: F32 => COLOR) -> V3,
+        bound: Bound { cpu_ulp: 3.0, gpu_ulp: 3.0, abs: 1.2e-7,
+            reason: "0.08·s, (b − d)·m + d: the lerp cancels when b ≈ d, leaving ≤ ε absolute; else ≤ 3 roundings" },
+        hard: [[1.0, 1.0, 1.0, 0.0, 0.5], [1.0, 1.0, 1.0, 1.0, 0.5], [0.04, 0.04, 0.04, 0.5, 0.5], [0.3, 0.2, 0.1, 2.0, -1.0]]),
+    entry!(brdf::half_vector(v: V3 => UnitSphere, l: V3 => UnitSphere) -> V3,
+        bound: Bound { cpu_ulp: 4.0, gpu_ulp: 6.0, abs: 4.8e-7,
+            reason: "v + l: 0.5 ULP per component but cancels for v ≈ −l; |s|², √, ÷ add 2.5 (GPU inverseSqrt 2, ÷ 2.5). abs: components near 0 of a unit vector carry the sum's absolute error, ≤ 4ε" },
+        hard: [[0.0, 0.0, 1.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.0, 0.0, -1.0], [1.0, 0.0, 0.0, 0.0, 1.0, 0.0], [0.6, 0.0, 0.8, -0.6, 0.0, -0.79999995]]),
+    entry!(brdf::standard_shading(diffuse_color: V3 => COLOR, specular_color: V3 => COLOR, a2: F32 => LogUniform(1.0e-2, 1.0),
+            n: V3 => UnitSphere, v: V3 => UnitSphere, l: V3 => UnitSphere) -> V3,
+        bound: Bound { cpu_ulp: 768.0, gpu_ulp: 1024.0, abs: 2.0e-6,
+            reason: "conditioning, not rounding: n·h near 1 is computed with an absolute error of ~1.5 ULP(1) (three products, two sums, and h's own error), and ∂ln D/∂(n·h) = 4(n·h)(1 − α²)/d reaches 4/α² at the peak, so D inherits up to 4/α² · 1.5 ULP = 600 ULP at the domain's α² = 10⁻²; Vis, F and the sums add ~10 (GPU ÷, √ add ~10 more). abs: n·l ≈ 0 makes the result ~0 with the dot's absolute error ε" },
+        hard: [[0.5, 0.5, 0.5, 0.04, 0.04, 0.04, 1.0e-4, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0],
+               [0.5, 0.5, 0.5, 0.04, 0.04, 0.04, 0.5, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0],
+               [0.5, 0.5, 0.5, 0.04, 0.04, 0.04, SUB, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0],
+               [0.5, 0.5, 0.5, 0.04, 0.04, 0.04, 0.25, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0]]),
+    entry!(guard::pow5(x: F32 => Uniform(0.0, 1.0)) -> F32,
+        bound: Bound { cpu_ulp: 4.0, gpu_ulp: 4.0, abs: 0.0, reason: "x²: 1 rounding; x⁴ doubles it and adds 1; ×x adds 1: 4" },
+        hard: [[0.0], [1.0], [NEAR1], [SUB]]),
+    entry!(guard::normalize_or(v: V3 => Uniform(-1.0, 1.0), fallback: V3 => UnitSphere) -> V3,
+        bound: Bound { cpu_ulp: 4.0, gpu_ulp: 9.0, abs: 0.0,
+            reason: "|v|² (squares, no cancellation) 3, √ halves it and adds 1, ÷ adds 1: 3.5; GPU √ from inverseSqrt 2 + ÷ 2.5, then ÷ 2.5: 8.5" },
+        hard: [[0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [1.0e-20, 0.0, 0.0, 0.0, 1.0, 0.0], [1.0e-19, 0.0, 0.0, 0.0, 1.0, 0.0], [3.0, 4.0, 0.0, 1.0, 0.0, 0.0]]),
+    entry!(guard::orthonormal_tangent(n: V3 => UnitSphere) -> V3,
+        bound: Bound { cpu_ulp: 4.0, gpu_ulp: 6.0, abs: 2.4e-7,
+            reason: "1/(s + n.z) and ≤ 3 products: 4 ULP; GPU ÷ 2.5. abs: 1 + s·x²·a cancels toward 0 near n = ±X" },
+        hard: [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]]),
+    entry!(toksvig::toksvig_a2(a2: F32 => A2, normal_length: F32 => Uniform(0.0, 1.0)) -> F32,
+        bound: Bound { cpu_ulp: 6.0, gpu_ulp: 8.0, abs: 0.0,
+            reason: "1 − α² and 1 − |N̄| each 0.5 ULP (exact by Sterbenz near 1); numerator and denominator are sums of non-negative terms, ≤ 2.5 ULP each; the division adds 0.5 (GPU 2.5)" },
+        hard: [[0.0, 1.0], [1.0, 0.0], [0.0, 0.0], [1.0e-4, 1.0], [1.0e-4, 0.0], [0.5, NEAR1], [0.5, SUB], [0.3, 2.0], [0.3, -1.0]]),
+    entry!(sggx::sggx_from_normal(n: V3 => UnitSphere, a2: F32 => A2) -> SGGX,
+        bound: Bound { cpu_ulp: 3.0, gpu_ulp: 3.0, abs: 1.2e-7,
+            reason: "α² + (1 − α²)n²: two products and a sum of non-negative terms; off-diagonals: two products. abs: off-diagonals cross 0" },
+        hard: [[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 1.0, 1.0], [0.57735026, 0.57735026, 0.57735026, SUB], [1.0, 0.0, 0.0, 0.5]]),
+    entry!(sggx::sggx_add(acc: SGGX => SggxSurface(1.0e-3, 1.0), s: SGGX => SggxSurface(1.0e-3, 1.0), weight: F32 => Uniform(0.0, 1.0)) -> SGGX,
+        bound: Bound { cpu_ulp: 1.0, gpu_ulp: 1.0, abs: 1.2e-7,
+            reason: "one product and one sum: 1 ULP without cancellation; off-diagonals of opposite sign cancel to ≤ ε absolute (entries ≤ 1). A fused multiply-add is allowed and is within the same bound" },
+        hard: [[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.5]]),
+    entry!(sggx::sggx_quad(s: SGGX => SggxPair(1.0e-3, 1.0), w: V3 => UnitSphere) -> F32,
+        bound: Bound { cpu_ulp: 8.0, gpu_ulp: 8.0, abs: 1.0e-6,
+            reason: "six products and a sum in which off-diagonal terms of either sign cancel against the diagonal: ≤ 8 roundings of terms ≤ 2 in size, so ≤ 8ε·2 = 2e-6 absolute, relative where it does not cancel" },
+        hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]]),
+    entry!(sggx::sggx_sigma(s: SGGX => SggxPair(1.0e-3, 1.0), w: V3 => UnitSphere) -> F32,
+        bound: Bound { cpu_ulp: 8.0, gpu_ulp: 10.0, abs: 1.0e-6,
+            reason: "√ of sggx_quad: halves its relative error, +0.5 (GPU +2 from inverseSqrt); abs: where the form cancels to ~α², as sggx_quad" },
+        hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0]]),
+    entry!(sggx::sggx_d(s: SGGX => SggxPair(0.0625, 1.0), m: V3 => UnitSphere) -> F32,
+        bound: Bound { cpu_ulp: 1024.0, gpu_ulp: 1024.0, abs: 0.0,
+            reason: "det and q cancel: their absolute errors ~4ε·|S|³ relative to det ≥ α⁴ give ~4ε/α⁴ = 2¹⁰ ULP at the domain's α² = 1/16 (module docs); the rest (square, √, ÷) adds a few" },
+        hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
+               [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+               [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]]),
+    entry!(sggx::sggx_principal(s: SGGX => SggxAniso(0.0625, 0.125), hint: V3 => UnitSphere) -> V3,
+        bound: Bound { cpu_ulp: 64.0, gpu_ulp: 256.0, abs: 4.0e-6,
+            reason: "the eigenvector's error is the rows' rounding (~4ε·λ₃) over the gap λ₃ − λ₂ ≥ 0.5 on this domain, a few ε absolute per component, plus the normalization; components near 0 need the abs floor. GPU: λ₃ through acos/cos (WGSL 2⁻¹¹ absolute for cos) moves the rows by up to 2p·2⁻¹¹·|sin φ|, which a well-separated λ₃ (φ ≈ 0) damps" },
+        hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.5, 0.5, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0],
+               [0.5, 0.5, 1.0e-4, 0.0, 0.0, 0.0, 1.0, 1.0, 0.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+               [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0]]),
+    entry!(sggx::sggx_eigenvalues(s: SGGX => SggxAniso(0.0625, 0.125)) -> V3,
+        bound: Bound { cpu_ulp: 64.0, gpu_ulp: 1024.0, abs: 1.0e-6,
+            reason: "λ₃: Smith's root q + 2p cos(acos(r)/3) is well conditioned for the largest root, ~10 roundings; λ₁, λ₂ from the tangent block: quadratic forms of entries ≤ 1 carry ~8ε absolute (abs 1e-6), m ∓ r adds 2. GPU: cos with 2⁻¹¹ absolute error scaled by 2p sin φ (small for separated λ₃) dominates λ₃" },
+        hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [1.0, 0.5, 0.25, 0.0, 0.0, 0.0], [0.5, 0.5, 0.0, 0.5, 0.0, 0.0]]),
+    entry!(sggx::sggx_to_ggx(s: SGGX => SggxPair(0.0625, 1.0), hint: V3 => UnitSphere) -> GGX_LOBE,
+        bound: Bound { cpu_ulp: 64.0, gpu_ulp: 1024.0, abs: 4.0e-6,
+            reason: "normal as sggx_principal (the pair domain keeps λ₃ − λ₂ ≥ ~0.4); α² = √(λ₁λ₂)/λ₃: the tangent block's ~8ε absolute error relative to α² ≥ 1/16 is ≤ 128 u plus 3 roundings; GPU as sggx_eigenvalues" },
+        hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+               [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0], [0.5, 0.5, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0]]),
+    entry!(sggx::sggx_to_ggx_aniso(s: SGGX => SggxAniso(0.0625, 0.125), hint: V3 => UnitSphere) -> GGX_ANISO,
+        bound: Bound { cpu_ulp: 64.0, gpu_ulp: 1024.0, abs: 8.0e-6,
+            reason: "as sggx_to_ggx; the tangent's angle has error (block error ~8ε)/(λ₂ − λ₁ = 3α_t² ≥ 0.19) and goes through atan2 and cos/sin (GPU: atan2 4096 ULP, cos/sin 2⁻¹¹ absolute)" },
+        hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [1.0e-4, 4.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]]),
+    entry!(sggx::sggx_specular(s: SGGX => SggxPair(0.0625, 1.0), n: V3 => UnitSphere, v: V3 => UnitSphere, l: V3 => UnitSphere, specular_color: V3 => COLOR) -> V3,
+        bound: Bound { cpu_ulp: 2048.0, gpu_ulp: 2048.0, abs: 1.0e-5,
+            reason: "dominated by sggx_d (1024 ULP on this domain, above); σ and the half vector add ~10; abs: n·v, n·l ≈ 0 and F ≈ 0 terms as in standard_shading" },
+        hard: [[1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.04, 0.04, 0.04],
+               [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.04, 0.04, 0.04],
+               [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]]),
+    entry!(kaplanyan::average_quad_normal(n: V3 => UnitSphere, ddx_n: V3 => Uniform(-0.5, 0.5), ddy_n: V3 => Uniform(-0.5, 0.5), pixel_x: U32 => Integer(0, 4096), pixel_y: U32 => Integer(0, 4096)) -> V3,
+        bound: Bound { cpu_ulp: 2.0, gpu_ulp: 2.0, abs: 3.6e-7,
+            reason: "two ±½ products (exact) and two subtractions that may cancel: ≤ 1.5ε·2 absolute (inputs ≤ 1), relative otherwise" },
+        hard: [[0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.1, 0.0, 0.0, 0.0, 0.1, 0.0, 1.0, 1.0]]),
+    entry!(kaplanyan::kaplanyan_hpp(normal: V3 => UnitCap(0.8), tangent: V3 => UnitBand(0.2), quad_normal: V3 => UnitCap(0.8)) -> V2,
+        bound: Bound { cpu_ulp: 32.0, gpu_ulp: 64.0, abs: 2.0e-6,
+            reason: "on the domain (normal and quad normal within 37° of +Z, tangent within 12° of the XY plane) N·q ≥ 0.28 and the tangent is ≥ 25° from the normal, so Gram-Schmidt amplifies by ≤ 1/sin 25° = 2.4: two normalizations (4 ULP each, GPU 9), a cross product, and dot products whose ~4ε absolute error is amplified by 1/(N·q) ≤ 3.6: 2e-6 absolute for components near 0, ~32 ULP elsewhere. The floor case N·q < 2⁻¹⁰ is in the hard cases" },
+        hard: [[0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0],
+               [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0], [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0]]),
+    entry!(kaplanyan::kaplanyan_rect(dhpp_dx: V2 => Uniform(-1.0, 1.0), dhpp_dy: V2 => Uniform(-1.0, 1.0), max_footprint: F32 => Uniform(0.0, 1.0)) -> V2,
+        bound: Bound { cpu_ulp: 1.0, gpu_ulp: 1.0, abs: 0.0, reason: "|a| + |b| then an exact ×½ and a min: one rounding" },
+        hard: [[0.0, 0.0, 0.0, 0.0, 0.3], [1.0e30, 0.0, 0.0, 0.0, 0.3], [0.1, 0.1, 0.1, 0.1, -1.0]]),
+    entry!(kaplanyan::kaplanyan_a2(a2: F32 => A2, rect: V2 => Uniform(0.0, 0.3), boost: F32 => Uniform(0.0, 4.0)) -> F32,
+        bound: Bound { cpu_ulp: 3.0, gpu_ulp: 3.0, abs: 0.0,
+            reason: "r², ×2b, max and a sum of non-negative terms: ≤ 2.5 ULP" },
+        hard: [[0.0, 0.0, 0.0, 2.0], [1.0e-4, 0.0, 0.0, 2.0], [1.0e-4, 0.3, 0.3, 2.0], [1.0, 0.3, 0.3, 2.0], [0.5, 0.1, 0.1, -1.0]]),
+    entry!(cluster::cluster_distance(model_a: U32 => Integer(0, 1), depth_a: F32 => LogUniform(0.1, 1000.0), normal_a: V3 => UnitSphere,
+            model_b: U32 => Integer(0, 1), depth_b: F32 => LogUniform(0.1, 1000.0), normal_b: V3 => UnitSphere) -> F32,
+        bound: Bound { cpu_ulp: 4.0, gpu_ulp: 6.0, abs: 2.0e-5,
+            reason: "|Δz|/max: 1 ULP (GPU ÷ 2.5), scaled by 100; 0.5 − 0.5 n·n cancels for near-equal normals: the dot's absolute error ~2ε becomes 2ε/0.05 = 5e-6 in distance units; abs 2e-5 covers both terms" },
+        hard: [[0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0], [0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0],
+               [0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 1.0e-30, 0.0, 0.0, 1.0, 0.0, 1.0e30, 0.0, 0.0, -1.0],
+               [0.0, 5.0, 1.0, 0.0, 0.0, 0.0, 5.0, -1.0, 0.0, 0.0]]),
+    entry!(cluster::meta_pack(sample_count: U32 => Integer(1, 16), mask: U32 => Integer(0, 65535), model0: U32 => Integer(0, 15), model1: U32 => Integer(0, 15)) -> U32,
+        bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "integer bit operations are exact" },
+        hard: [[8.0, 255.0, 15.0, 15.0], [16.0, 65535.0, 255.0, 255.0], [4.0, 255.0, 17.0, 1.0], [1.0, 0.0, 0.0, 0.0], [32.0, 4294967295.0, 0.0, 0.0]]),
+    entry!(cluster::meta_aggregate(meta: U32 => Integer(0, 65535), sample: U32 => Integer(0, 15)) -> U32,
+        bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "integer bit operations are exact" },
+        hard: [[65535.0, 15.0], [0.0, 0.0], [1.0, 40.0]]),
+    entry!(cluster::meta_model(meta: U32 => Integer(0, 4294967295), sample_count: U32 => Integer(1, 16), aggregate: U32 => Integer(0, 1)) -> U32,
+        bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "integer bit operations are exact" },
+        hard: [[65535.0, 8.0, 1.0], [4294967295.0, 16.0, 1.0], [0.0, 1.0, 0.0], [61440.0, 4.0, 3.0]]),
+    entry!(view::view_position(ndc: V2 => Uniform(-1.0, 1.0), view_depth: F32 => LogUniform(0.01, 10000.0), tan_half_fov: V2 => Uniform(0.1, 2.0)) -> V3,
+        bound: Bound { cpu_ulp: 2.0, gpu_ulp: 2.0, abs: 0.0, reason: "two products per component: 1 ULP; negation is exact" },
+        hard: [[0.0, 0.0, 1.0, 1.0, 1.0], [1.0, -1.0, 1.0e30, 2.0, 2.0], [1.0, 1.0, 0.0, 1.0, 1.0]]),
+    entry!(tonemap::tonemap_karis(c: V3 => LogUniform(1.0e-3, 1.0e3)) -> V3,
+        bound: Bound { cpu_ulp: 2.0, gpu_ulp: 3.5, abs: 0.0, reason: "1 + max: 0.5 ULP, the division 0.5 (GPU 2.5)" },
+        hard: [[0.0, 0.0, 0.0], [65504.0, 65504.0, 65504.0], [1.0e30, 0.0, 0.0], [-1.0, 0.5, 2.0], [SUB, SUB, SUB]]),
+    entry!(tonemap::tonemap_karis_inv(t: V3 => Uniform(0.0, 0.999)) -> V3,
+        bound: Bound { cpu_ulp: 2048.0, gpu_ulp: 2048.0, abs: 0.0,
+            reason: "1 − max(T) cancels as T → 1: its absolute error ε/2 relative to 1 − T ≥ 10⁻³ on this domain is up to 10³·½ ULP; the division adds 0.5 (GPU 2.5)" },
+        hard: [[0.0, 0.0, 0.0], [0.99998474, 0.0, 0.0], [1.0, 1.0, 1.0], [-1.0, 0.5, 0.2]]),
+];
+
+/// Every mirrored function, in module order.
+pub fn registry() -> &'static [Entry] {
+    REGISTRY
+}
+
+/// The entry called `name`, if any.
+pub fn find(name: &str) -> Option<&'static Entry> {
+    REGISTRY.iter().find(|e| e.name == name)
+}
+
+/// Distance of `got` from `reference` in f32 ULPs at the reference
+/// (fractional; 0 when equal, +∞ when either is NaN or infinite unless both
+/// are the same infinity). The ULP of a reference below the smallest normal
+/// is the normal spacing 2⁻¹⁴⁹·2²³ = 2⁻¹²⁶·2⁻²³, because subnormals are
+/// flushed on the GPU targets.
+pub fn ulp_distance(got: f64, reference: f64) -> f64 {
+    if got == reference {
+        return 0.0;
+    }
+    if !got.is_finite() || !reference.is_finite() {
+        return f64::INFINITY;
+    }
+    let r = reference.abs().max(f32::MIN_POSITIVE as f64);
+    let ulp = 2f64.powi(r.log2().floor() as i32 - 23);
+    (got - reference).abs() / ulp
+}
+
+/// Whether `got` is within `bound` of `reference` for a CPU (`gpu = false`)
+/// or GPU target. `u32` slots must match exactly.
+pub fn within(bound: &Bound, gpu: bool, got: f64, reference: f64) -> bool {
+    let ulps = if gpu { bound.gpu_ulp } else { bound.cpu_ulp };
+    ulp_distance(got, reference) <= ulps || (got - reference).abs() <= bound.abs
+}

@@ -1,0 +1,138 @@
+//! Toksvig normal-map pre-filtering: widen α² by the spread of averaged normals.
+//!
+//! The length |N̄| of an average of unit normals falls as they diverge.
+//! Toksvig (2005, "Mipmapping normal maps", eq. 2) turns it into a variance
+//! `σ² = (1 − |N̄|) / |N̄|`. Of the published conversions to GGX we use UE4's
+//! texture-compressor form (TextureCompressorModule, "Toksvig estimation of
+//! variance"), because this crate follows UE4's model and it is the only one
+//! that stays inside α² ∈ [α², 1] for every |N̄| without a clamp:
+//!
+//! `B = 2σ²(α² − 1)`, `α'² = (B − α²) / (B − 1)`
+//!
+//! The vMF-fitted forms (Han et al. 2007; Olano & Baker 2010) differ by
+//! constant factors on σ² and exceed 1 for small |N̄|. As DESIGN.md asks, the
+//! variance is added in slope space (α²), never to R.
+//!
+//! WGSL twin: `wgsl/toksvig.wgsl` (the mip builder is host-side only).
+
+use glam::Vec3;
+
+crate::twin::twin! {
+    /// Floor of the denominator of [`toksvig_a2`]: 2⁻¹²⁶, the smallest normal f32.
+    ///
+    /// The denominator `|N̄| + 2(1 − α²)(1 − |N̄|)` is ≥ min(|N̄|, 2(1 − α²)), so it
+    /// vanishes only at |N̄| = 0 with α² = 1, where the numerator is 0 too and
+    /// the final `max(α², ·)` returns the correct limit 1.
+    pub const MIN_TOKSVIG_DENOM: F = 1.0 / 85070591730234615865843651857942052864.0;
+
+    /// Toksvig-filtered α² from the sample's α² and the length of the averaged,
+    /// unnormalized normal.
+    ///
+    /// `α'² = (α²|N̄| + 2(1 − α²)(1 − |N̄|)) / (|N̄| + 2(1 − α²)(1 − |N̄|))`
+    ///
+    /// This is UE4's `(B − α²)/(B − 1)` with `B = 2σ²(α² − 1)` and
+    /// `σ² = (1 − |N̄|)/|N̄|` (Toksvig 2005, eq. 2), multiplied through by |N̄| so
+    /// that |N̄| = 0 needs no division. Properties: |N̄| = 1 returns α² exactly;
+    /// α'² grows monotonically to 1 as |N̄| falls to 0 (the final `max` keeps
+    /// both facts exact under rounding). Domain: `a2` clamped to `[MIN_A2, 1]`,
+    /// `normal_length` saturated to `[0, 1]` (NaN maps to 0, the widest lobe).
+    /// WGSL twin: `wgsl/toksvig.wgsl`.
+    #[inline]
+    pub fn toksvig_a2(a2: F, normal_length: F) -> F {
+        let a2 = clamp_a2(a2);
+        let len = saturate(normal_length);
+        let spread = 2.0 * (1.0 - a2) * (1.0 - len);
+        let num = a2 * len + spread;
+        let den = (len + spread).max(MIN_TOKSVIG_DENOM);
+        a2.max(num / den)
+    }
+}
+
+/// Why a normal mip chain could not be built.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum MipError {
+    /// Width or height is zero.
+    Empty,
+    /// The texel count is not `width × height`.
+    SizeMismatch {
+        /// `width × height`.
+        expected: usize,
+        /// Texels given.
+        got: usize,
+    },
+}
+
+impl core::fmt::Display for MipError {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        match self {
+            MipError::Empty => write!(f, "normal map has zero width or height"),
+            MipError::SizeMismatch { expected, got } => {
+                write!(f, "normal map needs width x height = {expected} texels, got {got}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for MipError {}
+
+/// A mip chain of a normal map that keeps the *unnormalized* box averages, so
+/// that each texel's length feeds [`toksvig_a2`].
+///
+/// Level 0 is the input. Level `k + 1` has size `max(1, ⌊w/2⌋) × max(1, ⌊h/2⌋)`
+/// and each texel is the mean of the up to 2×2 texels of level `k` it covers
+/// (on an odd edge the last row or column joins the texel before it, so every
+/// texel of level `k` is counted exactly once).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NormalMips {
+    levels: Vec<(u32, u32, Vec<Vec3>)>,
+}
+
+impl NormalMips {
+    /// Builds the whole chain down to 1×1 from `normals`, row-major.
+    pub fn build(width: u32, height: u32, normals: Vec<Vec3>) -> Result<Self, MipError> {
+        if width == 0 || height == 0 {
+            return Err(MipError::Empty);
+        }
+        let expected = width as usize * height as usize;
+        if normals.len() != expected {
+            return Err(MipError::SizeMismatch { expected, got: normals.len() });
+        }
+        let mut levels = vec![(width, height, normals)];
+        while let Some((w, h, texels)) = levels.last().filter(|(w, h, _)| *w > 1 || *h > 1) {
+            let (nw, nh) = ((w / 2).max(1), (h / 2).max(1));
+            let mut sum = vec![Vec3::ZERO; nw as usize * nh as usize];
+            let mut count = vec![0u32; sum.len()];
+            for y in 0..*h {
+                for x in 0..*w {
+                    let dst = ((y / 2).min(nh - 1) * nw + (x / 2).min(nw - 1)) as usize;
+                    sum[dst] += texels[(y * w + x) as usize];
+                    count[dst] += 1;
+                }
+            }
+            let next = sum.iter().zip(&count).map(|(s, &c)| *s / c as f32).collect();
+            levels.push((nw, nh, next));
+        }
+        Ok(NormalMips { levels })
+    }
+
+    /// Number of levels, including level 0.
+    pub fn level_count(&self) -> usize {
+        self.levels.len()
+    }
+
+    /// Size `(width, height)` of `level`, or `None` past the last level.
+    pub fn size(&self, level: usize) -> Option<(u32, u32)> {
+        self.levels.get(level).map(|(w, h, _)| (*w, *h))
+    }
+
+    /// The unnormalized average normal at `(x, y)` of `level`, or `None` outside.
+    pub fn texel(&self, level: usize, x: u32, y: u32) -> Option<Vec3> {
+        let (w, h, texels) = self.levels.get(level)?;
+        (x < *w && y < *h).then(|| texels[(y * w + x) as usize])
+    }
+
+    /// Toksvig-filtered α² for a surface of `a2` seen through texel `(x, y)` of `level`.
+    pub fn toksvig_a2(&self, level: usize, x: u32, y: u32, a2: f32) -> Option<f32> {
+        self.texel(level, x, y).map(|n| toksvig_a2(a2, n.length()))
+    }
+}
