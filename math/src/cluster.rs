@@ -7,7 +7,10 @@
 //! `d(a, b) = Δz_rel / CLUSTER_DEPTH_TOL + (1 − n_a·n_b)/2 / CLUSTER_NORMAL_TOL`,
 //! `Δz_rel = |z_a − z_b| / max(|z_a|, |z_b|)` clamped to 1,
 //!
-//! and `CLUSTER_INCOMPATIBLE` between different shading models. Relative
+//! and `CLUSTER_INCOMPATIBLE` between different shading models. The normal
+//! term is evaluated as `|n_a − n_b|²/4`, equal for unit normals and free of
+//! the cancellation of `1 − n_a·n_b` when they are close (it is exactly 0 for
+//! a sample against itself). Relative
 //! depth is the perspective-invariant measure of a silhouette (what is
 //! behind is farther in proportion to its distance); `(1 − cos)/2` measures
 //! how far apart two lobes point. With the tolerances below `d ≤ 1` means
@@ -53,7 +56,7 @@ crate::twin::twin! {
         }
         let scale = depth_a.abs().max(depth_b.abs()).max(MIN_CLUSTER_DEPTH);
         let dz = saturate((depth_a - depth_b).abs() / scale);
-        let dn = saturate(0.5 - 0.5 * normal_a.dot(normal_b));
+        let dn = saturate(0.25 * (normal_a - normal_b).length_squared());
         dz / CLUSTER_DEPTH_TOL + dn / CLUSTER_NORMAL_TOL
     }
 

@@ -166,6 +166,72 @@ impl Domain {
     }
 }
 
+const HOSTILE_UNIT: &[[f64; 3]] = &[
+    [1.0, 0.0, 0.0],
+    [-1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [0.0, -1.0, 0.0],
+    [0.0, 0.0, 1.0],
+    [0.0, 0.0, -1.0],
+    [0.0, 0.0, 0.0],
+    [1.0e-40, 0.0, 0.0],
+    [0.6, 0.0, 0.8],
+    [-0.6, 0.0, -0.8],
+    [0.57735026, 0.57735026, 0.57735026],
+    [0.0, 0.99999994, 0.0],
+    [1.0e-20, 1.0e-20, 0.99999994],
+];
+
+const HOSTILE_SGGX: &[[f64; 6]] = &[
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+    [1.0e-20, 1.0e-20, 1.0, 0.0, 0.0, 0.0],
+    [0.36, 0.0, 0.64, 0.0, 0.48, 0.0],
+    [0.5, 0.0, 0.5, 0.0, 0.0, 0.0],
+    [1.0, 1.0, 1.0, 1.0, 1.0, 1.0],
+    [1.0, 1.0, 1.0e-7, 1.0000001, 0.0, 0.0],
+    [3.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [1.0e-40, 1.0e-40, 1.0e-40, 0.0, 0.0, 0.0],
+];
+
+impl Domain {
+    /// Hard values of a parameter of type `ty` drawn from this domain: for
+    /// scalars its ends, zeros of both signs, the subnormal and normal edge,
+    /// 1 and its neighbours, and values just outside; for unit vectors the
+    /// axes, the zero vector, a subnormal vector and lengths just below 1; for
+    /// SGGX matrices singular, rank-one, isotropic, slightly indefinite and
+    /// subnormal ones; for integers the field edges. Each is one flat value.
+    pub fn hostile(&self, ty: Ty) -> Vec<Vec<f64>> {
+        match (*self, ty) {
+            (Domain::UnitSphere | Domain::UnitCap(_) | Domain::UnitBand(_), _) => {
+                HOSTILE_UNIT.iter().map(|v| v.to_vec()).collect()
+            }
+            (Domain::SggxSurface(..) | Domain::SggxPair(..) | Domain::SggxAniso(..), _) => {
+                HOSTILE_SGGX.iter().map(|v| v.to_vec()).collect()
+            }
+            (Domain::Integer(lo, hi), _) => [lo, hi, 0, 1, 7, 8, 9, 15, 16, 17, 31, 32, 255, u32::MAX]
+                .iter()
+                .map(|&v| vec![v as f64])
+                .collect(),
+            (Domain::Uniform(lo, hi) | Domain::LogUniform(lo, hi), ty) => {
+                let span = hi - lo;
+                let scalars = [
+                    lo, hi, 0.0, -0.0, 1.0e-40, -1.0e-40, f32::MIN_POSITIVE as f64, 1.0, -1.0, 0.99999994,
+                    1.00000012, lo - 0.5 * span, hi + 0.5 * span, 2.0 * hi,
+                ];
+                let w = ty.width();
+                // Each scalar in every component, and mixed vectors.
+                let mut out: Vec<Vec<f64>> = scalars.iter().map(|&x| vec![x; w]).collect();
+                for (i, &x) in scalars.iter().enumerate() {
+                    out.push((0..w).map(|k| if k == 0 { x } else { scalars[(i + 3 * k) % scalars.len()] }).collect());
+                }
+                out
+            }
+        }
+    }
+}
+
 fn log_uniform(lo: f64, hi: f64, u: &mut dyn FnMut() -> f64) -> f64 {
     (lo.ln() + (hi.ln() - lo.ln()) * u()).exp()
 }
@@ -440,8 +506,8 @@ static REGISTRY: &[Entry] = &[
             reason: "b − b·m: one product and one subtraction; at m → 1 it cancels, leaving the product's absolute rounding (≤ ε = 1.2e-7 for b ≤ 1)" },
         hard: [[1.0, 0.5, 0.0, 0.0], [1.0, 0.5, 0.0, 1.0], [1.0, 1.0, 1.0, NEAR1], [0.2, 0.3, 0.4, -1.0]]),
     entry!(brdf::specular_color(base_color: V3 => COLOR, metallic: F32 => COLOR, specular: F32 => COLOR) -> V3,
-        bound: Bound { cpu_ulp: 3.0, gpu_ulp: 3.0, abs: 1.2e-7,
-            reason: "0.08·s, (b − d)·m + d: the lerp cancels when b ≈ d, leaving ≤ ε absolute; else ≤ 3 roundings" },
+        bound: Bound { cpu_ulp: 4.0, gpu_ulp: 4.0, abs: 0.0,
+            reason: "0.08·s, 1 − m, two products and a sum of non-negative terms: 4 roundings, no cancellation" },
         hard: [[1.0, 1.0, 1.0, 0.0, 0.5], [1.0, 1.0, 1.0, 1.0, 0.5], [0.04, 0.04, 0.04, 0.5, 0.5], [0.3, 0.2, 0.1, 2.0, -1.0]]),
     entry!(brdf::half_vector(v: V3 => UnitSphere, l: V3 => UnitSphere) -> V3,
         bound: Bound { cpu_ulp: 4.0, gpu_ulp: 6.0, abs: 4.8e-7,
@@ -535,8 +601,8 @@ static REGISTRY: &[Entry] = &[
         hard: [[0.0, 0.0, 0.0, 2.0], [1.0e-4, 0.0, 0.0, 2.0], [1.0e-4, 0.3, 0.3, 2.0], [1.0, 0.3, 0.3, 2.0], [0.5, 0.1, 0.1, -1.0]]),
     entry!(cluster::cluster_distance(model_a: U32 => Integer(0, 1), depth_a: F32 => LogUniform(0.1, 1000.0), normal_a: V3 => UnitSphere,
             model_b: U32 => Integer(0, 1), depth_b: F32 => LogUniform(0.1, 1000.0), normal_b: V3 => UnitSphere) -> F32,
-        bound: Bound { cpu_ulp: 4.0, gpu_ulp: 6.0, abs: 2.0e-5,
-            reason: "|Δz|/max: 1 ULP (GPU ÷ 2.5), scaled by 100; 0.5 − 0.5 n·n cancels for near-equal normals: the dot's absolute error ~2ε becomes 2ε/0.05 = 5e-6 in distance units; abs 2e-5 covers both terms" },
+        bound: Bound { cpu_ulp: 8.0, gpu_ulp: 10.0, abs: 0.0,
+            reason: "|Δz|/max: 2 roundings (GPU ÷ 2.5); |n_a − n_b|²/4: three differences, squares and sums of non-negative terms ≤ 4, ×¼ exact; each term ÷ its tolerance (1 rounding) and a sum of non-negative terms (1): ≤ 7" },
         hard: [[0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0], [0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0],
                [0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 1.0e-30, 0.0, 0.0, 1.0, 0.0, 1.0e30, 0.0, 0.0, -1.0],
                [0.0, 5.0, 1.0, 0.0, 0.0, 0.0, 5.0, -1.0, 0.0, 0.0]]),

@@ -306,8 +306,9 @@ crate::twin::twin! {
     ///
     /// `D = D_SGGX(h)`, `Vis = 1 / ((n·v + σ(v)) (n·l + σ(l)))`, `F = F_Schlick(v·h)`
     ///
-    /// For surface-like S this is exactly UE4's `D_GGX · Vis_Smith · F_Schlick`
-    /// (σ(ω) = √((n·ω)²(1 − α²) + α²) is Vis_Smith's square root). `n` is the
+    /// For surface-like S and n·v, n·l ≥ 0 this is exactly UE4's
+    /// `D_GGX · Vis_Smith · F_Schlick` (σ(ω) = √((n·ω)²(1 − α²) + α²) is
+    /// Vis_Smith's square root). `n` is the
     /// aggregate's mean normal. Source: Heitz et al. 2015, eqs. 8-9; AGAA §5.
     /// Domain: unit `n`, `v`, `l`; dot products saturated; the product of
     /// (n·v + σ(v)) and (n·l + σ(l)) is floored at `MIN_A2`, the value its

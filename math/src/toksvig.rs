@@ -25,6 +25,14 @@ crate::twin::twin! {
     /// the final `max(α², ·)` returns the correct limit 1.
     pub const MIN_TOKSVIG_DENOM: F = 1.0 / 85070591730234615865843651857942052864.0;
 
+    /// Lengths within 2⁻²⁰ of 1 count as exactly 1.
+    ///
+    /// The mean of up to 16 unit f32 normals is only known to ~16 u = 2⁻²⁰
+    /// of length, so a shortfall below that is rounding, not spread: without
+    /// the snap, identical samples would widen α² by ~2·2⁻²⁰ ≈ 2e-6, which
+    /// swamps a mirror's α². Above the snap the UE4 form is used unchanged.
+    pub const TOKSVIG_LENGTH_SLACK: F = 1.0 / 1048576.0;
+
     /// Toksvig-filtered α² from the sample's α² and the length of the averaged,
     /// unnormalized normal.
     ///
@@ -32,7 +40,8 @@ crate::twin::twin! {
     ///
     /// This is UE4's `(B − α²)/(B − 1)` with `B = 2σ²(α² − 1)` and
     /// `σ² = (1 − |N̄|)/|N̄|` (Toksvig 2005, eq. 2), multiplied through by |N̄| so
-    /// that |N̄| = 0 needs no division. Properties: |N̄| = 1 returns α² exactly;
+    /// that |N̄| = 0 needs no division. Properties: |N̄| ≥ 1 − 2⁻²⁰ returns α²
+    /// exactly ([`TOKSVIG_LENGTH_SLACK`]);
     /// α'² grows monotonically to 1 as |N̄| falls to 0 (the final `max` keeps
     /// both facts exact under rounding). Domain: `a2` clamped to `[MIN_A2, 1]`,
     /// `normal_length` saturated to `[0, 1]` (NaN maps to 0, the widest lobe).
@@ -41,6 +50,7 @@ crate::twin::twin! {
     pub fn toksvig_a2(a2: F, normal_length: F) -> F {
         let a2 = clamp_a2(a2);
         let len = saturate(normal_length);
+        let len = if len >= 1.0 - TOKSVIG_LENGTH_SLACK { 1.0 } else { len };
         let spread = 2.0 * (1.0 - a2) * (1.0 - len);
         let num = a2 * len + spread;
         let den = (len + spread).max(MIN_TOKSVIG_DENOM);

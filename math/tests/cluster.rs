@@ -1,0 +1,128 @@
+//! Properties of `agaa_math::cluster`: shading models never mix, the result
+//! does not depend on sample order, metadata round-trips, bad input errors.
+
+use agaa_math::cluster::{
+    CLUSTER_INCOMPATIBLE, ClusterError, ClusterParams, SAMPLE_COUNTS, assign_clusters, cluster_distance,
+    meta_aggregate, meta_model, meta_pack,
+};
+use agaa_math::gbuffer::GSample;
+use agaa_math::strategies::{gsample, pixel};
+use glam::Vec3;
+use proptest::prelude::*;
+use std::collections::BTreeSet;
+
+/// The partition as a set of sets of sample bit patterns (labels forgotten).
+fn partition(samples: &[GSample], mask: u32) -> BTreeSet<Vec<Vec<u8>>> {
+    let mut groups = [Vec::new(), Vec::new()];
+    for (i, s) in samples.iter().enumerate() {
+        groups[((mask >> i) & 1) as usize].push(bytemuck::bytes_of(s).to_vec());
+    }
+    groups.iter_mut().map(|g| {
+        g.sort();
+        g.clone()
+    }).filter(|g| !g.is_empty()).collect()
+}
+
+fn counts() -> impl Strategy<Value = usize> {
+    proptest::sample::select(&SAMPLE_COUNTS[..])
+}
+
+proptest! {
+    #[test]
+    fn shading_models_never_share_an_aggregate(px in counts().prop_flat_map(|n| pixel(n, 2)), t in 0.0f32..10.0) {
+        let c = assign_clusters(&px, ClusterParams { split_threshold: t }).unwrap();
+        for (i, s) in px.iter().enumerate() {
+            prop_assert_eq!(s.shading_model, c.models[c.aggregate_of(i)]);
+        }
+        prop_assert_eq!(c.demoted, 0);
+        prop_assert_eq!(c.counts[0] + c.counts[1], px.len() as u32);
+    }
+
+    #[test]
+    fn permuting_samples_permutes_the_mask_only(
+        px in counts().prop_flat_map(|n| pixel(n, 3)),
+        seed in any::<u64>(),
+    ) {
+        let c = assign_clusters(&px, ClusterParams::default()).unwrap();
+        let mut order: Vec<usize> = (0..px.len()).collect();
+        // Fisher-Yates from the seed.
+        let mut x = seed | 1;
+        for i in (1..order.len()).rev() {
+            x ^= x << 13; x ^= x >> 7; x ^= x << 17;
+            order.swap(i, (x % (i as u64 + 1)) as usize);
+        }
+        let shuffled: Vec<GSample> = order.iter().map(|&i| px[i]).collect();
+        let d = assign_clusters(&shuffled, ClusterParams::default()).unwrap();
+        prop_assert_eq!(partition(&px, c.mask), partition(&shuffled, d.mask));
+        prop_assert_eq!(c.models, d.models);
+        prop_assert_eq!(c.demoted, d.demoted);
+    }
+
+    #[test]
+    fn one_surface_stays_one_aggregate(s in gsample(1), n in counts()) {
+        let c = assign_clusters(&vec![s; n], ClusterParams::default()).unwrap();
+        prop_assert_eq!(c.mask, 0);
+        prop_assert_eq!(c.counts, [n as u32, 0]);
+    }
+
+    #[test]
+    fn a_silhouette_splits(s in gsample(1), n in proptest::sample::select(&SAMPLE_COUNTS[1..])) {
+        // Half the samples 50% farther away: a depth discontinuity.
+        let mut px = vec![s; n];
+        px[n / 2..].iter_mut().for_each(|t| t.depth *= 1.5);
+        let c = assign_clusters(&px, ClusterParams::default()).unwrap();
+        prop_assert_eq!(c.counts, [n as u32 / 2, n as u32 / 2]);
+        for i in 0..n {
+            prop_assert_eq!(c.aggregate_of(i), c.aggregate_of(if i < n / 2 { 0 } else { n - 1 }));
+        }
+    }
+
+    #[test]
+    fn metadata_round_trips(n in counts(), mask in any::<u32>(), m0 in 0u32..256, m1 in 0u32..256) {
+        let (mask, m0, m1) = if n <= 8 { (mask & ((1 << n) - 1), m0 & 15, m1 & 15) } else { (mask & ((1 << n) - 1), m0, m1) };
+        let meta = meta_pack(n as u32, mask, m0, m1);
+        if n <= 8 {
+            prop_assert!(meta <= u16::MAX as u32, "fits R16_UINT");
+        }
+        for i in 0..n as u32 {
+            prop_assert_eq!(meta_aggregate(meta, i), (mask >> i) & 1);
+        }
+        prop_assert_eq!(meta_model(meta, n as u32, 0), m0);
+        prop_assert_eq!(meta_model(meta, n as u32, 1), m1);
+    }
+
+    #[test]
+    fn distance_is_symmetric_and_zero_on_itself(a in gsample(2), b in gsample(2)) {
+        let d = |x: &GSample, y: &GSample| cluster_distance(x.shading_model, x.depth, x.normal, y.shading_model, y.depth, y.normal);
+        prop_assert_eq!(d(&a, &b), d(&b, &a));
+        prop_assert_eq!(d(&a, &a), 0.0);
+        if a.shading_model != b.shading_model {
+            prop_assert_eq!(d(&a, &b), CLUSTER_INCOMPATIBLE);
+        } else {
+            prop_assert!(d(&a, &b) <= 120.0);
+        }
+    }
+}
+
+#[test]
+fn three_models_demote_the_rarest() {
+    let s = |model: u32, depth: f32| GSample { normal: Vec3::Z, depth, shading_model: model, a2: 0.1, ..Default::default() };
+    let px = [s(1, 1.0), s(1, 1.0), s(2, 5.0), s(2, 5.0), s(3, 4.9), s(1, 1.0), s(2, 5.0), s(1, 1.0)];
+    let c = assign_clusters(&px, ClusterParams::default()).unwrap();
+    assert_eq!(c.models, [1, 2]);
+    assert_eq!(c.demoted, 1);
+    assert_eq!(c.aggregate_of(4), 1, "depth 4.9 joins the depth-5 aggregate");
+}
+
+#[test]
+fn bad_pixels_are_errors() {
+    let s = GSample::default();
+    assert_eq!(assign_clusters(&[s; 3], ClusterParams::default()), Err(ClusterError::SampleCount(3)));
+    assert_eq!(assign_clusters(&[], ClusterParams::default()), Err(ClusterError::SampleCount(0)));
+    let bad = GSample { shading_model: 16, ..s };
+    assert_eq!(
+        assign_clusters(&[bad; 4], ClusterParams::default()),
+        Err(ClusterError::ShadingModel { model: 16, limit: 16 })
+    );
+    assert!(assign_clusters(&[bad; 16], ClusterParams::default()).is_ok(), "16 samples have 8-bit model ids");
+}

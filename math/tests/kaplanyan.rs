@@ -1,0 +1,92 @@
+//! Properties of `agaa_math::kaplanyan`: zero curvature is the identity, the
+//! quad average, the rectangle clamp, and that variance adds to α², not R.
+
+use agaa_math::brdf::clamp_a2;
+use agaa_math::kaplanyan::{
+    KAPLANYAN_BOOST, KAPLANYAN_MAX_FOOTPRINT, average_quad_normal, kaplanyan_a2, kaplanyan_hpp, kaplanyan_rect,
+};
+use agaa_math::strategies::{a2, unit_vec3, unit_vec3_cap};
+use glam::{Vec2, Vec3};
+use proptest::prelude::*;
+
+proptest! {
+    #[test]
+    fn zero_curvature_is_the_identity(a2 in a2(), boost in 0.0f32..8.0) {
+        prop_assert_eq!(kaplanyan_a2(a2, Vec2::ZERO, boost), clamp_a2(a2));
+        prop_assert_eq!(kaplanyan_rect(Vec2::ZERO, Vec2::ZERO, KAPLANYAN_MAX_FOOTPRINT), Vec2::ZERO);
+    }
+
+    #[test]
+    fn flat_quads_average_to_the_normal(n in unit_vec3(), x in 0u32..4096, y in 0u32..4096) {
+        prop_assert_eq!(average_quad_normal(n, Vec3::ZERO, Vec3::ZERO, x, y), n);
+    }
+
+    #[test]
+    fn the_four_pixels_of_a_quad_agree(n in unit_vec3(), dx in unit_vec3(), dy in unit_vec3(), qx in 0u32..2048, qy in 0u32..2048) {
+        // A linear normal field N(x, y) = n + dx·x + dy·y over one quad.
+        let (dx, dy) = (dx * 0.1, dy * 0.1);
+        let at = |i: u32, j: u32| n + dx * i as f32 + dy * j as f32;
+        let avg = average_quad_normal(at(0, 0), dx, dy, 2 * qx, 2 * qy);
+        for (i, j) in [(1, 0), (0, 1), (1, 1)] {
+            let other = average_quad_normal(at(i, j), dx, dy, 2 * qx + i, 2 * qy + j);
+            prop_assert!(avg.abs_diff_eq(other, 1e-6), "{avg:?} vs {other:?}");
+        }
+        prop_assert!(avg.abs_diff_eq(n + (dx + dy) * 0.5, 1e-6));
+    }
+
+    #[test]
+    fn the_quad_normal_itself_has_zero_slope(n in unit_vec3_cap(0.0), t in unit_vec3()) {
+        let hpp = kaplanyan_hpp(n, t, n);
+        // Gram-Schmidt of t against n amplifies rounding by 1/|n × t|.
+        let sin = n.cross(t).length();
+        prop_assume!(sin > 1e-3);
+        prop_assert!(hpp.abs().max_element() <= 16.0 * f32::EPSILON / sin, "{hpp:?}");
+    }
+
+    #[test]
+    fn rect_is_clamped_at_the_footprint(dx in proptest::array::uniform2(-10.0f32..10.0), dy in proptest::array::uniform2(-10.0f32..10.0)) {
+        let r = kaplanyan_rect(Vec2::from(dx), Vec2::from(dy), KAPLANYAN_MAX_FOOTPRINT);
+        prop_assert!(r.max_element() <= KAPLANYAN_MAX_FOOTPRINT && r.min_element() >= 0.0);
+    }
+
+    #[test]
+    fn variance_is_added_to_alpha_squared(a2 in 1.0e-4f32..0.5, r in 0.0f32..0.3) {
+        let rect = Vec2::new(r, 0.5 * r);
+        let v = 2.0 * KAPLANYAN_BOOST * r * r;
+        let got = kaplanyan_a2(a2, rect, KAPLANYAN_BOOST);
+        prop_assert!((got - (a2 + v).min(1.0)).abs() <= 2.0 * f32::EPSILON * got);
+    }
+}
+
+#[test]
+fn alpha_filtering_widens_smooth_surfaces_more_than_the_listing() {
+    // The seed's listing adds v to R² (= α); this crate adds it to α². For a
+    // smooth surface the listing's lobe barely widens: the aliasing it misses.
+    let (a2, v) = (1.0e-4f32, 0.02f32);
+    let listing_a2 = {
+        let r = a2.sqrt().sqrt();
+        let r2 = (r * r + v).sqrt();
+        (r2 * r2) * (r2 * r2)
+    };
+    let ours = kaplanyan_a2(a2, Vec2::new((v / (2.0 * KAPLANYAN_BOOST)).sqrt(), 0.0), KAPLANYAN_BOOST);
+    assert!((ours - (a2 + v)).abs() < 1e-6);
+    assert!(ours > listing_a2 && listing_a2 < 1e-3 && ours > 1e-2, "ours {ours} listing {listing_a2}");
+}
+
+#[test]
+fn degenerate_frames_have_finite_values() {
+    // Tangent parallel to the normal, zero normal, quad normal behind the fragment.
+    for (n, t, q) in [
+        (Vec3::Z, Vec3::Z, Vec3::new(0.1, 0.0, 1.0)),
+        (Vec3::ZERO, Vec3::X, Vec3::Z),
+        (Vec3::Z, Vec3::X, -Vec3::Z),
+        (Vec3::Z, Vec3::X, Vec3::X),
+    ] {
+        let hpp = kaplanyan_hpp(n, t, q);
+        assert!(hpp.is_finite(), "{n:?} {t:?} {q:?} → {hpp:?}");
+    }
+    // Quad normal at 90°: the slope is capped by the MIN_HPP_DOT floor.
+    let hpp = kaplanyan_hpp(Vec3::Z, Vec3::X, Vec3::X);
+    assert_eq!(hpp, Vec2::new(1024.0, 0.0));
+    assert_eq!(kaplanyan_rect(Vec2::NAN, Vec2::ZERO, 0.3), Vec2::splat(0.3));
+}

@@ -1,0 +1,79 @@
+//! Properties of `agaa_math::toksvig`: identity at |N̄| = 1, monotone
+//! widening, the limit at |N̄| = 0, and the mip chain.
+
+use agaa_math::brdf::clamp_a2;
+use agaa_math::toksvig::{MipError, NormalMips, toksvig_a2};
+use agaa_math::strategies::{a2, unit_vec3};
+use glam::Vec3;
+use proptest::prelude::*;
+
+proptest! {
+    #[test]
+    fn unit_length_is_the_identity(a2 in a2()) {
+        prop_assert_eq!(toksvig_a2(a2, 1.0), clamp_a2(a2));
+    }
+
+    #[test]
+    fn widens_monotonically_as_the_normal_shortens(a2 in a2(), l1 in 0.0f32..=1.0, l2 in 0.0f32..=1.0) {
+        let (short, long) = if l1 <= l2 { (l1, l2) } else { (l2, l1) };
+        let (wide, narrow) = (toksvig_a2(a2, short), toksvig_a2(a2, long));
+        prop_assert!(wide >= narrow, "|N̄| {short} → {wide}, |N̄| {long} → {narrow}");
+        prop_assert!(narrow >= clamp_a2(a2) && wide <= 1.0);
+    }
+
+    #[test]
+    fn matches_ue4_form_where_it_is_defined(a2 in 1.0e-4f32..0.99, len in 0.05f32..=1.0) {
+        // UE4: σ² = (1 − L)/L, B = 2σ²(α² − 1), α'² = (B − α²)/(B − 1), in f64.
+        let (a, l) = (a2 as f64, len as f64);
+        let b = 2.0 * (1.0 - l) / l * (a - 1.0);
+        let want = (b - a) / (b - 1.0);
+        prop_assert!(((toksvig_a2(a2, len) as f64) / want - 1.0).abs() < 1e-5);
+    }
+
+    #[test]
+    fn mips_of_a_constant_map_keep_unit_length(n in unit_vec3(), w in 1u32..20, h in 1u32..20) {
+        let mips = NormalMips::build(w, h, vec![n; (w * h) as usize]).unwrap();
+        let last = mips.level_count() - 1;
+        prop_assert_eq!(mips.size(last), Some((1, 1)));
+        let top = mips.texel(last, 0, 0).unwrap();
+        prop_assert!((top.length() - 1.0).abs() < 1e-5);
+    }
+}
+
+#[test]
+fn opposite_normals_give_the_widest_lobe() {
+    assert_eq!(toksvig_a2(0.01, 0.0), 1.0);
+    assert_eq!(toksvig_a2(1.0, 0.0), 1.0);
+    assert_eq!(toksvig_a2(0.0, 0.0), 1.0);
+    assert_eq!(toksvig_a2(0.3, f32::NAN), 1.0, "NaN length is treated as 0");
+}
+
+#[test]
+fn mip_chain_averages_without_normalizing() {
+    // A 2×2 map with two opposite pairs averages to length 0 at level 1.
+    let normals = vec![Vec3::Z, -Vec3::Z, Vec3::X, -Vec3::X];
+    let mips = NormalMips::build(2, 2, normals).unwrap();
+    assert_eq!(mips.level_count(), 2);
+    assert_eq!(mips.texel(1, 0, 0), Some(Vec3::ZERO));
+    assert_eq!(mips.toksvig_a2(1, 0, 0, 0.01), Some(1.0));
+    assert_eq!(mips.toksvig_a2(0, 0, 0, 0.01), Some(0.01));
+    assert_eq!(mips.texel(2, 0, 0), None);
+    assert_eq!(mips.texel(0, 2, 0), None);
+}
+
+#[test]
+fn odd_sizes_count_every_texel_once() {
+    // 3×1: level 1 is 1×1 and holds the mean of all three.
+    let mips = NormalMips::build(3, 1, vec![Vec3::X, Vec3::Y, Vec3::Z]).unwrap();
+    assert_eq!(mips.size(1), Some((1, 1)));
+    assert!(mips.texel(1, 0, 0).unwrap().abs_diff_eq(Vec3::splat(1.0 / 3.0), 1e-7));
+}
+
+#[test]
+fn bad_sizes_are_errors() {
+    assert_eq!(NormalMips::build(0, 4, vec![]), Err(MipError::Empty));
+    assert_eq!(
+        NormalMips::build(2, 2, vec![Vec3::Z; 3]),
+        Err(MipError::SizeMismatch { expected: 4, got: 3 })
+    );
+}

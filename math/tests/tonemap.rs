@@ -1,0 +1,35 @@
+//! Properties of `agaa_math::tonemap`: range, inverse, and that the
+//! tone-mapped resolve tames a firefly.
+
+use agaa_math::tonemap::{HDR_MAX, resolve, tonemap_karis, tonemap_karis_inv};
+use glam::Vec3;
+use proptest::prelude::*;
+
+proptest! {
+    #[test]
+    fn inverse_round_trips(c in proptest::array::uniform3(0.0f32..1000.0)) {
+        let c = Vec3::from(c);
+        let back = tonemap_karis_inv(tonemap_karis(c));
+        // κ = 1/(1 − T) = 1 + max(c): the inverse's relative error grows with brightness.
+        prop_assert!((back - c).abs().max_element() <= 4.0 * f32::EPSILON * (1.0 + c.max_element()).powi(2));
+    }
+
+    #[test]
+    fn tone_map_stays_below_one(c in proptest::array::uniform3(any::<f32>())) {
+        let t = tonemap_karis(Vec3::from(c));
+        prop_assert!(t.is_finite() && t.min_element() >= 0.0 && t.max_element() < 1.0);
+        prop_assert!(tonemap_karis_inv(t).max_element() <= HDR_MAX);
+    }
+}
+
+#[test]
+fn resolve_averages_tone_mapped_samples() {
+    let firefly = [Vec3::splat(1000.0), Vec3::splat(0.1), Vec3::splat(0.1), Vec3::splat(0.1)];
+    let hdr_mean = firefly.iter().sum::<Vec3>() / 4.0;
+    let r = resolve(&firefly);
+    let want = (tonemap_karis(firefly[0]) + 3.0 * tonemap_karis(firefly[1])) / 4.0;
+    assert!(r.abs_diff_eq(want, 1e-7));
+    // A tone map of the HDR mean would be almost white; the resolve is not.
+    assert!(tonemap_karis(hdr_mean).x > 0.99 && r.x < 0.33);
+    assert_eq!(resolve(&[]), Vec3::ZERO);
+}
