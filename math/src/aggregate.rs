@@ -6,13 +6,41 @@
 //! attenuation is averaged. Emissive is left out: it stays per sample and is
 //! added back in the merge (the seed's firefly rule).
 //!
-//! WGSL twin: the aggregation pass (its building blocks are mirrored one by
-//! one: `toksvig_a2`, `sggx_*`, `view_position`).
+//! WGSL twin: `wgsl/aggregate.wgsl` (the lobe builders, mirrored function
+//! for function); the per-pixel loop over samples is the aggregation pass's.
 
 use crate::cluster::Clusters;
 use crate::gbuffer::GSample;
 use crate::sggx::{self, Sggx};
+#[allow(unused_imports)]
+use crate::sggx::GgxLobe;
 use glam::{Vec2, Vec3};
+
+crate::twin::twin! {
+    /// Toksvig lobe of an aggregate: the mean normal normalized, and the mean
+    /// α² widened by the mean normal's length.
+    ///
+    /// `n = N̄/|N̄|`, `α² = toksvig_a2(mean α², |N̄|)`. Source: Toksvig 2005
+    /// applied to an aggregate (Crassin et al. 2016, §5.2). A zero mean normal
+    /// (opposite samples) gives +Z and α² = 1. WGSL twin: `wgsl/aggregate.wgsl`.
+    #[inline]
+    pub fn aggregate_lobe_toksvig(mean_normal: V3, mean_a2: F) -> GgxLobe {
+        GgxLobe {
+            normal: normalize_or(mean_normal, V3::new(0.0, 0.0, 1.0)),
+            a2: toksvig_a2(mean_a2, mean_normal.length()),
+        }
+    }
+
+    /// SGGX lobe of an aggregate: its mean matrix projected back to GGX,
+    /// oriented like the mean normal ([`sggx::sggx_to_ggx`]).
+    ///
+    /// Source: Heitz et al. 2015; Crassin et al. 2016, §5.2. WGSL twin:
+    /// `wgsl/aggregate.wgsl`.
+    #[inline]
+    pub fn aggregate_lobe_sggx(s: Sggx, mean_normal: V3) -> GgxLobe {
+        sggx_to_ggx(s, mean_normal)
+    }
+}
 
 /// How an aggregate's NDF is built.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -94,20 +122,14 @@ pub fn aggregate(
     let s = members.iter().fold(Sggx::default(), |acc, m| {
         sggx::sggx_add(acc, sggx::sggx_from_normal(m.normal, m.a2), w)
     });
-    let (normal, a2) = match mode {
-        NdfMode::Toksvig => (
-            crate::guard::normalize_or(mean_normal, Vec3::Z),
-            crate::toksvig::toksvig_a2(mean_a2, mean_normal.length()),
-        ),
-        NdfMode::Sggx => {
-            let lobe = sggx::sggx_to_ggx(s, mean_normal);
-            (lobe.normal, lobe.a2)
-        }
+    let lobe = match mode {
+        NdfMode::Toksvig => aggregate_lobe_toksvig(mean_normal, mean_a2),
+        NdfMode::Sggx => aggregate_lobe_sggx(s, mean_normal),
     };
     let view_depth = mean1(|s| s.depth);
     Some(Aggregate {
-        normal,
-        a2,
+        normal: lobe.normal,
+        a2: lobe.a2,
         sggx: s,
         base_color: mean3(|s| s.base_color),
         metallic: mean1(|s| s.metallic),

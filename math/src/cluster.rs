@@ -77,20 +77,20 @@ crate::twin::twin! {
         (mask & keep) | ((model0 & model_mask) << mask_bits) | ((model1 & model_mask) << (mask_bits + model_bits))
     }
 
-    /// The aggregate (0 or 1) that `sample` belongs to. WGSL twin: `wgsl/cluster.wgsl`.
+    /// The aggregate (0 or 1) that sample `sample_index` belongs to in `packed`. WGSL twin: `wgsl/cluster.wgsl`.
     #[inline]
-    pub fn meta_aggregate(meta: u32, sample: u32) -> u32 {
-        (meta >> (sample & 31)) & 1
+    pub fn meta_aggregate(packed: u32, sample_index: u32) -> u32 {
+        (packed >> (sample_index & 31)) & 1
     }
 
-    /// The shading model of `aggregate` (0 or 1) in a layout for `sample_count`.
+    /// The shading model of aggregate `which` (0 or 1) in `packed`, laid out for `sample_count`.
     /// WGSL twin: `wgsl/cluster.wgsl`.
     #[inline]
-    pub fn meta_model(meta: u32, sample_count: u32, aggregate: u32) -> u32 {
+    pub fn meta_model(packed: u32, sample_count: u32, which: u32) -> u32 {
         let wide = sample_count > 8;
         let mask_bits: u32 = if wide { 16 } else { 8 };
         let model_bits: u32 = if wide { 8 } else { 4 };
-        (meta >> (mask_bits + model_bits * (aggregate & 1))) & ((1u32 << model_bits) - 1)
+        (packed >> (mask_bits + model_bits * (which & 1))) & ((1u32 << model_bits) - 1)
     }
 }
 

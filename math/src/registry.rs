@@ -583,6 +583,13 @@ static REGISTRY: &[Entry] = &[
         hard: [[1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.04, 0.04, 0.04],
                [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.04, 0.04, 0.04],
                [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]]),
+    entry!(aggregate::aggregate_lobe_toksvig(mean_normal: V3 => Uniform(-0.6, 0.6), mean_a2: F32 => A2) -> GGX_LOBE,
+        bound: Bound { cpu_ulp: 8.0, gpu_ulp: 12.0, abs: 2.4e-7,
+            reason: "normalize_or (4 ULP, GPU 9) and toksvig_a2 of |N̄| (√ of a sum of squares: 2 ULP more than toksvig_a2's 6); abs: normal components near 0" },
+        hard: [[0.0, 0.0, 0.0, 0.01], [0.0, 0.0, 1.0, 0.01], [0.0, 0.0, 0.99999994, 1.0e-6], [1.0e-20, 0.0, 0.0, 0.5]]),
+    entry!(aggregate::aggregate_lobe_sggx(s: SGGX => SggxPair(0.0625, 1.0), mean_normal: V3 => UnitSphere) -> GGX_LOBE,
+        bound: Bound { cpu_ulp: 64.0, gpu_ulp: 1024.0, abs: 4.0e-6, reason: "sggx_to_ggx itself (see there)" },
+        hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.5, 0.0, 0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0]]),
     entry!(kaplanyan::average_quad_normal(n: V3 => UnitSphere, ddx_n: V3 => Uniform(-0.5, 0.5), ddy_n: V3 => Uniform(-0.5, 0.5), pixel_x: U32 => Integer(0, 4096), pixel_y: U32 => Integer(0, 4096)) -> V3,
         bound: Bound { cpu_ulp: 2.0, gpu_ulp: 2.0, abs: 3.6e-7,
             reason: "two ±½ products (exact) and two subtractions that may cancel: ≤ 1.5ε·2 absolute (inputs ≤ 1), relative otherwise" },
@@ -609,10 +616,10 @@ static REGISTRY: &[Entry] = &[
     entry!(cluster::meta_pack(sample_count: U32 => Integer(1, 16), mask: U32 => Integer(0, 65535), model0: U32 => Integer(0, 15), model1: U32 => Integer(0, 15)) -> U32,
         bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "integer bit operations are exact" },
         hard: [[8.0, 255.0, 15.0, 15.0], [16.0, 65535.0, 255.0, 255.0], [4.0, 255.0, 17.0, 1.0], [1.0, 0.0, 0.0, 0.0], [32.0, 4294967295.0, 0.0, 0.0]]),
-    entry!(cluster::meta_aggregate(meta: U32 => Integer(0, 65535), sample: U32 => Integer(0, 15)) -> U32,
+    entry!(cluster::meta_aggregate(packed: U32 => Integer(0, 65535), sample_index: U32 => Integer(0, 15)) -> U32,
         bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "integer bit operations are exact" },
         hard: [[65535.0, 15.0], [0.0, 0.0], [1.0, 40.0]]),
-    entry!(cluster::meta_model(meta: U32 => Integer(0, 4294967295), sample_count: U32 => Integer(1, 16), aggregate: U32 => Integer(0, 1)) -> U32,
+    entry!(cluster::meta_model(packed: U32 => Integer(0, 4294967295), sample_count: U32 => Integer(1, 16), which: U32 => Integer(0, 1)) -> U32,
         bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "integer bit operations are exact" },
         hard: [[65535.0, 8.0, 1.0], [4294967295.0, 16.0, 1.0], [0.0, 1.0, 0.0], [61440.0, 4.0, 3.0]]),
     entry!(view::view_position(ndc: V2 => Uniform(-1.0, 1.0), view_depth: F32 => LogUniform(0.01, 10000.0), tan_half_fov: V2 => Uniform(0.1, 2.0)) -> V3,
@@ -625,6 +632,28 @@ static REGISTRY: &[Entry] = &[
         bound: Bound { cpu_ulp: 2048.0, gpu_ulp: 2048.0, abs: 0.0,
             reason: "1 − max(T) cancels as T → 1: its absolute error ε/2 relative to 1 − T ≥ 10⁻³ on this domain is up to 10³·½ ULP; the division adds 0.5 (GPU 2.5)" },
         hard: [[0.0, 0.0, 0.0], [0.99998474, 0.0, 0.0], [1.0, 1.0, 1.0], [-1.0, 0.5, 0.2]]),
+];
+
+/// Every named constant that has a WGSL twin of the same name, with its f32
+/// value; a test reads the WGSL constants from naga's IR and compares bits.
+pub const CONSTANTS: &[(&str, f32)] = &[
+    ("PI", crate::twin::prelude32::PI),
+    ("MIN_LEN2", crate::guard::MIN_LEN2),
+    ("MIN_A2", crate::brdf::MIN_A2),
+    ("MIN_VIS_DENOM", crate::brdf::MIN_VIS_DENOM),
+    ("MIN_TOKSVIG_DENOM", crate::toksvig::MIN_TOKSVIG_DENOM),
+    ("TOKSVIG_LENGTH_SLACK", crate::toksvig::TOKSVIG_LENGTH_SLACK),
+    ("MIN_SGGX_DET", crate::sggx::MIN_SGGX_DET),
+    ("MIN_EIGEN_SCALE", crate::sggx::MIN_EIGEN_SCALE),
+    ("EIGEN_DEGENERATE", crate::sggx::EIGEN_DEGENERATE),
+    ("MIN_HPP_DOT", crate::kaplanyan::MIN_HPP_DOT),
+    ("KAPLANYAN_MAX_FOOTPRINT", crate::kaplanyan::KAPLANYAN_MAX_FOOTPRINT),
+    ("KAPLANYAN_BOOST", crate::kaplanyan::KAPLANYAN_BOOST),
+    ("CLUSTER_DEPTH_TOL", crate::cluster::CLUSTER_DEPTH_TOL),
+    ("CLUSTER_NORMAL_TOL", crate::cluster::CLUSTER_NORMAL_TOL),
+    ("CLUSTER_INCOMPATIBLE", crate::cluster::CLUSTER_INCOMPATIBLE),
+    ("MIN_CLUSTER_DEPTH", crate::cluster::MIN_CLUSTER_DEPTH),
+    ("HDR_MAX", crate::tonemap::HDR_MAX),
 ];
 
 /// Every mirrored function, in module order.

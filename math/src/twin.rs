@@ -31,6 +31,7 @@ pub(crate) use twin;
 /// Names visible inside the f32 twin bodies.
 #[allow(unused_imports)]
 pub(crate) mod prelude32 {
+    pub use crate::aggregate::single::*;
     pub use crate::brdf::single::*;
     pub use crate::cluster::single::*;
     pub use crate::guard::single::*;
@@ -52,6 +53,7 @@ pub(crate) mod prelude32 {
 /// Names visible inside the f64 twin bodies.
 #[allow(unused_imports)]
 pub(crate) mod prelude64 {
+    pub use crate::aggregate::reference::*;
     pub use crate::brdf::reference::*;
     pub use crate::cluster::reference::*;
     pub use crate::guard::reference::*;
