@@ -1,1 +1,13 @@
-pub fn placeholder() {}
+//! # agaa-bench
+//!
+//! Everything that runs shaders on a device or measures: the wgpu harness
+//! that evaluates each mirrored WGSL function on Mesa's lavapipe (Vulkan)
+//! and llvmpipe (GL), the comparison against the Rust f32 function and the
+//! f64 reference, and the `agaa-bench` command line.
+
+pub mod gpu;
+pub mod harness;
+pub mod target;
+
+pub use harness::{Harness, HarnessError};
+pub use target::Target;
