@@ -96,10 +96,10 @@ fn sggx_max_eigenvalue(s: Sggx) -> f32 {
     return q + 2.0 * p * cos(phi);
 }
 
-// Unit eigenvector of the largest eigenvalue, in the hemisphere of hint.
-// Mirror: math/src/sggx.rs sggx_principal
-fn sggx_principal(s: Sggx, hint: vec3<f32>) -> vec3<f32> {
-    let lambda = sggx_max_eigenvalue(s);
+// @private
+// Unit eigenvector for the estimate lambda of the largest eigenvalue.
+// Mirror: math/src/sggx.rs sggx_axis
+fn sggx_axis(s: Sggx, lambda: f32, hint: vec3<f32>) -> vec3<f32> {
     let r0 = vec3<f32>(s.diag.x - lambda, s.off.x, s.off.y);
     let r1 = vec3<f32>(s.off.x, s.diag.y - lambda, s.off.z);
     let r2 = vec3<f32>(s.off.y, s.off.z, s.diag.z - lambda);
@@ -134,16 +134,25 @@ fn sggx_principal(s: Sggx, hint: vec3<f32>) -> vec3<f32> {
     }
     let hint_n = normalize_or(hint, vec3<f32>(0.0, 0.0, 1.0));
     let tol = EIGEN_DEGENERATE * row_l;
+    let iso = EIGEN_DEGENERATE * (s.diag.x + s.diag.y + s.diag.z);
     var v: vec3<f32>;
-    if best_l > tol * tol && best_l >= MIN_LEN2 {
+    if row_l <= iso * iso || row_l < MIN_LEN2 {
+        v = hint_n;
+    } else if best_l > tol * tol && best_l >= MIN_LEN2 {
         v = best / sqrt(best_l);
-    } else if row_l >= MIN_LEN2 {
+    } else {
         let r = row / sqrt(row_l);
         v = normalize_or(hint_n - r * dot(r, hint_n), orthonormal_tangent(r));
-    } else {
-        v = hint_n;
     }
     return select(v, -v, dot(v, hint) < 0.0);
+}
+
+// Unit eigenvector of the largest eigenvalue, in the hemisphere of hint, with
+// one Rayleigh-quotient step so that acos/cos accuracy enters second order.
+// Mirror: math/src/sggx.rs sggx_principal
+fn sggx_principal(s: Sggx, hint: vec3<f32>) -> vec3<f32> {
+    let v0 = sggx_axis(s, sggx_max_eigenvalue(s), hint);
+    return sggx_axis(s, sggx_quad(s, v0), hint);
 }
 
 // @private
@@ -168,14 +177,15 @@ fn sggx_tangent_block(s: Sggx, t: vec3<f32>, b: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(max(m - r, 0.0), m + r, angle);
 }
 
-// (λ₁, λ₂, λ₃) ascending: λ₃ by Smith's formula, λ₁ ≤ λ₂ from the tangent block.
+// (λ₁, λ₂, λ₃) ascending: λ₃ = nᵀSn (Rayleigh), λ₁ ≤ λ₂ from the tangent block.
 // Mirror: math/src/sggx.rs sggx_eigenvalues
 fn sggx_eigenvalues(s: Sggx) -> vec3<f32> {
     let n = sggx_principal(s, vec3<f32>(0.0, 0.0, 1.0));
     let t = orthonormal_tangent(n);
     let b = cross(n, t);
     let block = sggx_tangent_block(s, t, b);
-    return vec3<f32>(block.x, block.y, sggx_max_eigenvalue(s));
+    let l3 = sggx_quad(s, n);
+    return vec3<f32>(block.x, min(block.y, l3), max(block.y, l3));
 }
 
 // Isotropic lobe: principal eigenvector and α² = √(λ₁λ₂)/λ₃.
@@ -184,7 +194,7 @@ fn sggx_to_ggx(s: Sggx, hint: vec3<f32>) -> GgxLobe {
     let n = sggx_principal(s, hint);
     let t = orthonormal_tangent(n);
     let block = sggx_tangent_block(s, t, cross(n, t));
-    let top = max(sggx_max_eigenvalue(s), MIN_SGGX_DET);
+    let top = max(sggx_quad(s, n), MIN_SGGX_DET);
     return GgxLobe(n, clamp_a2(sqrt(block.x * block.y) / top));
 }
 
@@ -195,7 +205,7 @@ fn sggx_to_ggx_aniso(s: Sggx, hint: vec3<f32>) -> GgxAniso {
     let t0 = orthonormal_tangent(n);
     let b0 = cross(n, t0);
     let block = sggx_tangent_block(s, t0, b0);
-    let top = max(sggx_max_eigenvalue(s), MIN_SGGX_DET);
+    let top = max(sggx_quad(s, n), MIN_SGGX_DET);
     return GgxAniso(n, t0 * cos(block.z) + b0 * sin(block.z), clamp_a2(block.x / top), clamp_a2(block.y / top));
 }
 

@@ -5,6 +5,11 @@
 //! and llvmpipe (GL), the comparison against the Rust f32 function and the
 //! f64 reference, and the `agaa-bench` command line.
 
+pub mod cases;
+pub mod cli;
+pub mod compare;
+pub mod csvio;
+pub mod diff;
 pub mod gpu;
 pub mod harness;
 pub mod target;

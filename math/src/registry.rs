@@ -108,16 +108,26 @@ pub enum Domain {
     UnitBand(f64),
     /// Integers uniform in `[lo, hi]` (a `u32`).
     Integer(u32, u32),
-    /// A surface-like SGGX matrix from a uniform normal and α² log-uniform in `[lo, hi]`.
+    /// A surface-like SGGX matrix from a normal uniform on the cap
+    /// `z ≥ SGGX_AXIS_MIN_Z` and α² log-uniform in `[lo, hi]`. (SGGX is
+    /// symmetric under n → −n; the cap keeps the principal axis where a
+    /// `UnitCap(0.9)` hint orients it unambiguously.)
     SggxSurface(f64, f64),
-    /// Mean of two surface-like SGGX matrices with normals within 60° of each
-    /// other (an aggregate of two surfaces), α² log-uniform in `[lo, hi]`.
+    /// Mean of two surface-like SGGX matrices with normals within 30° of each
+    /// other (an aggregate of two surfaces), the first on the same cap,
+    /// α² log-uniform in `[lo, hi]`.
     SggxPair(f64, f64),
     /// An SGGX matrix `R diag(α_t², α_b², 1) Rᵀ`, uniform rotation, with
     /// α_t² log-uniform in `[lo, hi]` and `α_b² = 4 α_t²`: all three
     /// eigenvalues separated while `4 hi < 1`.
     SggxAniso(f64, f64),
 }
+
+/// The SGGX domains draw their principal axes from the cap `z ≥ 0.8` (37°
+/// about +Z): with hints from `UnitCap(0.9)` (26°) and a pair's axis within
+/// 15° of its first normal, axis and hint are < 78° apart, so orienting the
+/// eigenvector by the hint is well defined (at 90° it flips, by definition).
+pub const SGGX_AXIS_MIN_Z: f64 = 0.8;
 
 /// Rounds to the nearest f32, and flushes subnormals to zero (lavapipe
 /// flushes them anyway, and WGSL allows it), so GPU and CPU see one input.
@@ -144,17 +154,17 @@ impl Domain {
             }
             Domain::SggxSurface(lo, hi) => {
                 let a2 = log_uniform(lo, hi, u);
-                push_sggx(out, sggx64::sggx_from_normal(unit_sphere(u), a2));
+                push_sggx(out, sggx64::sggx_from_normal(unit_zone(SGGX_AXIS_MIN_Z, 1.0, u), a2));
             }
             Domain::SggxPair(lo, hi) => {
-                let n0 = unit_sphere(u);
-                let n1 = (n0 + unit_sphere(u) * 0.9).normalize_or(n0);
+                let n0 = unit_zone(SGGX_AXIS_MIN_Z, 1.0, u);
+                let n1 = (n0 + unit_sphere(u) * 0.5).normalize_or(n0);
                 let s = sggx64::sggx_add(Default::default(), sggx64::sggx_from_normal(n0, log_uniform(lo, hi, u)), 0.5);
                 push_sggx(out, sggx64::sggx_add(s, sggx64::sggx_from_normal(n1, log_uniform(lo, hi, u)), 0.5));
             }
             Domain::SggxAniso(lo, hi) => {
                 let a2_t = log_uniform(lo, hi, u);
-                let n = unit_sphere(u);
+                let n = unit_zone(SGGX_AXIS_MIN_Z, 1.0, u);
                 let t = (unit_sphere(u) - n * n.dot(unit_sphere(u))).cross(n).normalize_or(n.any_orthonormal_vector());
                 let b = n.cross(t);
                 let m = |x: DVec3, y: DVec3| t.dot(x) * t.dot(y) * a2_t + b.dot(x) * b.dot(y) * 4.0 * a2_t + n.dot(x) * n.dot(y);
@@ -162,7 +172,9 @@ impl Domain {
                 out.extend([m(ex, ex), m(ey, ey), m(ez, ez), m(ex, ey), m(ex, ez), m(ey, ez)]);
             }
         }
-        out[start..].iter_mut().for_each(|x| *x = to_gpu_f32(*x));
+        if !matches!(self, Domain::Integer(..)) {
+            out[start..].iter_mut().for_each(|x| *x = to_gpu_f32(*x));
+        }
     }
 }
 
@@ -558,7 +570,7 @@ static REGISTRY: &[Entry] = &[
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
                [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]]),
-    entry!(sggx::sggx_principal(s: SGGX => SggxAniso(0.0625, 0.125), hint: V3 => UnitSphere) -> V3,
+    entry!(sggx::sggx_principal(s: SGGX => SggxAniso(0.0625, 0.125), hint: V3 => UnitCap(0.9)) -> V3,
         bound: Bound { cpu_ulp: 64.0, gpu_ulp: 256.0, abs: 4.0e-6,
             reason: "the eigenvector's error is the rows' rounding (~4ε·λ₃) over the gap λ₃ − λ₂ ≥ 0.5 on this domain, a few ε absolute per component, plus the normalization; components near 0 need the abs floor. GPU: λ₃ through acos/cos (WGSL 2⁻¹¹ absolute for cos) moves the rows by up to 2p·2⁻¹¹·|sin φ|, which a well-separated λ₃ (φ ≈ 0) damps" },
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.5, 0.5, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0],
@@ -568,12 +580,12 @@ static REGISTRY: &[Entry] = &[
         bound: Bound { cpu_ulp: 64.0, gpu_ulp: 1024.0, abs: 1.0e-6,
             reason: "λ₃: Smith's root q + 2p cos(acos(r)/3) is well conditioned for the largest root, ~10 roundings; λ₁, λ₂ from the tangent block: quadratic forms of entries ≤ 1 carry ~8ε absolute (abs 1e-6), m ∓ r adds 2. GPU: cos with 2⁻¹¹ absolute error scaled by 2p sin φ (small for separated λ₃) dominates λ₃" },
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [1.0, 0.5, 0.25, 0.0, 0.0, 0.0], [0.5, 0.5, 0.0, 0.5, 0.0, 0.0]]),
-    entry!(sggx::sggx_to_ggx(s: SGGX => SggxPair(0.0625, 1.0), hint: V3 => UnitSphere) -> GGX_LOBE,
+    entry!(sggx::sggx_to_ggx(s: SGGX => SggxPair(0.0625, 0.25), hint: V3 => UnitCap(0.9)) -> GGX_LOBE,
         bound: Bound { cpu_ulp: 64.0, gpu_ulp: 1024.0, abs: 4.0e-6,
             reason: "normal as sggx_principal (the pair domain keeps λ₃ − λ₂ ≥ ~0.4); α² = √(λ₁λ₂)/λ₃: the tangent block's ~8ε absolute error relative to α² ≥ 1/16 is ≤ 128 u plus 3 roundings; GPU as sggx_eigenvalues" },
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0], [0.5, 0.5, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0]]),
-    entry!(sggx::sggx_to_ggx_aniso(s: SGGX => SggxAniso(0.0625, 0.125), hint: V3 => UnitSphere) -> GGX_ANISO,
+    entry!(sggx::sggx_to_ggx_aniso(s: SGGX => SggxAniso(0.0625, 0.125), hint: V3 => UnitCap(0.9)) -> GGX_ANISO,
         bound: Bound { cpu_ulp: 64.0, gpu_ulp: 1024.0, abs: 8.0e-6,
             reason: "as sggx_to_ggx; the tangent's angle has error (block error ~8ε)/(λ₂ − λ₁ = 3α_t² ≥ 0.19) and goes through atan2 and cos/sin (GPU: atan2 4096 ULP, cos/sin 2⁻¹¹ absolute)" },
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [1.0e-4, 4.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]]),
@@ -587,7 +599,7 @@ static REGISTRY: &[Entry] = &[
         bound: Bound { cpu_ulp: 8.0, gpu_ulp: 12.0, abs: 2.4e-7,
             reason: "normalize_or (4 ULP, GPU 9) and toksvig_a2 of |N̄| (√ of a sum of squares: 2 ULP more than toksvig_a2's 6); abs: normal components near 0" },
         hard: [[0.0, 0.0, 0.0, 0.01], [0.0, 0.0, 1.0, 0.01], [0.0, 0.0, 0.99999994, 1.0e-6], [1.0e-20, 0.0, 0.0, 0.5]]),
-    entry!(aggregate::aggregate_lobe_sggx(s: SGGX => SggxPair(0.0625, 1.0), mean_normal: V3 => UnitSphere) -> GGX_LOBE,
+    entry!(aggregate::aggregate_lobe_sggx(s: SGGX => SggxPair(0.0625, 0.25), mean_normal: V3 => UnitCap(0.9)) -> GGX_LOBE,
         bound: Bound { cpu_ulp: 64.0, gpu_ulp: 1024.0, abs: 4.0e-6, reason: "sggx_to_ggx itself (see there)" },
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.5, 0.0, 0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0]]),
     entry!(kaplanyan::average_quad_normal(n: V3 => UnitSphere, ddx_n: V3 => Uniform(-0.5, 0.5), ddy_n: V3 => Uniform(-0.5, 0.5), pixel_x: U32 => Integer(0, 4096), pixel_y: U32 => Integer(0, 4096)) -> V3,

@@ -171,17 +171,19 @@ crate::twin::twin! {
         q + 2.0 * p * phi.cos()
     }
 
-    /// Unit eigenvector of S's largest eigenvalue, in the hemisphere of `hint`.
+    /// Unit eigenvector of S for the estimate `lambda` of its largest
+    /// eigenvalue, in the hemisphere of `hint`. Private helper of the twins.
     ///
     /// The rows of `S − λ₃I` span the plane orthogonal to the eigenvector; the
-    /// longest of their three cross products is used (Kopp 2008). When λ₃ is
-    /// repeated (rows of rank ≤ 1, crosses below [`EIGEN_DEGENERATE`]) every
-    /// vector orthogonal to the largest row is an eigenvector: the one nearest
-    /// `hint` is returned, and `hint` itself (+Z if ~0) when S = λI.
-    /// Domain: PSD S. WGSL twin: `wgsl/sggx.wgsl`.
+    /// longest of their three cross products is used (Kopp 2008). When the
+    /// rows are below [`EIGEN_DEGENERATE`] · tr S, S is isotropic to that
+    /// precision (S ≈ λI: every direction is an eigenvector, and rounding
+    /// noise would pick one at random) and `hint` itself is returned (+Z if
+    /// ~0). When λ₃ is repeated (rows of rank 1, crosses below
+    /// [`EIGEN_DEGENERATE`] relative to the rows) every vector orthogonal to
+    /// the largest row is an eigenvector: the one nearest `hint` is returned.
     #[inline]
-    pub fn sggx_principal(s: Sggx, hint: V3) -> V3 {
-        let lambda = sggx_max_eigenvalue(s);
+    pub fn sggx_axis(s: Sggx, lambda: F, hint: V3) -> V3 {
         let r0 = V3::new(s.diag.x - lambda, s.off.x, s.off.y);
         let r1 = V3::new(s.off.x, s.diag.y - lambda, s.off.z);
         let r2 = V3::new(s.off.y, s.off.z, s.diag.z - lambda);
@@ -210,33 +212,55 @@ crate::twin::twin! {
         }
         let hint_n = normalize_or(hint, V3::new(0.0, 0.0, 1.0));
         let tol = EIGEN_DEGENERATE * row_l;
-        let v = if best_l > tol * tol && best_l >= MIN_LEN2 {
+        let iso = EIGEN_DEGENERATE * (s.diag.x + s.diag.y + s.diag.z);
+        let v = if row_l <= iso * iso || row_l < MIN_LEN2 {
+            hint_n
+        } else if best_l > tol * tol && best_l >= MIN_LEN2 {
             best / best_l.sqrt()
-        } else if row_l >= MIN_LEN2 {
+        } else {
             let r = row / row_l.sqrt();
             normalize_or(hint_n - r * r.dot(hint_n), orthonormal_tangent(r))
-        } else {
-            hint_n
         };
         if v.dot(hint) < 0.0 { -v } else { v }
     }
 
+    /// Unit eigenvector of S's largest eigenvalue, in the hemisphere of `hint`.
+    ///
+    /// `v₀ = axis(S, λ₃)`, `v = axis(S, v₀ᵀ S v₀)` ([`sggx_axis`]). Smith's λ₃
+    /// carries the error of `acos` and `cos`, which WGSL only bounds loosely
+    /// (4096 ULP, 2⁻¹¹ absolute) and lavapipe computes by polynomials; the
+    /// eigenvector from it inherits that error over the eigenvalue gap. One
+    /// Rayleigh-quotient step makes the eigenvalue's error second order in
+    /// v₀'s, so the second axis no longer depends on the trigonometry to
+    /// first order. Degenerate cases as [`sggx_axis`]. Domain: PSD S.
+    /// WGSL twin: `wgsl/sggx.wgsl`.
+    #[inline]
+    pub fn sggx_principal(s: Sggx, hint: V3) -> V3 {
+        let v0 = sggx_axis(s, sggx_max_eigenvalue(s), hint);
+        sggx_axis(s, sggx_quad(s, v0), hint)
+    }
+
     /// Eigenvalues of S in ascending order `(λ₁, λ₂, λ₃)`.
     ///
-    /// λ₃ from [`sggx_max_eigenvalue`]; λ₁ ≤ λ₂ from the 2×2 block of S in the
+    /// λ₃ as the Rayleigh quotient `nᵀSn` of [`sggx_principal`]'s `n`, accurate
+    /// to second order in `n`'s error; λ₁ ≤ λ₂ from the 2×2 block of S in the
     /// plane orthogonal to λ₃'s eigenvector `n` (basis from Duff et al. 2017):
     /// `m = (a + c)/2`, `λ₁,₂ = m ∓ √(((a − c)/2)² + b²)`. An error δ in `n`
     /// enters that block only as λ₃δ², so the small eigenvalues, which are the
     /// lobe's roughness, keep an absolute error of a few ε·λ₃ even when they
-    /// are equal (the trigonometric formula loses √ε there). Domain: PSD S;
-    /// λ₁ is floored at 0. WGSL twin: `wgsl/sggx.wgsl`.
+    /// are equal (the trigonometric formula loses √ε there). When λ₂ ≈ λ₃
+    /// (within [`EIGEN_DEGENERATE`]) `n` is any vector of their plane and the
+    /// two are good to that tolerance; the last two are sorted so the result
+    /// stays ascending. Domain: PSD S; λ₁ is floored at 0. WGSL twin:
+    /// `wgsl/sggx.wgsl`.
     #[inline]
     pub fn sggx_eigenvalues(s: Sggx) -> V3 {
         let n = sggx_principal(s, V3::new(0.0, 0.0, 1.0));
         let t = orthonormal_tangent(n);
         let b = n.cross(t);
         let (l1, l2, _) = sggx_tangent_block(s, t, b);
-        V3::new(l1, l2, sggx_max_eigenvalue(s))
+        let l3 = sggx_quad(s, n);
+        V3::new(l1, l2.min(l3), l2.max(l3))
     }
 
     /// Eigen-decomposition of the 2×2 block of S in the basis `(t, b)`:
@@ -277,7 +301,7 @@ crate::twin::twin! {
         let n = sggx_principal(s, hint);
         let t = orthonormal_tangent(n);
         let (l1, l2, _) = sggx_tangent_block(s, t, n.cross(t));
-        let top = sggx_max_eigenvalue(s).max(MIN_SGGX_DET);
+        let top = sggx_quad(s, n).max(MIN_SGGX_DET);
         GgxLobe { normal: n, a2: clamp_a2((l1 * l2).sqrt() / top) }
     }
 
@@ -293,7 +317,7 @@ crate::twin::twin! {
         let t0 = orthonormal_tangent(n);
         let b0 = n.cross(t0);
         let (l1, l2, angle) = sggx_tangent_block(s, t0, b0);
-        let top = sggx_max_eigenvalue(s).max(MIN_SGGX_DET);
+        let top = sggx_quad(s, n).max(MIN_SGGX_DET);
         GgxAniso {
             normal: n,
             tangent: t0 * angle.cos() + b0 * angle.sin(),

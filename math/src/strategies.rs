@@ -8,7 +8,7 @@
 
 use crate::brdf::MIN_A2;
 use crate::gbuffer::GSample;
-use crate::registry::{Entry, to_gpu_f32};
+use crate::registry::Entry;
 use crate::sggx::{self, Sggx};
 use glam::Vec3;
 use proptest::prelude::*;
@@ -122,7 +122,6 @@ pub fn registry_row(entry: &'static Entry) -> impl Strategy<Value = Vec<f64>> {
         let mut it = us.into_iter().cycle();
         let mut row = Vec::new();
         entry.sample(&mut || it.next().unwrap_or(0.0), &mut row);
-        row.iter_mut().for_each(|x| *x = to_gpu_f32(*x));
         row
     })
 }

@@ -1,0 +1,140 @@
+//! Evaluating a function on a target and measuring it against f64.
+
+use crate::harness::{Harness, HarnessError};
+use crate::target::Target;
+use agaa_math::registry::{Entry, ulp_distance, within};
+use agaa_wgsl::Composed;
+
+/// Evaluates `entry` on `target` over `rows` (GPU targets run `library`).
+pub fn evaluate(
+    entry: &Entry,
+    target: Target,
+    rows: &[Vec<f64>],
+    harness: Option<&Harness>,
+    library: &Composed,
+) -> Result<Vec<Vec<f64>>, HarnessError> {
+    match target {
+        Target::Cpu => Ok(rows.iter().map(|r| (entry.cpu)(r)).collect()),
+        Target::Ref => Ok(rows.iter().map(|r| (entry.reference)(r)).collect()),
+        _ => {
+            let h = harness.ok_or_else(|| HarnessError::Gpu(format!("no device opened for {target}")))?;
+            h.run(library, entry.name, rows)
+        }
+    }
+}
+
+/// The measurement of one function on one target.
+#[derive(Debug, Clone)]
+pub struct Stats {
+    /// Function.
+    pub function: &'static str,
+    /// Target.
+    pub target: Target,
+    /// Cases compared.
+    pub cases: usize,
+    /// Largest ULP distance from the reference, over every slot.
+    pub max_ulp: f64,
+    /// 99th percentile of the same.
+    pub p99_ulp: f64,
+    /// Largest absolute error against the reference.
+    pub max_abs: f64,
+    /// Largest relative error against the reference, over slots whose
+    /// reference is above the absolute floor (relative error means nothing at 0).
+    pub max_rel: f64,
+    /// Largest ULP distance from the Rust f32 result (GPU targets).
+    pub max_ulp_vs_cpu: Option<f64>,
+    /// The bound that applies, in ULP.
+    pub bound_ulp: f64,
+    /// The absolute floor of the bound.
+    pub bound_abs: f64,
+    /// Slots outside the bound.
+    pub failures: usize,
+    /// The first few failures, fully described.
+    pub examples: Vec<String>,
+}
+
+impl Stats {
+    /// Whether every case is within the bound.
+    pub fn pass(&self) -> bool {
+        self.failures == 0
+    }
+}
+
+fn describe_row(entry: &Entry, row: &[f64]) -> String {
+    let names = entry.input_names();
+    let is_u32 = entry.input_is_u32();
+    row.iter()
+        .zip(names.iter().zip(is_u32))
+        .map(|(x, (n, u))| if u { format!("{n}={x}") } else { format!("{n}={:#010x} ({:e})", (*x as f32).to_bits(), *x as f32) })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Compares `got` (from `target`) with the reference and, for GPU targets,
+/// with `cpu`, against the registry bound. GPU against CPU is held to the
+/// sum of both bounds (the triangle inequality through the reference).
+pub fn compare(
+    entry: &'static Entry,
+    target: Target,
+    rows: &[Vec<f64>],
+    got: &[Vec<f64>],
+    reference: &[Vec<f64>],
+    cpu: Option<&[Vec<f64>]>,
+) -> Stats {
+    let b = &entry.bound;
+    let gpu = target.is_gpu();
+    let bound_ulp = if gpu { b.gpu_ulp } else { b.cpu_ulp };
+    let names = entry.output_names();
+    let mut ulps = Vec::new();
+    let (mut max_rel, mut max_abs, mut vs_cpu, mut failures) = (0.0f64, 0.0f64, 0.0f64, 0usize);
+    let mut examples = Vec::new();
+    for (i, ((g_row, r_row), row)) in got.iter().zip(reference).zip(rows).enumerate() {
+        for (k, (&g, &r)) in g_row.iter().zip(r_row).enumerate() {
+            let u = ulp_distance(g, r);
+            ulps.push(u);
+            max_abs = max_abs.max((g - r).abs());
+            if r.abs() > b.abs.max(f32::MIN_POSITIVE as f64) && r.is_finite() {
+                max_rel = max_rel.max((g - r).abs() / r.abs());
+            }
+            let mut ok = within(b, gpu, g, r);
+            let mut c_text = String::new();
+            if let Some(c) = cpu.map(|c| c[i][k]) {
+                let uc = ulp_distance(g, c);
+                vs_cpu = vs_cpu.max(uc);
+                ok &= uc <= b.gpu_ulp + b.cpu_ulp || (g - c).abs() <= 2.0 * b.abs;
+                c_text = format!(", cpu {c:e} ({uc:.1} ULP from it)");
+            }
+            if !ok {
+                failures += 1;
+                if examples.len() < 5 {
+                    examples.push(format!(
+                        "{} on {target}: case {i} [{}] {}: got {g:e} ({:#010x}){c_text}, ref {r:e}: {u:.1} ULP, bound {bound_ulp} ULP or {:e} abs ({})",
+                        entry.name,
+                        describe_row(entry, row),
+                        names[k],
+                        (g as f32).to_bits(),
+                        b.abs,
+                        b.reason
+                    ));
+                }
+            }
+        }
+    }
+    ulps.sort_by(f64::total_cmp);
+    let max_ulp = ulps.last().copied().unwrap_or(0.0);
+    let p99_ulp = if ulps.is_empty() { 0.0 } else { ulps[((ulps.len() - 1) as f64 * 0.99) as usize] };
+    Stats {
+        function: entry.name,
+        target,
+        cases: rows.len(),
+        max_ulp,
+        p99_ulp,
+        max_abs,
+        max_rel,
+        max_ulp_vs_cpu: cpu.map(|_| vs_cpu),
+        bound_ulp,
+        bound_abs: b.abs,
+        failures,
+        examples,
+    }
+}
