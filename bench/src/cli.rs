@@ -89,7 +89,16 @@ pub fn run(cli: Cli, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Fai
         Command::Eval { list: true, .. } => {
             for e in registry() {
                 let params: Vec<String> = e.params.iter().map(|p| format!("{}: {}", p.name, p.ty.wgsl())).collect();
-                let _ = writeln!(out, "{:28} {}::{}({}) -> {} [{} outputs]", e.name, e.module, e.name, params.join(", "), e.output.wgsl(), e.output_width());
+                let _ = writeln!(
+                    out,
+                    "{:28} {}::{}({}) -> {} [{} outputs]",
+                    e.name,
+                    e.module,
+                    e.name,
+                    params.join(", "),
+                    e.output.wgsl(),
+                    e.output_width()
+                );
             }
             Ok(())
         }
@@ -98,7 +107,9 @@ pub fn run(cli: Cli, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Fai
             let e = entry(&function)?;
             let target: Target = target.parse().map_err(bad)?;
             let text = match &input {
-                Some(p) => std::fs::read_to_string(p).map_err(|err| bad(format!("cannot read {}: {err}", p.display())))?,
+                Some(p) => {
+                    std::fs::read_to_string(p).map_err(|err| bad(format!("cannot read {}: {err}", p.display())))?
+                }
                 None => {
                     let mut s = String::new();
                     std::io::stdin().read_to_string(&mut s).map_err(|err| bad(format!("cannot read stdin: {err}")))?;
@@ -108,7 +119,8 @@ pub fn run(cli: Cli, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Fai
             let where_ = input.as_ref().map_or("stdin".to_string(), |p| p.display().to_string());
             let rows = parse_input(e, &text, !target.is_gpu()).map_err(|m| bad(format!("{where_}: {m}")))?;
             let devices = open_devices(&[target], log).map_err(bad)?;
-            let got = evaluate(e, target, &rows, devices.get(&target), &agaa_wgsl::library()).map_err(|err| bad(err.to_string()))?;
+            let got = evaluate(e, target, &rows, devices.get(&target), &agaa_wgsl::library())
+                .map_err(|err| bad(err.to_string()))?;
             let csv = format_output(e, &got, target == Target::Ref);
             match output {
                 Some(p) => write_atomic(&p, &csv).map_err(bad),
@@ -142,7 +154,10 @@ pub fn run(cli: Cli, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Fai
             let _ = writeln!(log, "report: {} and .csv", md.display());
             let failed = stats.iter().filter(|s| !s.pass()).count();
             if failed > 0 {
-                return Err(Failure { message: format!("{failed} function × target pairs exceed their bound"), code: 1 });
+                return Err(Failure {
+                    message: format!("{failed} function × target pairs exceed their bound"),
+                    code: 1,
+                });
             }
             Ok(())
         }

@@ -65,7 +65,11 @@ fn describe_row(entry: &Entry, row: &[f64]) -> String {
     let is_u32 = entry.input_is_u32();
     row.iter()
         .zip(names.iter().zip(is_u32))
-        .map(|(x, (n, u))| if u { format!("{n}={x}") } else { format!("{n}={:#010x} ({:e})", (*x as f32).to_bits(), *x as f32) })
+        .map(
+            |(x, (n, u))| {
+                if u { format!("{n}={x}") } else { format!("{n}={:#010x} ({:e})", (*x as f32).to_bits(), *x as f32) }
+            },
+        )
         .collect::<Vec<_>>()
         .join(", ")
 }

@@ -31,9 +31,8 @@ pub fn parse_input(entry: &Entry, text: &str, allow_non_finite: bool) -> Result<
         let mut row = Vec::with_capacity(names.len());
         for (k, &c) in column_of.iter().enumerate() {
             let f = fields[c];
-            let x: f64 = f
-                .parse()
-                .map_err(|_| format!("line {}, column `{}`: `{f}` is not a number", line_no + 1, names[k]))?;
+            let x: f64 =
+                f.parse().map_err(|_| format!("line {}, column `{}`: `{f}` is not a number", line_no + 1, names[k]))?;
             if is_u32[k] && (x.fract() != 0.0 || !(0.0..=u32::MAX as f64).contains(&x)) {
                 return Err(format!("line {}, column `{}`: `{f}` is not a u32", line_no + 1, names[k]));
             }
@@ -65,7 +64,15 @@ pub fn format_output(entry: &Entry, rows: &[Vec<f64>], f64_values: bool) -> Stri
         let cells: Vec<String> = row
             .iter()
             .zip(&is_u32)
-            .map(|(&x, &u)| if u { format!("{}", x as u64) } else if f64_values { format!("{x:?}") } else { format!("{:?}", x as f32) })
+            .map(|(&x, &u)| {
+                if u {
+                    format!("{}", x as u64)
+                } else if f64_values {
+                    format!("{x:?}")
+                } else {
+                    format!("{:?}", x as f32)
+                }
+            })
             .collect();
         out.push_str(&cells.join(","));
         out.push('\n');

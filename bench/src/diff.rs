@@ -93,7 +93,12 @@ pub fn table(stats: &[Stats]) -> String {
     let width = |k: usize| rows.iter().map(|r| r[k].len()).chain([HEADER[k].len()]).max().unwrap_or(0);
     let widths: Vec<usize> = (0..COLUMNS).map(width).collect();
     let line = |r: &[String]| {
-        r.iter().zip(&widths).enumerate().map(|(k, (c, w))| if k < 2 { format!("{c:<w$}") } else { format!("{c:>w$}") }).collect::<Vec<_>>().join("  ")
+        r.iter()
+            .zip(&widths)
+            .enumerate()
+            .map(|(k, (c, w))| if k < 2 { format!("{c:<w$}") } else { format!("{c:>w$}") })
+            .collect::<Vec<_>>()
+            .join("  ")
     };
     let mut out = line(&HEADER.map(String::from));
     out.push('\n');
@@ -115,7 +120,9 @@ pub fn markdown(stats: &[Stats]) -> String {
 
 /// The same table as CSV (numbers unformatted).
 pub fn csv(stats: &[Stats]) -> String {
-    let mut out = String::from("function,target,max_ulp,p99_ulp,max_abs,max_rel,max_ulp_vs_cpu,bound_ulp,bound_abs,cases,failures\n");
+    let mut out = String::from(
+        "function,target,max_ulp,p99_ulp,max_abs,max_rel,max_ulp_vs_cpu,bound_ulp,bound_abs,cases,failures\n",
+    );
     for s in stats {
         out.push_str(&format!(
             "{},{},{},{},{},{},{},{},{},{},{}\n",

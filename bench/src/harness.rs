@@ -90,14 +90,14 @@ impl Harness {
         &self.gpu
     }
 
-    fn prepare(&self, library: &Composed, function: &str) -> Result<Rc<Prepared>, HarnessError> {
-        let key = (hash_source(library.source()), function.to_string());
+    fn prepare(&self, library: &Composed, wrapper: Wrapper) -> Result<Rc<Prepared>, HarnessError> {
+        let function = wrapper.signature.name.clone();
+        let function = function.as_str();
+        let composed = library.clone().with("<compute wrapper>", &wrapper.source);
+        let key = (hash_source(composed.source()), function.to_string());
         if let Some(p) = self.pipelines.borrow().get(&key) {
             return Ok(p.clone());
         }
-        let (module, _) = validate(library).map_err(HarnessError::Shader)?;
-        let wrapper = compute_wrapper(&module, function).map_err(HarnessError::Signature)?;
-        let composed = library.clone().with("<compute wrapper>", &wrapper.source);
         // Validate the whole thing ourselves first, for a located message.
         validate(&composed).map_err(HarnessError::Shader)?;
         let device = &self.gpu.device;
@@ -128,12 +128,30 @@ impl Harness {
     /// Evaluates `function` of `library` on every row; returns one output row
     /// per input row, f32 and u32 slots as f64.
     pub fn run(&self, library: &Composed, function: &str, rows: &[Vec<f64>]) -> Result<Vec<Vec<f64>>, HarnessError> {
-        let p = self.prepare(library, function)?;
+        let (module, _) = validate(library).map_err(HarnessError::Shader)?;
+        let wrapper = compute_wrapper(&module, function).map_err(HarnessError::Signature)?;
+        self.run_wrapper(library, wrapper, rows)
+    }
+
+    /// Like [`Harness::run`] with a caller-supplied wrapper (a probe of the
+    /// caller's, or a test of the harness itself).
+    pub fn run_wrapper(
+        &self,
+        library: &Composed,
+        wrapper: Wrapper,
+        rows: &[Vec<f64>],
+    ) -> Result<Vec<Vec<f64>>, HarnessError> {
+        let function = wrapper.signature.name.clone();
+        let function = function.as_str();
+        let p = self.prepare(library, wrapper)?;
         let (w_in, w_out) = (p.wrapper.input_width, p.wrapper.output_width);
         let mut input = Vec::with_capacity(rows.len() * w_in.max(1));
         for (i, row) in rows.iter().enumerate() {
             if row.len() != w_in {
-                return Err(HarnessError::Input(format!("{function}: case {i} has {} values, the signature takes {w_in}", row.len())));
+                return Err(HarnessError::Input(format!(
+                    "{function}: case {i} has {} values, the signature takes {w_in}",
+                    row.len()
+                )));
             }
             for (k, (&x, &u)) in row.iter().zip(&p.input_is_u32).enumerate() {
                 input.push(if u {
@@ -156,13 +174,20 @@ impl Harness {
         if !suspicious.is_empty() {
             let second = self.dispatch(&p, &input, rows.len(), SENTINELS[1])?;
             if let Some(&k) = suspicious.iter().find(|&&k| second[k] == SENTINELS[1]) {
-                return Err(HarnessError::Unwritten { function: function.to_string(), case: k / w_out, slot: k % w_out });
+                return Err(HarnessError::Unwritten {
+                    function: function.to_string(),
+                    case: k / w_out,
+                    slot: k % w_out,
+                });
             }
         }
         Ok(first
             .chunks(w_out)
             .map(|c| {
-                c.iter().zip(&p.output_is_u32).map(|(&b, &u)| if u { b as f64 } else { f32::from_bits(b) as f64 }).collect()
+                c.iter()
+                    .zip(&p.output_is_u32)
+                    .map(|(&b, &u)| if u { b as f64 } else { f32::from_bits(b) as f64 })
+                    .collect()
             })
             .collect())
     }

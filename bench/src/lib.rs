@@ -16,3 +16,8 @@ pub mod target;
 
 pub use harness::{Harness, HarnessError};
 pub use target::Target;
+
+/// The README's Rust snippets, compiled and run as doctests.
+#[doc = include_str!("../../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeDoctests;

@@ -11,9 +11,9 @@
 
 use crate::cluster::Clusters;
 use crate::gbuffer::GSample;
-use crate::sggx::{self, Sggx};
 #[allow(unused_imports)]
 use crate::sggx::GgxLobe;
+use crate::sggx::{self, Sggx};
 use glam::{Vec2, Vec3};
 
 crate::twin::twin! {
@@ -105,12 +105,8 @@ pub fn aggregate(
     if which > 1 {
         return None;
     }
-    let members: Vec<&GSample> = pixel
-        .iter()
-        .enumerate()
-        .filter(|(i, _)| clusters.aggregate_of(*i) == which)
-        .map(|(_, s)| s)
-        .collect();
+    let members: Vec<&GSample> =
+        pixel.iter().enumerate().filter(|(i, _)| clusters.aggregate_of(*i) == which).map(|(_, s)| s).collect();
     if members.is_empty() {
         return None;
     }
@@ -119,9 +115,8 @@ pub fn aggregate(
     let mean1 = |f: fn(&GSample) -> f32| members.iter().map(|s| f(s)).sum::<f32>() * w;
     let mean_normal = mean3(|s| s.normal);
     let mean_a2 = mean1(|s| s.a2);
-    let s = members.iter().fold(Sggx::default(), |acc, m| {
-        sggx::sggx_add(acc, sggx::sggx_from_normal(m.normal, m.a2), w)
-    });
+    let s =
+        members.iter().fold(Sggx::default(), |acc, m| sggx::sggx_add(acc, sggx::sggx_from_normal(m.normal, m.a2), w));
     let lobe = match mode {
         NdfMode::Toksvig => aggregate_lobe_toksvig(mean_normal, mean_a2),
         NdfMode::Sggx => aggregate_lobe_sggx(s, mean_normal),

@@ -250,11 +250,7 @@ pub fn assign_clusters(samples: &[GSample], params: ClusterParams) -> Result<Clu
         }
     } else {
         models.sort_by(|x, y| y.1.cmp(&x.1).then(x.0.cmp(&y.0)));
-        pair = if models[0].0 < models[1].0 {
-            [models[0].0, models[1].0]
-        } else {
-            [models[1].0, models[0].0]
-        };
+        pair = if models[0].0 < models[1].0 { [models[0].0, models[1].0] } else { [models[1].0, models[0].0] };
         for (i, s) in samples.iter().enumerate() {
             if s.shading_model == pair[1] {
                 mask |= 1 << i;

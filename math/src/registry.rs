@@ -66,9 +66,7 @@ impl Ty {
             Ty::F32 | Ty::U32 => vec![name.to_string()],
             Ty::Vec2 => ["x", "y"].iter().map(|c| format!("{name}.{c}")).collect(),
             Ty::Vec3 => ["x", "y", "z"].iter().map(|c| format!("{name}.{c}")).collect(),
-            Ty::Struct(_, fields) => {
-                fields.iter().flat_map(|(f, t)| t.slot_names(&format!("{name}.{f}"))).collect()
-            }
+            Ty::Struct(_, fields) => fields.iter().flat_map(|(f, t)| t.slot_names(&format!("{name}.{f}"))).collect(),
         }
     }
 
@@ -87,10 +85,8 @@ pub const SGGX: Ty = Ty::Struct("Sggx", &[("diag", Ty::Vec3), ("off", Ty::Vec3)]
 /// `struct GgxLobe { normal: vec3<f32>, a2: f32 }`
 pub const GGX_LOBE: Ty = Ty::Struct("GgxLobe", &[("normal", Ty::Vec3), ("a2", Ty::F32)]);
 /// `struct GgxAniso { normal: vec3<f32>, tangent: vec3<f32>, a2_t: f32, a2_b: f32 }`
-pub const GGX_ANISO: Ty = Ty::Struct(
-    "GgxAniso",
-    &[("normal", Ty::Vec3), ("tangent", Ty::Vec3), ("a2_t", Ty::F32), ("a2_b", Ty::F32)],
-);
+pub const GGX_ANISO: Ty =
+    Ty::Struct("GgxAniso", &[("normal", Ty::Vec3), ("tangent", Ty::Vec3), ("a2_t", Ty::F32), ("a2_b", Ty::F32)]);
 
 /// Where a parameter's random cases are drawn from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -167,7 +163,9 @@ impl Domain {
                 let n = unit_zone(SGGX_AXIS_MIN_Z, 1.0, u);
                 let t = (unit_sphere(u) - n * n.dot(unit_sphere(u))).cross(n).normalize_or(n.any_orthonormal_vector());
                 let b = n.cross(t);
-                let m = |x: DVec3, y: DVec3| t.dot(x) * t.dot(y) * a2_t + b.dot(x) * b.dot(y) * 4.0 * a2_t + n.dot(x) * n.dot(y);
+                let m = |x: DVec3, y: DVec3| {
+                    t.dot(x) * t.dot(y) * a2_t + b.dot(x) * b.dot(y) * 4.0 * a2_t + n.dot(x) * n.dot(y)
+                };
                 let (ex, ey, ez) = (DVec3::X, DVec3::Y, DVec3::Z);
                 out.extend([m(ex, ex), m(ey, ey), m(ez, ez), m(ex, ey), m(ex, ez), m(ey, ez)]);
             }
@@ -222,15 +220,26 @@ impl Domain {
             (Domain::SggxSurface(..) | Domain::SggxPair(..) | Domain::SggxAniso(..), _) => {
                 HOSTILE_SGGX.iter().map(|v| v.to_vec()).collect()
             }
-            (Domain::Integer(lo, hi), _) => [lo, hi, 0, 1, 7, 8, 9, 15, 16, 17, 31, 32, 255, u32::MAX]
-                .iter()
-                .map(|&v| vec![v as f64])
-                .collect(),
+            (Domain::Integer(lo, hi), _) => {
+                [lo, hi, 0, 1, 7, 8, 9, 15, 16, 17, 31, 32, 255, u32::MAX].iter().map(|&v| vec![v as f64]).collect()
+            }
             (Domain::Uniform(lo, hi) | Domain::LogUniform(lo, hi), ty) => {
                 let span = hi - lo;
                 let scalars = [
-                    lo, hi, 0.0, -0.0, 1.0e-40, -1.0e-40, f32::MIN_POSITIVE as f64, 1.0, -1.0, 0.99999994,
-                    1.00000012, lo - 0.5 * span, hi + 0.5 * span, 2.0 * hi,
+                    lo,
+                    hi,
+                    0.0,
+                    -0.0,
+                    1.0e-40,
+                    -1.0e-40,
+                    f32::MIN_POSITIVE as f64,
+                    1.0,
+                    -1.0,
+                    0.99999994,
+                    1.00000012,
+                    lo - 0.5 * span,
+                    hi + 0.5 * span,
+                    2.0 * hi,
                 ];
                 let w = ty.width();
                 // Each scalar in every component, and mixed vectors.

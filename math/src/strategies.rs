@@ -93,7 +93,17 @@ pub fn sggx_surface() -> impl Strategy<Value = Sggx> {
 
 /// A valid G-buffer sample with a shading model below `models`.
 pub fn gsample(models: u32) -> impl Strategy<Value = GSample> {
-    (unit_vec3_cap(0.0), 0.1f32..1000.0, color(), 0.0f32..=1.0, color(), 0.0f32..=1.0, a2(), 0.0f32..=1.0, 0..models.max(1))
+    (
+        unit_vec3_cap(0.0),
+        0.1f32..1000.0,
+        color(),
+        0.0f32..=1.0,
+        color(),
+        0.0f32..=1.0,
+        a2(),
+        0.0f32..=1.0,
+        0..models.max(1),
+    )
         .prop_map(|(normal, depth, base_color, metallic, emissive, specular, a2, shadow, shading_model)| GSample {
             normal,
             depth,

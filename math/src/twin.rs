@@ -37,8 +37,8 @@ pub(crate) mod prelude32 {
     pub use crate::guard::single::*;
     pub use crate::kaplanyan::single::*;
     pub use crate::sggx::single::*;
-    pub use crate::tonemap::single::*;
     pub use crate::toksvig::single::*;
+    pub use crate::tonemap::single::*;
     pub use crate::view::single::*;
     /// Scalar of this twin.
     pub type F = f32;
@@ -59,8 +59,8 @@ pub(crate) mod prelude64 {
     pub use crate::guard::reference::*;
     pub use crate::kaplanyan::reference::*;
     pub use crate::sggx::reference::*;
-    pub use crate::tonemap::reference::*;
     pub use crate::toksvig::reference::*;
+    pub use crate::tonemap::reference::*;
     pub use crate::view::reference::*;
     /// Scalar of this twin.
     pub type F = f64;

@@ -31,8 +31,15 @@ fn measure(e: &Entry, rows: &[Vec<f64>]) -> (f64, Option<String>) {
                 worst = worst.max(ulp_distance(g, r));
             }
             if !within(&e.bound, false, g, r) {
-                return (worst, Some(format!("{}: input {row:?} slot {k}: cpu {g:e} ref {r:e} ({} ULP, bound {})",
-                    e.name, ulp_distance(g, r), e.bound.cpu_ulp)));
+                return (
+                    worst,
+                    Some(format!(
+                        "{}: input {row:?} slot {k}: cpu {g:e} ref {r:e} ({} ULP, bound {})",
+                        e.name,
+                        ulp_distance(g, r),
+                        e.bound.cpu_ulp
+                    )),
+                );
             }
         }
     }

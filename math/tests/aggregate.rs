@@ -34,7 +34,12 @@ proptest! {
 #[test]
 fn diverging_normals_widen_the_lobe_in_both_modes() {
     let s = |n: Vec3| GSample { normal: n.normalize(), depth: 2.0, a2: 0.01, shadow: 1.0, ..Default::default() };
-    let px = [s(Vec3::new(0.3, 0.0, 1.0)), s(Vec3::new(-0.3, 0.0, 1.0)), s(Vec3::new(0.0, 0.3, 1.0)), s(Vec3::new(0.0, -0.3, 1.0))];
+    let px = [
+        s(Vec3::new(0.3, 0.0, 1.0)),
+        s(Vec3::new(-0.3, 0.0, 1.0)),
+        s(Vec3::new(0.0, 0.3, 1.0)),
+        s(Vec3::new(0.0, -0.3, 1.0)),
+    ];
     let c = assign_clusters(&px, ClusterParams { split_threshold: f32::INFINITY }).unwrap();
     for mode in [NdfMode::Toksvig, NdfMode::Sggx] {
         let a = aggregate(&px, &c, 0, mode, CENTRE).unwrap();

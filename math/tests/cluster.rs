@@ -17,10 +17,14 @@ fn partition(samples: &[GSample], mask: u32) -> BTreeSet<Vec<Vec<u8>>> {
     for (i, s) in samples.iter().enumerate() {
         groups[((mask >> i) & 1) as usize].push(bytemuck::bytes_of(s).to_vec());
     }
-    groups.iter_mut().map(|g| {
-        g.sort();
-        g.clone()
-    }).filter(|g| !g.is_empty()).collect()
+    groups
+        .iter_mut()
+        .map(|g| {
+            g.sort();
+            g.clone()
+        })
+        .filter(|g| !g.is_empty())
+        .collect()
 }
 
 fn counts() -> impl Strategy<Value = usize> {
@@ -106,7 +110,13 @@ proptest! {
 
 #[test]
 fn three_models_demote_the_rarest() {
-    let s = |model: u32, depth: f32| GSample { normal: Vec3::Z, depth, shading_model: model, a2: 0.1, ..Default::default() };
+    let s = |model: u32, depth: f32| GSample {
+        normal: Vec3::Z,
+        depth,
+        shading_model: model,
+        a2: 0.1,
+        ..Default::default()
+    };
     let px = [s(1, 1.0), s(1, 1.0), s(2, 5.0), s(2, 5.0), s(3, 4.9), s(1, 1.0), s(2, 5.0), s(1, 1.0)];
     let c = assign_clusters(&px, ClusterParams::default()).unwrap();
     assert_eq!(c.models, [1, 2]);

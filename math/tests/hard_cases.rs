@@ -7,7 +7,7 @@
 
 use agaa_math::brdf::{self, MIN_A2};
 use agaa_math::registry::{Entry, registry};
-use agaa_math::{kaplanyan, sggx, tonemap, toksvig};
+use agaa_math::{kaplanyan, sggx, toksvig, tonemap};
 use glam::{Vec2, Vec3};
 
 /// A typical input row: the middle of each parameter's hostile list is not
@@ -18,11 +18,14 @@ fn typical(e: &Entry) -> Vec<f64> {
 
 /// Offsets of each parameter in a flat row.
 fn offsets(e: &Entry) -> Vec<usize> {
-    e.params.iter().scan(0, |o, p| {
-        let at = *o;
-        *o += p.ty.width();
-        Some(at)
-    }).collect()
+    e.params
+        .iter()
+        .scan(0, |o, p| {
+            let at = *o;
+            *o += p.ty.width();
+            Some(at)
+        })
+        .collect()
 }
 
 fn check_row(e: &Entry, row: &[f64], failures: &mut Vec<String>) {

@@ -2,8 +2,8 @@
 //! widening, the limit at |N̄| = 0, and the mip chain.
 
 use agaa_math::brdf::clamp_a2;
-use agaa_math::toksvig::{MipError, NormalMips, toksvig_a2};
 use agaa_math::strategies::{a2, unit_vec3};
+use agaa_math::toksvig::{MipError, NormalMips, toksvig_a2};
 use glam::Vec3;
 use proptest::prelude::*;
 
@@ -72,8 +72,5 @@ fn odd_sizes_count_every_texel_once() {
 #[test]
 fn bad_sizes_are_errors() {
     assert_eq!(NormalMips::build(0, 4, vec![]), Err(MipError::Empty));
-    assert_eq!(
-        NormalMips::build(2, 2, vec![Vec3::Z; 3]),
-        Err(MipError::SizeMismatch { expected: 4, got: 3 })
-    );
+    assert_eq!(NormalMips::build(2, 2, vec![Vec3::Z; 3]), Err(MipError::SizeMismatch { expected: 4, got: 3 }));
 }

@@ -1,1 +1,22 @@
+//! Helpers shared by the cross-target integration tests.
 
+use agaa_bench::{Harness, Target};
+
+/// The GPU targets every test runs on: Vulkan and GL, less those the user
+/// excluded with `AGAA_SKIP_TARGETS` (said loudly, never silently). A target
+/// that is not excluded and has no adapter fails the test with the message
+/// that says what to install.
+pub fn gpu_harnesses() -> Vec<Harness> {
+    let skip = Target::skipped_by_env().unwrap_or_else(|e| panic!("AGAA_SKIP_TARGETS: {e}"));
+    let mut out = Vec::new();
+    for t in [Target::Vulkan, Target::Gl] {
+        if skip.contains(&t) {
+            eprintln!("WARNING: target {t} excluded by AGAA_SKIP_TARGETS; its checks do not run");
+            continue;
+        }
+        let h = Harness::open(t).unwrap_or_else(|e| panic!("{e}"));
+        eprintln!("adapter {}", h.gpu().describe());
+        out.push(h);
+    }
+    out
+}

@@ -35,14 +35,25 @@ fn every_registry_entry_has_its_wgsl_twin() {
             problems.push(format!("{}: not defined in wgsl/{}.wgsl", e.name, e.module));
         }
         if sig.params.len() != e.params.len() {
-            problems.push(format!("{}: {} parameters in WGSL, {} in the registry", e.name, sig.params.len(), e.params.len()));
+            problems.push(format!(
+                "{}: {} parameters in WGSL, {} in the registry",
+                e.name,
+                sig.params.len(),
+                e.params.len()
+            ));
         }
         for (i, (p, (wname, wty))) in e.params.iter().zip(&sig.params).enumerate() {
             if p.name != wname {
                 problems.push(format!("{}: parameter {i} is `{}` in the registry, `{wname}` in WGSL", e.name, p.name));
             }
             if expected(p.ty) != *wty {
-                problems.push(format!("{}: parameter `{}` is {} in the registry, {} in WGSL", e.name, p.name, p.ty.wgsl(), wty.wgsl()));
+                problems.push(format!(
+                    "{}: parameter `{}` is {} in the registry, {} in WGSL",
+                    e.name,
+                    p.name,
+                    p.ty.wgsl(),
+                    wty.wgsl()
+                ));
             }
         }
         if sig.result.as_ref() != Some(&expected(e.output)) {
@@ -62,7 +73,9 @@ fn every_wgsl_function_is_registered_or_private() {
         let registered = registry().iter().any(|e| e.name == name);
         let is_private = private.contains(&name.as_str());
         match (registered, is_private) {
-            (false, false) => problems.push(format!("{name}: in WGSL but not in the registry (add it, or mark it `// @private`)")),
+            (false, false) => {
+                problems.push(format!("{name}: in WGSL but not in the registry (add it, or mark it `// @private`)"))
+            }
             (true, true) => problems.push(format!("{name}: in the registry but marked `// @private`")),
             _ => {}
         }
@@ -92,7 +105,11 @@ fn named_constants_agree_bit_for_bit() {
     for (name, value) in CONSTANTS {
         match wgsl.remove(*name) {
             Some(v) if v.to_bits() == value.to_bits() => {}
-            Some(v) => problems.push(format!("{name}: Rust {value:e} ({:#010x}), WGSL {v:e} ({:#010x})", value.to_bits(), v.to_bits())),
+            Some(v) => problems.push(format!(
+                "{name}: Rust {value:e} ({:#010x}), WGSL {v:e} ({:#010x})",
+                value.to_bits(),
+                v.to_bits()
+            )),
             None => problems.push(format!("{name}: no WGSL constant")),
         }
     }

@@ -1,0 +1,235 @@
+//! The `agaa-bench` command line, run as a user runs it: the binary, its
+//! exit code, its stdout and stderr, and the files it leaves.
+
+use agaa_math::registry::registry;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn bench() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_agaa-bench"))
+}
+
+fn run(args: &[&str]) -> Output {
+    bench().args(args).output().expect("the binary runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("agaa-cli-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn list_names_every_function_with_its_arity() {
+    let o = run(&["eval", "--list"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert_eq!(text.lines().count(), registry().len());
+    for e in registry() {
+        let line = text
+            .lines()
+            .find(|l| l.split_whitespace().next() == Some(e.name))
+            .unwrap_or_else(|| panic!("{} missing", e.name));
+        assert!(line.contains(&format!("[{} outputs]", e.output_width())), "{line}");
+    }
+}
+
+/// A CSV of `rows` random cases of `entry`, with the header `eval` wants.
+fn csv_for(entry: &agaa_math::registry::Entry, rows: &[Vec<f64>]) -> String {
+    let mut s = entry.input_names().join(",");
+    s.push('\n');
+    for r in rows {
+        s.push_str(&r.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(","));
+        s.push('\n');
+    }
+    s
+}
+
+#[test]
+fn eval_round_trips_every_function_on_every_target() {
+    let dir = scratch("roundtrip");
+    for e in registry() {
+        let rows = agaa_bench::cases::random_rows(e, 8, 11);
+        let input = dir.join(format!("{}.csv", e.name));
+        std::fs::write(&input, csv_for(e, &rows)).unwrap();
+        let cpu_expected: Vec<Vec<f64>> = rows.iter().map(|r| (e.cpu)(r)).collect();
+        for target in ["cpu", "ref", "vulkan", "gl"] {
+            if agaa_bench::Target::skipped_by_env().unwrap().iter().any(|t| t.name() == target) {
+                eprintln!("WARNING: {target} excluded by AGAA_SKIP_TARGETS");
+                continue;
+            }
+            let output = dir.join(format!("{}.{target}.out.csv", e.name));
+            let o = run(&[
+                "eval",
+                e.name,
+                "--target",
+                target,
+                "--input",
+                input.to_str().unwrap(),
+                "--output",
+                output.to_str().unwrap(),
+            ]);
+            assert!(o.status.success(), "{} on {target}: {}", e.name, stderr(&o));
+            let text = std::fs::read_to_string(&output).unwrap();
+            let mut lines = text.lines();
+            assert_eq!(lines.next().unwrap(), e.output_names().join(","), "{}: header", e.name);
+            let is_u32 = e.output.slot_is_u32();
+            let parse = |(x, u): (&str, &bool)| -> f64 {
+                if *u {
+                    x.parse::<u64>().unwrap() as f64
+                } else if target == "ref" {
+                    x.parse().unwrap()
+                } else {
+                    x.parse::<f32>().unwrap() as f64
+                }
+            };
+            let got: Vec<Vec<f64>> = lines.map(|l| l.split(',').zip(&is_u32).map(parse).collect()).collect();
+            assert_eq!(got.len(), rows.len(), "{} on {target}: same row count", e.name);
+            if target == "cpu" {
+                // Bit for bit: the CSV carries the shortest round-trip form.
+                assert_eq!(got, cpu_expected, "{}: eval cpu equals the Rust function", e.name);
+            } else {
+                let gpu = target != "ref";
+                for (g, w) in got.iter().zip(&cpu_expected) {
+                    for (a, b) in g.iter().zip(w) {
+                        let bound = if gpu { e.bound.gpu_ulp + e.bound.cpu_ulp } else { e.bound.cpu_ulp };
+                        let ulps = agaa_math::registry::ulp_distance(*a, *b);
+                        assert!(
+                            ulps <= bound || (a - b).abs() <= 2.0 * e.bound.abs,
+                            "{} on {target}: {a} vs cpu {b}",
+                            e.name
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn eval_reads_stdin_and_writes_stdout() {
+    let mut child = bench()
+        .args(["eval", "d_ggx", "--target", "cpu"])
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    use std::io::Write;
+    child.stdin.take().unwrap().write_all(b"n_dot_h,a2\n1.0,0.25\n").unwrap();
+    let o = child.wait_with_output().unwrap();
+    assert!(o.status.success());
+    let want = agaa_math::brdf::d_ggx(0.25, 1.0);
+    assert_eq!(
+        String::from_utf8(o.stdout).unwrap(),
+        format!("out\n{want:?}\n"),
+        "columns matched by name, in any order"
+    );
+}
+
+fn fails_with(args: &[&str], stdin: &str, needle: &str) {
+    let mut child = bench()
+        .args(args)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    use std::io::Write;
+    child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
+    let o = child.wait_with_output().unwrap();
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert!(err.contains(needle), "{args:?}: `{needle}` not in: {err}");
+    assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
+}
+
+#[test]
+fn bad_input_gets_a_clear_error_and_exit_code_2() {
+    let ok = "a2,n_dot_h\n0.5,0.5\n";
+    fails_with(&["eval", "no_such_fn"], ok, "unknown function `no_such_fn`");
+    fails_with(&["eval", "d_ggx", "--target", "metal"], ok, "unknown target `metal`");
+    fails_with(&["eval", "d_ggx"], "a2\n0.5\n", "missing column `n_dot_h`");
+    fails_with(&["eval", "d_ggx"], "a2,n_dot_h,extra\n0.5,0.5,1\n", "unknown column `extra`");
+    fails_with(&["eval", "d_ggx"], "a2,n_dot_h\n0.5,zero\n", "line 2, column `n_dot_h`: `zero` is not a number");
+    fails_with(&["eval", "d_ggx"], "a2,n_dot_h\n0.5\n", "line 2: 1 fields, the header has 2");
+    fails_with(&["eval", "d_ggx"], "a2,n_dot_h\n", "no data rows");
+    fails_with(&["eval", "d_ggx"], "", "the input is empty");
+    fails_with(&["eval", "meta_aggregate"], "packed,sample_index\n1.5,0\n", "`1.5` is not a u32");
+    fails_with(&["eval", "d_ggx", "--target", "vulkan"], "a2,n_dot_h\nnan,0.5\n", "not a finite f32");
+    fails_with(&["eval"], "", "eval needs a FUNCTION, or --list");
+    fails_with(&["eval", "d_ggx", "--input", "/nonexistent/in.csv"], "", "cannot read /nonexistent/in.csv");
+    fails_with(&["diff", "--functions", "nope"], "", "unknown function `nope`");
+    fails_with(&["diff", "--targets", "cpu,dx12"], "", "unknown target `dx12`");
+}
+
+#[test]
+fn a_missing_adapter_names_the_packages_to_install() {
+    for (target, package) in [("vulkan", "mesa-vulkan-drivers"), ("gl", "libgl1-mesa-dri")] {
+        let mut child = bench()
+            .args(["eval", "d_ggx", "--target", target])
+            .env("AGAA_ADAPTER", "no adapter has this name")
+            .stdin(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        use std::io::Write;
+        child.stdin.take().unwrap().write_all(b"a2,n_dot_h\n0.5,0.5\n").unwrap();
+        let o = child.wait_with_output().unwrap();
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(
+            err.contains(&format!("no {target} adapter")) && err.contains(package) && err.contains("AGAA_SKIP_TARGETS"),
+            "{err}"
+        );
+    }
+}
+
+#[test]
+fn a_failed_eval_leaves_the_existing_output_untouched() {
+    let dir = scratch("atomic");
+    let out = dir.join("kept.csv");
+    std::fs::write(&out, "precious\n").unwrap();
+    let input = dir.join("bad.csv");
+    std::fs::write(&input, "a2,n_dot_h\n0.5,oops\n").unwrap();
+    let o = run(&["eval", "d_ggx", "--input", input.to_str().unwrap(), "--output", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(std::fs::read_to_string(&out).unwrap(), "precious\n");
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2, "no temporary file left behind");
+}
+
+#[test]
+fn diff_prints_the_table_and_writes_markdown_and_csv() {
+    let dir = scratch("diff");
+    let report = dir.join("report");
+    let o = run(&[
+        "diff",
+        "--functions",
+        "d_ggx,meta_pack",
+        "--targets",
+        "cpu",
+        "--cases",
+        "256",
+        "--seed",
+        "0x2a",
+        "--report",
+        report.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let table = String::from_utf8(o.stdout.clone()).unwrap();
+    assert!(
+        table.starts_with("function")
+            && table.contains("d_ggx")
+            && table.contains("meta_pack")
+            && table.contains("pass"),
+        "{table}"
+    );
+    assert!(stderr(&o).contains("seed 0x2a"));
+    let md = std::fs::read_to_string(report.with_extension("md")).unwrap();
+    assert_eq!(md.lines().count(), 4, "{md}");
+    let csv = std::fs::read_to_string(report.with_extension("csv")).unwrap();
+    assert!(csv.lines().nth(1).unwrap().starts_with("d_ggx,cpu,"), "{csv}");
+}
