@@ -323,7 +323,9 @@ pub struct Entry {
     pub params: &'static [Param],
     /// Result type.
     pub output: Ty,
-    /// The Rust f32 function over flat inputs (inputs rounded to f32).
+    /// The Rust f32 function over flat inputs (inputs rounded to f32). A row
+    /// must hold [`Entry::input_width`] values (callers check; a short row
+    /// panics, extra values are ignored).
     pub cpu: fn(&[f64]) -> Vec<f64>,
     /// The f64 reference: the same formula and guards in f64.
     pub reference: fn(&[f64]) -> Vec<f64>,
