@@ -97,41 +97,35 @@ fn sggx_max_eigenvalue(s: Sggx) -> f32 {
 }
 
 // @private
+// The longest of three vectors (xyz) and its squared length (w), the first on ties.
+// Mirror: math/src/sggx.rs longest3
+fn longest3(a: vec3<f32>, b: vec3<f32>, c: vec3<f32>) -> vec4<f32> {
+    let la = dot(a, a);
+    let lb = dot(b, b);
+    let lc = dot(c, c);
+    var v = vec4<f32>(a, la);
+    if lb > v.w {
+        v = vec4<f32>(b, lb);
+    }
+    if lc > v.w {
+        v = vec4<f32>(c, lc);
+    }
+    return v;
+}
+
+// @private
 // Unit eigenvector for the estimate lambda of the largest eigenvalue.
 // Mirror: math/src/sggx.rs sggx_axis
 fn sggx_axis(s: Sggx, lambda: f32, hint: vec3<f32>) -> vec3<f32> {
     let r0 = vec3<f32>(s.diag.x - lambda, s.off.x, s.off.y);
     let r1 = vec3<f32>(s.off.x, s.diag.y - lambda, s.off.z);
     let r2 = vec3<f32>(s.off.y, s.off.z, s.diag.z - lambda);
-    let c01 = cross(r0, r1);
-    let c02 = cross(r0, r2);
-    let c12 = cross(r1, r2);
-    let l01 = dot(c01, c01);
-    let l02 = dot(c02, c02);
-    let l12 = dot(c12, c12);
-    let l0 = dot(r0, r0);
-    let l1 = dot(r1, r1);
-    let l2 = dot(r2, r2);
-    var best = c01;
-    var best_l = l01;
-    if l02 > best_l {
-        best = c02;
-        best_l = l02;
-    }
-    if l12 > best_l {
-        best = c12;
-        best_l = l12;
-    }
-    var row = r0;
-    var row_l = l0;
-    if l1 > row_l {
-        row = r1;
-        row_l = l1;
-    }
-    if l2 > row_l {
-        row = r2;
-        row_l = l2;
-    }
+    let best4 = longest3(cross(r0, r1), cross(r0, r2), cross(r1, r2));
+    let row4 = longest3(r0, r1, r2);
+    let best = best4.xyz;
+    let best_l = best4.w;
+    let row = row4.xyz;
+    let row_l = row4.w;
     let hint_n = normalize_or(hint, vec3<f32>(0.0, 0.0, 1.0));
     let tol = EIGEN_DEGENERATE * row_l;
     let iso = EIGEN_DEGENERATE * (s.diag.x + s.diag.y + s.diag.z);

@@ -112,15 +112,7 @@ fn eval_round_trips_every_function_on_every_target() {
 
 #[test]
 fn eval_reads_stdin_and_writes_stdout() {
-    let mut child = bench()
-        .args(["eval", "d_ggx", "--target", "cpu"])
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    use std::io::Write;
-    child.stdin.take().unwrap().write_all(b"n_dot_h,a2\n1.0,0.25\n").unwrap();
-    let o = child.wait_with_output().unwrap();
+    let o = run_with_stdin(&["eval", "d_ggx", "--target", "cpu"], &[], "n_dot_h,a2\n1.0,0.25\n");
     assert!(o.status.success());
     let want = agaa_math::brdf::d_ggx(0.25, 1.0);
     assert_eq!(
@@ -130,17 +122,24 @@ fn eval_reads_stdin_and_writes_stdout() {
     );
 }
 
-fn fails_with(args: &[&str], stdin: &str, needle: &str) {
+/// Runs the binary with `stdin` piped in and `env` set.
+fn run_with_stdin(args: &[&str], env: &[(&str, &str)], stdin: &str) -> Output {
+    use std::io::Write;
+    use std::process::Stdio;
     let mut child = bench()
         .args(args)
-        .stdin(std::process::Stdio::piped())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
+        .envs(env.iter().copied())
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    use std::io::Write;
     child.stdin.take().unwrap().write_all(stdin.as_bytes()).unwrap();
-    let o = child.wait_with_output().unwrap();
+    child.wait_with_output().unwrap()
+}
+
+fn fails_with(args: &[&str], stdin: &str, needle: &str) {
+    let o = run_with_stdin(args, &[], stdin);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
     assert!(err.contains(needle), "{args:?}: `{needle}` not in: {err}");
@@ -169,16 +168,11 @@ fn bad_input_gets_a_clear_error_and_exit_code_2() {
 #[test]
 fn a_missing_adapter_names_the_packages_to_install() {
     for (target, package) in [("vulkan", "mesa-vulkan-drivers"), ("gl", "libgl1-mesa-dri")] {
-        let mut child = bench()
-            .args(["eval", "d_ggx", "--target", target])
-            .env("AGAA_ADAPTER", "no adapter has this name")
-            .stdin(std::process::Stdio::piped())
-            .stderr(std::process::Stdio::piped())
-            .spawn()
-            .unwrap();
-        use std::io::Write;
-        child.stdin.take().unwrap().write_all(b"a2,n_dot_h\n0.5,0.5\n").unwrap();
-        let o = child.wait_with_output().unwrap();
+        let o = run_with_stdin(
+            &["eval", "d_ggx", "--target", target],
+            &[("AGAA_ADAPTER", "no adapter has this name")],
+            "a2,n_dot_h\n0.5,0.5\n",
+        );
         let err = stderr(&o);
         assert_eq!(o.status.code(), Some(2), "{err}");
         assert!(

@@ -586,7 +586,10 @@ static REGISTRY: &[Entry] = &[
             reason: "the eigenvector's error is the rows' rounding (~4ε·λ₃) over the gap λ₃ − λ₂ ≥ 0.5 on this domain, a few ε absolute per component, plus the normalization; components near 0 need the abs floor. GPU: λ₃ through acos/cos (WGSL 2⁻¹¹ absolute for cos) moves the rows by up to 2p·2⁻¹¹·|sin φ|, which a well-separated λ₃ (φ ≈ 0) damps" },
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.5, 0.5, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0],
                [0.5, 0.5, 1.0e-4, 0.0, 0.0, 0.0, 1.0, 1.0, 0.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-               [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0]]),
+               [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0],
+               // Regression: 262 ULP on lavapipe and llvmpipe before the Rayleigh step (acos/cos error).
+               [0.6997465, 0.3726197, 0.5407165, -0.27962565, -0.29707393, -0.030332021, -0.11427487, -0.46151236, 0.8797429],
+               [0.5659552, 0.74155694, 0.3103951, 0.13384254, -0.15310638, -0.32431656, -0.13507894, -0.94540864, 0.296574]]),
     entry!(sggx::sggx_eigenvalues(s: SGGX => SggxAniso(0.0625, 0.125)) -> V3,
         bound: Bound { cpu_ulp: 64.0, gpu_ulp: 1024.0, abs: 1.0e-6,
             reason: "λ₃: Smith's root q + 2p cos(acos(r)/3) is well conditioned for the largest root, ~10 roundings; λ₁, λ₂ from the tangent block: quadratic forms of entries ≤ 1 carry ~8ε absolute (abs 1e-6), m ∓ r adds 2. GPU: cos with 2⁻¹¹ absolute error scaled by 2p sin φ (small for separated λ₃) dominates λ₃" },
@@ -612,7 +615,9 @@ static REGISTRY: &[Entry] = &[
         hard: [[0.0, 0.0, 0.0, 0.01], [0.0, 0.0, 1.0, 0.01], [0.0, 0.0, 0.99999994, 1.0e-6], [1.0e-20, 0.0, 0.0, 0.5]]),
     entry!(aggregate::aggregate_lobe_sggx(s: SGGX => SggxPair(0.0625, 0.25), mean_normal: V3 => UnitCap(0.9)) -> GGX_LOBE,
         bound: Bound { cpu_ulp: 64.0, gpu_ulp: 1024.0, abs: 4.0e-6, reason: "sggx_to_ggx itself (see there)" },
-        hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.5, 0.0, 0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0]]),
+        hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.5, 0.0, 0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0],
+               // Regression: nearly isotropic S; rounding noise chose the axis (128 ULP) before the isotropy test.
+               [0.9987335, 0.99913937, 0.99790275, 9.1208005e-4, -9.599631e-5, -7.0702044e-5, 0.7828785, 0.46875995, -0.40910304]]),
     entry!(kaplanyan::average_quad_normal(n: V3 => UnitSphere, ddx_n: V3 => Uniform(-0.5, 0.5), ddy_n: V3 => Uniform(-0.5, 0.5), pixel_x: U32 => Integer(0, 4096), pixel_y: U32 => Integer(0, 4096)) -> V3,
         bound: Bound { cpu_ulp: 2.0, gpu_ulp: 2.0, abs: 3.6e-7,
             reason: "two ±½ products (exact) and two subtractions that may cancel: ≤ 1.5ε·2 absolute (inputs ≤ 1), relative otherwise" },
@@ -638,6 +643,7 @@ static REGISTRY: &[Entry] = &[
                [0.0, 5.0, 1.0, 0.0, 0.0, 0.0, 5.0, -1.0, 0.0, 0.0]]),
     entry!(cluster::meta_pack(sample_count: U32 => Integer(1, 16), mask: U32 => Integer(0, 65535), model0: U32 => Integer(0, 15), model1: U32 => Integer(0, 15)) -> U32,
         bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "integer bit operations are exact" },
+        // The last row is a regression: u32::MAX was once rounded through f32 to 2³².
         hard: [[8.0, 255.0, 15.0, 15.0], [16.0, 65535.0, 255.0, 255.0], [4.0, 255.0, 17.0, 1.0], [1.0, 0.0, 0.0, 0.0], [32.0, 4294967295.0, 0.0, 0.0]]),
     entry!(cluster::meta_aggregate(packed: U32 => Integer(0, 65535), sample_index: U32 => Integer(0, 15)) -> U32,
         bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "integer bit operations are exact" },

@@ -171,6 +171,23 @@ crate::twin::twin! {
         q + 2.0 * p * phi.cos()
     }
 
+    /// The longest of three vectors and its squared length (the first on
+    /// ties). Private helper of the twins.
+    #[inline]
+    pub fn longest3(a: V3, b: V3, c: V3) -> (V3, F) {
+        let (la, lb, lc) = (a.length_squared(), b.length_squared(), c.length_squared());
+        let (mut v, mut l) = (a, la);
+        if lb > l {
+            v = b;
+            l = lb;
+        }
+        if lc > l {
+            v = c;
+            l = lc;
+        }
+        (v, l)
+    }
+
     /// Unit eigenvector of S for the estimate `lambda` of its largest
     /// eigenvalue, in the hemisphere of `hint`. Private helper of the twins.
     ///
@@ -187,29 +204,8 @@ crate::twin::twin! {
         let r0 = V3::new(s.diag.x - lambda, s.off.x, s.off.y);
         let r1 = V3::new(s.off.x, s.diag.y - lambda, s.off.z);
         let r2 = V3::new(s.off.y, s.off.z, s.diag.z - lambda);
-        let (c01, c02, c12) = (r0.cross(r1), r0.cross(r2), r1.cross(r2));
-        let (l01, l02, l12) = (c01.length_squared(), c02.length_squared(), c12.length_squared());
-        let (l0, l1, l2) = (r0.length_squared(), r1.length_squared(), r2.length_squared());
-        let mut best = c01;
-        let mut best_l = l01;
-        if l02 > best_l {
-            best = c02;
-            best_l = l02;
-        }
-        if l12 > best_l {
-            best = c12;
-            best_l = l12;
-        }
-        let mut row = r0;
-        let mut row_l = l0;
-        if l1 > row_l {
-            row = r1;
-            row_l = l1;
-        }
-        if l2 > row_l {
-            row = r2;
-            row_l = l2;
-        }
+        let (best, best_l) = longest3(r0.cross(r1), r0.cross(r2), r1.cross(r2));
+        let (row, row_l) = longest3(r0, r1, r2);
         let hint_n = normalize_or(hint, V3::new(0.0, 0.0, 1.0));
         let tol = EIGEN_DEGENERATE * row_l;
         let iso = EIGEN_DEGENERATE * (s.diag.x + s.diag.y + s.diag.z);
