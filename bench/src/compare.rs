@@ -47,6 +47,10 @@ pub struct Stats {
     pub bound_ulp: f64,
     /// The absolute floor of the bound.
     pub bound_abs: f64,
+    /// The largest share of the bound any slot uses: per slot the smaller of
+    /// `ULP / bound ULP` and `abs error / bound abs`, so ≤ 1 means every slot
+    /// is within the bound.
+    pub bound_used: f64,
     /// Slots outside the bound.
     pub failures: usize,
     /// The first few failures, fully described.
@@ -91,12 +95,23 @@ pub fn compare(
     let names = entry.output_names();
     let mut ulps = Vec::new();
     let (mut max_rel, mut max_abs, mut vs_cpu, mut failures) = (0.0f64, 0.0f64, 0.0f64, 0usize);
+    let mut bound_used = 0.0f64;
+    let share = |err: f64, bound: f64| {
+        if err == 0.0 {
+            0.0
+        } else if bound > 0.0 {
+            err / bound
+        } else {
+            f64::INFINITY
+        }
+    };
     let mut examples = Vec::new();
     for (i, ((g_row, r_row), row)) in got.iter().zip(reference).zip(rows).enumerate() {
         for (k, (&g, &r)) in g_row.iter().zip(r_row).enumerate() {
             let u = ulp_distance(g, r);
             ulps.push(u);
             max_abs = max_abs.max((g - r).abs());
+            bound_used = bound_used.max(share(u, bound_ulp).min(share((g - r).abs(), b.abs)));
             if r.abs() > b.abs.max(f32::MIN_POSITIVE as f64) && r.is_finite() {
                 max_rel = max_rel.max((g - r).abs() / r.abs());
             }
@@ -138,6 +153,7 @@ pub fn compare(
         max_ulp_vs_cpu: cpu.map(|_| vs_cpu),
         bound_ulp,
         bound_abs: b.abs,
+        bound_used,
         failures,
         examples,
     }

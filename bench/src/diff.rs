@@ -58,7 +58,7 @@ pub fn run_diff(opts: &DiffOptions, library: &Composed, log: &mut dyn Write) -> 
     Ok(stats)
 }
 
-fn cells(s: &Stats) -> [String; 10] {
+fn cells(s: &Stats) -> [String; COLUMNS] {
     [
         s.function.to_string(),
         s.target.to_string(),
@@ -68,12 +68,13 @@ fn cells(s: &Stats) -> [String; 10] {
         format!("{:.2e}", s.max_rel),
         s.max_ulp_vs_cpu.map_or("-".into(), |u| format!("{u:.2}")),
         if s.bound_abs > 0.0 { format!("{} | {:.1e}", s.bound_ulp, s.bound_abs) } else { format!("{}", s.bound_ulp) },
+        format!("{:.0}%", 100.0 * s.bound_used),
         s.cases.to_string(),
         if s.pass() { "pass".into() } else { format!("FAIL ({})", s.failures) },
     ]
 }
 
-const COLUMNS: usize = 10;
+const COLUMNS: usize = 11;
 const HEADER: [&str; COLUMNS] = [
     "function",
     "target",
@@ -83,6 +84,7 @@ const HEADER: [&str; COLUMNS] = [
     "max rel err",
     "max ULP vs cpu",
     "bound ULP | abs",
+    "bound used",
     "cases",
     "result",
 ];
@@ -121,11 +123,11 @@ pub fn markdown(stats: &[Stats]) -> String {
 /// The same table as CSV (numbers unformatted).
 pub fn csv(stats: &[Stats]) -> String {
     let mut out = String::from(
-        "function,target,max_ulp,p99_ulp,max_abs,max_rel,max_ulp_vs_cpu,bound_ulp,bound_abs,cases,failures\n",
+        "function,target,max_ulp,p99_ulp,max_abs,max_rel,max_ulp_vs_cpu,bound_ulp,bound_abs,bound_used,cases,failures\n",
     );
     for s in stats {
         out.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{}\n",
             s.function,
             s.target,
             s.max_ulp,
@@ -135,6 +137,7 @@ pub fn csv(stats: &[Stats]) -> String {
             s.max_ulp_vs_cpu.map_or(String::new(), |u| u.to_string()),
             s.bound_ulp,
             s.bound_abs,
+            s.bound_used,
             s.cases,
             s.failures
         ));
