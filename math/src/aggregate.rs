@@ -11,8 +11,6 @@
 
 use crate::cluster::Clusters;
 use crate::gbuffer::GSample;
-#[allow(unused_imports)]
-use crate::sggx::GgxLobe;
 use crate::sggx::{self, Sggx};
 use glam::{Vec2, Vec3};
 
@@ -32,7 +30,7 @@ crate::twin::twin! {
     }
 
     /// SGGX lobe of an aggregate: its mean matrix projected back to GGX,
-    /// oriented like the mean normal ([`sggx::sggx_to_ggx`]).
+    /// oriented like the mean normal ([`crate::sggx::sggx_to_ggx`]).
     ///
     /// Source: Heitz et al. 2015; Crassin et al. 2016, §5.2. WGSL twin:
     /// `wgsl/aggregate.wgsl`.

@@ -4,7 +4,7 @@
 //! I3D 2015 / TVCG 2016; Bavoil & Crassin, SIGGRAPH 2016) in f32 on glam,
 //! with no GPU dependency. Every function listed in [`registry`] has a WGSL
 //! twin of the same name and parameter order in `wgsl/`, and an f64
-//! `reference` copy of the same formula (the [`twin`] macro writes both from
+//! `reference` copy of the same formula (a crate-private `twin!` macro writes both from
 //! one body) that the test bench measures every target against.
 //!
 //! Conventions (UE4's): `roughness` is perceptual R, `a = R²` is GGX α and
@@ -35,7 +35,7 @@ pub mod sggx;
 pub mod strategies;
 pub mod toksvig;
 pub mod tonemap;
-pub mod twin;
+mod twin;
 pub mod view;
 
 pub use aggregate::{Aggregate, NdfMode, PixelCentre};

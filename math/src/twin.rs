@@ -1,6 +1,6 @@
 //! Writing a formula once for f32 and for its f64 reference.
 //!
-//! [`twin!`] expands a block of items twice: once in a module `single` where
+//! `twin!` expands a block of items twice: once in a module `single` where
 //! `F = f32`, `V2 = glam::Vec2`, `V3 = glam::Vec3`, re-exported at the parent,
 //! and once in a public module `reference` where `F = f64` and the vectors are
 //! `DVec2`/`DVec3`. The f64 copy is the yardstick of the mirror: the same
