@@ -141,9 +141,14 @@ impl Clusters {
         ((self.mask >> sample) & 1) as usize
     }
 
-    /// Packed metadata (see [`meta_pack`]): a `u16` value for N ≤ 8.
+    /// Packed metadata (see [`meta_pack`]), the 32-bit layout for N = 16.
     pub fn meta(&self) -> u32 {
         meta_pack(self.sample_count, self.mask, self.models[0], self.models[1])
+    }
+
+    /// The seed's `R16_UINT` metadata, for N ≤ 8; `None` for 16 samples.
+    pub fn meta16(&self) -> Option<u16> {
+        (self.sample_count <= 8).then(|| self.meta() as u16)
     }
 }
 

@@ -40,6 +40,13 @@ proptest! {
         }
         prop_assert_eq!(c.demoted, 0);
         prop_assert_eq!(c.counts[0] + c.counts[1], px.len() as u32);
+        // The packed metadata says the same.
+        let meta = c.meta();
+        for i in 0..px.len() {
+            prop_assert_eq!(meta_aggregate(meta, i as u32) as usize, c.aggregate_of(i));
+        }
+        prop_assert_eq!([meta_model(meta, c.sample_count, 0), meta_model(meta, c.sample_count, 1)], c.models);
+        prop_assert_eq!(c.meta16().is_some(), px.len() <= 8);
     }
 
     #[test]
