@@ -224,6 +224,8 @@ fn diff_prints_the_table_and_writes_markdown_and_csv() {
     assert!(stderr(&o).contains("seed 0x2a"));
     let md = std::fs::read_to_string(report.with_extension("md")).unwrap();
     assert_eq!(md.lines().count(), 4, "{md}");
+    let columns = |l: &str| l.matches('|').count();
+    assert!(md.lines().all(|l| columns(l) == columns(md.lines().next().unwrap())), "ragged Markdown table:\n{md}");
     let csv = std::fs::read_to_string(report.with_extension("csv")).unwrap();
     assert!(csv.lines().nth(1).unwrap().starts_with("d_ggx,cpu,"), "{csv}");
 }
