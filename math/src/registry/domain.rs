@@ -1,0 +1,191 @@
+//! Where random and hostile cases of each parameter come from.
+
+use super::Ty;
+use crate::sggx::reference as sggx64;
+use glam::DVec3;
+
+/// Where a parameter's random cases are drawn from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Domain {
+    /// Uniform in `[lo, hi]` (each component, for vectors).
+    Uniform(f64, f64),
+    /// Log-uniform in `[lo, hi]`, `0 < lo < hi`.
+    LogUniform(f64, f64),
+    /// Uniform on the unit sphere (a `vec3`).
+    UnitSphere,
+    /// Uniform on the cap of the unit sphere with `z ≥ min_z` (a `vec3`).
+    UnitCap(f64),
+    /// Uniform on the band of the unit sphere with `|z| ≤ max_z` (a `vec3`):
+    /// tangents of normals drawn from a `UnitCap`.
+    UnitBand(f64),
+    /// Integers uniform in `[lo, hi]` (a `u32`).
+    Integer(u32, u32),
+    /// A surface-like SGGX matrix from a normal uniform on the cap
+    /// `z ≥ SGGX_AXIS_MIN_Z` and α² log-uniform in `[lo, hi]`. (SGGX is
+    /// symmetric under n → −n; the cap keeps the principal axis where a
+    /// `UnitCap(0.9)` hint orients it unambiguously.)
+    SggxSurface(f64, f64),
+    /// Mean of two surface-like SGGX matrices with normals within 30° of each
+    /// other (an aggregate of two surfaces), the first on the same cap,
+    /// α² log-uniform in `[lo, hi]`.
+    SggxPair(f64, f64),
+    /// An SGGX matrix `R diag(α_t², α_b², 1) Rᵀ`, uniform rotation, with
+    /// α_t² log-uniform in `[lo, hi]` and `α_b² = 4 α_t²`: all three
+    /// eigenvalues separated while `4 hi < 1`.
+    SggxAniso(f64, f64),
+}
+
+/// The SGGX domains draw their principal axes from the cap `z ≥ 0.8` (37°
+/// about +Z): with hints from `UnitCap(0.9)` (26°) and a pair's axis within
+/// 15° of its first normal, axis and hint are < 78° apart, so orienting the
+/// eigenvector by the hint is well defined (at 90° it flips, by definition).
+pub const SGGX_AXIS_MIN_Z: f64 = 0.8;
+
+/// Rounds to the nearest f32, and flushes subnormals to zero (lavapipe
+/// flushes them anyway, and WGSL allows it), so GPU and CPU see one input.
+pub fn to_gpu_f32(x: f64) -> f64 {
+    let f = x as f32;
+    if f.is_subnormal() { 0.0 } else { f as f64 }
+}
+
+impl Domain {
+    /// Appends one random value of type `ty` to `out`, drawing uniforms in
+    /// `[0, 1)` from `u`. Every value is an f32 (or u32), finite and normal.
+    pub fn sample(&self, ty: Ty, u: &mut dyn FnMut() -> f64, out: &mut Vec<f64>) {
+        let start = out.len();
+        match *self {
+            Domain::Uniform(lo, hi) => (0..ty.width()).for_each(|_| out.push(lo + (hi - lo) * u())),
+            Domain::LogUniform(lo, hi) => {
+                (0..ty.width()).for_each(|_| out.push((lo.ln() + (hi.ln() - lo.ln()) * u()).exp()))
+            }
+            Domain::UnitSphere => out.extend(unit_sphere(u).to_array()),
+            Domain::UnitCap(min_z) => out.extend(unit_zone(min_z, 1.0, u).to_array()),
+            Domain::UnitBand(max_z) => out.extend(unit_zone(-max_z, max_z, u).to_array()),
+            Domain::Integer(lo, hi) => {
+                out.push((lo as f64 + ((hi as f64 - lo as f64 + 1.0) * u()).floor()).min(hi as f64))
+            }
+            Domain::SggxSurface(lo, hi) => {
+                let a2 = log_uniform(lo, hi, u);
+                push_sggx(out, sggx64::sggx_from_normal(unit_zone(SGGX_AXIS_MIN_Z, 1.0, u), a2));
+            }
+            Domain::SggxPair(lo, hi) => {
+                let n0 = unit_zone(SGGX_AXIS_MIN_Z, 1.0, u);
+                let n1 = (n0 + unit_sphere(u) * 0.5).normalize_or(n0);
+                let s = sggx64::sggx_add(Default::default(), sggx64::sggx_from_normal(n0, log_uniform(lo, hi, u)), 0.5);
+                push_sggx(out, sggx64::sggx_add(s, sggx64::sggx_from_normal(n1, log_uniform(lo, hi, u)), 0.5));
+            }
+            Domain::SggxAniso(lo, hi) => {
+                let a2_t = log_uniform(lo, hi, u);
+                let n = unit_zone(SGGX_AXIS_MIN_Z, 1.0, u);
+                let t = (unit_sphere(u) - n * n.dot(unit_sphere(u))).cross(n).normalize_or(n.any_orthonormal_vector());
+                let b = n.cross(t);
+                let m = |x: DVec3, y: DVec3| {
+                    t.dot(x) * t.dot(y) * a2_t + b.dot(x) * b.dot(y) * 4.0 * a2_t + n.dot(x) * n.dot(y)
+                };
+                let (ex, ey, ez) = (DVec3::X, DVec3::Y, DVec3::Z);
+                out.extend([m(ex, ex), m(ey, ey), m(ez, ez), m(ex, ey), m(ex, ez), m(ey, ez)]);
+            }
+        }
+        if !matches!(self, Domain::Integer(..)) {
+            out[start..].iter_mut().for_each(|x| *x = to_gpu_f32(*x));
+        }
+    }
+}
+
+const HOSTILE_UNIT: &[[f64; 3]] = &[
+    [1.0, 0.0, 0.0],
+    [-1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [0.0, -1.0, 0.0],
+    [0.0, 0.0, 1.0],
+    [0.0, 0.0, -1.0],
+    [0.0, 0.0, 0.0],
+    [1.0e-40, 0.0, 0.0],
+    [0.6, 0.0, 0.8],
+    [-0.6, 0.0, -0.8],
+    [0.57735026, 0.57735026, 0.57735026],
+    [0.0, 0.99999994, 0.0],
+    [1.0e-20, 1.0e-20, 0.99999994],
+];
+
+const HOSTILE_SGGX: &[[f64; 6]] = &[
+    [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [1.0, 1.0, 1.0, 0.0, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+    [1.0e-20, 1.0e-20, 1.0, 0.0, 0.0, 0.0],
+    [0.36, 0.0, 0.64, 0.0, 0.48, 0.0],
+    [0.5, 0.0, 0.5, 0.0, 0.0, 0.0],
+    [1.0, 1.0, 1.0, 1.0, 1.0, 1.0],
+    [1.0, 1.0, 1.0e-7, 1.0000001, 0.0, 0.0],
+    [3.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+    [1.0e-40, 1.0e-40, 1.0e-40, 0.0, 0.0, 0.0],
+];
+
+impl Domain {
+    /// Hard values of a parameter of type `ty` drawn from this domain: for
+    /// scalars its ends, zeros of both signs, the subnormal and normal edge,
+    /// 1 and its neighbours, and values just outside; for unit vectors the
+    /// axes, the zero vector, a subnormal vector and lengths just below 1; for
+    /// SGGX matrices singular, rank-one, isotropic, slightly indefinite and
+    /// subnormal ones; for integers the field edges. Each is one flat value.
+    pub fn hostile(&self, ty: Ty) -> Vec<Vec<f64>> {
+        match (*self, ty) {
+            (Domain::UnitSphere | Domain::UnitCap(_) | Domain::UnitBand(_), _) => {
+                HOSTILE_UNIT.iter().map(|v| v.to_vec()).collect()
+            }
+            (Domain::SggxSurface(..) | Domain::SggxPair(..) | Domain::SggxAniso(..), _) => {
+                HOSTILE_SGGX.iter().map(|v| v.to_vec()).collect()
+            }
+            (Domain::Integer(lo, hi), _) => {
+                [lo, hi, 0, 1, 7, 8, 9, 15, 16, 17, 31, 32, 255, u32::MAX].iter().map(|&v| vec![v as f64]).collect()
+            }
+            (Domain::Uniform(lo, hi) | Domain::LogUniform(lo, hi), ty) => {
+                let span = hi - lo;
+                let scalars = [
+                    lo,
+                    hi,
+                    0.0,
+                    -0.0,
+                    1.0e-40,
+                    -1.0e-40,
+                    f32::MIN_POSITIVE as f64,
+                    1.0,
+                    -1.0,
+                    0.99999994,
+                    1.00000012,
+                    lo - 0.5 * span,
+                    hi + 0.5 * span,
+                    2.0 * hi,
+                ];
+                let w = ty.width();
+                // Each scalar in every component, and mixed vectors.
+                let mut out: Vec<Vec<f64>> = scalars.iter().map(|&x| vec![x; w]).collect();
+                for (i, &x) in scalars.iter().enumerate() {
+                    out.push((0..w).map(|k| if k == 0 { x } else { scalars[(i + 3 * k) % scalars.len()] }).collect());
+                }
+                out
+            }
+        }
+    }
+}
+
+fn log_uniform(lo: f64, hi: f64, u: &mut dyn FnMut() -> f64) -> f64 {
+    (lo.ln() + (hi.ln() - lo.ln()) * u()).exp()
+}
+
+fn unit_sphere(u: &mut dyn FnMut() -> f64) -> DVec3 {
+    unit_zone(-1.0, 1.0, u)
+}
+
+/// Uniform on the zone `lo ≤ z ≤ hi` of the unit sphere (Archimedes: uniform z).
+fn unit_zone(lo: f64, hi: f64, u: &mut dyn FnMut() -> f64) -> DVec3 {
+    let z = lo + (hi - lo) * u();
+    let phi = 2.0 * core::f64::consts::PI * u();
+    let r = (1.0 - z * z).max(0.0).sqrt();
+    DVec3::new(r * phi.cos(), r * phi.sin(), z)
+}
+
+fn push_sggx(out: &mut Vec<f64>, s: sggx64::Sggx) {
+    out.extend(s.diag.to_array());
+    out.extend(s.off.to_array());
+}

@@ -1,0 +1,243 @@
+//! The one table of every mirrored function (libm's habit).
+//!
+//! Each [`Entry`] names a function that exists with the same name and
+//! parameter order in Rust (`agaa_math::<module>::<name>`) and in WGSL
+//! (`wgsl/<module>.wgsl`), gives its parameters with their types and
+//! domains, its output type, an f32 and an f64 evaluation over flat inputs,
+//! the allowed error against f64 with its reason, and its hard cases. The
+//! tests, the WGSL coverage check, the GPU harness, the benches and
+//! `agaa-bench eval --list` all read this table.
+//!
+//! Flat values: every input and output is a row of f64. `f32` and `u32` take
+//! one slot (a `u32` as its integer value), `vec2`/`vec3` two/three, a struct
+//! its fields in order.
+
+mod domain;
+mod flat;
+mod table;
+
+pub use domain::{Domain, SGGX_AXIS_MIN_Z, to_gpu_f32};
+
+/// A WGSL-compatible parameter or result type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ty {
+    /// `f32`
+    F32,
+    /// `u32`
+    U32,
+    /// `vec2<f32>`
+    Vec2,
+    /// `vec3<f32>`
+    Vec3,
+    /// A WGSL struct of the given name whose fields are all of these types.
+    Struct(&'static str, &'static [(&'static str, Ty)]),
+}
+
+impl Ty {
+    /// Number of flat scalar slots.
+    pub const fn width(&self) -> usize {
+        match self {
+            Ty::F32 | Ty::U32 => 1,
+            Ty::Vec2 => 2,
+            Ty::Vec3 => 3,
+            Ty::Struct(_, fields) => {
+                let mut n = 0;
+                let mut i = 0;
+                while i < fields.len() {
+                    n += fields[i].1.width();
+                    i += 1;
+                }
+                n
+            }
+        }
+    }
+
+    /// The WGSL spelling of the type.
+    pub fn wgsl(&self) -> &'static str {
+        match self {
+            Ty::F32 => "f32",
+            Ty::U32 => "u32",
+            Ty::Vec2 => "vec2<f32>",
+            Ty::Vec3 => "vec3<f32>",
+            Ty::Struct(name, _) => name,
+        }
+    }
+
+    /// Names of the flat slots of a value called `name`: `n.x`, `s.diag.y`, ...
+    pub fn slot_names(&self, name: &str) -> Vec<String> {
+        match self {
+            Ty::F32 | Ty::U32 => vec![name.to_string()],
+            Ty::Vec2 => ["x", "y"].iter().map(|c| format!("{name}.{c}")).collect(),
+            Ty::Vec3 => ["x", "y", "z"].iter().map(|c| format!("{name}.{c}")).collect(),
+            Ty::Struct(_, fields) => fields.iter().flat_map(|(f, t)| t.slot_names(&format!("{name}.{f}"))).collect(),
+        }
+    }
+
+    /// Whether each flat slot holds a `u32` (exact) rather than an `f32`.
+    pub fn slot_is_u32(&self) -> Vec<bool> {
+        match self {
+            Ty::U32 => vec![true],
+            Ty::Struct(_, fields) => fields.iter().flat_map(|(_, t)| t.slot_is_u32()).collect(),
+            t => vec![false; t.width()],
+        }
+    }
+}
+
+/// `struct Sggx { diag: vec3<f32>, off: vec3<f32> }`
+pub const SGGX: Ty = Ty::Struct("Sggx", &[("diag", Ty::Vec3), ("off", Ty::Vec3)]);
+/// `struct GgxLobe { normal: vec3<f32>, a2: f32 }`
+pub const GGX_LOBE: Ty = Ty::Struct("GgxLobe", &[("normal", Ty::Vec3), ("a2", Ty::F32)]);
+/// `struct GgxAniso { normal: vec3<f32>, tangent: vec3<f32>, a2_t: f32, a2_b: f32 }`
+pub const GGX_ANISO: Ty =
+    Ty::Struct("GgxAniso", &[("normal", Ty::Vec3), ("tangent", Ty::Vec3), ("a2_t", Ty::F32), ("a2_b", Ty::F32)]);
+
+/// A parameter of a mirrored function.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Param {
+    /// Name, the same in Rust and WGSL.
+    pub name: &'static str,
+    /// Type.
+    pub ty: Ty,
+    /// Where random cases come from.
+    pub domain: Domain,
+}
+
+/// The allowed error of a function against its f64 reference.
+///
+/// A result passes when its ULP distance (in f32 ULPs of the reference) is
+/// within the bound for its target, or its absolute error is within `abs`
+/// (for outputs that cross or touch zero, where ULPs of the reference shrink
+/// to nothing while the error of an operand does not).
+///
+/// How the bounds are derived: a correctly rounded operation adds at most
+/// u = 2⁻²⁴ relative error, and one f32 ULP is between u and 2u relative, so
+/// k roundings that do not cancel cost at most k ULP; errors of operands add
+/// with the operation's condition (×2 through a square, ×½ through √).
+/// GPU targets add what WGSL allows per operation: ÷ 2.5 ULP, `inverseSqrt`
+/// 2 ULP with `sqrt` inherited from it, `exp2`/`log2` 3 + 2|x| ULP, the
+/// trigonometric functions an absolute 2⁻¹¹ on lavapipe's polynomials (inside
+/// WGSL's "inherited" rules), and fused or unfused `a·b + c` alike.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bound {
+    /// ULPs allowed for the Rust f32 function (correctly rounded `+ − × ÷ √`).
+    pub cpu_ulp: f64,
+    /// ULPs allowed on a GPU target (WGSL's accuracy rules, lavapipe's lowerings).
+    pub gpu_ulp: f64,
+    /// Absolute error allowed instead; 0 when none.
+    pub abs: f64,
+    /// Why: the operations the bound is derived from.
+    pub reason: &'static str,
+}
+
+/// One mirrored function.
+#[derive(Debug, Clone, Copy)]
+pub struct Entry {
+    /// Name, the same in Rust and WGSL.
+    pub name: &'static str,
+    /// Module: `agaa_math::<module>` and `wgsl/<module>.wgsl`.
+    pub module: &'static str,
+    /// Parameters in order.
+    pub params: &'static [Param],
+    /// Result type.
+    pub output: Ty,
+    /// The Rust f32 function over flat inputs (inputs rounded to f32). A row
+    /// must hold [`Entry::input_width`] values (callers check; a short row
+    /// panics, extra values are ignored).
+    pub cpu: fn(&[f64]) -> Vec<f64>,
+    /// The f64 reference: the same formula and guards in f64.
+    pub reference: fn(&[f64]) -> Vec<f64>,
+    /// Allowed error against the reference.
+    pub bound: Bound,
+    /// Hard inputs, one flat row each (edges of the domain, degenerate cases).
+    pub hard_cases: &'static [&'static [f64]],
+}
+
+impl Entry {
+    /// Number of flat input slots.
+    pub fn input_width(&self) -> usize {
+        self.params.iter().map(|p| p.ty.width()).sum()
+    }
+
+    /// Number of flat output slots.
+    pub fn output_width(&self) -> usize {
+        self.output.width()
+    }
+
+    /// Names of the flat input slots, e.g. `["a2", "n.x", "n.y", "n.z"]`.
+    pub fn input_names(&self) -> Vec<String> {
+        self.params.iter().flat_map(|p| p.ty.slot_names(p.name)).collect()
+    }
+
+    /// Names of the flat output slots (`out`, `out.x`, `out.diag.x`, ...).
+    pub fn output_names(&self) -> Vec<String> {
+        self.output.slot_names("out")
+    }
+
+    /// Appends one random input row to `out`.
+    pub fn sample(&self, u: &mut dyn FnMut() -> f64, out: &mut Vec<f64>) {
+        for p in self.params {
+            p.domain.sample(p.ty, u, out);
+        }
+    }
+
+    /// Whether each flat input slot is a `u32`.
+    pub fn input_is_u32(&self) -> Vec<bool> {
+        self.params.iter().flat_map(|p| p.ty.slot_is_u32()).collect()
+    }
+}
+
+/// Every named constant that has a WGSL twin of the same name, with its f32
+/// value; a test reads the WGSL constants from naga's IR and compares bits.
+pub const CONSTANTS: &[(&str, f32)] = &[
+    ("PI", crate::twin::prelude32::PI),
+    ("MIN_LEN2", crate::guard::MIN_LEN2),
+    ("MIN_A2", crate::brdf::MIN_A2),
+    ("MIN_VIS_DENOM", crate::brdf::MIN_VIS_DENOM),
+    ("MIN_TOKSVIG_DENOM", crate::toksvig::MIN_TOKSVIG_DENOM),
+    ("TOKSVIG_LENGTH_SLACK", crate::toksvig::TOKSVIG_LENGTH_SLACK),
+    ("MIN_SGGX_DET", crate::sggx::MIN_SGGX_DET),
+    ("MIN_EIGEN_SCALE", crate::sggx::MIN_EIGEN_SCALE),
+    ("EIGEN_DEGENERATE", crate::sggx::EIGEN_DEGENERATE),
+    ("MIN_HPP_DOT", crate::kaplanyan::MIN_HPP_DOT),
+    ("KAPLANYAN_MAX_FOOTPRINT", crate::kaplanyan::KAPLANYAN_MAX_FOOTPRINT),
+    ("KAPLANYAN_BOOST", crate::kaplanyan::KAPLANYAN_BOOST),
+    ("CLUSTER_DEPTH_TOL", crate::cluster::CLUSTER_DEPTH_TOL),
+    ("CLUSTER_NORMAL_TOL", crate::cluster::CLUSTER_NORMAL_TOL),
+    ("CLUSTER_INCOMPATIBLE", crate::cluster::CLUSTER_INCOMPATIBLE),
+    ("MIN_CLUSTER_DEPTH", crate::cluster::MIN_CLUSTER_DEPTH),
+    ("HDR_MAX", crate::tonemap::HDR_MAX),
+];
+
+/// Every mirrored function, in module order.
+pub fn registry() -> &'static [Entry] {
+    table::REGISTRY
+}
+
+/// The entry called `name`, if any.
+pub fn find(name: &str) -> Option<&'static Entry> {
+    table::REGISTRY.iter().find(|e| e.name == name)
+}
+
+/// Distance of `got` from `reference` in f32 ULPs at the reference
+/// (fractional; 0 when equal, +∞ when either is NaN or infinite unless both
+/// are the same infinity). The ULP of a reference below the smallest normal
+/// is the normal spacing 2⁻¹⁴⁹·2²³ = 2⁻¹²⁶·2⁻²³, because subnormals are
+/// flushed on the GPU targets.
+pub fn ulp_distance(got: f64, reference: f64) -> f64 {
+    if got == reference {
+        return 0.0;
+    }
+    if !got.is_finite() || !reference.is_finite() {
+        return f64::INFINITY;
+    }
+    let r = reference.abs().max(f32::MIN_POSITIVE as f64);
+    let ulp = 2f64.powi(r.log2().floor() as i32 - 23);
+    (got - reference).abs() / ulp
+}
+
+/// Whether `got` is within `bound` of `reference` for a CPU (`gpu = false`)
+/// or GPU target. `u32` slots must match exactly.
+pub fn within(bound: &Bound, gpu: bool, got: f64, reference: f64) -> bool {
+    let ulps = if gpu { bound.gpu_ulp } else { bound.cpu_ulp };
+    ulp_distance(got, reference) <= ulps || (got - reference).abs() <= bound.abs
+}
