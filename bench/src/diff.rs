@@ -44,11 +44,12 @@ pub fn run_diff(opts: &DiffOptions, library: &Composed, log: &mut dyn Write) -> 
         let reference: Vec<Vec<f64>> = rows.iter().map(|r| (e.reference)(r)).collect();
         let cpu: Vec<Vec<f64>> = rows.iter().map(|r| (e.cpu)(r)).collect();
         for &t in opts.targets.iter().filter(|t| **t != Target::Ref) {
-            let got = match t {
-                Target::Cpu => cpu.clone(),
-                _ => evaluate(e, t, &rows, devices.get(&t), library).map_err(|err| err.to_string())?,
+            let s = if t == Target::Cpu {
+                compare(e, t, &rows, &cpu, &reference, None)
+            } else {
+                let got = evaluate(e, t, &rows, devices.get(&t), library).map_err(|err| err.to_string())?;
+                compare(e, t, &rows, &got, &reference, t.is_gpu().then_some(&cpu[..]))
             };
-            let s = compare(e, t, &rows, &got, &reference, t.is_gpu().then_some(&cpu[..]));
             for ex in &s.examples {
                 let _ = writeln!(log, "FAIL {ex}");
             }

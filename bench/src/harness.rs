@@ -90,14 +90,20 @@ impl Harness {
         &self.gpu
     }
 
-    fn prepare(&self, library: &Composed, wrapper: Wrapper) -> Result<Rc<Prepared>, HarnessError> {
-        let function = wrapper.signature.name.clone();
-        let function = function.as_str();
-        let composed = library.clone().with("<compute wrapper>", &wrapper.source);
-        let key = (hash_source(composed.source()), function.to_string());
+    /// The pipeline cached under `key`, or the one built from `library` and
+    /// the wrapper `make` returns (called only on a cache miss).
+    fn prepare(
+        &self,
+        key: (u64, String),
+        library: &Composed,
+        make: impl FnOnce() -> Result<Wrapper, HarnessError>,
+    ) -> Result<Rc<Prepared>, HarnessError> {
         if let Some(p) = self.pipelines.borrow().get(&key) {
             return Ok(p.clone());
         }
+        let wrapper = make()?;
+        let function = key.1.as_str();
+        let composed = library.clone().with("<compute wrapper>", &wrapper.source);
         // Validate the whole thing ourselves first, for a located message.
         validate(&composed).map_err(HarnessError::Shader)?;
         let device = &self.gpu.device;
@@ -127,10 +133,16 @@ impl Harness {
 
     /// Evaluates `function` of `library` on every row; returns one output row
     /// per input row, f32 and u32 slots as f64.
+    ///
+    /// The library is parsed and the pipeline built once per (library,
+    /// function); later calls reuse them.
     pub fn run(&self, library: &Composed, function: &str, rows: &[Vec<f64>]) -> Result<Vec<Vec<f64>>, HarnessError> {
-        let (module, _) = validate(library).map_err(HarnessError::Shader)?;
-        let wrapper = compute_wrapper(&module, function).map_err(HarnessError::Signature)?;
-        self.run_wrapper(library, wrapper, rows)
+        let key = (hash_source(library.source()), function.to_string());
+        let p = self.prepare(key, library, || {
+            let (module, _) = validate(library).map_err(HarnessError::Shader)?;
+            compute_wrapper(&module, function).map_err(HarnessError::Signature)
+        })?;
+        self.execute(&p, rows)
     }
 
     /// Like [`Harness::run`] with a caller-supplied wrapper (a probe of the
@@ -141,9 +153,13 @@ impl Harness {
         wrapper: Wrapper,
         rows: &[Vec<f64>],
     ) -> Result<Vec<Vec<f64>>, HarnessError> {
-        let function = wrapper.signature.name.clone();
-        let function = function.as_str();
-        let p = self.prepare(library, wrapper)?;
+        let key = (hash_source(&format!("{}{}", library.source(), wrapper.source)), wrapper.signature.name.clone());
+        let p = self.prepare(key, library, || Ok(wrapper))?;
+        self.execute(&p, rows)
+    }
+
+    fn execute(&self, p: &Prepared, rows: &[Vec<f64>]) -> Result<Vec<Vec<f64>>, HarnessError> {
+        let function = p.wrapper.signature.name.as_str();
         let (w_in, w_out) = (p.wrapper.input_width, p.wrapper.output_width);
         let mut input = Vec::with_capacity(rows.len() * w_in.max(1));
         for (i, row) in rows.iter().enumerate() {
@@ -169,10 +185,10 @@ impl Harness {
                 });
             }
         }
-        let first = self.dispatch(&p, &input, rows.len(), SENTINELS[0])?;
+        let first = self.dispatch(p, &input, rows.len(), SENTINELS[0])?;
         let suspicious: Vec<usize> = (0..first.len()).filter(|&k| first[k] == SENTINELS[0]).collect();
         if !suspicious.is_empty() {
-            let second = self.dispatch(&p, &input, rows.len(), SENTINELS[1])?;
+            let second = self.dispatch(p, &input, rows.len(), SENTINELS[1])?;
             if let Some(&k) = suspicious.iter().find(|&&k| second[k] == SENTINELS[1]) {
                 return Err(HarnessError::Unwritten {
                     function: function.to_string(),

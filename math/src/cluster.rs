@@ -227,19 +227,15 @@ pub fn assign_clusters(samples: &[GSample], params: ClusterParams) -> Result<Clu
     if models.len() == 1 {
         let model = models[0].0;
         pair = [model, model];
+        let keys: Vec<[u32; 5]> = samples.iter().map(tie_key).collect();
         let mut seeds: Option<(usize, usize, f32)> = None;
         for i in 0..n {
             for j in i + 1..n {
                 let d = distance(&samples[i], &samples[j]);
-                let (a, b) = if tie_key(&samples[i]) <= tie_key(&samples[j]) { (i, j) } else { (j, i) };
+                let (a, b) = if keys[i] <= keys[j] { (i, j) } else { (j, i) };
                 let better = match seeds {
                     None => true,
-                    Some((sa, sb, sd)) => {
-                        d > sd
-                            || (d == sd
-                                && (tie_key(&samples[a]), tie_key(&samples[b]))
-                                    < (tie_key(&samples[sa]), tie_key(&samples[sb])))
-                    }
+                    Some((sa, sb, sd)) => d > sd || (d == sd && (keys[a], keys[b]) < (keys[sa], keys[sb])),
                 };
                 if better {
                     seeds = Some((a, b, d));
