@@ -28,7 +28,7 @@ fn every_function_is_within_its_bound_on_every_gpu_target() {
         let reference: Vec<Vec<f64>> = rows.iter().map(|r| (e.reference)(r)).collect();
         let cpu: Vec<Vec<f64>> = rows.iter().map(|r| (e.cpu)(r)).collect();
         for h in &harnesses {
-            let got = h.run(&library, e.name, &rows).unwrap_or_else(|err| panic!("{}: {err}", e.name));
+            let got = h.run(&library, &e.wgsl_name(), &rows).unwrap_or_else(|err| panic!("{}: {err}", e.name));
             let s = compare(e, h.gpu().target, &rows, &got, &reference, Some(&cpu));
             eprintln!(
                 "{:24} {:6} max {:10.2} ULP  p99 {:8.2}  bound {}",
@@ -45,7 +45,7 @@ fn every_function_is_within_its_bound_on_every_gpu_target() {
 }
 
 fn check_batch(e: &'static Entry, h: &agaa_bench::Harness, rows: &[Vec<f64>]) -> Result<(), TestCaseError> {
-    let got = h.run(&agaa_wgsl::library(), e.name, rows).map_err(|err| TestCaseError::fail(err.to_string()))?;
+    let got = h.run(&agaa_wgsl::library(), &e.wgsl_name(), rows).map_err(|err| TestCaseError::fail(err.to_string()))?;
     let reference: Vec<Vec<f64>> = rows.iter().map(|r| (e.reference)(r)).collect();
     let cpu: Vec<Vec<f64>> = rows.iter().map(|r| (e.cpu)(r)).collect();
     let s = compare(e, h.gpu().target, rows, &got, &reference, Some(&cpu));

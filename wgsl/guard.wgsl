@@ -4,25 +4,25 @@
 // WGSL defines).
 
 // π rounded to f32 (0x40490fdb). Mirror: math/src/twin.rs PI
-const PI: f32 = 0x1.921fb6p1f;
+const AGAA_PI: f32 = 0x1.921fb6p1;
 
 // Floor of a squared length before a normalization: 2⁻¹²⁶, the smallest
 // normal f32; lavapipe flushes anything smaller to 0.
 // Mirror: math/src/guard.rs MIN_LEN2
-const MIN_LEN2: f32 = 0x1p-126f;
+const AGAA_MIN_LEN2: f32 = 0x1p-126;
 
 // x⁵ by three multiplies, as UE4's Pow5.
 // Mirror: math/src/guard.rs pow5
-fn pow5(x: f32) -> f32 {
+fn agaa_pow5(x: f32) -> f32 {
     let x2 = x * x;
     return x2 * x2 * x;
 }
 
 // v / |v|, or fallback when |v|² < MIN_LEN2.
 // Mirror: math/src/guard.rs normalize_or
-fn normalize_or(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
+fn agaa_normalize_or(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
     let l2 = dot(v, v);
-    if l2 >= MIN_LEN2 {
+    if l2 >= AGAA_MIN_LEN2 {
         return v / sqrt(l2);
     }
     return fallback;
@@ -32,7 +32,7 @@ fn normalize_or(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
 // s = sign(n.z), a = −1/(s + n.z), t = (1 + s n.x² a, s n.x n.y a, −s n.x);
 // sign(0) = +1 as in Rust.
 // Mirror: math/src/guard.rs orthonormal_tangent
-fn orthonormal_tangent(n: vec3<f32>) -> vec3<f32> {
+fn agaa_orthonormal_tangent(n: vec3<f32>) -> vec3<f32> {
     let s = select(-1.0, 1.0, n.z >= 0.0);
     let a = -1.0 / (s + n.z);
     return vec3<f32>(1.0 + s * n.x * n.x * a, s * n.x * n.y * a, -s * n.x);

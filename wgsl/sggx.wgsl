@@ -3,19 +3,19 @@
 
 // Symmetric matrix S: diag = (Sxx, Syy, Szz), off = (Sxy, Sxz, Syz).
 // Mirror: math/src/sggx.rs Sggx
-struct Sggx {
+struct AgaaSggx {
     diag: vec3<f32>,
     off: vec3<f32>,
 }
 
 // Unit mean normal and α². Mirror: math/src/sggx.rs GgxLobe
-struct GgxLobe {
+struct AgaaGgxLobe {
     normal: vec3<f32>,
-    a2: f32,
+    a2_iso: f32,
 }
 
 // Anisotropic lobe with its frame. Mirror: math/src/sggx.rs GgxAniso
-struct GgxAniso {
+struct AgaaGgxAniso {
     normal: vec3<f32>,
     tangent: vec3<f32>,
     a2_t: f32,
@@ -23,42 +23,42 @@ struct GgxAniso {
 }
 
 // Floor of det S and of ωᵀ adj(S) ω: 2⁻¹²⁶. Mirror: math/src/sggx.rs MIN_SGGX_DET
-const MIN_SGGX_DET: f32 = 0x1p-126f;
+const AGAA_MIN_SGGX_DET: f32 = 0x1p-126;
 
 // Floor of the eigen-solver's scale p: 2⁻⁶³. Mirror: math/src/sggx.rs MIN_EIGEN_SCALE
-const MIN_EIGEN_SCALE: f32 = 0x1p-63f;
+const AGAA_MIN_EIGEN_SCALE: f32 = 0x1p-63;
 
 // Relative size below which an eigen-direction is undetermined: 2⁻¹⁰.
 // Mirror: math/src/sggx.rs EIGEN_DEGENERATE
-const EIGEN_DEGENERATE: f32 = 0x1p-10f;
+const AGAA_EIGEN_DEGENERATE: f32 = 0x1p-10;
 
 // S = α² I + (1 − α²) n nᵀ (surface-like lobe).
 // Mirror: math/src/sggx.rs sggx_from_normal
-fn sggx_from_normal(n: vec3<f32>, a2: f32) -> Sggx {
-    let a = clamp_a2(a2);
+fn agaa_sggx_from_normal(n: vec3<f32>, a2: f32) -> AgaaSggx {
+    let a = agaa_clamp_a2(a2);
     let k = 1.0 - a;
-    return Sggx(vec3<f32>(a) + n * n * k, vec3<f32>(n.x * n.y, n.x * n.z, n.y * n.z) * k);
+    return AgaaSggx(vec3<f32>(a) + n * n * k, vec3<f32>(n.x * n.y, n.x * n.z, n.y * n.z) * k);
 }
 
 // acc + w S. Mirror: math/src/sggx.rs sggx_add
-fn sggx_add(acc: Sggx, s: Sggx, weight: f32) -> Sggx {
-    return Sggx(acc.diag + s.diag * weight, acc.off + s.off * weight);
+fn agaa_sggx_add(acc: AgaaSggx, s: AgaaSggx, weight: f32) -> AgaaSggx {
+    return AgaaSggx(acc.diag + s.diag * weight, acc.off + s.off * weight);
 }
 
 // ωᵀ S ω. Mirror: math/src/sggx.rs sggx_quad
-fn sggx_quad(s: Sggx, w: vec3<f32>) -> f32 {
+fn agaa_sggx_quad(s: AgaaSggx, w: vec3<f32>) -> f32 {
     let d = s.diag * w * w;
     return d.x + d.y + d.z + 2.0 * (s.off.x * w.x * w.y + s.off.y * w.x * w.z + s.off.z * w.y * w.z);
 }
 
 // σ(ω) = √(ωᵀ S ω). Mirror: math/src/sggx.rs sggx_sigma
-fn sggx_sigma(s: Sggx, w: vec3<f32>) -> f32 {
-    return sqrt(max(sggx_quad(s, w), 0.0));
+fn agaa_sggx_sigma(s: AgaaSggx, w: vec3<f32>) -> f32 {
+    return sqrt(max(agaa_sggx_quad(s, w), 0.0));
 }
 
 // D(m) = (|S| / q)² / (π √|S|), q = mᵀ adj(S) m (no inverse).
 // Mirror: math/src/sggx.rs sggx_d
-fn sggx_d(s: Sggx, m: vec3<f32>) -> f32 {
+fn agaa_sggx_d(s: AgaaSggx, m: vec3<f32>) -> f32 {
     let xx = s.diag.x;
     let yy = s.diag.y;
     let zz = s.diag.z;
@@ -71,22 +71,22 @@ fn sggx_d(s: Sggx, m: vec3<f32>) -> f32 {
     let a_xy = xz * yz - xy * zz;
     let a_xz = xy * yz - xz * yy;
     let a_yz = xy * xz - xx * yz;
-    let det = max(xx * a_xx + xy * a_xy + xz * a_xz, MIN_SGGX_DET);
+    let det = max(xx * a_xx + xy * a_xy + xz * a_xz, AGAA_MIN_SGGX_DET);
     let q = a_xx * m.x * m.x + a_yy * m.y * m.y + a_zz * m.z * m.z
         + 2.0 * (a_xy * m.x * m.y + a_xz * m.x * m.z + a_yz * m.y * m.z);
     let trace = s.diag.x + s.diag.y + s.diag.z;
-    let r = min(det / max(q, MIN_SGGX_DET), trace);
-    return r * r / (PI * sqrt(det));
+    let r = min(det / max(q, AGAA_MIN_SGGX_DET), trace);
+    return r * r / (AGAA_PI * sqrt(det));
 }
 
 // @private
 // Largest eigenvalue by Smith's trigonometric method.
 // Mirror: math/src/sggx.rs sggx_max_eigenvalue
-fn sggx_max_eigenvalue(s: Sggx) -> f32 {
+fn agaa_sggx_max_eigenvalue(s: AgaaSggx) -> f32 {
     let q = (s.diag.x + s.diag.y + s.diag.z) / 3.0;
     let d = s.diag - vec3<f32>(q);
     let p2 = dot(d, d) + 2.0 * dot(s.off, s.off);
-    let p = max(sqrt(p2 / 6.0), MIN_EIGEN_SCALE);
+    let p = max(sqrt(p2 / 6.0), AGAA_MIN_EIGEN_SCALE);
     let bd = d / p;
     let bo = s.off / p;
     let det_b = bd.x * (bd.y * bd.z - bo.z * bo.z)
@@ -99,7 +99,7 @@ fn sggx_max_eigenvalue(s: Sggx) -> f32 {
 // @private
 // The longest of three vectors (xyz) and its squared length (w), the first on ties.
 // Mirror: math/src/sggx.rs longest3
-fn longest3(a: vec3<f32>, b: vec3<f32>, c: vec3<f32>) -> vec4<f32> {
+fn agaa_longest3(a: vec3<f32>, b: vec3<f32>, c: vec3<f32>) -> vec4<f32> {
     let la = dot(a, a);
     let lb = dot(b, b);
     let lc = dot(c, c);
@@ -116,27 +116,27 @@ fn longest3(a: vec3<f32>, b: vec3<f32>, c: vec3<f32>) -> vec4<f32> {
 // @private
 // Unit eigenvector for the estimate lambda of the largest eigenvalue.
 // Mirror: math/src/sggx.rs sggx_axis
-fn sggx_axis(s: Sggx, lambda: f32, hint: vec3<f32>) -> vec3<f32> {
+fn agaa_sggx_axis(s: AgaaSggx, lambda: f32, hint: vec3<f32>) -> vec3<f32> {
     let r0 = vec3<f32>(s.diag.x - lambda, s.off.x, s.off.y);
     let r1 = vec3<f32>(s.off.x, s.diag.y - lambda, s.off.z);
     let r2 = vec3<f32>(s.off.y, s.off.z, s.diag.z - lambda);
-    let best4 = longest3(cross(r0, r1), cross(r0, r2), cross(r1, r2));
-    let row4 = longest3(r0, r1, r2);
+    let best4 = agaa_longest3(cross(r0, r1), cross(r0, r2), cross(r1, r2));
+    let row4 = agaa_longest3(r0, r1, r2);
     let best = best4.xyz;
     let best_l = best4.w;
     let row = row4.xyz;
     let row_l = row4.w;
-    let hint_n = normalize_or(hint, vec3<f32>(0.0, 0.0, 1.0));
-    let tol = EIGEN_DEGENERATE * row_l;
-    let iso = EIGEN_DEGENERATE * (s.diag.x + s.diag.y + s.diag.z);
+    let hint_n = agaa_normalize_or(hint, vec3<f32>(0.0, 0.0, 1.0));
+    let tol = AGAA_EIGEN_DEGENERATE * row_l;
+    let iso = AGAA_EIGEN_DEGENERATE * (s.diag.x + s.diag.y + s.diag.z);
     var v: vec3<f32>;
-    if row_l <= iso * iso || row_l < MIN_LEN2 {
+    if row_l <= iso * iso || row_l < AGAA_MIN_LEN2 {
         v = hint_n;
-    } else if best_l > tol * tol && best_l >= MIN_LEN2 {
+    } else if best_l > tol * tol && best_l >= AGAA_MIN_LEN2 {
         v = best / sqrt(best_l);
     } else {
         let r = row / sqrt(row_l);
-        v = normalize_or(hint_n - r * dot(r, hint_n), orthonormal_tangent(r));
+        v = agaa_normalize_or(hint_n - r * dot(r, hint_n), agaa_orthonormal_tangent(r));
     }
     return select(v, -v, dot(v, hint) < 0.0);
 }
@@ -144,17 +144,17 @@ fn sggx_axis(s: Sggx, lambda: f32, hint: vec3<f32>) -> vec3<f32> {
 // Unit eigenvector of the largest eigenvalue, in the hemisphere of hint, with
 // one Rayleigh-quotient step so that acos/cos accuracy enters second order.
 // Mirror: math/src/sggx.rs sggx_principal
-fn sggx_principal(s: Sggx, hint: vec3<f32>) -> vec3<f32> {
-    let v0 = sggx_axis(s, sggx_max_eigenvalue(s), hint);
-    return sggx_axis(s, sggx_quad(s, v0), hint);
+fn agaa_sggx_principal(s: AgaaSggx, hint: vec3<f32>) -> vec3<f32> {
+    let v0 = agaa_sggx_axis(s, agaa_sggx_max_eigenvalue(s), hint);
+    return agaa_sggx_axis(s, agaa_sggx_quad(s, v0), hint);
 }
 
 // @private
 // (λ₁, λ₂, angle of λ₁'s axis from t toward b) of S's 2×2 block in (t, b).
 // Mirror: math/src/sggx.rs sggx_tangent_block
-fn sggx_tangent_block(s: Sggx, t: vec3<f32>, b: vec3<f32>) -> vec3<f32> {
-    let a = sggx_quad(s, t);
-    let c = sggx_quad(s, b);
+fn agaa_sggx_tangent_block(s: AgaaSggx, t: vec3<f32>, b: vec3<f32>) -> vec3<f32> {
+    let a = agaa_sggx_quad(s, t);
+    let c = agaa_sggx_quad(s, b);
     let st = vec3<f32>(
         s.diag.x * t.x + s.off.x * t.y + s.off.y * t.z,
         s.off.x * t.x + s.diag.y * t.y + s.off.z * t.z,
@@ -165,7 +165,7 @@ fn sggx_tangent_block(s: Sggx, t: vec3<f32>, b: vec3<f32>) -> vec3<f32> {
     let h = 0.5 * (a - c);
     let r = sqrt(h * h + off * off);
     var angle = 0.0;
-    if r > EIGEN_DEGENERATE * m {
+    if r > AGAA_EIGEN_DEGENERATE * m {
         angle = 0.5 * atan2(-off, -h);
     }
     return vec3<f32>(max(m - r, 0.0), m + r, angle);
@@ -173,44 +173,44 @@ fn sggx_tangent_block(s: Sggx, t: vec3<f32>, b: vec3<f32>) -> vec3<f32> {
 
 // (λ₁, λ₂, λ₃) ascending: λ₃ = nᵀSn (Rayleigh), λ₁ ≤ λ₂ from the tangent block.
 // Mirror: math/src/sggx.rs sggx_eigenvalues
-fn sggx_eigenvalues(s: Sggx) -> vec3<f32> {
-    let n = sggx_principal(s, vec3<f32>(0.0, 0.0, 1.0));
-    let t = orthonormal_tangent(n);
+fn agaa_sggx_eigenvalues(s: AgaaSggx) -> vec3<f32> {
+    let n = agaa_sggx_principal(s, vec3<f32>(0.0, 0.0, 1.0));
+    let t = agaa_orthonormal_tangent(n);
     let b = cross(n, t);
-    let block = sggx_tangent_block(s, t, b);
-    let l3 = sggx_quad(s, n);
+    let block = agaa_sggx_tangent_block(s, t, b);
+    let l3 = agaa_sggx_quad(s, n);
     return vec3<f32>(block.x, min(block.y, l3), max(block.y, l3));
 }
 
-// Isotropic lobe: principal eigenvector and α² = √(λ₁λ₂)/λ₃.
+// Isotropic lobe: principal eigenvector and α² = (λ₁ + λ₂)/(2λ₃).
 // Mirror: math/src/sggx.rs sggx_to_ggx
-fn sggx_to_ggx(s: Sggx, hint: vec3<f32>) -> GgxLobe {
-    let n = sggx_principal(s, hint);
-    let t = orthonormal_tangent(n);
-    let block = sggx_tangent_block(s, t, cross(n, t));
-    let top = max(sggx_quad(s, n), MIN_SGGX_DET);
-    return GgxLobe(n, clamp_a2(sqrt(block.x * block.y) / top));
+fn agaa_sggx_to_ggx(s: AgaaSggx, hint: vec3<f32>) -> AgaaGgxLobe {
+    let n = agaa_sggx_principal(s, hint);
+    let t = agaa_orthonormal_tangent(n);
+    let block = agaa_sggx_tangent_block(s, t, cross(n, t));
+    let top = max(agaa_sggx_quad(s, n), AGAA_MIN_SGGX_DET);
+    return AgaaGgxLobe(n, agaa_clamp_a2(0.5 * (block.x + block.y) / top));
 }
 
 // Anisotropic lobe: α_t² = λ₁/λ₃ along the tangent, α_b² = λ₂/λ₃.
 // Mirror: math/src/sggx.rs sggx_to_ggx_aniso
-fn sggx_to_ggx_aniso(s: Sggx, hint: vec3<f32>) -> GgxAniso {
-    let n = sggx_principal(s, hint);
-    let t0 = orthonormal_tangent(n);
+fn agaa_sggx_to_ggx_aniso(s: AgaaSggx, hint: vec3<f32>) -> AgaaGgxAniso {
+    let n = agaa_sggx_principal(s, hint);
+    let t0 = agaa_orthonormal_tangent(n);
     let b0 = cross(n, t0);
-    let block = sggx_tangent_block(s, t0, b0);
-    let top = max(sggx_quad(s, n), MIN_SGGX_DET);
-    return GgxAniso(n, t0 * cos(block.z) + b0 * sin(block.z), clamp_a2(block.x / top), clamp_a2(block.y / top));
+    let block = agaa_sggx_tangent_block(s, t0, b0);
+    let top = max(agaa_sggx_quad(s, n), AGAA_MIN_SGGX_DET);
+    return AgaaGgxAniso(n, t0 * cos(block.z) + b0 * sin(block.z), agaa_clamp_a2(block.x / top), agaa_clamp_a2(block.y / top));
 }
 
 // D_SGGX(h) · 1/((n·v + σ(v))(n·l + σ(l))) · F_Schlick(v·h).
 // Mirror: math/src/sggx.rs sggx_specular
-fn sggx_specular(s: Sggx, n: vec3<f32>, v: vec3<f32>, l: vec3<f32>, specular_color: vec3<f32>) -> vec3<f32> {
-    let h = half_vector(v, l);
+fn agaa_sggx_specular(s: AgaaSggx, n: vec3<f32>, v: vec3<f32>, l: vec3<f32>, specular_color: vec3<f32>) -> vec3<f32> {
+    let h = agaa_half_vector(v, l);
     let n_dot_v = saturate(dot(n, v));
     let n_dot_l = saturate(dot(n, l));
     let v_dot_h = saturate(dot(v, h));
-    let vis_denom = (n_dot_v + sggx_sigma(s, v)) * (n_dot_l + sggx_sigma(s, l));
-    let vis = 1.0 / max(vis_denom, MIN_A2);
-    return f_schlick(specular_color, v_dot_h) * (sggx_d(s, h) * vis);
+    let vis_denom = (n_dot_v + agaa_sggx_sigma(s, v)) * (n_dot_l + agaa_sggx_sigma(s, l));
+    let vis = 1.0 / max(vis_denom, AGAA_MIN_A2);
+    return agaa_f_schlick(specular_color, v_dot_h) * (agaa_sggx_d(s, h) * vis);
 }

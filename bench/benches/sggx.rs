@@ -49,8 +49,8 @@ fn lighting(c: &mut Criterion) {
                 .map(|(n, _, s)| {
                     let lobe = sggx_to_ggx(*s, *n);
                     let h = half_vector(v, l);
-                    let spec =
-                        d_ggx(lobe.a2, lobe.normal.dot(h)) * vis_smith(lobe.a2, lobe.normal.dot(v), lobe.normal.dot(l));
+                    let spec = d_ggx(lobe.a2_iso, lobe.normal.dot(h))
+                        * vis_smith(lobe.a2_iso, lobe.normal.dot(v), lobe.normal.dot(l));
                     f_schlick(f0, v.dot(h)) * spec
                 })
                 .sum::<Vec3>()
@@ -64,10 +64,10 @@ fn ndf_builders(c: &mut Criterion) {
     let mut g = c.benchmark_group("aggregate_ndf");
     g.throughput(Throughput::Elements(N as u64));
     g.bench_function("toksvig", |b| {
-        b.iter(|| black_box(&aggs).iter().map(|(n, a2, _)| aggregate_lobe_toksvig(*n, *a2).a2).sum::<f32>())
+        b.iter(|| black_box(&aggs).iter().map(|(n, a2, _)| aggregate_lobe_toksvig(*n, *a2).a2_iso).sum::<f32>())
     });
     g.bench_function("sggx", |b| {
-        b.iter(|| black_box(&aggs).iter().map(|(n, _, s)| aggregate_lobe_sggx(*s, *n).a2).sum::<f32>())
+        b.iter(|| black_box(&aggs).iter().map(|(n, a2, s)| aggregate_lobe_sggx(*s, *n, *a2).a2_iso).sum::<f32>())
     });
     g.finish();
 }

@@ -18,7 +18,7 @@ pub fn evaluate(
         Target::Ref => Ok(rows.iter().map(|r| (entry.reference)(r)).collect()),
         _ => {
             let h = harness.ok_or_else(|| HarnessError::Gpu(format!("no device opened for {target}")))?;
-            h.run(library, entry.name, rows)
+            h.run(library, &entry.wgsl_name(), rows)
         }
     }
 }

@@ -9,64 +9,93 @@
 //! WGSL twin: `wgsl/aggregate.wgsl` (the lobe builders, mirrored function
 //! for function); the per-pixel loop over samples is the aggregation pass's.
 
+use crate::brdf::{diffuse_color, specular_color};
 use crate::cluster::Clusters;
 use crate::gbuffer::GSample;
-use crate::sggx::{self, Sggx};
+use crate::sggx::{self, GgxLobe, Sggx};
 use glam::{Vec2, Vec3};
 
 crate::twin::twin! {
+    /// Plain lobe of an aggregate (NDF mode `none`): the mean normal
+    /// normalized and the mean α², with no widening for the spread.
+    ///
+    /// A zero mean normal (opposite samples) gives +Z. The baseline the NDF
+    /// filters are measured against. WGSL twin: `wgsl/aggregate.wgsl`.
+    #[inline]
+    pub fn aggregate_lobe_mean(mean_normal: V3, mean_a2: F) -> GgxLobe {
+        GgxLobe { normal: normalize_or(mean_normal, V3::new(0.0, 0.0, 1.0)), a2_iso: clamp_a2(mean_a2) }
+    }
+
     /// Toksvig lobe of an aggregate: the mean normal normalized, and the mean
     /// α² widened by the mean normal's length.
     ///
     /// `n = N̄/|N̄|`, `α² = toksvig_a2(mean α², |N̄|)`. Source: Toksvig 2005
-    /// applied to an aggregate (Crassin et al. 2016, §5.2). A zero mean normal
-    /// (opposite samples) gives +Z and α² = 1. WGSL twin: `wgsl/aggregate.wgsl`.
+    /// applied to an aggregate (Crassin et al. 2016, §5.2), in this crate's
+    /// slope-variance convention ([`crate::toksvig`]). A zero mean normal
+    /// (opposite samples) gives +Z and α² = 1. WGSL twin:
+    /// `wgsl/aggregate.wgsl`.
     #[inline]
     pub fn aggregate_lobe_toksvig(mean_normal: V3, mean_a2: F) -> GgxLobe {
         GgxLobe {
             normal: normalize_or(mean_normal, V3::new(0.0, 0.0, 1.0)),
-            a2: toksvig_a2(mean_a2, mean_normal.length()),
+            a2_iso: toksvig_a2(mean_a2, mean_normal.length()),
         }
     }
 
-    /// SGGX lobe of an aggregate: its mean matrix projected back to GGX,
-    /// oriented like the mean normal ([`crate::sggx::sggx_to_ggx`]).
+    /// SGGX lobe of an aggregate: the mean of the samples' surface-like
+    /// matrices, projected back to GGX, with the spread counted in the same
+    /// convention as Toksvig's.
     ///
-    /// Source: Heitz et al. 2015; Crassin et al. 2016, §5.2. WGSL twin:
-    /// `wgsl/aggregate.wgsl`.
+    /// `α² = 2 α̃² − ᾱ²`, `α̃² = (λ₁ + λ₂)/(2λ₃)` ([`crate::sggx::sggx_to_ggx`]),
+    /// `ᾱ²` the samples' mean α², floored at ᾱ².
+    ///
+    /// Why the doubling: a surface-like S holds its lobe's α² as tangential
+    /// eigenvalue, but the normals' spread enters the mean S as their
+    /// per-axis slope variance σ² (the tangential eigenvalue of the mean is
+    /// ≈ ᾱ² + σ² over λ₃). In the Beckmann-proxy slope convention of
+    /// Kaplanyan and Toksvig ([`crate::toksvig`]) a lobe of α² has per-axis
+    /// variance α²/2, so the mixture's equivalent α² is ᾱ² + 2σ² = 2α̃² − ᾱ².
+    /// For a single lobe, or identical normals, it returns ᾱ² (α̃² = ᾱ²);
+    /// `λ_t/λ₃ ≥ ᾱ²` holds exactly (S − ᾱ² I is PSD and λ₃ ≤ 1), the floor
+    /// only absorbs rounding. On four normals tilted 16.7° at α² = 0.01 it
+    /// gives 0.101, Toksvig 0.099, the mixture's slope variance 0.100 (Heitz's
+    /// ratio alone, 0.0554, counts the spread once; `math/tests/aggregate.rs`).
+    /// Normal oriented like the mean normal. Source: Heitz et al. 2015, §5;
+    /// Crassin et al. 2016, §5.2. WGSL twin: `wgsl/aggregate.wgsl`.
     #[inline]
-    pub fn aggregate_lobe_sggx(s: Sggx, mean_normal: V3) -> GgxLobe {
-        sggx_to_ggx(s, mean_normal)
+    pub fn aggregate_lobe_sggx(s: Sggx, mean_normal: V3, mean_a2: F) -> GgxLobe {
+        let lobe = sggx_to_ggx(s, mean_normal);
+        let mean = clamp_a2(mean_a2);
+        GgxLobe { normal: lobe.normal, a2_iso: clamp_a2((2.0 * lobe.a2_iso - mean).max(mean)) }
     }
 }
 
 /// How an aggregate's NDF is built.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum NdfMode {
+    /// No filtering: mean normal and mean α² ([`aggregate_lobe_mean`]); the
+    /// baseline that shows what the filters buy.
+    None,
     /// Isotropic: mean α², widened by the length of the mean normal
-    /// ([`crate::toksvig::toksvig_a2`]). Cheap.
+    /// ([`aggregate_lobe_toksvig`]). Cheap.
     Toksvig,
-    /// Anisotropic-capable: mean of the samples' surface-like SGGX matrices,
-    /// projected back to an isotropic GGX lobe ([`sggx::sggx_to_ggx`]).
+    /// Mean of the samples' surface-like SGGX matrices, projected back to an
+    /// isotropic GGX lobe ([`aggregate_lobe_sggx`]).
     Sggx,
 }
 
-/// Pre-filtered attributes of one aggregate.
+/// Pre-filtered attributes of one aggregate, in the format used for shading.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Aggregate {
-    /// Unit mean normal of the lobe.
-    pub normal: Vec3,
-    /// GGX α² of the lobe.
-    pub a2: f32,
-    /// Mean of the samples' SGGX matrices (also filled in Toksvig mode, for
-    /// callers that evaluate [`sggx::sggx_specular`] directly).
+    /// The lobe: unit normal and α² of the aggregate's NDF.
+    pub lobe: GgxLobe,
+    /// Mean of the samples' SGGX matrices (filled in every mode, for callers
+    /// that evaluate [`sggx::sggx_specular`] directly).
     pub sggx: Sggx,
-    /// Mean base color.
-    pub base_color: Vec3,
-    /// Mean metallic.
-    pub metallic: f32,
-    /// Mean UE4 specular.
-    pub specular: f32,
+    /// Mean diffuse color `base · (1 − metallic)` of the samples.
+    pub diffuse_color: Vec3,
+    /// Mean specular color F0 of the samples.
+    pub specular_color: Vec3,
     /// Mean view depth.
     pub view_depth: f32,
     /// View-space position rebuilt at the pixel centre from `view_depth`.
@@ -89,10 +118,17 @@ pub struct PixelCentre {
 /// Aggregates the samples of `pixel` whose bit in `clusters.mask` equals
 /// `which`; `None` when that aggregate is empty (or `which > 1`).
 ///
-/// Each attribute is the plain mean over the members (every sample covers
-/// the same pixel area). The NDF follows `mode`; the lobe's α² is in
-/// `[MIN_A2, 1]` and its normal is unit, oriented like the mean normal (+Z
-/// if the members' normals cancel exactly).
+/// The seed: "for each GBuffer sample, we reconstruct the shading parameters
+/// (in the format used for aggregate shading) ... and we average these":
+/// each sample's diffuse color and F0 are computed from its base color,
+/// metallic and specular ([`crate::brdf::diffuse_color`],
+/// [`crate::brdf::specular_color`]) and those are averaged, so a half-metal,
+/// half-dielectric aggregate is shaded with the mean of what its samples
+/// reflect, not with the reflectance of a half-metallic material. Every
+/// sample covers the same pixel area, so every mean is plain. The NDF
+/// follows `mode`; the lobe's α² is in `[MIN_A2, 1]` and its normal is unit,
+/// oriented like the mean normal (+Z if the members' normals cancel
+/// exactly).
 pub fn aggregate(
     pixel: &[GSample],
     clusters: &Clusters,
@@ -109,24 +145,24 @@ pub fn aggregate(
         return None;
     }
     let w = 1.0 / members.len() as f32;
-    let mean3 = |f: fn(&GSample) -> Vec3| members.iter().map(|s| f(s)).sum::<Vec3>() * w;
+    let mean3 = |f: &dyn Fn(&GSample) -> Vec3| members.iter().map(|s| f(s)).sum::<Vec3>() * w;
     let mean1 = |f: fn(&GSample) -> f32| members.iter().map(|s| f(s)).sum::<f32>() * w;
-    let mean_normal = mean3(|s| s.normal);
-    let mean_a2 = mean1(|s| s.a2);
-    let s =
-        members.iter().fold(Sggx::default(), |acc, m| sggx::sggx_add(acc, sggx::sggx_from_normal(m.normal, m.a2), w));
+    let mean_normal = mean3(&|s| s.normal);
+    let mean_a2 = mean1(|s| s.a2_widened);
+    let s = members
+        .iter()
+        .fold(Sggx::default(), |acc, m| sggx::sggx_add(acc, sggx::sggx_from_normal(m.normal, m.a2_widened), w));
     let lobe = match mode {
+        NdfMode::None => aggregate_lobe_mean(mean_normal, mean_a2),
         NdfMode::Toksvig => aggregate_lobe_toksvig(mean_normal, mean_a2),
-        NdfMode::Sggx => aggregate_lobe_sggx(s, mean_normal),
+        NdfMode::Sggx => aggregate_lobe_sggx(s, mean_normal, mean_a2),
     };
     let view_depth = mean1(|s| s.depth);
     Some(Aggregate {
-        normal: lobe.normal,
-        a2: lobe.a2,
+        lobe,
         sggx: s,
-        base_color: mean3(|s| s.base_color),
-        metallic: mean1(|s| s.metallic),
-        specular: mean1(|s| s.specular),
+        diffuse_color: mean3(&|s| diffuse_color(s.base_color, s.metallic)),
+        specular_color: mean3(&|s| specular_color(s.base_color, s.metallic, s.specular)),
         view_depth,
         position: crate::view::view_position(centre.ndc, view_depth, centre.tan_half_fov),
         shadow: mean1(|s| s.shadow),

@@ -16,6 +16,16 @@ crate::twin::twin! {
     /// (≈ 2.7e37) is still below f32::MAX (3.4e38).
     pub const MIN_A2: F = 1.0 / 9223372036854775808.0;
 
+    /// Bias added to |n·v| in [`standard_shading`]: 10⁻⁵, UE4's.
+    ///
+    /// UE4 (`ShadingModels.ush`, `StandardShading`'s callers) shades with
+    /// `n·v = saturate(|n·v| + 1e-5)`: a shading normal that faces away from
+    /// the viewer (common with normal maps, whose normals are not the
+    /// geometric one) is lit as its mirror image instead of going black, and
+    /// n·v never reaches 0, so Vis_Smith's view factor stays ≥ 1e-5 + α.
+    /// 1e-5 is far below any visible n·v and far above f32's ε at 1.
+    pub const N_DOT_V_BIAS: F = 1.0e-5;
+
     /// Floor of the denominator of [`vis_smith_joint_approx`]: 2⁻⁶².
     ///
     /// The denominator is 0 only at n·v = n·l = 0; the floor caps the result
@@ -46,9 +56,13 @@ crate::twin::twin! {
     ///
     /// Source: Walter et al. 2007, "Microfacet Models for Refraction", eq. 33;
     /// UE4 `D_GGX`. The denominator is evaluated as
-    /// `(1 − n·h)(1 + n·h) + (n·h)² α²`, which is exact to rounding near
-    /// n·h = 1 where UE4's `(n·h·α² − n·h)·n·h + 1` cancels (the scalar form of
-    /// Filament's |n × h|² trick). Domain: `a2` is clamped to `[MIN_A2, 1]`,
+    /// `(1 − n·h)(1 + n·h) + (n·h)² α²`, which adds only rounding error to
+    /// the given cosine near n·h = 1, where UE4's `(n·h·α² − n·h)·n·h + 1`
+    /// cancels. It cannot recover what the cosine itself lost: a dot product
+    /// near 1 carries an absolute error of ~ε, i.e. a relative error of
+    /// ~ε/(1 − n·h) in 1 − n·h, which D amplifies by up to 4/α² at its peak.
+    /// Where the vectors are at hand, [`d_ggx_vec`] takes `|n × h|²` instead
+    /// (Filament's form) and does not lose it. Domain: `a2` is clamped to `[MIN_A2, 1]`,
     /// `n_dot_h` saturated to `[0, 1]`; the result is finite and ≤ 1/(π·MIN_A2).
     /// WGSL twin: `wgsl/brdf.wgsl`.
     #[inline]
@@ -56,6 +70,33 @@ crate::twin::twin! {
         let a2 = clamp_a2(a2);
         let n_dot_h = saturate(n_dot_h);
         let d = (1.0 - n_dot_h) * (1.0 + n_dot_h) + n_dot_h * n_dot_h * a2;
+        a2 / (PI * d * d)
+    }
+
+    /// GGX normal distribution from the vectors, with `1 − (n·h)²` computed as
+    /// `|n × h|²`.
+    ///
+    /// `D(h) = α² / (π (|n × h|² + (n·h)² α²)²)`
+    ///
+    /// Source: Walter et al. 2007, eq. 33, in Filament's form (`D_GGX` in
+    /// `brdf.fs`, "Lagarde's trick"): `|n × h|²` has a relative error of a few
+    /// ε even when n ≈ h, while `1 − (n·h)²` from a rounded cosine has an
+    /// absolute one. The error of D is then ~ε/α relative at its peak (the
+    /// conditioning of D in the angle between n and h), against ~ε/α² for
+    /// [`d_ggx`] of a computed cosine. Domain: unit `n`, `h`; `a2` clamped to
+    /// `[MIN_A2, 1]`; where n·h ≤ 0 the value is `d_ggx(a2, 0) = α²/π`, as
+    /// [`d_ggx`] of the saturated cosine. For unit vectors the denominator
+    /// `d = 1 − (n·h)²(1 − α²)` is ≥ α²; it is floored there, which changes
+    /// nothing for unit vectors and keeps D ≤ 1/(π α²) for any others (a
+    /// tiny or zero `n` or `h`, where both terms underflow). WGSL twin:
+    /// `wgsl/brdf.wgsl`.
+    #[inline]
+    pub fn d_ggx_vec(a2: F, n: V3, h: V3) -> F {
+        let a2 = clamp_a2(a2);
+        let n_dot_h = saturate(n.dot(h));
+        let n_cross_h = n.cross(h);
+        let sin2 = if n_dot_h > 0.0 { n_cross_h.dot(n_cross_h) } else { 1.0 };
+        let d = (sin2 + n_dot_h * n_dot_h * a2).max(a2);
         a2 / (PI * d * d)
     }
 
@@ -117,12 +158,14 @@ crate::twin::twin! {
 
     /// Diffuse color of the metallic workflow: `c_diff = base (1 − metallic)`.
     ///
-    /// Source: UE4 `DiffuseColor = BaseColor - BaseColor * Metallic`.
+    /// Source: UE4 `DiffuseColor = BaseColor - BaseColor * Metallic`,
+    /// evaluated as `base · (1 − m)`: 1 − m is exact for m ≥ ½ (Sterbenz), so
+    /// the result is within 1.5 ULP for every m, where UE4's difference
+    /// cancels as m → 1 and keeps the product's absolute rounding error.
     /// `metallic` is saturated. WGSL twin: `wgsl/brdf.wgsl`.
     #[inline]
     pub fn diffuse_color(base_color: V3, metallic: F) -> V3 {
-        let metallic = saturate(metallic);
-        base_color - base_color * metallic
+        base_color * (1.0 - saturate(metallic))
     }
 
     /// Specular color F0 of the metallic workflow:
@@ -154,20 +197,23 @@ crate::twin::twin! {
     /// Radiance reflected toward `v` by UE4's standard shading model from a
     /// directional light of unit illuminance arriving from `l`.
     ///
-    /// `L = (c_diff/π + D(h) Vis(v, l) F(v·h)) (n·l)`
+    /// `L = (c_diff/π + D(h) Vis(v, l) F(v·h)) (n·l)`, with
+    /// `n·v = saturate(|n·v| + N_DOT_V_BIAS)`
     ///
     /// Source: UE4 `StandardShading` times n·l (the light's color and shadow
-    /// are the caller's). Domain: unit `n`, `v`, `l`; `a2` clamped to
-    /// `[MIN_A2, 1]`. The result is finite: D·Vis ≤ 2.7e37 (see [`MIN_A2`]) and
-    /// it is exactly 0 when n·l ≤ 0. WGSL twin: `wgsl/brdf.wgsl`.
+    /// are the caller's), with UE4's treatment of n·v ([`N_DOT_V_BIAS`]: a
+    /// back-facing shading normal is shaded as if it faced the viewer) and D
+    /// from [`d_ggx_vec`], accurate at the peak of glossy lobes. Domain: unit
+    /// `n`, `v`, `l`; `a2` clamped to `[MIN_A2, 1]`. The result is finite:
+    /// D·Vis ≤ 2.7e37 (see [`MIN_A2`]) and it is exactly 0 when n·l ≤ 0.
+    /// WGSL twin: `wgsl/brdf.wgsl`.
     #[inline]
     pub fn standard_shading(diffuse_color: V3, specular_color: V3, a2: F, n: V3, v: V3, l: V3) -> V3 {
         let h = half_vector(v, l);
         let n_dot_l = saturate(n.dot(l));
-        let n_dot_v = saturate(n.dot(v));
-        let n_dot_h = saturate(n.dot(h));
+        let n_dot_v = saturate(n.dot(v).abs() + N_DOT_V_BIAS);
         let v_dot_h = saturate(v.dot(h));
-        let spec = d_ggx(a2, n_dot_h) * vis_smith(a2, n_dot_v, n_dot_l);
+        let spec = d_ggx_vec(a2, n, h) * vis_smith(a2, n_dot_v, n_dot_l);
         (fd_lambert(diffuse_color) + f_schlick(specular_color, v_dot_h) * spec) * n_dot_l
     }
 }

@@ -5,8 +5,8 @@
 //! GPU computes fine derivatives (`dpdxFine`) in the G-buffer fill; here they
 //! are inputs, so the functions are pure:
 //!
-//! 1. [`average_quad_normal`]: the 2×2 quad's mean normal from the fragment's
-//!    normal and its derivatives (`GetAgaAverageQuadNormal`);
+//! 1. [`quad_mean_step`], twice: the 2×2 quad's mean normal from the
+//!    fragment's normal and fine derivatives (`GetAgaAverageQuadNormal`);
 //! 2. [`kaplanyan_hpp`] then [`kaplanyan_rect`]: the half vector in the
 //!    parallel plane and the filtering rectangle from its derivatives
 //!    (`GetAgaKaplanyanFilteringRect`; the listing's `ddd_fine` is `ddx_fine`);
@@ -34,17 +34,28 @@ crate::twin::twin! {
     /// 90° from the fragment's.
     pub const MIN_HPP_DOT: F = 1.0 / 1024.0;
 
-    /// Mean normal of the 2×2 pixel quad: `N − ∂N/∂x ((x & 1) − ½) − ∂N/∂y ((y & 1) − ½)`.
+    /// One axis of the 2×2 quad mean: `v − ∂v ((p & 1) − ½)`.
     ///
-    /// Source: the seed's `GetAgaAverageQuadNormal`. `ddx_n`, `ddy_n` are
-    /// the fine derivatives of the geometric normal (no normal map);
-    /// `pixel_x`, `pixel_y` the pixel's integer position. Unnormalized, as in
-    /// the listing. WGSL twin: `wgsl/kaplanyan.wgsl`.
+    /// With `∂v` the fine derivative of `v` along that axis (the difference
+    /// between the two pixels of the quad's row or column) and `p` the pixel's
+    /// integer coordinate on the axis, this is the mean of `v` over the pair,
+    /// the same in both pixels. The seed's `GetAgaAverageQuadNormal` is two
+    /// steps, x then y, and takes `ddy_fine` of the *already x-corrected*
+    /// normal:
+    ///
+    /// `n_x = quad_mean_step(n, ddx_fine(n), x)`,
+    /// `n_q = quad_mean_step(n_x, ddy_fine(n_x), y)`
+    ///
+    /// which is the exact mean of the quad's four values for any field (the
+    /// y-derivative of `n_x` is the difference of the two row means), where
+    /// two independent derivatives of `n` leave the four pixels disagreeing
+    /// by the mixed difference ÷ 4 (`math/tests/kaplanyan.rs`). Source: the
+    /// seed, `GetAgaAverageQuadNormal`. Unnormalized, as in the listing.
+    /// WGSL twin: `wgsl/kaplanyan.wgsl`.
     #[inline]
-    pub fn average_quad_normal(n: V3, ddx_n: V3, ddy_n: V3, pixel_x: u32, pixel_y: u32) -> V3 {
-        let ox = (pixel_x & 1) as F - 0.5;
-        let oy = (pixel_y & 1) as F - 0.5;
-        n - ddx_n * ox - ddy_n * oy
+    pub fn quad_mean_step(v: V3, dv: V3, pixel: u32) -> V3 {
+        let offset = (pixel & 1) as F - 0.5;
+        v - dv * offset
     }
 
     /// Half vector in the parallel plane: the quad normal as a slope in the

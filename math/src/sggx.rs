@@ -23,7 +23,7 @@ crate::twin::twin! {
     ///
     /// `diag = (Sxx, Syy, Szz)`, `off = (Sxy, Sxz, Syz)`. Domain of every
     /// function below: positive semi-definite with trace ≤ 3 (a weighted
-    /// mean of surface-like lobes). WGSL twin: `struct Sggx` in `wgsl/sggx.wgsl`.
+    /// mean of surface-like lobes). WGSL twin: `struct AgaaSggx` in `wgsl/sggx.wgsl`.
     #[derive(Debug, Clone, Copy, PartialEq, Default)]
     pub struct Sggx {
         /// Diagonal `(Sxx, Syy, Szz)`.
@@ -32,20 +32,21 @@ crate::twin::twin! {
         pub off: V3,
     }
 
-    /// A GGX lobe: unit mean normal and α².
+    /// An isotropic GGX lobe: unit mean normal and α².
     ///
-    /// WGSL twin: `struct GgxLobe` in `wgsl/sggx.wgsl`.
+    /// WGSL twin: `struct AgaaGgxLobe` in `wgsl/sggx.wgsl`.
     #[derive(Debug, Clone, Copy, PartialEq, Default)]
     pub struct GgxLobe {
         /// Unit mean normal.
         pub normal: V3,
-        /// GGX α² along both tangent directions.
-        pub a2: F,
+        /// GGX α² along both tangent directions (`a2_iso`, not `a2`: naga_oil
+        /// rejects struct members whose names end in a digit).
+        pub a2_iso: F,
     }
 
     /// An anisotropic GGX lobe with its orthonormal frame.
     ///
-    /// WGSL twin: `struct GgxAniso` in `wgsl/sggx.wgsl`.
+    /// WGSL twin: `struct AgaaGgxAniso` in `wgsl/sggx.wgsl`.
     #[derive(Debug, Clone, Copy, PartialEq, Default)]
     pub struct GgxAniso {
         /// Unit mean normal.
@@ -283,22 +284,26 @@ crate::twin::twin! {
     }
 
     /// Isotropic GGX lobe of an SGGX matrix: principal eigenvector and
-    /// `α² = √(λ₁ λ₂) / λ₃`.
+    /// `α² = (λ₁ + λ₂) / (2 λ₃)`.
     ///
     /// The normal is [`sggx_principal`] (oriented into the hemisphere of
     /// `hint`: SGGX is symmetric under n → −n; pass the aggregate's mean
-    /// normal). α² is the geometric mean of the two tangent variances
-    /// relative to λ₃, which matches the peak `D(n)` of S/λ₃ and is exact for
-    /// surface-like S. Source: Heitz et al. 2015, §4; Crassin et al. 2016
-    /// (TVCG), §5 for the projection back to GGX. Domain: PSD S; the result
-    /// has a unit normal and α² in `[MIN_A2, 1]`. WGSL twin: `wgsl/sggx.wgsl`.
+    /// normal). α² is the mean of the two tangent variances relative to λ₃
+    /// (the anisotropic lobe's `(α_t² + α_b²)/2`): it is exact for
+    /// surface-like S, and it is the slope-variance (trace) convention that
+    /// [`crate::toksvig::toksvig_a2`] and Kaplanyan's filter use, where the
+    /// geometric mean `√(λ₁λ₂)/λ₃` would match the peak `D(n)` instead and
+    /// vanish for a rank-deficient tangent block (a crease of two mirrors).
+    /// Source: Heitz et al. 2015, §4; Crassin et al. 2016 (TVCG), §5 for the
+    /// projection back to GGX. Domain: PSD S; the result has a unit normal
+    /// and α² in `[MIN_A2, 1]`. WGSL twin: `wgsl/sggx.wgsl`.
     #[inline]
     pub fn sggx_to_ggx(s: Sggx, hint: V3) -> GgxLobe {
         let n = sggx_principal(s, hint);
         let t = orthonormal_tangent(n);
         let (l1, l2, _) = sggx_tangent_block(s, t, n.cross(t));
         let top = sggx_quad(s, n).max(MIN_SGGX_DET);
-        GgxLobe { normal: n, a2: clamp_a2((l1 * l2).sqrt() / top) }
+        GgxLobe { normal: n, a2_iso: clamp_a2(0.5 * (l1 + l2) / top) }
     }
 
     /// Anisotropic GGX lobe of an SGGX matrix: `α_t² = λ₁/λ₃`, `α_b² = λ₂/λ₃`.

@@ -104,17 +104,11 @@ pub fn gsample(models: u32) -> impl Strategy<Value = GSample> {
         0.0f32..=1.0,
         0..models.max(1),
     )
-        .prop_map(|(normal, depth, base_color, metallic, emissive, specular, a2, shadow, shading_model)| GSample {
-            normal,
-            depth,
-            base_color,
-            metallic,
-            emissive,
-            specular,
-            a2,
-            shadow,
-            shading_model,
-            _pad: 0,
+        .prop_map(|(normal, depth, base_color, metallic, emissive, specular, a2, shadow, shading_model)| {
+            GSample::new(normal, depth, a2, shading_model)
+                .with_material(base_color, metallic, specular)
+                .with_emissive(emissive)
+                .with_shadow(shadow)
         })
 }
 

@@ -1,60 +1,61 @@
 //! Toksvig normal-map pre-filtering: widen α² by the spread of averaged normals.
 //!
-//! The length |N̄| of an average of unit normals falls as they diverge.
-//! Toksvig (2005, "Mipmapping normal maps", eq. 2) turns it into a variance
-//! `σ² = (1 − |N̄|) / |N̄|`. Of the published conversions to GGX we use UE4's
-//! texture-compressor form (TextureCompressorModule, "Toksvig estimation of
-//! variance"), because this crate follows UE4's model and it is the only one
-//! that stays inside α² ∈ [α², 1] for every |N̄| without a clamp:
+//! The length |N̄| of an average of unit normals falls as they diverge
+//! (Toksvig 2005, "Mipmapping normal maps", §2). Read as the cosine of a mean
+//! deviation angle θ̄, |N̄| = cos θ̄, it gives the spread as a slope variance
+//! `tan² θ̄ = (1 − |N̄|²)/|N̄|²`, which widens α² in slope space:
 //!
-//! `B = 2σ²(α² − 1)`, `α'² = (B − α²) / (B − 1)`
+//! `α'² = α² + (1 − α²) (1 − |N̄|²) / |N̄|²`, capped at 1.
 //!
-//! The vMF-fitted forms (Han et al. 2007; Olano & Baker 2010) differ by
-//! constant factors on σ² and exceed 1 for small |N̄|. As DESIGN.md asks, the
-//! variance is added in slope space (α²), never to R.
+//! Why this conversion (the papers differ by constant factors on σ²): it is
+//! the convention every filter of this crate shares, the Beckmann-proxy slope
+//! variance of Kaplanyan et al. 2016 (the seed's "roughness = √2 · σ_hpp"):
+//! a lobe of α² has per-axis slope variance α²/2, a spread of per-axis
+//! variance σ² adds 2σ² to α². For k normals tilted by θ around their mean
+//! `tan² θ̄` is exactly that added variance, to first order in general; the
+//! `(1 − α²)` factor is the one the SGGX mixture carries
+//! ([`crate::aggregate::aggregate_lobe_sggx`]), so Toksvig and SGGX
+//! aggregates estimate the same lobe. To first order it is Toksvig's own
+//! `2σ² = 2(1 − |N̄|)/|N̄|`; UE4's texture-compressor form
+//! `(B − α²)/(B − 1)`, `B = 2σ²(α² − 1)` is 11% low at θ = 16.7°, α² = 0.01
+//! (0.0894 against the mixture's 0.100; ours 0.0992), and 22% low at 25°
+//! (`math/tests/toksvig.rs`).
 //!
 //! WGSL twin: `wgsl/toksvig.wgsl` (the mip builder is host-side only).
 
 use glam::Vec3;
 
 crate::twin::twin! {
-    /// Floor of the denominator of [`toksvig_a2`]: 2⁻¹²⁶, the smallest normal f32.
-    ///
-    /// The denominator `|N̄| + 2(1 − α²)(1 − |N̄|)` is ≥ min(|N̄|, 2(1 − α²)), so it
-    /// vanishes only at |N̄| = 0 with α² = 1, where the numerator is 0 too and
-    /// the final `max(α², ·)` returns the correct limit 1.
-    pub const MIN_TOKSVIG_DENOM: F = 1.0 / 85070591730234615865843651857942052864.0;
-
     /// Lengths within 2⁻²⁰ of 1 count as exactly 1.
     ///
     /// The mean of up to 16 unit f32 normals is only known to ~16 u = 2⁻²⁰
     /// of length, so a shortfall below that is rounding, not spread: without
     /// the snap, identical samples would widen α² by ~2·2⁻²⁰ ≈ 2e-6, which
-    /// swamps a mirror's α². Above the snap the UE4 form is used unchanged.
+    /// swamps a mirror's α². Above the snap the formula is used unchanged.
     pub const TOKSVIG_LENGTH_SLACK: F = 1.0 / 1048576.0;
 
     /// Toksvig-filtered α² from the sample's α² and the length of the averaged,
     /// unnormalized normal.
     ///
-    /// `α'² = (α²|N̄| + 2(1 − α²)(1 − |N̄|)) / (|N̄| + 2(1 − α²)(1 − |N̄|))`
+    /// `α'² = min(1, (α² L² + (1 − α²)(1 − L)(1 + L)) / L²)`, `L = |N̄|`
     ///
-    /// This is UE4's `(B − α²)/(B − 1)` with `B = 2σ²(α² − 1)` and
-    /// `σ² = (1 − |N̄|)/|N̄|` (Toksvig 2005, eq. 2), multiplied through by |N̄| so
-    /// that |N̄| = 0 needs no division. Properties: |N̄| ≥ 1 − 2⁻²⁰ returns α²
-    /// exactly ([`TOKSVIG_LENGTH_SLACK`]);
-    /// α'² grows monotonically to 1 as |N̄| falls to 0 (the final `max` keeps
-    /// both facts exact under rounding). Domain: `a2` clamped to `[MIN_A2, 1]`,
-    /// `normal_length` saturated to `[0, 1]` (NaN maps to 0, the widest lobe).
-    /// WGSL twin: `wgsl/toksvig.wgsl`.
+    /// This is `α² + (1 − α²) tan² θ̄` with `cos θ̄ = L` (module docs), with
+    /// `1 − L²` as `(1 − L)(1 + L)` so that it does not cancel near L = 1. The
+    /// cap is tested before dividing (`num ≥ L²` returns 1), so L = 0 needs
+    /// no guard. Properties: L ≥ 1 − 2⁻²⁰ returns α² exactly
+    /// ([`TOKSVIG_LENGTH_SLACK`]); α'² grows monotonically as L falls and is
+    /// 1 for L ≤ 1/√2 (a mean angle of 45°, where tan² θ̄ = 1), whatever α²;
+    /// the final `max` keeps α'² ≥ α² under rounding. Domain: `a2`
+    /// clamped to `[MIN_A2, 1]`, `normal_length` saturated to `[0, 1]` (NaN
+    /// maps to 0, the widest lobe). WGSL twin: `wgsl/toksvig.wgsl`.
     #[inline]
     pub fn toksvig_a2(a2: F, normal_length: F) -> F {
         let a2 = clamp_a2(a2);
         let len = saturate(normal_length);
         let len = if len >= 1.0 - TOKSVIG_LENGTH_SLACK { 1.0 } else { len };
-        let spread = 2.0 * (1.0 - a2) * (1.0 - len);
-        let num = a2 * len + spread;
-        let den = (len + spread).max(MIN_TOKSVIG_DENOM);
-        a2.max(num / den)
+        let len2 = len * len;
+        let num = a2 * len2 + (1.0 - a2) * ((1.0 - len) * (1.0 + len));
+        if num >= len2 { 1.0 } else { a2.max(num / len2) }
     }
 }
 

@@ -3,20 +3,26 @@
 //! Averaging HDR samples lets one bright sample (a firefly, an emissive)
 //! dominate the pixel. Karis 2014 ("High-Quality Temporal Supersampling",
 //! SIGGRAPH course) resolves `T(c) = c / (1 + max(c))` instead; the seed
-//! requires resolving tone-mapped colors for the same reason. [`resolve`]
-//! returns the display-referred mean of `T`; [`tonemap_karis_inv`] maps it
-//! back to HDR for post-processing that wants linear input.
+//! requires it too, and orders the frame as: lit colors per sample (the
+//! merge adds each sample's own emissive), post-processing at sample rate
+//! ("performed with super-sampling"), and the resolve last, as the mean of
+//! the tone-mapped per-sample colors ([`resolve`]). Nothing is meant to run
+//! between the resolve and the display: [`tonemap_karis_inv`] exists for a
+//! consumer that must hand the resolved pixel back to an HDR stage (a
+//! temporal accumulator, as in Karis' TAA), and its conditioning near 1 is
+//! why the resolve is not the place to go back to HDR.
 //!
 //! WGSL twin: `wgsl/tonemap.wgsl`.
 
 use glam::Vec3;
 
 crate::twin::twin! {
-    /// Largest HDR component accepted: 65504, the largest finite f16, i.e.
-    /// the range of the half-float targets; the seed's R11G11B10F tops out at
-    /// 65024, below it. Inputs are clamped to `[0, HDR_MAX]`, so
-    /// `T(c) ≤ 65504/65505` and the inverse stays finite.
-    pub const HDR_MAX: F = 65504.0;
+    /// Largest HDR component accepted: 65024, the largest finite value of the
+    /// R11G11B10F format the seed stores lit colors in (the 11-bit channels:
+    /// 2¹⁵ · (1 + 63/64); the 10-bit blue channel stops at 64512, which
+    /// `pack_r11g11b10` clamps per channel). Inputs are clamped to
+    /// `[0, HDR_MAX]`, so `T(c) ≤ 65024/65025` and the inverse stays finite.
+    pub const HDR_MAX: F = 65024.0;
 
     /// Karis' tone map `T(c) = c / (1 + max(c.r, c.g, c.b))`.
     ///
@@ -32,8 +38,8 @@ crate::twin::twin! {
     /// Inverse of [`tonemap_karis`]: `c = T / (1 − max(T))`.
     ///
     /// Components are clamped to `[0, T(HDR_MAX)]` (NaN maps to 0) and the
-    /// result to `HDR_MAX` (the rounded f32 bound alone would give 65535), so
-    /// it is in `[0, HDR_MAX]`. The inverse is ill-conditioned near 1
+    /// result to `HDR_MAX` (the f32 rounding of `T(HDR_MAX)` is not exactly
+    /// invertible and can land above it), so it is in `[0, HDR_MAX]`. The inverse is ill-conditioned near 1
     /// (κ = 1/(1 − T)). WGSL twin:
     /// `wgsl/tonemap.wgsl`.
     #[inline]

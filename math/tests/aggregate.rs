@@ -1,56 +1,91 @@
 //! Properties of `agaa_math::aggregate`: identical samples aggregate exactly,
-//! the NDF widens with the spread, emissive is left out.
+//! the shading parameters are averaged in the format used for shading, and
+//! the Toksvig and SGGX lobes estimate the same lobe as the samples' mixture.
 
-use agaa_math::aggregate::{NdfMode, PixelCentre, aggregate};
-use agaa_math::cluster::{ClusterParams, assign_clusters};
+use agaa_math::aggregate::{NdfMode, PixelCentre, aggregate, aggregate_lobe_sggx, aggregate_lobe_toksvig};
+use agaa_math::brdf::{diffuse_color, specular_color};
+use agaa_math::cluster::{ClusterParams, Clusters, assign_clusters};
 use agaa_math::gbuffer::GSample;
-use agaa_math::strategies::gsample;
-use glam::{Vec2, Vec3};
+use agaa_math::sggx::{Sggx, sggx_add, sggx_from_normal, sggx_to_ggx};
+use agaa_math::strategies::{gsample, unit_vec3};
+use glam::{DVec3, Vec2, Vec3};
 use proptest::prelude::*;
 
 const CENTRE: PixelCentre = PixelCentre { ndc: Vec2::new(0.25, -0.5), tan_half_fov: Vec2::new(0.7, 0.4) };
+const MODES: [NdfMode; 3] = [NdfMode::None, NdfMode::Toksvig, NdfMode::Sggx];
+
+fn one_aggregate(px: &[GSample]) -> Clusters {
+    assign_clusters(px, ClusterParams { split_threshold: f32::INFINITY }).unwrap()
+}
 
 proptest! {
     #[test]
     fn identical_samples_aggregate_to_the_sample(s in gsample(1), n in proptest::sample::select(&[1usize, 2, 4, 8, 16][..])) {
         let px = vec![s; n];
         let c = assign_clusters(&px, ClusterParams::default()).unwrap();
-        for mode in [NdfMode::Toksvig, NdfMode::Sggx] {
+        for mode in MODES {
             let a = aggregate(&px, &c, 0, mode, CENTRE).unwrap();
             prop_assert!(aggregate(&px, &c, 1, mode, CENTRE).is_none());
             prop_assert_eq!(a.sample_count, n as u32);
             let tol = 1e-6 * n as f32;
-            prop_assert!(a.base_color.abs_diff_eq(s.base_color, tol));
-            prop_assert!((a.metallic - s.metallic).abs() <= tol && (a.specular - s.specular).abs() <= tol);
+            prop_assert!(a.diffuse_color.abs_diff_eq(diffuse_color(s.base_color, s.metallic), tol));
+            prop_assert!(a.specular_color.abs_diff_eq(specular_color(s.base_color, s.metallic, s.specular), tol));
             prop_assert!((a.view_depth / s.depth - 1.0).abs() <= tol && (a.shadow - s.shadow).abs() <= tol);
-            prop_assert!(a.normal.dot(s.normal) >= 1.0 - 1e-5);
+            prop_assert!(a.lobe.normal.dot(s.normal) >= 1.0 - 1e-5);
             // α² exact up to the f32 rounding of the normal's length / of S's entries.
-            let a2_tol = match mode { NdfMode::Toksvig => 4e-6 * n as f32 + 1e-6, NdfMode::Sggx => 64.0 * f32::EPSILON / s.a2 };
-            prop_assert!((a.a2 - s.a2).abs() <= a2_tol * s.a2.max(1e-3), "{mode:?}: α² {} vs {}", a.a2, s.a2);
+            let a2_tol = match mode {
+                NdfMode::None => 1e-6 * n as f32,
+                NdfMode::Toksvig => 4e-6 * n as f32 + 1e-6,
+                NdfMode::Sggx => 128.0 * f32::EPSILON / s.a2_widened,
+            };
+            let (got, want) = (a.lobe.a2_iso, s.a2_widened);
+            prop_assert!((got - want).abs() <= a2_tol * want.max(1e-3), "{mode:?}: α² {got} vs {want}");
         }
     }
 }
 
+/// The seed averages "the shading parameters (in the format used for
+/// aggregate shading)": half gold metal, half white dielectric is a grey
+/// diffuse of 0.5 and the mean of gold's F0 and 0.04, not the reflectance of
+/// a half-metallic gold-and-white material.
 #[test]
-fn diverging_normals_widen_the_lobe_in_both_modes() {
-    let s = |n: Vec3| GSample { normal: n.normalize(), depth: 2.0, a2: 0.01, shadow: 1.0, ..Default::default() };
+fn shading_parameters_are_averaged_in_the_shading_format() {
+    let gold = Vec3::new(1.0, 0.782, 0.344);
+    let metal = GSample::new(Vec3::Z, 3.0, 0.04, 0).with_material(gold, 1.0, 0.5);
+    let white = GSample::new(Vec3::Z, 3.0, 0.04, 0).with_material(Vec3::ONE, 0.0, 0.5);
+    let px = [metal, white, metal, white];
+    let a = aggregate(&px, &one_aggregate(&px), 0, NdfMode::Sggx, CENTRE).unwrap();
+    assert!(a.diffuse_color.abs_diff_eq(Vec3::splat(0.5), 1e-7), "{:?}", a.diffuse_color);
+    assert!(a.specular_color.abs_diff_eq((gold + Vec3::splat(0.04)) * 0.5, 1e-7), "{:?}", a.specular_color);
+    // What averaging the G-buffer attributes first would have given.
+    let mean_base = (gold + Vec3::ONE) * 0.5;
+    let naive = diffuse_color(mean_base, 0.5);
+    assert!((naive - Vec3::new(0.5, 0.445, 0.336)).abs().max_element() < 1e-3, "{naive:?}");
+}
+
+#[test]
+fn diverging_normals_widen_the_lobe_in_the_filtering_modes_only() {
+    let s = |n: Vec3| GSample::new(n.normalize(), 2.0, 0.01, 0);
     let px = [
         s(Vec3::new(0.3, 0.0, 1.0)),
         s(Vec3::new(-0.3, 0.0, 1.0)),
         s(Vec3::new(0.0, 0.3, 1.0)),
         s(Vec3::new(0.0, -0.3, 1.0)),
     ];
-    let c = assign_clusters(&px, ClusterParams { split_threshold: f32::INFINITY }).unwrap();
-    for mode in [NdfMode::Toksvig, NdfMode::Sggx] {
+    let c = one_aggregate(&px);
+    for mode in MODES {
         let a = aggregate(&px, &c, 0, mode, CENTRE).unwrap();
-        assert!(a.normal.abs_diff_eq(Vec3::Z, 1e-6), "{mode:?}");
-        assert!(a.a2 > 0.05, "{mode:?}: α² {} must exceed the samples' 0.01", a.a2);
+        assert!(a.lobe.normal.abs_diff_eq(Vec3::Z, 1e-6), "{mode:?}");
+        match mode {
+            NdfMode::None => assert!((a.lobe.a2_iso - 0.01).abs() < 1e-8, "{}", a.lobe.a2_iso),
+            _ => assert!(a.lobe.a2_iso > 0.05, "{mode:?}: α² {} must exceed the samples' 0.01", a.lobe.a2_iso),
+        }
     }
 }
 
 #[test]
 fn position_is_rebuilt_at_the_pixel_centre() {
-    let px = [GSample { normal: Vec3::Z, depth: 4.0, a2: 0.1, ..Default::default() }; 4];
+    let px = [GSample::new(Vec3::Z, 4.0, 0.1, 0); 4];
     let c = assign_clusters(&px, ClusterParams::default()).unwrap();
     let a = aggregate(&px, &c, 0, NdfMode::Toksvig, CENTRE).unwrap();
     assert!(a.position.abs_diff_eq(Vec3::new(0.25 * 0.7 * 4.0, -0.5 * 0.4 * 4.0, -4.0), 1e-6));
@@ -58,14 +93,84 @@ fn position_is_rebuilt_at_the_pixel_centre() {
 
 #[test]
 fn opposite_normals_give_the_widest_toksvig_lobe_and_a_unit_normal() {
-    let px = [
-        GSample { normal: Vec3::Z, depth: 1.0, a2: 0.01, ..Default::default() },
-        GSample { normal: -Vec3::Z, depth: 1.0, a2: 0.01, ..Default::default() },
-    ];
-    let c = assign_clusters(&px, ClusterParams { split_threshold: f32::INFINITY }).unwrap();
+    let px = [GSample::new(Vec3::Z, 1.0, 0.01, 0), GSample::new(-Vec3::Z, 1.0, 0.01, 0)];
+    let c = one_aggregate(&px);
     let a = aggregate(&px, &c, 0, NdfMode::Toksvig, CENTRE).unwrap();
-    assert_eq!(a.a2, 1.0);
-    assert_eq!(a.normal, Vec3::Z);
+    assert_eq!(a.lobe.a2_iso, 1.0);
+    assert_eq!(a.lobe.normal, Vec3::Z);
     let a = aggregate(&px, &c, 0, NdfMode::Sggx, CENTRE).unwrap();
-    assert!((a.normal.length() - 1.0).abs() < 1e-6 && a.a2.is_finite());
+    assert!((a.lobe.normal.length() - 1.0).abs() < 1e-6 && a.lobe.a2_iso.is_finite());
+}
+
+/// The reference lobe of a mixture of GGX lobes: the isotropic α² whose
+/// Beckmann-proxy slope variance equals the mixture's second moment of
+/// slopes about the mean normal (each lobe contributes α²/2 per axis, each
+/// normal its slope; GGX's own slope variance is infinite, hence the proxy,
+/// the one Kaplanyan et al. 2016 and the seed's "Beckmann proxy
+/// convolution" use). In f64, from the normals themselves: nothing of the
+/// code under test.
+fn reference_a2(normals: &[DVec3], a2: &[f64]) -> f64 {
+    let mean = normals.iter().sum::<DVec3>().normalize();
+    let t = mean.any_orthonormal_vector();
+    let b = mean.cross(t);
+    let k = normals.len() as f64;
+    let second_moment: f64 =
+        normals.iter().map(|n| ((n.dot(t) / n.dot(mean)).powi(2) + (n.dot(b) / n.dot(mean)).powi(2)) / k).sum();
+    a2.iter().sum::<f64>() / k + second_moment
+}
+
+fn lobes(normals: &[Vec3], a2: &[f32]) -> (f32, f32, f32) {
+    let k = normals.len() as f32;
+    let mean_normal = normals.iter().sum::<Vec3>() / k;
+    let mean_a2 = a2.iter().sum::<f32>() / k;
+    let s =
+        normals.iter().zip(a2).fold(Sggx::default(), |acc, (n, a)| sggx_add(acc, sggx_from_normal(*n, *a), 1.0 / k));
+    let heitz = sggx_to_ggx(s, mean_normal).a2_iso;
+    (aggregate_lobe_toksvig(mean_normal, mean_a2).a2_iso, aggregate_lobe_sggx(s, mean_normal, mean_a2).a2_iso, heitz)
+}
+
+/// The issue's numbers: four normals tilted 16.7° at α² = 0.01.
+#[test]
+fn both_ndf_modes_estimate_the_mixture_on_the_four_tilted_normals() {
+    let (s, c) = (16.7f64.to_radians().sin(), 16.7f64.to_radians().cos());
+    let normals = [DVec3::new(s, 0.0, c), DVec3::new(-s, 0.0, c), DVec3::new(0.0, s, c), DVec3::new(0.0, -s, c)];
+    let reference = reference_a2(&normals, &[0.01; 4]);
+    assert!((reference - 0.1).abs() < 1e-3, "{reference}");
+    let normals32: Vec<Vec3> = normals.iter().map(|n| n.as_vec3()).collect();
+    let (toksvig, sggx, heitz) = lobes(&normals32, &[0.01; 4]);
+    for (what, got) in [("toksvig", toksvig), ("sggx", sggx)] {
+        assert!((got as f64 / reference - 1.0).abs() < 0.02, "{what}: {got} vs reference {reference}");
+    }
+    // Heitz's eigenvalue ratio alone counts the spread once: about half.
+    assert!((heitz - 0.0554).abs() < 1e-3, "{heitz}");
+}
+
+proptest! {
+    /// Random mixtures: k ∈ 2..16 normals within `spread` of a random axis,
+    /// random α² per sample. Toksvig and SGGX stay within 10% of the
+    /// reference (and of each other) for spreads up to 20°, while the two
+    /// conventions they replace were 21% (UE4's Toksvig form at 25°) and 45%
+    /// (Heitz's ratio) off.
+    #[test]
+    fn both_ndf_modes_estimate_the_mixture(
+        axis in unit_vec3(), k in 2usize..16, spread_deg in 0.5f64..20.0,
+        dirs in proptest::collection::vec((0.0f64..1.0, 0.0f64..core::f64::consts::TAU), 16),
+        a2s in proptest::collection::vec(1.0e-4f64..0.1, 16),
+    ) {
+        let axis = axis.as_dvec3().normalize();
+        let t = axis.any_orthonormal_vector();
+        let b = axis.cross(t);
+        let normals: Vec<DVec3> = dirs[..k].iter().map(|&(r, phi)| {
+            let theta = spread_deg.to_radians() * r.sqrt();
+            (axis * theta.cos() + (t * phi.cos() + b * phi.sin()) * theta.sin()).normalize()
+        }).collect();
+        let a2 = &a2s[..k];
+        let reference = reference_a2(&normals, a2);
+        let n32: Vec<Vec3> = normals.iter().map(|n| n.as_vec3()).collect();
+        let a32: Vec<f32> = a2.iter().map(|&a| a as f32).collect();
+        let (toksvig, sggx, _) = lobes(&n32, &a32);
+        for (what, got) in [("toksvig", toksvig as f64), ("sggx", sggx as f64)] {
+            prop_assert!((got / reference - 1.0).abs() < 0.10, "{what}: {got} vs reference {reference}");
+        }
+    }
 }

@@ -4,7 +4,7 @@
 use agaa_math::brdf::{self, MIN_A2, reference as b64};
 use agaa_math::strategies::{a2, color, cosine, unit_vec3};
 use approx::assert_relative_eq;
-use glam::Vec3;
+use glam::{DVec3, Vec3};
 use proptest::prelude::*;
 
 /// `∫ D(h) (n·h) dω_h` over the hemisphere, by the trapezoid rule.
@@ -66,22 +66,53 @@ proptest! {
         prop_assert!(brdf::specular_color(base, 0.0, spec).abs_diff_eq(Vec3::splat(0.08 * spec), 1e-7));
     }
 
+    /// Against UE4's model written out in f64 from the papers' forms, not
+    /// through this crate's functions: Walter's D, Smith's G1 product,
+    /// Schlick with UE4's 2% occlusion, UE4's `saturate(|n·v| + 1e-5)`.
     #[test]
     fn standard_shading_is_lambert_plus_ggx_times_n_dot_l(
         base in color(), a2 in 1.0e-3f32..=1.0, n in unit_vec3(), v in unit_vec3(), l in unit_vec3()
     ) {
         let (dc, sc) = (brdf::diffuse_color(base, 0.3), brdf::specular_color(base, 0.3, 0.5));
         let got = brdf::standard_shading(dc, sc, a2, n, v, l);
-        let nl = n.dot(l);
+        let (n64, v64, l64, a) = (n.as_dvec3(), v.as_dvec3(), l.as_dvec3(), a2 as f64);
+        let nl = n64.dot(l64);
         if nl <= 0.0 {
             prop_assert_eq!(got, Vec3::ZERO);
         } else {
-            let h = (v + l).normalize_or_zero();
-            let spec = brdf::d_ggx(a2, n.dot(h)) * brdf::vis_smith(a2, n.dot(v), nl);
-            let want = (dc / core::f32::consts::PI + brdf::f_schlick(sc, v.dot(h).max(0.0)) * spec) * nl;
-            prop_assert!((got - want).abs().max_element() <= 1e-4 * want.max_element().max(1.0));
+            let h = (v64 + l64).normalize_or_zero();
+            let nh = n64.dot(h).max(0.0);
+            let d = a / (core::f64::consts::PI * (nh * nh * (a - 1.0) + 1.0).powi(2));
+            let nv = (n64.dot(v64).abs() + 1e-5).min(1.0);
+            let g1 = |c: f64| 2.0 * c / (c + (a + (1.0 - a) * c * c).sqrt());
+            let vis = g1(nv) * g1(nl) / (4.0 * nv * nl);
+            let f0 = sc.as_dvec3();
+            let fc = (1.0 - v64.dot(h).clamp(0.0, 1.0)).powi(5);
+            let f = DVec3::splat((50.0 * f0.y).clamp(0.0, 1.0) * fc) + f0 * (1.0 - fc);
+            let want = (dc.as_dvec3() / core::f64::consts::PI + f * (d * vis)) * nl;
+            let err = (got.as_dvec3() - want).abs().max_element();
+            prop_assert!(err <= 1e-4 * want.max_element().max(1.0), "got {got:?} want {want:?}");
         }
     }
+
+}
+
+/// A shading normal facing away from the viewer (normal maps do this) is not
+/// black: n·v enters Vis as |n·v| + 1e-5 (UE4), so n·v = −0.5 shades with the
+/// visibility of n·v = 0.5; the proptest above checks the general case
+/// against the written-out formula.
+#[test]
+fn back_facing_normals_are_lit_with_the_absolute_cosine() {
+    let (n, l) = (Vec3::Z, Vec3::new(0.6, 0.0, 0.8));
+    let v = Vec3::new(0.0, 0.8660254, -0.5);
+    let got = brdf::standard_shading(Vec3::splat(0.5), Vec3::splat(0.04), 0.25, n, v, l);
+    assert!(got.min_element() > 0.0, "{got:?}");
+    let h = brdf::half_vector(v, l);
+    let vis = brdf::vis_smith(0.25, 0.5 + 1.0e-5, 0.8);
+    let want = (Vec3::splat(0.5 / core::f32::consts::PI)
+        + brdf::f_schlick(Vec3::splat(0.04), v.dot(h)) * (brdf::d_ggx(0.25, n.dot(h).max(0.0)) * vis))
+        * 0.8;
+    assert!((got - want).abs().max_element() < 1e-6, "{got:?} vs {want:?}");
 }
 
 /// The joint approximation's error against the exact forms, on the grid the

@@ -117,13 +117,7 @@ proptest! {
 
 #[test]
 fn three_models_demote_the_rarest() {
-    let s = |model: u32, depth: f32| GSample {
-        normal: Vec3::Z,
-        depth,
-        shading_model: model,
-        a2: 0.1,
-        ..Default::default()
-    };
+    let s = |model: u32, depth: f32| GSample::new(Vec3::Z, depth, 0.1, model);
     let px = [s(1, 1.0), s(1, 1.0), s(2, 5.0), s(2, 5.0), s(3, 4.9), s(1, 1.0), s(2, 5.0), s(1, 1.0)];
     let c = assign_clusters(&px, ClusterParams::default()).unwrap();
     assert_eq!(c.models, [1, 2]);
@@ -136,7 +130,7 @@ fn bad_pixels_are_errors() {
     let s = GSample::default();
     assert_eq!(assign_clusters(&[s; 3], ClusterParams::default()), Err(ClusterError::SampleCount(3)));
     assert_eq!(assign_clusters(&[], ClusterParams::default()), Err(ClusterError::SampleCount(0)));
-    let bad = GSample { shading_model: 16, ..s };
+    let bad = GSample::new(Vec3::Z, 1.0, 0.1, 16);
     assert_eq!(
         assign_clusters(&[bad; 4], ClusterParams::default()),
         Err(ClusterError::ShadingModel { model: 16, limit: 16 })

@@ -13,9 +13,10 @@ fn offsets_follow_wgsl_storage_layout() {
     assert_eq!(offset_of!(GSample, metallic), 28);
     assert_eq!(offset_of!(GSample, emissive), 32);
     assert_eq!(offset_of!(GSample, specular), 44);
-    assert_eq!(offset_of!(GSample, a2), 48);
+    assert_eq!(offset_of!(GSample, a2_widened), 48);
     assert_eq!(offset_of!(GSample, shadow), 52);
     assert_eq!(offset_of!(GSample, shading_model), 56);
     assert_eq!(GSAMPLE_SIZE, 64);
     assert_eq!(GSAMPLE_SIZE % 16, 0, "array stride = size for a 16-aligned struct");
+    assert_eq!(core::mem::align_of::<GSample>(), 16, "WGSL's alignment of the struct");
 }

@@ -108,7 +108,10 @@ fn clamped_parameters_map_nan_to_their_lower_bound() {
     assert_eq!(toksvig::toksvig_a2(nan, 1.0), MIN_A2);
     assert_eq!(kaplanyan::kaplanyan_a2(0.2, Vec2::ZERO, nan), 0.2);
     assert_eq!(kaplanyan::kaplanyan_rect(Vec2::new(nan, 1.0), Vec2::ZERO, 0.3), Vec2::new(0.3, 0.3));
-    assert_eq!(tonemap::tonemap_karis(Vec3::new(nan, -inf, inf)), Vec3::new(0.0, 0.0, 65504.0 / 65505.0));
+    assert_eq!(
+        tonemap::tonemap_karis(Vec3::new(nan, -inf, inf)),
+        Vec3::new(0.0, 0.0, tonemap::HDR_MAX / (1.0 + tonemap::HDR_MAX))
+    );
     assert_eq!(tonemap::tonemap_karis_inv(Vec3::splat(nan)), Vec3::ZERO);
 }
 

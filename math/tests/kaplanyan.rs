@@ -3,7 +3,7 @@
 
 use agaa_math::brdf::clamp_a2;
 use agaa_math::kaplanyan::{
-    KAPLANYAN_BOOST, KAPLANYAN_MAX_FOOTPRINT, average_quad_normal, kaplanyan_a2, kaplanyan_hpp, kaplanyan_rect,
+    KAPLANYAN_BOOST, KAPLANYAN_MAX_FOOTPRINT, kaplanyan_a2, kaplanyan_hpp, kaplanyan_rect, quad_mean_step,
 };
 use agaa_math::strategies::{a2, unit_vec3, unit_vec3_cap};
 use glam::{Vec2, Vec3};
@@ -17,21 +17,36 @@ proptest! {
     }
 
     #[test]
-    fn flat_quads_average_to_the_normal(n in unit_vec3(), x in 0u32..4096, y in 0u32..4096) {
-        prop_assert_eq!(average_quad_normal(n, Vec3::ZERO, Vec3::ZERO, x, y), n);
+    fn flat_quads_average_to_the_normal(n in unit_vec3(), x in 0u32..4096) {
+        prop_assert_eq!(quad_mean_step(n, Vec3::ZERO, x), n);
     }
 
+    /// The seed's listing on a field that is not affine: four arbitrary
+    /// normals on one quad, derivatives as `dpdxFine`/`dpdyFine` compute
+    /// them (the difference along the quad's row or column, the same in both
+    /// pixels). x-step, then the y-derivative *of the x-corrected value*:
+    /// every pixel gets the exact mean of the four.
     #[test]
-    fn the_four_pixels_of_a_quad_agree(n in unit_vec3(), dx in unit_vec3(), dy in unit_vec3(), qx in 0u32..2048, qy in 0u32..2048) {
-        // A linear normal field N(x, y) = n + dx·x + dy·y over one quad.
-        let (dx, dy) = (dx * 0.1, dy * 0.1);
-        let at = |i: u32, j: u32| n + dx * i as f32 + dy * j as f32;
-        let avg = average_quad_normal(at(0, 0), dx, dy, 2 * qx, 2 * qy);
-        for (i, j) in [(1, 0), (0, 1), (1, 1)] {
-            let other = average_quad_normal(at(i, j), dx, dy, 2 * qx + i, 2 * qy + j);
-            prop_assert!(avg.abs_diff_eq(other, 1e-6), "{avg:?} vs {other:?}");
+    fn the_four_pixels_of_a_quad_agree_on_the_exact_mean(
+        q in proptest::array::uniform4(unit_vec3()), qx in 0u32..2048, qy in 0u32..2048
+    ) {
+        let at = |i: usize, j: usize| q[2 * j + i];
+        let mean = (q[0] + q[1] + q[2] + q[3]) * 0.25;
+        let ddx = |j: usize| at(1, j) - at(0, j);
+        // n_x at each pixel, then its fine y-derivative.
+        let nx = |i: usize, j: usize| quad_mean_step(at(i, j), ddx(j), 2 * qx + i as u32);
+        for (i, j) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
+            let ddy_nx = nx(i, 1) - nx(i, 0);
+            let got = quad_mean_step(nx(i, j), ddy_nx, 2 * qy + j as u32);
+            prop_assert!(got.abs_diff_eq(mean, 4.0 * f32::EPSILON), "pixel ({i}, {j}): {got:?} vs {mean:?}");
         }
-        prop_assert!(avg.abs_diff_eq(n + (dx + dy) * 0.5, 1e-6));
+        // Independent derivatives of n (the previous form) leave the
+        // corners off the mean by ±(mixed difference)/4.
+        let mixed = at(1, 1) - at(1, 0) - at(0, 1) + at(0, 0);
+        let ddy_n = |i: usize| at(i, 1) - at(i, 0);
+        let independent = quad_mean_step(quad_mean_step(at(0, 0), ddx(0), 2 * qx), ddy_n(0), 2 * qy);
+        let off = independent - mean;
+        prop_assert!(off.abs_diff_eq(mixed * -0.25, 8.0 * f32::EPSILON), "{off:?} vs {:?}", mixed * -0.25);
     }
 
     #[test]

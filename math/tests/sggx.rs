@@ -64,7 +64,7 @@ proptest! {
         let lobe = sggx::sggx_to_ggx(s, n);
         // Entries of S carry ~kε absolute error: α² is good to that over α².
         let tol = 64.0 * f32::EPSILON / a2;
-        prop_assert!((lobe.a2 / a2 - 1.0).abs() <= tol.max(1e-5), "α² {} for {a2}", lobe.a2);
+        prop_assert!((lobe.a2_iso / a2 - 1.0).abs() <= tol.max(1e-5), "α² {} for {a2}", lobe.a2_iso);
         prop_assert!(lobe.normal.dot(n) > 1.0 - 1e-5, "normal {:?} for {n:?}", lobe.normal);
     }
 
@@ -84,7 +84,7 @@ proptest! {
         prop_assert!(lobe.tangent.dot(t).abs() > 1.0 - 1e-6, "tangent {:?} vs {t:?}", lobe.tangent);
         prop_assert!((lobe.a2_t / at - 1.0).abs() < 1e-9 && (lobe.a2_b / ab - 1.0).abs() < 1e-9);
         let iso = s64::sggx_to_ggx(s, n);
-        prop_assert!((iso.a2 / (at * ab).sqrt() - 1.0).abs() < 1e-9);
+        prop_assert!((iso.a2_iso / (0.5 * (at + ab)) - 1.0).abs() < 1e-9);
     }
 
     #[test]
@@ -103,7 +103,7 @@ fn eigen_route_is_accurate_for_smooth_isotropic_lobes() {
     let n = Vec3::new(0.48, -0.6, 0.64);
     for a2 in [1.0e-4f32, 1.0e-3, 1.0e-2] {
         let lobe = sggx::sggx_to_ggx(sggx::sggx_from_normal(n, a2), n);
-        assert!((lobe.a2 / a2 - 1.0).abs() < 16.0 * f32::EPSILON / a2, "α² {} for {a2}", lobe.a2);
+        assert!((lobe.a2_iso / a2 - 1.0).abs() < 16.0 * f32::EPSILON / a2, "α² {} for {a2}", lobe.a2_iso);
     }
 }
 
@@ -115,7 +115,7 @@ fn degenerate_matrices_have_finite_values() {
     assert_eq!(sggx::sggx_sigma(zero, Vec3::Z), 0.0);
     let lobe = sggx::sggx_to_ggx(zero, Vec3::ZERO);
     assert_eq!(lobe.normal, Vec3::Z, "S = 0 and a zero hint fall back to +Z");
-    assert_eq!(lobe.a2, brdf::MIN_A2);
+    assert_eq!(lobe.a2_iso, brdf::MIN_A2);
     // Rank one (a perfect mirror, α² = 0): S = n nᵀ.
     let mirror = Sggx { diag: Vec3::new(0.0, 0.0, 1.0), off: Vec3::ZERO };
     let lobe = sggx::sggx_to_ggx(mirror, Vec3::Z);
@@ -130,5 +130,5 @@ fn degenerate_matrices_have_finite_values() {
     let iso = Sggx { diag: Vec3::ONE, off: Vec3::ZERO };
     let hint = Vec3::new(0.0, 0.6, 0.8);
     let lobe = sggx::sggx_to_ggx(iso, hint);
-    assert!(lobe.normal.abs_diff_eq(hint, 1e-6) && lobe.a2 == 1.0);
+    assert!(lobe.normal.abs_diff_eq(hint, 1e-6) && lobe.a2_iso == 1.0);
 }

@@ -21,13 +21,16 @@ proptest! {
         prop_assert!(narrow >= clamp_a2(a2) && wide <= 1.0);
     }
 
+    /// Against the definition in f64 by another route: the mean angle
+    /// θ̄ = acos L, then α² + (1 − α²) tan² θ̄ (capped at 1).
     #[test]
-    fn matches_ue4_form_where_it_is_defined(a2 in 1.0e-4f32..0.99, len in 0.05f32..=1.0) {
-        // UE4: σ² = (1 − L)/L, B = 2σ²(α² − 1), α'² = (B − α²)/(B − 1), in f64.
-        let (a, l) = (a2 as f64, len as f64);
-        let b = 2.0 * (1.0 - l) / l * (a - 1.0);
-        let want = (b - a) / (b - 1.0);
-        prop_assert!(((toksvig_a2(a2, len) as f64) / want - 1.0).abs() < 1e-5);
+    fn is_alpha2_plus_tan2_of_the_mean_angle(a2 in 1.0e-4f32..1.0, len in 0.05f32..=0.9999) {
+        let (a, theta) = (a2 as f64, (len as f64).acos());
+        let want = (a + (1.0 - a) * theta.tan().powi(2)).min(1.0);
+        let got = toksvig_a2(a2, len) as f64;
+        // L's rounding enters with condition 2(1 − α²)/(L² α'²).
+        let kappa = 2.0 * (1.0 - a) / ((len as f64).powi(2) * want) + 4.0;
+        prop_assert!((got / want - 1.0).abs() <= kappa * 1.2e-7, "{got} vs {want}");
     }
 
     #[test]
@@ -37,6 +40,26 @@ proptest! {
         prop_assert_eq!(mips.size(last), Some((1, 1)));
         let top = mips.texel(last, 0, 0).unwrap();
         prop_assert!((top.length() - 1.0).abs() < 1e-5);
+    }
+}
+
+/// The module docs' comparison with UE4's texture-compressor form, for k
+/// normals tilted by θ around their mean (|N̄| = cos θ): the mixture's
+/// Beckmann-proxy slope variance is α² + tan²θ; ours is within 1% of it,
+/// UE4's form is 11% low at 16.7° and 22% at 25° (α² = 0.01).
+#[test]
+fn ue4_form_is_low_by_what_the_docs_say() {
+    let ue4 = |a: f64, l: f64| {
+        let b = 2.0 * (1.0 - l) / l * (a - 1.0);
+        (b - a) / (b - 1.0)
+    };
+    for (deg, low) in [(16.7f64, 0.107), (25.0, 0.216)] {
+        let l = deg.to_radians().cos();
+        let mixture = 0.01 + deg.to_radians().tan().powi(2);
+        let ours = toksvig_a2(0.01, l as f32) as f64;
+        assert!((ours / mixture - 1.0).abs() < 0.011, "{deg}°: {ours} vs {mixture}");
+        let shortfall = 1.0 - ue4(0.01, l) / mixture;
+        assert!((shortfall - low).abs() < 0.002, "{deg}°: UE4 form low by {shortfall}");
     }
 }
 

@@ -13,9 +13,9 @@
 //! ```
 //! use agaa_wgsl::{Module, compose, validate};
 //! let shading = compose(&[Module::Brdf]);
-//! assert!(shading.source().contains("fn d_ggx("));
+//! assert!(shading.source().contains("fn agaa_d_ggx("));
 //! let (module, _info) = validate(&shading).expect("the library validates");
-//! assert!(module.functions.iter().any(|(_, f)| f.name.as_deref() == Some("vis_smith")));
+//! assert!(module.functions.iter().any(|(_, f)| f.name.as_deref() == Some("agaa_vis_smith")));
 //! ```
 
 mod compose;

@@ -3,7 +3,7 @@
 //! function is in the registry or marked `// @private`; every named
 //! constant has the same bits on both sides.
 
-use agaa_math::registry::{CONSTANTS, Ty, registry};
+use agaa_math::registry::{CONSTANTS, Ty, registry, wgsl_constant_name};
 use agaa_wgsl::wrapper::{SlotTy, signature};
 use agaa_wgsl::{Module, library, private_helpers, validate};
 
@@ -24,14 +24,14 @@ fn every_registry_entry_has_its_wgsl_twin() {
     let (module, _) = validate(&library()).unwrap_or_else(|e| panic!("{e}"));
     let mut problems = Vec::new();
     for e in registry() {
-        let sig = match signature(&module, e.name) {
+        let sig = match signature(&module, &e.wgsl_name()) {
             Ok(s) => s,
             Err(why) => {
                 problems.push(format!("{} ({}): {why}", e.name, e.module));
                 continue;
             }
         };
-        if Module::from_name(e.module).is_none_or(|m| !m.source().contains(&format!("fn {}(", e.name))) {
+        if Module::from_name(e.module).is_none_or(|m| !m.source().contains(&format!("fn {}(", e.wgsl_name()))) {
             problems.push(format!("{}: not defined in wgsl/{}.wgsl", e.name, e.module));
         }
         if sig.params.len() != e.params.len() {
@@ -70,7 +70,7 @@ fn every_wgsl_function_is_registered_or_private() {
     let private = private_helpers();
     let mut problems = Vec::new();
     for name in module.functions.iter().filter_map(|(_, f)| f.name.clone()) {
-        let registered = registry().iter().any(|e| e.name == name);
+        let registered = registry().iter().any(|e| e.wgsl_name() == name);
         let is_private = private.contains(&name.as_str());
         match (registered, is_private) {
             (false, false) => {
@@ -103,7 +103,8 @@ fn named_constants_agree_bit_for_bit() {
     }
     let mut problems = Vec::new();
     for (name, value) in CONSTANTS {
-        match wgsl.remove(*name) {
+        let name = wgsl_constant_name(name);
+        match wgsl.remove(&name) {
             Some(v) if v.to_bits() == value.to_bits() => {}
             Some(v) => problems.push(format!(
                 "{name}: Rust {value:e} ({:#010x}), WGSL {v:e} ({:#010x})",

@@ -66,7 +66,7 @@ fn a_syntax_error_names_the_file_and_line() {
 fn a_type_error_in_a_composed_module_names_its_file() {
     // Appended after the real library: the error must point into the appended
     // file, not at a line of the composed whole.
-    let bad = "// a wrong twin\nfn wrong(a2: f32) -> f32 {\n    return d_ggx(a2, vec3<f32>(1.0));\n}\n";
+    let bad = "// a wrong twin\nfn wrong(a2: f32) -> f32 {\n    return agaa_d_ggx(a2, vec3<f32>(1.0));\n}\n";
     let err = validate(&library().with("wgsl/wrong.wgsl", bad)).unwrap_err();
     assert_eq!(err.path.as_deref(), Some("wgsl/wrong.wgsl"), "{err}");
     assert_eq!(err.line, 3, "{err}");

@@ -1,8 +1,10 @@
 //! The one table of every mirrored function (libm's habit).
 //!
-//! Each [`Entry`] names a function that exists with the same name and
-//! parameter order in Rust (`agaa_math::<module>::<name>`) and in WGSL
-//! (`wgsl/<module>.wgsl`), gives its parameters with their types and
+//! Each [`Entry`] names a function that exists with the same parameter order
+//! in Rust as `agaa_math::<module>::<name>` and in WGSL as `agaa_<name>` in
+//! `wgsl/<module>.wgsl` (the WGSL library namespaces every name it defines:
+//! functions `agaa_`, constants `AGAA_`, structs `Agaa`, see
+//! [`WGSL_PREFIX`]), gives its parameters with their types and
 //! domains, its output type, an f32 and an f64 evaluation over flat inputs,
 //! the allowed error against f64 with its reason, and its hard cases. The
 //! tests, the WGSL coverage check, the GPU harness, the benches and
@@ -83,13 +85,13 @@ impl Ty {
     }
 }
 
-/// `struct Sggx { diag: vec3<f32>, off: vec3<f32> }`
-pub const SGGX: Ty = Ty::Struct("Sggx", &[("diag", Ty::Vec3), ("off", Ty::Vec3)]);
-/// `struct GgxLobe { normal: vec3<f32>, a2: f32 }`
-pub const GGX_LOBE: Ty = Ty::Struct("GgxLobe", &[("normal", Ty::Vec3), ("a2", Ty::F32)]);
-/// `struct GgxAniso { normal: vec3<f32>, tangent: vec3<f32>, a2_t: f32, a2_b: f32 }`
+/// `struct AgaaSggx { diag: vec3<f32>, off: vec3<f32> }`
+pub const SGGX: Ty = Ty::Struct("AgaaSggx", &[("diag", Ty::Vec3), ("off", Ty::Vec3)]);
+/// `struct AgaaGgxLobe { normal: vec3<f32>, a2_iso: f32 }`
+pub const GGX_LOBE: Ty = Ty::Struct("AgaaGgxLobe", &[("normal", Ty::Vec3), ("a2_iso", Ty::F32)]);
+/// `struct AgaaGgxAniso { normal: vec3<f32>, tangent: vec3<f32>, a2_t: f32, a2_b: f32 }`
 pub const GGX_ANISO: Ty =
-    Ty::Struct("GgxAniso", &[("normal", Ty::Vec3), ("tangent", Ty::Vec3), ("a2_t", Ty::F32), ("a2_b", Ty::F32)]);
+    Ty::Struct("AgaaGgxAniso", &[("normal", Ty::Vec3), ("tangent", Ty::Vec3), ("a2_t", Ty::F32), ("a2_b", Ty::F32)]);
 
 /// A parameter of a mirrored function.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -152,7 +154,23 @@ pub struct Entry {
     pub hard_cases: &'static [&'static [f64]],
 }
 
+/// Prefix of every WGSL function of the library: `agaa_math::brdf::d_ggx`
+/// is `agaa_d_ggx` in `wgsl/brdf.wgsl`. Constants take `AGAA_` (`MIN_A2` is
+/// `AGAA_MIN_A2`) and structs `Agaa` (`Sggx` is `AgaaSggx`), so the library
+/// composes with a user's shader that defines `PI`, `pow5` or `Light`.
+pub const WGSL_PREFIX: &str = "agaa_";
+
+/// The WGSL name of the Rust constant `name`: `AGAA_` + `name`.
+pub fn wgsl_constant_name(name: &str) -> String {
+    format!("AGAA_{name}")
+}
+
 impl Entry {
+    /// The WGSL function's name: [`WGSL_PREFIX`] + [`Entry::name`].
+    pub fn wgsl_name(&self) -> String {
+        format!("{WGSL_PREFIX}{}", self.name)
+    }
+
     /// Number of flat input slots.
     pub fn input_width(&self) -> usize {
         self.params.iter().map(|p| p.ty.width()).sum()
@@ -186,14 +204,15 @@ impl Entry {
     }
 }
 
-/// Every named constant that has a WGSL twin of the same name, with its f32
-/// value; a test reads the WGSL constants from naga's IR and compares bits.
+/// Every named constant that has a WGSL twin (named by
+/// [`wgsl_constant_name`]), with its f32 value; a test reads the WGSL
+/// constants from naga's IR and compares bits.
 pub const CONSTANTS: &[(&str, f32)] = &[
     ("PI", crate::twin::prelude32::PI),
     ("MIN_LEN2", crate::guard::MIN_LEN2),
     ("MIN_A2", crate::brdf::MIN_A2),
     ("MIN_VIS_DENOM", crate::brdf::MIN_VIS_DENOM),
-    ("MIN_TOKSVIG_DENOM", crate::toksvig::MIN_TOKSVIG_DENOM),
+    ("N_DOT_V_BIAS", crate::brdf::N_DOT_V_BIAS),
     ("TOKSVIG_LENGTH_SLACK", crate::toksvig::TOKSVIG_LENGTH_SLACK),
     ("MIN_SGGX_DET", crate::sggx::MIN_SGGX_DET),
     ("MIN_EIGEN_SCALE", crate::sggx::MIN_EIGEN_SCALE),
