@@ -1,32 +1,43 @@
 //! Writing a formula once for f32 and for its f64 reference.
 //!
-//! `twin!` expands a block of items twice: once in a module `single` where
-//! `F = f32`, `V2 = glam::Vec2`, `V3 = glam::Vec3`, re-exported at the parent,
-//! and once in a public module `reference` where `F = f64` and the vectors are
-//! `DVec2`/`DVec3`. The f64 copy is the yardstick of the mirror: the same
-//! formula, the same guards, evaluated with 29 more bits. Inside a twin body
-//! every other module's twin items are in scope at the same precision through
-//! the preludes below, so a body calls `d_ggx(..)` and gets its own precision.
+//! Each module's formulas live in one plain file, `math/src/<module>/formulas.rs`,
+//! compiled twice:
+//!
+//! - as the f32 module `single` (`#[path = "<module>/formulas.rs"] mod single;`,
+//!   re-exported at the module), where `use super::precision::*` finds
+//!   [`prelude32`]: `F = f32`, `V2 = glam::Vec2`, `V3 = glam::Vec3`;
+//! - as the f64 module `reference`, by [`reference!`], which `include!`s the
+//!   same file one level deeper, where `super::precision` is [`prelude64`]:
+//!   `F = f64`, `DVec2`, `DVec3`.
+//!
+//! The f64 copy is the yardstick of the mirror: the same formula, the same
+//! guards, evaluated with 29 more bits. Inside a formulas file every other
+//! module's formulas are in scope at the same precision through the
+//! preludes, so a body calls `d_ggx(..)` and gets its own precision.
+//!
+//! Why a file and not a macro body: tools that read source, not expansions,
+//! see a formulas file as ordinary code. cargo-mutants in particular does
+//! not mutate inside macro invocations; it mutates `formulas.rs`, and both
+//! copies change with it, so only an independent oracle (`math/tests/`),
+//! never the f64 twin, can catch the mutant.
 
-/// Expands the items twice, for f32 (re-exported here) and for f64 (`reference`).
-macro_rules! twin {
-    ($($body:item)*) => {
-        pub(crate) mod single {
-            #![allow(unused_imports, clippy::excessive_precision)]
-            use $crate::twin::prelude32::*;
-            $($body)*
-        }
-        pub use single::*;
-
-        /// The same items in f64: the reference every target is measured against.
+/// The f64 `reference` module of a formulas file (path relative to `math/src`).
+macro_rules! reference {
+    ($path:literal) => {
+        /// The same formulas in f64: the reference every target is measured against.
         pub mod reference {
-            #![allow(unused_imports, clippy::excessive_precision)]
-            use $crate::twin::prelude64::*;
-            $($body)*
+            #[allow(unused_imports)]
+            use $crate::twin::prelude64 as precision;
+
+            #[allow(unused_imports, clippy::excessive_precision)]
+            mod body {
+                include!(concat!(env!("CARGO_MANIFEST_DIR"), "/src/", $path));
+            }
+            pub use body::*;
         }
     };
 }
-pub(crate) use twin;
+pub(crate) use reference;
 
 /// Names visible inside the f32 twin bodies.
 #[allow(unused_imports)]

@@ -7,16 +7,10 @@
 //!
 //! WGSL twin: `wgsl/view.wgsl`.
 
-crate::twin::twin! {
-    /// View-space position on the ray through `ndc` at view depth `z`:
-    /// `p = (ndc.x tan(fov_x/2) z, ndc.y tan(fov_y/2) z, −z)`.
-    ///
-    /// Source: the inverse of a symmetric perspective projection. Domain:
-    /// every finite input gives a finite output while the products stay in
-    /// range (|z| · |tan| < f32::MAX). WGSL twin: `wgsl/view.wgsl`.
-    #[inline]
-    pub fn view_position(ndc: V2, view_depth: F, tan_half_fov: V2) -> V3 {
-        let xy = ndc * tan_half_fov * view_depth;
-        V3::new(xy.x, xy.y, -view_depth)
-    }
-}
+use crate::twin::prelude32 as precision;
+
+#[path = "view/formulas.rs"]
+#[allow(unused_imports, clippy::excessive_precision)]
+pub(crate) mod single;
+pub use single::*;
+crate::twin::reference!("view/formulas.rs");
