@@ -110,3 +110,10 @@ fn agaa_standard_shading(diffuse_color: vec3<f32>, specular_color: vec3<f32>, a2
     let spec = agaa_d_ggx_vec(a2, n, h) * agaa_vis_smith(a2, n_dot_v, n_dot_l);
     return (agaa_fd_lambert(diffuse_color) + agaa_f_schlick(specular_color, v_dot_h) * spec) * n_dot_l;
 }
+
+// The second shading model: wrapped Lambert, c_diff/π · saturate((n·l + w)/(1 + w)).
+// Mirror: math/src/brdf/formulas.rs wrap_shading
+fn agaa_wrap_shading(diffuse_color: vec3<f32>, wrap: f32, n: vec3<f32>, l: vec3<f32>) -> vec3<f32> {
+    let w = max(wrap, 0.0);
+    return agaa_fd_lambert(diffuse_color) * saturate((dot(n, l) + w) / (1.0 + w));
+}

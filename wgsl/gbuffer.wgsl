@@ -13,3 +13,42 @@ struct AgaaGSample {
     shading_model: u32,
     _pad: u32,
 }
+
+// The two Rgba32Uint texels of a sample: t0 = (depth, oct.x, oct.y, α²) as
+// f32 bits; t1 = (base rgb + metallic unorm8, specular + shadow unorm16,
+// emissive rg f16, emissive b f16 | model << 16 | object << 24).
+// Mirror: math/src/gbuffer.rs GTexels
+struct AgaaGTexels {
+    t0: vec4<u32>,
+    t1: vec4<u32>,
+}
+
+// Encodes a sample and its object id (the fill pass's output).
+// Mirror: math/src/gbuffer.rs gbuffer_encode
+fn agaa_gbuffer_encode(s: AgaaGSample, object: u32) -> AgaaGTexels {
+    let oct = agaa_oct_encode(s.normal);
+    let t0 = vec4<u32>(bitcast<u32>(s.depth), bitcast<u32>(oct.x), bitcast<u32>(oct.y), bitcast<u32>(s.a2_widened));
+    let b = s.base_color;
+    let t1 = vec4<u32>(
+        agaa_unorm_bits(b.x, 8u) | (agaa_unorm_bits(b.y, 8u) << 8u) | (agaa_unorm_bits(b.z, 8u) << 16u) | (agaa_unorm_bits(s.metallic, 8u) << 24u),
+        agaa_unorm_bits(s.specular, 16u) | (agaa_unorm_bits(s.shadow, 16u) << 16u),
+        agaa_f16_bits(s.emissive.x) | (agaa_f16_bits(s.emissive.y) << 16u),
+        agaa_f16_bits(s.emissive.z) | ((s.shading_model & 0xffu) << 16u) | ((object & 0xffu) << 24u),
+    );
+    return AgaaGTexels(t0, t1);
+}
+
+// Decodes the two texels of a sample.
+// Mirror: math/src/gbuffer.rs gbuffer_decode
+fn agaa_gbuffer_decode(t0: vec4<u32>, t1: vec4<u32>) -> AgaaGSample {
+    let normal = agaa_oct_decode(vec2<f32>(bitcast<f32>(t0.y), bitcast<f32>(t0.z)));
+    let base = vec3<f32>(agaa_unorm_value(t1.x & 0xffu, 8u), agaa_unorm_value((t1.x >> 8u) & 0xffu, 8u), agaa_unorm_value((t1.x >> 16u) & 0xffu, 8u));
+    let emissive = vec3<f32>(agaa_f16_value(t1.z & 0xffffu), agaa_f16_value(t1.z >> 16u), agaa_f16_value(t1.w & 0xffffu));
+    return AgaaGSample(
+        normal, bitcast<f32>(t0.x),
+        base, agaa_unorm_value(t1.x >> 24u, 8u),
+        emissive, agaa_unorm_value(t1.y & 0xffffu, 16u),
+        bitcast<f32>(t0.w), agaa_unorm_value(t1.y >> 16u, 16u),
+        (t1.w >> 16u) & 0xffu, 0u,
+    );
+}

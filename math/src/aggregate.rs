@@ -18,7 +18,7 @@ use glam::{Vec2, Vec3};
 use crate::twin::prelude32 as precision;
 
 #[path = "aggregate/formulas.rs"]
-#[allow(unused_imports, clippy::excessive_precision)]
+#[allow(unused_imports, clippy::excessive_precision, clippy::unnecessary_cast)]
 pub(crate) mod single;
 pub use single::*;
 crate::twin::reference!("aggregate/formulas.rs");

@@ -35,7 +35,7 @@ use crate::gbuffer::GSample;
 use crate::twin::prelude32 as precision;
 
 #[path = "cluster/formulas.rs"]
-#[allow(unused_imports, clippy::excessive_precision)]
+#[allow(unused_imports, clippy::excessive_precision, clippy::unnecessary_cast)]
 pub(crate) mod single;
 pub use single::*;
 crate::twin::reference!("cluster/formulas.rs");

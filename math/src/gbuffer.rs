@@ -86,3 +86,71 @@ impl GSample {
 
 /// Size of [`GSample`] in bytes, equal to WGSL's `SizeOf(AgaaGSample)`.
 pub const GSAMPLE_SIZE: usize = core::mem::size_of::<GSample>();
+
+/// The two 32-bit RGBA texels one sample occupies in the G-buffer: 32 bytes.
+///
+/// The fill pass renders them into two `Rgba32Uint` texture-array layers,
+/// the one integer format both Mesa adapters render to and read back
+/// exactly (the GL backend renders neither `R32Float` nor `Rgba32Float`):
+///
+/// | word | bits |
+/// |---|---|
+/// | `t0.x` | view depth, f32 |
+/// | `t0.y`, `t0.z` | octahedral normal ([`crate::packing::oct_encode`]), f32 each |
+/// | `t0.w` | α², f32 |
+/// | `t1.x` | base color r, g, b and metallic, unorm8 each (`pack4x8unorm`) |
+/// | `t1.y` | specular, shadow, unorm16 each (`pack2x16unorm`) |
+/// | `t1.z` | emissive r, g, f16 each (`pack2x16float`) |
+/// | `t1.w` | emissive b f16 (bits 0..16), shading model (16..24), object id (24..32) |
+///
+/// Depth, normal and α² keep full f32 precision because clustering and the
+/// NDF filters are sensitive to them; the material needs no more than
+/// UE4's G-buffer gives it (8 bits of base color).
+///
+/// WGSL twin: `struct AgaaGTexels` in `wgsl/gbuffer.wgsl`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Pod, Zeroable)]
+pub struct GTexels {
+    /// Depth, octahedral normal, α².
+    pub t0: glam::UVec4,
+    /// Material, shadow, emissive, shading model, object id.
+    pub t1: glam::UVec4,
+}
+
+/// Encodes a sample (and the id of the object it belongs to) as the fill
+/// pass does, with the same packing functions ([`crate::packing`]), so a
+/// G-buffer built on the CPU has the GPU's bits. WGSL twin:
+/// `agaa_gbuffer_encode` in `wgsl/gbuffer.wgsl`.
+pub fn gbuffer_encode(s: GSample, object: u32) -> GTexels {
+    use crate::packing::{f16_bits, oct_encode, unorm_bits};
+    let oct = oct_encode(s.normal);
+    let t0 = glam::UVec4::new(s.depth.to_bits(), oct.x.to_bits(), oct.y.to_bits(), s.a2_widened.to_bits());
+    let b = s.base_color;
+    let t1 = glam::UVec4::new(
+        unorm_bits(b.x, 8) | unorm_bits(b.y, 8) << 8 | unorm_bits(b.z, 8) << 16 | unorm_bits(s.metallic, 8) << 24,
+        unorm_bits(s.specular, 16) | unorm_bits(s.shadow, 16) << 16,
+        f16_bits(s.emissive.x) | f16_bits(s.emissive.y) << 16,
+        f16_bits(s.emissive.z) | (s.shading_model & 0xff) << 16 | (object & 0xff) << 24,
+    );
+    GTexels { t0, t1 }
+}
+
+/// Decodes the two texels of a sample ([`GTexels`]): f32 and f16 fields
+/// exactly, unorm fields by [`crate::packing::unorm_value`], the normal by
+/// [`crate::packing::oct_decode`]. The object id is [`gbuffer_object`].
+/// WGSL twin: `wgsl/gbuffer.wgsl`.
+pub fn gbuffer_decode(t0: glam::UVec4, t1: glam::UVec4) -> GSample {
+    use crate::packing::{f16_value, oct_decode, unorm_value};
+    let byte = |w: u32, i: u32| unorm_value((w >> (8 * i)) & 0xff, 8);
+    let word = |w: u32, i: u32| unorm_value((w >> (16 * i)) & 0xffff, 16);
+    let normal = oct_decode(glam::Vec2::new(f32::from_bits(t0.y), f32::from_bits(t0.z)));
+    GSample::new(normal, f32::from_bits(t0.x), f32::from_bits(t0.w), (t1.w >> 16) & 0xff)
+        .with_material(Vec3::new(byte(t1.x, 0), byte(t1.x, 1), byte(t1.x, 2)), byte(t1.x, 3), word(t1.y, 0))
+        .with_emissive(Vec3::new(f16_value(t1.z & 0xffff), f16_value(t1.z >> 16), f16_value(t1.w & 0xffff)))
+        .with_shadow(word(t1.y, 1))
+}
+
+/// The object id stored with a sample (bits 24..32 of `t1.w`).
+pub fn gbuffer_object(t1: glam::UVec4) -> u32 {
+    t1.w >> 24
+}

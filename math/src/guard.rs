@@ -10,7 +10,7 @@
 use crate::twin::prelude32 as precision;
 
 #[path = "guard/formulas.rs"]
-#[allow(unused_imports, clippy::excessive_precision)]
+#[allow(unused_imports, clippy::excessive_precision, clippy::unnecessary_cast)]
 pub(crate) mod single;
 pub use single::*;
 crate::twin::reference!("guard/formulas.rs");

@@ -27,7 +27,7 @@ pub const KAPLANYAN_BOOST: f32 = 2.0;
 use crate::twin::prelude32 as precision;
 
 #[path = "kaplanyan/formulas.rs"]
-#[allow(unused_imports, clippy::excessive_precision)]
+#[allow(unused_imports, clippy::excessive_precision, clippy::unnecessary_cast)]
 pub(crate) mod single;
 pub use single::*;
 crate::twin::reference!("kaplanyan/formulas.rs");

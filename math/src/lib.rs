@@ -20,7 +20,9 @@
 //! | [`aggregate`] | per-aggregate averages and NDF |
 //! | [`view`] | position rebuilt at the pixel centre |
 //! | [`tonemap`] | Karis' tone map and the tone-mapped resolve |
-//! | [`gbuffer`] | the G-buffer sample, byte-compatible with WGSL |
+//! | [`gbuffer`] | the G-buffer sample, byte-compatible with WGSL, and its texels |
+//! | [`packing`] | octahedral normals, R11G11B10F colors |
+//! | [`light`] | point-light falloff |
 //! | [`guard`] | NaN-defined clamps and an orthonormal basis |
 
 pub mod aggregate;
@@ -29,6 +31,8 @@ pub mod cluster;
 pub mod gbuffer;
 pub mod guard;
 pub mod kaplanyan;
+pub mod light;
+pub mod packing;
 pub mod registry;
 pub mod sggx;
 #[cfg(feature = "proptest")]

@@ -19,7 +19,7 @@ use glam::Vec3;
 use crate::twin::prelude32 as precision;
 
 #[path = "tonemap/formulas.rs"]
-#[allow(unused_imports, clippy::excessive_precision)]
+#[allow(unused_imports, clippy::excessive_precision, clippy::unnecessary_cast)]
 pub(crate) mod single;
 pub use single::*;
 crate::twin::reference!("tonemap/formulas.rs");

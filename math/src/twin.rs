@@ -29,7 +29,7 @@ macro_rules! reference {
             #[allow(unused_imports)]
             use $crate::twin::prelude64 as precision;
 
-            #[allow(unused_imports, clippy::excessive_precision)]
+            #[allow(unused_imports, clippy::excessive_precision, clippy::unnecessary_cast)]
             mod body {
                 include!(concat!(env!("CARGO_MANIFEST_DIR"), "/src/", $path));
             }
@@ -47,6 +47,8 @@ pub(crate) mod prelude32 {
     pub use crate::cluster::single::*;
     pub use crate::guard::single::*;
     pub use crate::kaplanyan::single::*;
+    pub use crate::light::single::*;
+    pub use crate::packing::single::*;
     pub use crate::sggx::single::*;
     pub use crate::toksvig::single::*;
     pub use crate::tonemap::single::*;
@@ -69,6 +71,8 @@ pub(crate) mod prelude64 {
     pub use crate::cluster::reference::*;
     pub use crate::guard::reference::*;
     pub use crate::kaplanyan::reference::*;
+    pub use crate::light::reference::*;
+    pub use crate::packing::reference::*;
     pub use crate::sggx::reference::*;
     pub use crate::toksvig::reference::*;
     pub use crate::tonemap::reference::*;

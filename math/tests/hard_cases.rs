@@ -28,10 +28,18 @@ fn offsets(e: &Entry) -> Vec<usize> {
         .collect()
 }
 
+/// Decoders of bit patterns: a NaN or infinite *code* (an f16 or f32 field
+/// of a texel) decodes to what it encodes, as documented; every other
+/// function must not make a NaN of finite inputs.
+const DECODERS: &[&str] = &["f16_value", "gbuffer_decode"];
+
 fn check_row(e: &Entry, row: &[f64], failures: &mut Vec<String>) {
     let got = (e.cpu)(row);
     let want = (e.reference)(row);
     for (k, (&g, &r)) in got.iter().zip(&want).enumerate() {
+        if DECODERS.contains(&e.name) && !r.is_finite() && (g.to_bits() == r.to_bits() || (g.is_nan() && r.is_nan())) {
+            continue;
+        }
         let representable = r.is_finite() && r.abs() <= f32::MAX as f64;
         if g.is_nan() || (representable && !g.is_finite()) {
             failures.push(format!("{}({row:?}) slot {k}: {g} (reference {r})", e.name));

@@ -19,7 +19,11 @@ pub enum Module {
     View,
     /// `wgsl/tonemap.wgsl`: Karis' tone map and inverse.
     Tonemap,
-    /// `wgsl/gbuffer.wgsl`: the `GSample` struct.
+    /// `wgsl/packing.wgsl`: octahedral normals, R11G11B10F colors.
+    Packing,
+    /// `wgsl/light.wgsl`: point-light falloff.
+    Light,
+    /// `wgsl/gbuffer.wgsl`: the `AgaaGSample` struct and its texels.
     Gbuffer,
     /// `wgsl/aggregate.wgsl`: per-aggregate lobes.
     Aggregate,
@@ -27,7 +31,7 @@ pub enum Module {
 
 impl Module {
     /// Every module, in dependency order (each after all it needs).
-    pub const ALL: [Module; 10] = [
+    pub const ALL: [Module; 12] = [
         Module::Guard,
         Module::Brdf,
         Module::Toksvig,
@@ -36,6 +40,8 @@ impl Module {
         Module::Cluster,
         Module::View,
         Module::Tonemap,
+        Module::Packing,
+        Module::Light,
         Module::Gbuffer,
         Module::Aggregate,
     ];
@@ -51,6 +57,8 @@ impl Module {
             Module::Cluster => "cluster",
             Module::View => "view",
             Module::Tonemap => "tonemap",
+            Module::Packing => "packing",
+            Module::Light => "light",
             Module::Gbuffer => "gbuffer",
             Module::Aggregate => "aggregate",
         }
@@ -72,6 +80,8 @@ impl Module {
             Module::Cluster => "wgsl/cluster.wgsl",
             Module::View => "wgsl/view.wgsl",
             Module::Tonemap => "wgsl/tonemap.wgsl",
+            Module::Packing => "wgsl/packing.wgsl",
+            Module::Light => "wgsl/light.wgsl",
             Module::Gbuffer => "wgsl/gbuffer.wgsl",
             Module::Aggregate => "wgsl/aggregate.wgsl",
         }
@@ -88,6 +98,8 @@ impl Module {
             Module::Cluster => include_str!("../cluster.wgsl"),
             Module::View => include_str!("../view.wgsl"),
             Module::Tonemap => include_str!("../tonemap.wgsl"),
+            Module::Packing => include_str!("../packing.wgsl"),
+            Module::Light => include_str!("../light.wgsl"),
             Module::Gbuffer => include_str!("../gbuffer.wgsl"),
             Module::Aggregate => include_str!("../aggregate.wgsl"),
         }
@@ -96,7 +108,9 @@ impl Module {
     /// The modules this one calls into directly.
     pub fn deps(self) -> &'static [Module] {
         match self {
-            Module::Guard | Module::View | Module::Tonemap | Module::Gbuffer | Module::Cluster => &[],
+            Module::Guard | Module::View | Module::Tonemap | Module::Cluster | Module::Light => &[],
+            Module::Packing => &[Module::Guard],
+            Module::Gbuffer => &[Module::Guard, Module::Packing],
             Module::Brdf => &[Module::Guard],
             Module::Toksvig | Module::Kaplanyan => &[Module::Guard, Module::Brdf],
             Module::Sggx => &[Module::Guard, Module::Brdf],

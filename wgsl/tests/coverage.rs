@@ -13,6 +13,7 @@ fn expected(ty: Ty) -> SlotTy {
         Ty::U32 => SlotTy::Scalar(true),
         Ty::Vec2 => SlotTy::Vector(2, false),
         Ty::Vec3 => SlotTy::Vector(3, false),
+        Ty::UVec4 => SlotTy::Vector(4, true),
         Ty::Struct(name, fields) => {
             SlotTy::Struct(name.to_string(), fields.iter().map(|(f, t)| (f.to_string(), expected(*t))).collect())
         }

@@ -213,3 +213,21 @@ pub fn standard_shading(diffuse_color: V3, specular_color: V3, a2: F, n: V3, v: 
     let spec = d_ggx_vec(a2, n, h) * vis_smith(a2, n_dot_v, n_dot_l);
     (fd_lambert(diffuse_color) + f_schlick(specular_color, v_dot_h) * spec) * n_dot_l
 }
+
+/// Radiance of the second shading model (id 1): wrapped Lambert, no
+/// specular, for a light of unit illuminance from `l`.
+///
+/// `L = c_diff/π · saturate((n·l + w) / (1 + w))`
+///
+/// Source: Green 2004, "Real-Time Approximations to Subsurface Scattering",
+/// GPU Gems ch. 16 (wrap lighting); UE4's cloth and subsurface models use
+/// the same wrap. The cheapest model whose response differs visibly from
+/// [`standard_shading`]: light reaches past the terminator and there is no
+/// highlight, so an aggregate that mixed the two models would show it.
+/// Domain: unit `n`, `l`; `wrap` floored at 0 (0 is Lambert). WGSL twin:
+/// `wgsl/brdf.wgsl`.
+#[inline]
+pub fn wrap_shading(diffuse_color: V3, wrap: F, n: V3, l: V3) -> V3 {
+    let w = wrap.max(0.0);
+    fd_lambert(diffuse_color) * saturate((n.dot(l) + w) / (1.0 + w))
+}

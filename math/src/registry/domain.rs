@@ -33,6 +33,19 @@ pub enum Domain {
     /// α_t² log-uniform in `[lo, hi]` and `α_b² = 4 α_t²`: all three
     /// eigenvalues separated while `4 hi < 1`.
     SggxAniso(f64, f64),
+    /// A valid G-buffer sample (an `AgaaGSample`): unit normal, depth
+    /// log-uniform in `[0.1, 1000]`, colors and scalars uniform in `[0, 1]`,
+    /// emissive in `[0, 1000]`, α² log-uniform in `[10⁻⁴, 1]`, a shading
+    /// model in `0..4`, padding 0.
+    Sample,
+    /// The first G-buffer texel of a valid sample (a `vec4<u32>`): view
+    /// depth log-uniform in `[0.1, 1000]`, an octahedral code of a uniform
+    /// unit vector, α² log-uniform in `[10⁻⁴, 1]`, each as f32 bits.
+    Texel0,
+    /// The second G-buffer texel (a `vec4<u32>`): random unorm bytes and
+    /// words, finite f16 emissive in `[0, 1000]`, a shading model in `0..4`
+    /// and an object id.
+    Texel1,
 }
 
 /// The SGGX domains draw their principal axes from the cap `z ≥ 0.8` (37°
@@ -64,6 +77,39 @@ impl Domain {
             Domain::Integer(lo, hi) => {
                 out.push((lo as f64 + ((hi as f64 - lo as f64 + 1.0) * u()).floor()).min(hi as f64))
             }
+            Domain::Sample => {
+                out.extend(unit_sphere(u).to_array());
+                out.push(log_uniform(0.1, 1000.0, u));
+                (0..4).for_each(|_| out.push(u()));
+                (0..3).for_each(|_| out.push(1000.0 * u()));
+                out.push(u());
+                out.push(log_uniform(1.0e-4, 1.0, u));
+                out.push(u());
+                out.push((4.0 * u()).floor().min(3.0));
+                out.push(0.0);
+                let model = out.len() - 2;
+                out[start..].iter_mut().enumerate().for_each(|(k, x)| {
+                    if k < model - start {
+                        *x = to_gpu_f32(*x)
+                    }
+                });
+            }
+            Domain::Texel0 => {
+                let depth = log_uniform(0.1, 1000.0, u) as f32;
+                let oct = crate::packing::oct_encode(unit_sphere(u).as_vec3());
+                let a2 = log_uniform(1.0e-4, 1.0, u) as f32;
+                out.extend([depth.to_bits(), oct.x.to_bits(), oct.y.to_bits(), a2.to_bits()].map(f64::from));
+            }
+            Domain::Texel1 => {
+                let bits =
+                    |u: &mut dyn FnMut() -> f64, n: u32| ((u() * (1u64 << n) as f64) as u64).min((1 << n) - 1) as u32;
+                let half = |u: &mut dyn FnMut() -> f64| crate::packing::f16_bits(1000.0 * u() as f32);
+                let t1x = bits(u, 32);
+                let t1y = bits(u, 32);
+                let t1z = half(u) | half(u) << 16;
+                let t1w = half(u) | bits(u, 2) << 16 | bits(u, 8) << 24;
+                out.extend([t1x, t1y, t1z, t1w].map(f64::from));
+            }
             Domain::SggxSurface(lo, hi) => {
                 let a2 = log_uniform(lo, hi, u);
                 push_sggx(out, sggx64::sggx_from_normal(unit_zone(SGGX_AXIS_MIN_Z, 1.0, u), a2));
@@ -86,11 +132,13 @@ impl Domain {
                 out.extend([m(ex, ex), m(ey, ey), m(ez, ez), m(ex, ey), m(ex, ez), m(ey, ez)]);
             }
         }
-        if !matches!(self, Domain::Integer(..)) {
+        if !matches!(self, Domain::Integer(..) | Domain::Sample | Domain::Texel0 | Domain::Texel1) {
             out[start..].iter_mut().for_each(|x| *x = to_gpu_f32(*x));
         }
     }
 }
+
+const SUB: f64 = 1.0e-40;
 
 const HOSTILE_UNIT: &[[f64; 3]] = &[
     [1.0, 0.0, 0.0],
@@ -136,6 +184,24 @@ impl Domain {
             (Domain::SggxSurface(..) | Domain::SggxPair(..) | Domain::SggxAniso(..), _) => {
                 HOSTILE_SGGX.iter().map(|v| v.to_vec()).collect()
             }
+            (Domain::Sample, _) => vec![
+                vec![0.0; 16],
+                vec![0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 65504.0, 65504.0, 65504.0, 1.0, 1.0, 1.0, 3.0, 0.0],
+                vec![0.0, 0.0, -1.0, 1.0e-30, 0.5, 0.5, 0.5, 0.5, 1.0e6, -1.0, SUB, 0.5, 1.0e-4, 0.5, 1.0, 0.0],
+            ],
+            (Domain::Texel0, _) => vec![
+                vec![0.0; 4],
+                [1.0f32.to_bits(), 0, 0, 1.0e-4f32.to_bits()].map(f64::from).to_vec(),
+                [1000.0f32.to_bits(), 1.0f32.to_bits(), (-1.0f32).to_bits(), 1.0f32.to_bits()].map(f64::from).to_vec(),
+                [0.5f32.to_bits(), 0.5f32.to_bits(), 0.5f32.to_bits(), 0.25f32.to_bits()].map(f64::from).to_vec(),
+            ],
+            // Texels are bit patterns: every pattern here decodes to finite
+            // values (bits that are not a finite f32 or f16 decode as what they are).
+            (Domain::Texel1, _) => vec![
+                vec![0.0; 4],
+                [u32::MAX, u32::MAX, 0x7bff_7bff, 0xff03_7bff].map(f64::from).to_vec(),
+                [0, 0, 0x0001_8001, 0x0000_0001].map(f64::from).to_vec(),
+            ],
             (Domain::Integer(lo, hi), _) => {
                 [lo, hi, 0, 1, 7, 8, 9, 15, 16, 17, 31, 32, 255, u32::MAX].iter().map(|&v| vec![v as f64]).collect()
             }

@@ -1,7 +1,8 @@
 //! Flat rows: every value as a run of f64 slots, for both twins.
 
+use crate::gbuffer::{GSample, GTexels};
 use crate::sggx::{GgxAniso, GgxLobe, Sggx, reference as sggx64};
-use glam::{DVec2, DVec3, Vec2, Vec3};
+use glam::{DVec2, DVec3, UVec4, Vec2, Vec3};
 
 /// A read cursor over one flat input row.
 pub(crate) struct Cursor<'a>(pub(crate) &'a [f64]);
@@ -79,3 +80,45 @@ flat_struct!(GgxLobe { normal, a2_iso });
 flat_struct!(sggx64::GgxLobe { normal, a2_iso });
 flat_struct!(GgxAniso { normal, tangent, a2_t, a2_b });
 flat_struct!(sggx64::GgxAniso { normal, tangent, a2_t, a2_b });
+flat_struct!(UVec4 { x, y, z, w });
+
+impl ToFlat for GSample {
+    fn flat(&self, out: &mut Vec<f64>) {
+        self.normal.flat(out);
+        self.depth.flat(out);
+        self.base_color.flat(out);
+        self.metallic.flat(out);
+        self.emissive.flat(out);
+        self.specular.flat(out);
+        self.a2_widened.flat(out);
+        self.shadow.flat(out);
+        self.shading_model.flat(out);
+        0u32.flat(out);
+    }
+}
+
+impl FromFlat for GSample {
+    fn read(c: &mut Cursor<'_>) -> Self {
+        let normal = FromFlat::read(c);
+        let depth = FromFlat::read(c);
+        let base_color = FromFlat::read(c);
+        let metallic = FromFlat::read(c);
+        let emissive = FromFlat::read(c);
+        let specular = FromFlat::read(c);
+        let a2 = FromFlat::read(c);
+        let shadow = FromFlat::read(c);
+        let model = FromFlat::read(c);
+        let _pad: u32 = FromFlat::read(c);
+        GSample::new(normal, depth, a2, model)
+            .with_material(base_color, metallic, specular)
+            .with_emissive(emissive)
+            .with_shadow(shadow)
+    }
+}
+
+impl ToFlat for GTexels {
+    fn flat(&self, out: &mut Vec<f64>) {
+        self.t0.flat(out);
+        self.t1.flat(out);
+    }
+}

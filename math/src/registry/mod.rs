@@ -31,6 +31,8 @@ pub enum Ty {
     Vec2,
     /// `vec3<f32>`
     Vec3,
+    /// `vec4<u32>` (a G-buffer texel)
+    UVec4,
     /// A WGSL struct of the given name whose fields are all of these types.
     Struct(&'static str, &'static [(&'static str, Ty)]),
 }
@@ -42,6 +44,7 @@ impl Ty {
             Ty::F32 | Ty::U32 => 1,
             Ty::Vec2 => 2,
             Ty::Vec3 => 3,
+            Ty::UVec4 => 4,
             Ty::Struct(_, fields) => {
                 let mut n = 0;
                 let mut i = 0;
@@ -61,6 +64,7 @@ impl Ty {
             Ty::U32 => "u32",
             Ty::Vec2 => "vec2<f32>",
             Ty::Vec3 => "vec3<f32>",
+            Ty::UVec4 => "vec4<u32>",
             Ty::Struct(name, _) => name,
         }
     }
@@ -71,6 +75,7 @@ impl Ty {
             Ty::F32 | Ty::U32 => vec![name.to_string()],
             Ty::Vec2 => ["x", "y"].iter().map(|c| format!("{name}.{c}")).collect(),
             Ty::Vec3 => ["x", "y", "z"].iter().map(|c| format!("{name}.{c}")).collect(),
+            Ty::UVec4 => ["x", "y", "z", "w"].iter().map(|c| format!("{name}.{c}")).collect(),
             Ty::Struct(_, fields) => fields.iter().flat_map(|(f, t)| t.slot_names(&format!("{name}.{f}"))).collect(),
         }
     }
@@ -79,6 +84,7 @@ impl Ty {
     pub fn slot_is_u32(&self) -> Vec<bool> {
         match self {
             Ty::U32 => vec![true],
+            Ty::UVec4 => vec![true; 4],
             Ty::Struct(_, fields) => fields.iter().flat_map(|(_, t)| t.slot_is_u32()).collect(),
             t => vec![false; t.width()],
         }
@@ -92,6 +98,26 @@ pub const GGX_LOBE: Ty = Ty::Struct("AgaaGgxLobe", &[("normal", Ty::Vec3), ("a2_
 /// `struct AgaaGgxAniso { normal: vec3<f32>, tangent: vec3<f32>, a2_t: f32, a2_b: f32 }`
 pub const GGX_ANISO: Ty =
     Ty::Struct("AgaaGgxAniso", &[("normal", Ty::Vec3), ("tangent", Ty::Vec3), ("a2_t", Ty::F32), ("a2_b", Ty::F32)]);
+
+/// `struct AgaaGSample` (64 bytes, `math/src/gbuffer.rs`).
+pub const GSAMPLE: Ty = Ty::Struct(
+    "AgaaGSample",
+    &[
+        ("normal", Ty::Vec3),
+        ("depth", Ty::F32),
+        ("base_color", Ty::Vec3),
+        ("metallic", Ty::F32),
+        ("emissive", Ty::Vec3),
+        ("specular", Ty::F32),
+        ("a2_widened", Ty::F32),
+        ("shadow", Ty::F32),
+        ("shading_model", Ty::U32),
+        ("_pad", Ty::U32),
+    ],
+);
+
+/// `struct AgaaGTexels { t0: vec4<u32>, t1: vec4<u32> }`
+pub const GTEXELS: Ty = Ty::Struct("AgaaGTexels", &[("t0", Ty::UVec4), ("t1", Ty::UVec4)]);
 
 /// A parameter of a mirrored function.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -212,6 +238,9 @@ pub const CONSTANTS: &[(&str, f32)] = &[
     ("MIN_LEN2", crate::guard::MIN_LEN2),
     ("MIN_A2", crate::brdf::MIN_A2),
     ("MIN_VIS_DENOM", crate::brdf::MIN_VIS_DENOM),
+    ("R11_MAX", crate::packing::R11_MAX),
+    ("B10_MAX", crate::packing::B10_MAX),
+    ("LIGHT_MIN_DIST2", crate::light::LIGHT_MIN_DIST2),
     ("N_DOT_V_BIAS", crate::brdf::N_DOT_V_BIAS),
     ("TOKSVIG_LENGTH_SLACK", crate::toksvig::TOKSVIG_LENGTH_SLACK),
     ("MIN_SGGX_DET", crate::sggx::MIN_SGGX_DET),

@@ -2,7 +2,7 @@
 
 use super::Domain;
 use super::flat::{Cursor, FromFlat, ToFlat};
-use super::{Bound, Entry, GGX_ANISO, GGX_LOBE, Param, SGGX, Ty};
+use super::{Bound, Entry, GGX_ANISO, GGX_LOBE, GSAMPLE, GTEXELS, Param, SGGX, Ty};
 
 /// Both evaluations of `$module::$f` over flat rows.
 macro_rules! eval_pair {
@@ -47,7 +47,7 @@ macro_rules! entry {
 }
 
 use Domain::*;
-use Ty::{F32, U32, Vec2 as V2, Vec3 as V3};
+use Ty::{F32, U32, UVec4, Vec2 as V2, Vec3 as V3};
 
 const SUB: f64 = 1.0e-40; // an f32 subnormal: hard cases probe the flush edge
 const NEAR1: f64 = 0.99999994; // 1 − 2⁻²⁴, the f32 just below 1
@@ -104,6 +104,11 @@ pub(super) static REGISTRY: &[Entry] = &[
                [0.5, 0.5, 0.5, 0.04, 0.04, 0.04, 0.5, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0],
                [0.5, 0.5, 0.5, 0.04, 0.04, 0.04, SUB, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0],
                [0.5, 0.5, 0.5, 0.04, 0.04, 0.04, 0.25, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0]]),
+    entry!(brdf::wrap_shading(diffuse_color: V3 => COLOR, wrap: F32 => Uniform(0.0, 1.0), n: V3 => UnitSphere, l: V3 => UnitSphere) -> V3,
+        bound: Bound { cpu_ulp: 6.0, gpu_ulp: 9.0, abs: 2.4e-7,
+            reason: "c/π (3 roundings, see fd_lambert); n·l + w may cancel to ~2ε absolute (the dot's error) near the wrapped terminator n·l = −w, the ÷ (1 + w) and the product add 1.5 (GPU ÷ 2.5)" },
+        hard: [[0.5, 0.5, 0.5, 0.5, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0], [0.5, 0.5, 0.5, 0.5, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0],
+               [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0], [1.0, 1.0, 1.0, -1.0, 0.0, 0.0, 1.0, 0.6, 0.0, -0.8]]),
     entry!(guard::pow5(x: F32 => Uniform(0.0, 1.0)) -> F32,
         bound: Bound { cpu_ulp: 4.0, gpu_ulp: 4.0, abs: 0.0, reason: "x²: 1 rounding; x⁴ doubles it and adds 1; ×x adds 1: 4" },
         hard: [[0.0], [1.0], [NEAR1], [SUB]]),
@@ -214,6 +219,37 @@ pub(super) static REGISTRY: &[Entry] = &[
     entry!(cluster::meta_model(packed: U32 => Integer(0, 4294967295), sample_count: U32 => Integer(1, 16), which: U32 => Integer(0, 1)) -> U32,
         bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "integer bit operations are exact" },
         hard: [[65535.0, 8.0, 1.0], [4294967295.0, 16.0, 1.0], [0.0, 1.0, 0.0], [61440.0, 4.0, 3.0]]),
+    entry!(packing::oct_encode(n: V3 => UnitSphere) -> V2,
+        bound: Bound { cpu_ulp: 3.0, gpu_ulp: 5.0, abs: 2.4e-7,
+            reason: "|x| + |y| + |z| (sums of non-negative terms: 1 ULP), the two divisions 0.5 (GPU 2.5); the lower-hemisphere fold 1 − |p| cancels toward 0 at the equator: ε absolute" },
+        hard: [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [-0.6, 0.0, -0.8], [0.57735026, -0.57735026, -0.57735026]]),
+    entry!(packing::oct_decode(e: V2 => Uniform(-1.0, 1.0)) -> V3,
+        bound: Bound { cpu_ulp: 5.0, gpu_ulp: 10.0, abs: 2.4e-7,
+            reason: "1 − |x| − |y| cancels to ~ε absolute near the fold; then normalize_or (4 ULP, GPU 9); abs: components near 0" },
+        hard: [[0.0, 0.0], [1.0, 0.0], [-1.0, 0.0], [0.5, 0.5], [1.0, 1.0], [-1.0, -1.0], [2.0, -3.0], [0.25, -0.75]]),
+    entry!(packing::pack_r11g11b10(c: V3 => LogUniform(1.0e-6, 6.0e4)) -> U32,
+        bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "bit manipulation of the f32 input and round-to-nearest-even, both exact" },
+        hard: [[0.0, 0.0, 0.0], [65024.0, 65024.0, 64512.0], [1.0e6, 1.0e6, 1.0e6], [-1.0, 0.5, 2.0],
+               [6.103515625e-5, 6.0e-5, 1.0e-9], [1.0078125, 1.0234375, 1.046875], [SUB, 1.0e-7, 65023.0]]),
+    entry!(packing::unpack_r11g11b10(packed: U32 => Integer(0, 4294967295)) -> V3,
+        bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "assembling f32 bits and a power-of-two scaling: exact" },
+        hard: [[0.0], [4294967295.0], [2047.0], [1.0], [4290772992.0], [4194304.0]]),
+    entry!(packing::unorm_bits(x: F32 => Uniform(-0.1, 1.1), bits: U32 => Integer(8, 16)) -> U32,
+        bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "one product and a floor of values < 2¹⁶: the product is correctly rounded on every target, the floor exact" },
+        hard: [[0.0, 8.0], [1.0, 8.0], [0.5, 8.0], [0.5, 16.0], [-1.0, 16.0], [2.0, 8.0], [0.001960784, 8.0]]),
+    entry!(packing::unorm_value(code: U32 => Integer(0, 65535), bits: U32 => Integer(16, 16)) -> F32,
+        bound: Bound { cpu_ulp: 1.5, gpu_ulp: 1.5, abs: 0.0, reason: "v · fl(1/(2ᵇ − 1)): the reciprocal's rounding and the product's, against v/(2ᵇ − 1)" },
+        hard: [[0.0, 8.0], [255.0, 8.0], [128.0, 8.0], [65535.0, 16.0], [1.0, 16.0]]),
+    entry!(packing::f16_bits(x: F32 => LogUniform(1.0e-9, 7.0e4)) -> U32,
+        bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "bit manipulation and round-to-nearest-even of an exact power-of-two scaling: exact" },
+        hard: [[0.0], [-0.0], [65504.0], [65519.0], [65520.0], [1.0e6], [6.103515625e-5], [6.1e-5], [5.9604645e-8], [2.9802322e-8], [1.0009765625], [1.00048828125], [-2.5]]),
+    entry!(packing::f16_value(h: U32 => Integer(0, 31743)) -> F32,
+        bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "assembling f32 bits, and a power-of-two scaling for denormals: exact" },
+        hard: [[0.0], [1.0], [1023.0], [1024.0], [31743.0], [32768.0], [64511.0], [15360.0]]),
+    entry!(light::light_falloff(dist2: F32 => LogUniform(1.0e-3, 100.0), inv_radius: F32 => Uniform(0.0, 0.09)) -> F32,
+        bound: Bound { cpu_ulp: 48.0, gpu_ulp: 48.0, abs: 0.0,
+            reason: "the window (1 − x)(1 + x), x = d²/r², has relative condition 2x/(1 − x) in x: x's 2 roundings grow without bound as d → r, where the light fades to 0. This domain keeps x ≤ 0.81 (κ ≤ 8.5: ≤ 34 ULP from x, plus the squares and ÷); the edge d → r needs the per-case condition-relative bound" },
+        hard: [[0.0, 0.05], [1.0, 0.05], [4.0, 0.09], [100.0, 0.09], [-1.0, 0.05], [1.0, 0.0], [0.99999994, 0.0]]),
     entry!(view::view_position(ndc: V2 => Uniform(-1.0, 1.0), view_depth: F32 => LogUniform(0.01, 10000.0), tan_half_fov: V2 => Uniform(0.1, 2.0)) -> V3,
         bound: Bound { cpu_ulp: 2.0, gpu_ulp: 2.0, abs: 0.0, reason: "two products per component: 1 ULP; negation is exact" },
         hard: [[0.0, 0.0, 1.0, 1.0, 1.0], [1.0, -1.0, 1.0e30, 2.0, 2.0], [1.0, 1.0, 0.0, 1.0, 1.0]]),
@@ -224,4 +260,100 @@ pub(super) static REGISTRY: &[Entry] = &[
         bound: Bound { cpu_ulp: 2048.0, gpu_ulp: 2048.0, abs: 0.0,
             reason: "1 − max(T) cancels as T → 1: its absolute error ε/2 relative to 1 − T ≥ 10⁻³ on this domain is up to 10³·½ ULP; the division adds 0.5 (GPU 2.5)" },
         hard: [[0.0, 0.0, 0.0], [0.99998474, 0.0, 0.0], [1.0, 1.0, 1.0], [-1.0, 0.5, 0.2]]),
+    Entry {
+        name: "gbuffer_encode",
+        module: "gbuffer",
+        params: &[
+            Param { name: "s", ty: GSAMPLE, domain: Sample },
+            Param { name: "object", ty: U32, domain: Integer(0, 255) },
+        ],
+        output: GTEXELS,
+        cpu: gbuffer_encode_flat,
+        reference: gbuffer_encode_flat,
+        bound: Bound {
+            cpu_ulp: 0.0,
+            gpu_ulp: 0.0,
+            abs: 0.0,
+            reason: "a format: the texel bits are defined by the f32 operations themselves (oct_encode's code is f32 by definition, the unorm and f16 roundings are written out), so the reference is the f32 function and every target must give the same bits",
+        },
+        hard_cases: &[
+            &[0.0, 0.0, 1.0, 1.0, 0.5, 0.5, 0.5, 0.0, 0.0, 0.0, 0.0, 0.5, 0.01, 1.0, 0.0, 0.0, 0.0],
+            &[0.0, 0.0, -1.0, 1000.0, 1.0, 1.0, 1.0, 1.0, 65504.0, 70000.0, 1.0e-7, 1.0, 1.0, 0.0, 3.0, 0.0, 255.0],
+            &[
+                0.6,
+                0.0,
+                -0.8,
+                2.0,
+                -1.0,
+                2.0,
+                0.501960813999176,
+                0.5,
+                6.1e-5,
+                1.0009765625,
+                1.00048828125,
+                0.75,
+                1.0e-4,
+                0.3333,
+                1.0,
+                0.0,
+                7.0,
+            ],
+        ],
+    },
+    Entry {
+        name: "gbuffer_decode",
+        module: "gbuffer",
+        params: &[Param { name: "t0", ty: UVec4, domain: Texel0 }, Param { name: "t1", ty: UVec4, domain: Texel1 }],
+        output: GSAMPLE,
+        cpu: gbuffer_decode_flat::<false>,
+        reference: gbuffer_decode_flat::<true>,
+        bound: Bound {
+            cpu_ulp: 5.0,
+            gpu_ulp: 10.0,
+            abs: 2.4e-7,
+            reason: "depth, α² and the f16 emissive are exact; v/255 and v/65535 one correctly rounded division (GPU 2.5 ULP); the normal is oct_decode's (5 ULP, GPU 10)",
+        },
+        hard_cases: &[
+            &[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+            &[1065353216.0, 1065353216.0, 0.0, 1065353216.0, 4294967295.0, 4294967295.0, 2080340991.0, 4278418431.0],
+            &[
+                1120403456.0,
+                3204448256.0,
+                1056964608.0,
+                953267991.0,
+                2155905152.0,
+                2147516416.0,
+                1006648320.0,
+                16855040.0,
+            ],
+        ],
+    },
 ];
+
+/// `gbuffer_decode` over a flat row: the f32 function, or (`REFERENCE`) the
+/// same decode with the normal from the f64 `oct_decode`. Every other field
+/// is exact, so the two differ only by the normalization's rounding.
+fn gbuffer_decode_flat<const REFERENCE: bool>(x: &[f64]) -> Vec<f64> {
+    let mut c = Cursor(x);
+    let t0: glam::UVec4 = FromFlat::read(&mut c);
+    let t1: glam::UVec4 = FromFlat::read(&mut c);
+    let s = crate::gbuffer::gbuffer_decode(t0, t1);
+    let mut out = Vec::new();
+    s.flat(&mut out);
+    if REFERENCE {
+        let e = glam::DVec2::new(f32::from_bits(t0.y) as f64, f32::from_bits(t0.z) as f64);
+        let n = crate::packing::reference::oct_decode(e);
+        out[..3].copy_from_slice(&n.to_array());
+    }
+    out
+}
+
+/// `gbuffer_encode` over a flat row (its own reference: a format).
+fn gbuffer_encode_flat(x: &[f64]) -> Vec<f64> {
+    let mut c = Cursor(x);
+    let s: crate::gbuffer::GSample = FromFlat::read(&mut c);
+    let object: u32 = FromFlat::read(&mut c);
+    let mut out = Vec::new();
+    crate::gbuffer::gbuffer_encode(s, object).flat(&mut out);
+    out
+}
