@@ -12,6 +12,8 @@ pub mod csvio;
 pub mod diff;
 pub mod gpu;
 pub mod harness;
+pub mod pipeline;
+pub mod scene;
 pub mod target;
 
 pub use harness::{Harness, HarnessError};

@@ -20,6 +20,7 @@
 
 mod compose;
 mod error;
+pub mod passes;
 mod translate;
 pub mod wrapper;
 

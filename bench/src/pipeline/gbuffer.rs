@@ -1,0 +1,635 @@
+//! The supersampled G-buffer: the sun's shadow map, then one jittered
+//! 1-sample render pass per layer into two `Rgba32Uint` texture arrays, and
+//! the read-back into [`GSample`]s.
+//!
+//! Why layers and not MSAA: lavapipe offers 1 and 4 samples only, and
+//! llvmpipe (GL) renders nothing at 4×, so every N is N jittered passes,
+//! which is portable and takes any sample pattern (measured, wgpu 30, Mesa
+//! 22.3). Layout per sample: [`agaa_math::gbuffer::GTexels`], 32 bytes.
+//! Shaders: `wgsl/passes/shadow_depth.wgsl`, `wgsl/passes/gbuffer_fill.wgsl`.
+
+use super::{PipelineError, checked, map_read, shader};
+use crate::gpu::Gpu;
+use crate::scene::geometry::Vertex;
+use crate::scene::raycast::{Prefilter, SKY, SKY_OBJECT};
+use crate::scene::{SHADOW_MAP_SIZE, Scene, model};
+use agaa_math::gbuffer::{GSample, GTexels, gbuffer_decode, gbuffer_encode, gbuffer_object};
+use agaa_wgsl::passes::Pass;
+use bytemuck::{Pod, Zeroable};
+use glam::{Mat4, UVec4, Vec2, Vec3};
+use wgpu::util::DeviceExt;
+
+/// Bytes one sample occupies in the G-buffer.
+pub const BYTES_PER_SAMPLE: usize = core::mem::size_of::<GTexels>();
+/// Texel format of both G-buffer arrays.
+pub const GBUFFER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Uint;
+/// Uniform stride per layer (wgpu's minimum uniform offset alignment).
+const UNIFORM_STRIDE: u64 = 256;
+
+/// A material as the fill pass reads it (`FillMaterial`, 48 bytes).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+struct GpuMaterial {
+    base_color: [f32; 3],
+    metallic: f32,
+    emissive: [f32; 3],
+    specular: f32,
+    roughness: f32,
+    shading_model: u32,
+    normal_mapped: u32,
+    _pad: u32,
+}
+
+/// The fill pass's uniforms (`FillUniforms`, 224 bytes).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+struct FillUniforms {
+    view_proj: [[f32; 4]; 4],
+    view: [[f32; 4]; 4],
+    light_view_proj: [[f32; 4]; 4],
+    sun_direction: [f32; 3],
+    flags: u32,
+    normal_tile: f32,
+    shadow_texel_world: f32,
+    shadow_texel_uv: f32,
+    shadow_depth_bias: f32,
+}
+
+/// Constant depth bias of the shadow test, in shadow-map depth (its range is
+/// the ~30 m the scene spans along the light: 10⁻⁴ is 3 mm); the normal
+/// offset of 1.5 texels does the rest.
+const SHADOW_DEPTH_BIAS: f32 = 1.0e-4;
+
+/// The G-buffer of one frame: `layers` samples per pixel.
+pub struct GBuffer {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Samples (layers) per pixel.
+    pub layers: u32,
+    /// Texels `t0` of every sample (`Rgba32Uint`, one layer per sample).
+    pub t0: wgpu::Texture,
+    /// Texels `t1`.
+    pub t1: wgpu::Texture,
+    depth: wgpu::Texture,
+}
+
+impl GBuffer {
+    /// Allocates a G-buffer of `layers` samples per pixel.
+    pub fn new(gpu: &Gpu, width: u32, height: u32, layers: u32) -> Result<GBuffer, PipelineError> {
+        let limits = gpu.device.limits();
+        if width == 0 || height == 0 || layers == 0 {
+            return Err(PipelineError::Limit(format!("a {width}×{height} G-buffer of {layers} layers is empty")));
+        }
+        if width > limits.max_texture_dimension_2d || height > limits.max_texture_dimension_2d {
+            return Err(PipelineError::Limit(format!(
+                "{width}×{height} exceeds the adapter's {} texels per side",
+                limits.max_texture_dimension_2d
+            )));
+        }
+        if layers > limits.max_texture_array_layers {
+            return Err(PipelineError::Limit(format!(
+                "{layers} layers exceed the adapter's {} array layers",
+                limits.max_texture_array_layers
+            )));
+        }
+        let array = |label: &str| {
+            gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some(label),
+                size: wgpu::Extent3d { width, height, depth_or_array_layers: layers },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: GBUFFER_FORMAT,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT
+                    | wgpu::TextureUsages::TEXTURE_BINDING
+                    | wgpu::TextureUsages::COPY_SRC
+                    | wgpu::TextureUsages::COPY_DST,
+                view_formats: &[],
+            })
+        };
+        let depth = gpu.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("gbuffer depth"),
+            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: wgpu::TextureFormat::Depth32Float,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            view_formats: &[],
+        });
+        Ok(GBuffer { width, height, layers, t0: array("gbuffer t0"), t1: array("gbuffer t1"), depth })
+    }
+
+    /// Bytes of the G-buffer's sample data (the two arrays).
+    pub fn bytes(&self) -> u64 {
+        self.width as u64 * self.height as u64 * self.layers as u64 * BYTES_PER_SAMPLE as u64
+    }
+
+    /// A view of one array, all layers, for a pass to read.
+    pub fn array_view(&self, which: u32) -> wgpu::TextureView {
+        let t = if which == 0 { &self.t0 } else { &self.t1 };
+        t.create_view(&wgpu::TextureViewDescriptor {
+            dimension: Some(wgpu::TextureViewDimension::D2Array),
+            ..Default::default()
+        })
+    }
+
+    fn layer_view(t: &wgpu::Texture, layer: u32) -> wgpu::TextureView {
+        t.create_view(&wgpu::TextureViewDescriptor {
+            dimension: Some(wgpu::TextureViewDimension::D2),
+            base_array_layer: layer,
+            array_layer_count: Some(1),
+            ..Default::default()
+        })
+    }
+
+    /// Reads every sample back: pixel-major (`samples[(y·W + x)·N + i]`).
+    pub fn read_back(&self, gpu: &Gpu) -> Result<GBufferData, PipelineError> {
+        let row = (self.width as u64 * 16).div_ceil(256) * 256;
+        let layer_bytes = row * self.height as u64;
+        let size = layer_bytes * self.layers as u64;
+        let staging = |label: &str| {
+            gpu.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some(label),
+                size,
+                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            })
+        };
+        let (b0, b1) = (staging("gbuffer t0 read-back"), staging("gbuffer t1 read-back"));
+        let mut enc = gpu.device.create_command_encoder(&Default::default());
+        for (t, b) in [(&self.t0, &b0), (&self.t1, &b1)] {
+            enc.copy_texture_to_buffer(
+                wgpu::TexelCopyTextureInfo {
+                    texture: t,
+                    mip_level: 0,
+                    origin: wgpu::Origin3d::ZERO,
+                    aspect: wgpu::TextureAspect::All,
+                },
+                wgpu::TexelCopyBufferInfo {
+                    buffer: b,
+                    layout: wgpu::TexelCopyBufferLayout {
+                        offset: 0,
+                        bytes_per_row: Some(row as u32),
+                        rows_per_image: Some(self.height),
+                    },
+                },
+                wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: self.layers },
+            );
+        }
+        gpu.queue.submit([enc.finish()]);
+        let (d0, d1) = (map_read(&gpu.device, &b0)?, map_read(&gpu.device, &b1)?);
+        let texel = |d: &[u8], x: u32, y: u32, l: u32| {
+            let at = (l as u64 * layer_bytes + y as u64 * row + x as u64 * 16) as usize;
+            UVec4::from_array(bytemuck::pod_read_unaligned::<[u32; 4]>(&d[at..at + 16]))
+        };
+        let n = (self.width * self.height * self.layers) as usize;
+        let (mut samples, mut objects) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        for y in 0..self.height {
+            for x in 0..self.width {
+                for l in 0..self.layers {
+                    let (t0, t1) = (texel(&d0, x, y, l), texel(&d1, x, y, l));
+                    samples.push(gbuffer_decode(t0, t1));
+                    objects.push(gbuffer_object(t1));
+                }
+            }
+        }
+        Ok(GBufferData { width: self.width, height: self.height, layers: self.layers, samples, objects })
+    }
+}
+
+/// A G-buffer read back to the host.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GBufferData {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// Samples per pixel.
+    pub layers: u32,
+    /// Pixel-major samples: `samples[(y·W + x)·N + i]`.
+    pub samples: Vec<GSample>,
+    /// The object id of each sample ([`SKY_OBJECT`] for the sky).
+    pub objects: Vec<u32>,
+}
+
+impl GBufferData {
+    /// The samples of pixel `(x, y)`.
+    pub fn pixel(&self, x: u32, y: u32) -> &[GSample] {
+        let n = self.layers as usize;
+        let at = (y * self.width + x) as usize * n;
+        &self.samples[at..at + n]
+    }
+}
+
+/// The sample a pixel holds where no geometry covers it: the sky, unlit.
+pub fn sky_sample() -> GSample {
+    GSample::new(Vec3::Z, crate::scene::camera::FAR, 1.0, model::UNLIT).with_emissive(SKY)
+}
+
+/// The fill pass and the scene's GPU resources (geometry, materials, normal
+/// map, shadow map), built once per scene.
+pub struct GBufferFill {
+    pipeline: wgpu::RenderPipeline,
+    layout: wgpu::BindGroupLayout,
+    vertices: wgpu::Buffer,
+    vertex_count: u32,
+    materials: wgpu::Buffer,
+    normal_view: wgpu::TextureView,
+    normal_sampler: wgpu::Sampler,
+    shadow_view: wgpu::TextureView,
+    shadow_sampler: wgpu::Sampler,
+    light_view_proj: Mat4,
+    shadow_texel_world: f32,
+    normal_tile: f32,
+    sun_direction: Vec3,
+    camera: crate::scene::camera::Camera,
+}
+
+const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] =
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x2, 4 => Uint32];
+
+fn vertex_layout(attributes: &[wgpu::VertexAttribute]) -> wgpu::VertexBufferLayout<'_> {
+    wgpu::VertexBufferLayout {
+        array_stride: core::mem::size_of::<Vertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes,
+    }
+}
+
+impl GBufferFill {
+    /// Uploads `scene` and renders its shadow map.
+    pub fn new(gpu: &Gpu, scene: &Scene) -> Result<GBufferFill, PipelineError> {
+        let device = &gpu.device;
+        let verts = scene.vertices();
+        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("scene vertices"),
+            contents: bytemuck::cast_slice(&verts),
+            usage: wgpu::BufferUsages::VERTEX,
+        });
+        let mats: Vec<GpuMaterial> = scene
+            .objects
+            .iter()
+            .map(|o| {
+                let m = o.material;
+                GpuMaterial {
+                    base_color: m.base_color.to_array(),
+                    metallic: m.metallic,
+                    emissive: m.emissive.to_array(),
+                    specular: m.specular,
+                    roughness: m.roughness,
+                    shading_model: m.model,
+                    normal_mapped: m.normal_mapped as u32,
+                    _pad: 0,
+                }
+            })
+            .collect();
+        let materials = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("scene materials"),
+            contents: bytemuck::cast_slice(&mats),
+            usage: wgpu::BufferUsages::STORAGE,
+        });
+        let normal_view = upload_normal_map(gpu, scene);
+        let normal_sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("normal map"),
+            address_mode_u: wgpu::AddressMode::Repeat,
+            address_mode_v: wgpu::AddressMode::Repeat,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            mipmap_filter: wgpu::MipmapFilterMode::Linear,
+            ..Default::default()
+        });
+        let (light_view_proj, shadow_texel_world) = scene.shadow_view_proj();
+        let shadow_view = render_shadow_map(gpu, &vertices, verts.len() as u32, light_view_proj)?;
+        let shadow_sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("shadow map"),
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            compare: Some(wgpu::CompareFunction::LessEqual),
+            ..Default::default()
+        });
+        let module = shader(device, "gbuffer fill", &Pass::GbufferFill.composed())?;
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("gbuffer fill"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: 0,
+                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: true,
+                        min_binding_size: wgpu::BufferSize::new(core::mem::size_of::<FillUniforms>() as u64),
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 1,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Storage { read_only: true },
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 2,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 3,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 4,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Depth,
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: 5,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison),
+                    count: None,
+                },
+            ],
+        });
+        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+            label: Some("gbuffer fill"),
+            bind_group_layouts: &[Some(&layout)],
+            immediate_size: 0,
+        });
+        let pipeline = checked(device, "gbuffer fill pipeline", || {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some("gbuffer fill"),
+                layout: Some(&pipeline_layout),
+                vertex: wgpu::VertexState {
+                    module: &module,
+                    entry_point: Some("fill_vs"),
+                    buffers: &[Some(vertex_layout(&VERTEX_ATTRIBUTES))],
+                    compilation_options: Default::default(),
+                },
+                primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: wgpu::TextureFormat::Depth32Float,
+                    depth_write_enabled: Some(true),
+                    depth_compare: Some(wgpu::CompareFunction::Less),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: Default::default(),
+                fragment: Some(wgpu::FragmentState {
+                    module: &module,
+                    entry_point: Some("fill_fs"),
+                    targets: &[Some(GBUFFER_FORMAT.into()), Some(GBUFFER_FORMAT.into())],
+                    compilation_options: Default::default(),
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        })?;
+        Ok(GBufferFill {
+            pipeline,
+            layout,
+            vertices,
+            vertex_count: verts.len() as u32,
+            materials,
+            normal_view,
+            normal_sampler,
+            shadow_view,
+            shadow_sampler,
+            light_view_proj,
+            shadow_texel_world,
+            normal_tile: scene.normal_map.tile,
+            sun_direction: scene.sun.direction,
+            camera: scene.camera,
+        })
+    }
+
+    /// Records the fill of `target`'s layers `0..offsets.len()`, layer `i`
+    /// jittered by `offsets[i]` pixels, into `encoder`.
+    pub fn record(
+        &self,
+        gpu: &Gpu,
+        encoder: &mut wgpu::CommandEncoder,
+        target: &GBuffer,
+        offsets: &[Vec2],
+        prefilter: Prefilter,
+    ) -> Result<(), PipelineError> {
+        if offsets.len() as u32 > target.layers {
+            return Err(PipelineError::Limit(format!("{} offsets for {} layers", offsets.len(), target.layers)));
+        }
+        let device = &gpu.device;
+        let (w, h) = (target.width, target.height);
+        let flags = prefilter.toksvig as u32 | (prefilter.kaplanyan as u32) << 1;
+        let view = self.camera.view();
+        let mut bytes = vec![0u8; UNIFORM_STRIDE as usize * offsets.len().max(1)];
+        for (i, &o) in offsets.iter().enumerate() {
+            let u = FillUniforms {
+                view_proj: (self.camera.projection(w, h, o) * view).to_cols_array_2d(),
+                view: view.to_cols_array_2d(),
+                light_view_proj: self.light_view_proj.to_cols_array_2d(),
+                sun_direction: self.sun_direction.to_array(),
+                flags,
+                normal_tile: self.normal_tile,
+                shadow_texel_world: self.shadow_texel_world,
+                shadow_texel_uv: 1.0 / SHADOW_MAP_SIZE as f32,
+                shadow_depth_bias: SHADOW_DEPTH_BIAS,
+            };
+            let at = i * UNIFORM_STRIDE as usize;
+            bytes[at..at + core::mem::size_of::<FillUniforms>()].copy_from_slice(bytemuck::bytes_of(&u));
+        }
+        let uniforms = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("gbuffer fill uniforms"),
+            contents: &bytes,
+            usage: wgpu::BufferUsages::UNIFORM,
+        });
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("gbuffer fill"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: 0,
+                    resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                        buffer: &uniforms,
+                        offset: 0,
+                        size: wgpu::BufferSize::new(core::mem::size_of::<FillUniforms>() as u64),
+                    }),
+                },
+                wgpu::BindGroupEntry { binding: 1, resource: self.materials.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&self.normal_view) },
+                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::Sampler(&self.normal_sampler) },
+                wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::TextureView(&self.shadow_view) },
+                wgpu::BindGroupEntry { binding: 5, resource: wgpu::BindingResource::Sampler(&self.shadow_sampler) },
+            ],
+        });
+        let sky = gbuffer_encode(sky_sample(), SKY_OBJECT);
+        let clear = |t: UVec4| wgpu::Color { r: t.x as f64, g: t.y as f64, b: t.z as f64, a: t.w as f64 };
+        let depth_view = target.depth.create_view(&Default::default());
+        for (i, _) in offsets.iter().enumerate() {
+            let (v0, v1) = (GBuffer::layer_view(&target.t0, i as u32), GBuffer::layer_view(&target.t1, i as u32));
+            let attach = |view, c| {
+                Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations { load: wgpu::LoadOp::Clear(c), store: wgpu::StoreOp::Store },
+                })
+            };
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("gbuffer fill"),
+                color_attachments: &[attach(&v0, clear(sky.t0)), attach(&v1, clear(sky.t1))],
+                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                    view: &depth_view,
+                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                    stencil_ops: None,
+                }),
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            pass.set_pipeline(&self.pipeline);
+            pass.set_bind_group(0, &bind, &[(i as u64 * UNIFORM_STRIDE) as u32]);
+            pass.set_vertex_buffer(0, self.vertices.slice(..));
+            pass.draw(0..self.vertex_count, 0..1);
+        }
+        Ok(())
+    }
+
+    /// Fills `target` (layer `i` at `offsets[i]`) and waits for the device.
+    pub fn fill(
+        &self,
+        gpu: &Gpu,
+        target: &GBuffer,
+        offsets: &[Vec2],
+        prefilter: Prefilter,
+    ) -> Result<(), PipelineError> {
+        let mut enc = gpu.device.create_command_encoder(&Default::default());
+        checked(&gpu.device, "gbuffer fill", || self.record(gpu, &mut enc, target, offsets, prefilter))??;
+        gpu.queue.submit([enc.finish()]);
+        gpu.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| PipelineError::Gpu(format!("poll: {e}")))?;
+        Ok(())
+    }
+}
+
+/// Uploads the normal map's f16 mip chain as an `Rgba16Float` texture.
+fn upload_normal_map(gpu: &Gpu, scene: &Scene) -> wgpu::TextureView {
+    let map = &scene.normal_map;
+    let tex = gpu.device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("normal map"),
+        size: wgpu::Extent3d { width: map.size, height: map.size, depth_or_array_layers: 1 },
+        mip_level_count: map.levels.len() as u32,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::Rgba16Float,
+        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+        view_formats: &[],
+    });
+    for (l, (side, _)) in map.levels.iter().enumerate() {
+        gpu.queue.write_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture: &tex,
+                mip_level: l as u32,
+                origin: wgpu::Origin3d::ZERO,
+                aspect: wgpu::TextureAspect::All,
+            },
+            bytemuck::cast_slice(&map.level_rgba16(l)),
+            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(side * 8), rows_per_image: Some(*side) },
+            wgpu::Extent3d { width: *side, height: *side, depth_or_array_layers: 1 },
+        );
+    }
+    tex.create_view(&Default::default())
+}
+
+/// Renders the sun's shadow map (`Depth32Float`, [`SHADOW_MAP_SIZE`]²).
+fn render_shadow_map(
+    gpu: &Gpu,
+    vertices: &wgpu::Buffer,
+    count: u32,
+    view_proj: Mat4,
+) -> Result<wgpu::TextureView, PipelineError> {
+    let device = &gpu.device;
+    let tex = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("shadow map"),
+        size: wgpu::Extent3d { width: SHADOW_MAP_SIZE, height: SHADOW_MAP_SIZE, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::Depth32Float,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
+        view_formats: &[],
+    });
+    let view = tex.create_view(&Default::default());
+    let module = shader(device, "shadow depth", &Pass::ShadowDepth.composed())?;
+    let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+        label: Some("shadow view_proj"),
+        contents: bytemuck::bytes_of(&view_proj.to_cols_array_2d()),
+        usage: wgpu::BufferUsages::UNIFORM,
+    });
+    let position_only =
+        [wgpu::VertexAttribute { format: wgpu::VertexFormat::Float32x3, offset: 0, shader_location: 0 }];
+    let pipeline = checked(device, "shadow pipeline", || {
+        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("shadow depth"),
+            layout: None,
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("shadow_vs"),
+                buffers: &[Some(vertex_layout(&position_only))],
+                compilation_options: Default::default(),
+            },
+            primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: wgpu::TextureFormat::Depth32Float,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: Default::default(),
+            fragment: None,
+            multiview_mask: None,
+            cache: None,
+        })
+    })?;
+    let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("shadow"),
+        layout: &pipeline.get_bind_group_layout(0),
+        entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() }],
+    });
+    let mut enc = device.create_command_encoder(&Default::default());
+    {
+        let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("shadow depth"),
+            color_attachments: &[],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: &view,
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        pass.set_pipeline(&pipeline);
+        pass.set_bind_group(0, &bind, &[]);
+        pass.set_vertex_buffer(0, vertices.slice(..));
+        pass.draw(0..count, 0..1);
+    }
+    gpu.queue.submit([enc.finish()]);
+    Ok(view)
+}

@@ -1,0 +1,149 @@
+//! The camera, its jittered projections, and the sample patterns.
+//!
+//! View space looks down −Z (right-handed, glam's `camera::rh`), depth
+//! in wgpu's `[0, 1]`. Pixel coordinates have their origin at the top-left
+//! corner and +Y down, as the rasterizer's; a sample offset is in pixels
+//! from the pixel centre, in the same orientation (the D3D convention, so
+//! the standard patterns below read as D3D documents them).
+
+use glam::{Mat4, Vec2, Vec3};
+
+/// A pinhole camera.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Camera {
+    /// Eye position, world space.
+    pub position: Vec3,
+    /// The point looked at.
+    pub target: Vec3,
+    /// World up.
+    pub up: Vec3,
+    /// Vertical field of view, radians.
+    pub fov_y: f32,
+    /// Near plane distance (the far plane is at infinity-ish, [`FAR`]).
+    pub near: f32,
+}
+
+/// Far plane distance: beyond every scene object.
+pub const FAR: f32 = 200.0;
+
+impl Camera {
+    /// World → view.
+    pub fn view(&self) -> Mat4 {
+        glam::camera::rh::view::look_at_mat4(self.position, self.target, self.up)
+    }
+
+    /// `(tan(fov_x/2), tan(fov_y/2))` for an image of `width × height`.
+    pub fn tan_half_fov(&self, width: u32, height: u32) -> Vec2 {
+        let ty = (0.5 * self.fov_y).tan();
+        Vec2::new(ty * width as f32 / height as f32, ty)
+    }
+
+    /// View → clip with the image shifted so that the rasterizer's sample at
+    /// each pixel centre sees the scene point at `offset` pixels from it.
+    ///
+    /// A shift of the image by −offset is a translation of NDC by
+    /// `(−2 offset.x / W, +2 offset.y / H)` (NDC +Y is up, pixels +Y down),
+    /// applied in clip space as `xy += Δ · w`.
+    pub fn projection(&self, width: u32, height: u32, offset: Vec2) -> Mat4 {
+        let aspect = width as f32 / height as f32;
+        let p = glam::camera::rh::proj::directx::perspective(self.fov_y, aspect, self.near, FAR);
+        let shift =
+            Mat4::from_translation(Vec3::new(-2.0 * offset.x / width as f32, 2.0 * offset.y / height as f32, 0.0));
+        shift * p
+    }
+
+    /// The world-space ray through pixel position `p` (pixels, top-left
+    /// origin, +Y down; a pixel's centre is at `x + 0.5`): origin and unit
+    /// direction.
+    pub fn ray(&self, width: u32, height: u32, p: Vec2) -> (Vec3, Vec3) {
+        let t = self.tan_half_fov(width, height);
+        let ndc = Vec2::new(2.0 * p.x / width as f32 - 1.0, 1.0 - 2.0 * p.y / height as f32);
+        let inv = self.view().inverse();
+        let dir = inv.transform_vector3(Vec3::new(ndc.x * t.x, ndc.y * t.y, -1.0)).normalize();
+        (self.position, dir)
+    }
+
+    /// Positive view depth of a world point (distance along the view axis).
+    pub fn view_depth(&self, p: Vec3) -> f32 {
+        -self.view().transform_point3(p).z
+    }
+
+    /// The pixel position (as [`Camera::ray`] takes it) of a world point.
+    pub fn project(&self, width: u32, height: u32, p: Vec3) -> Vec2 {
+        let v = self.view().transform_point3(p);
+        let t = self.tan_half_fov(width, height);
+        let ndc = Vec2::new(v.x / (-v.z * t.x), v.y / (-v.z * t.y));
+        Vec2::new((ndc.x + 1.0) * 0.5 * width as f32, (1.0 - ndc.y) * 0.5 * height as f32)
+    }
+}
+
+/// The D3D standard sample positions in 1/16 pixel, +Y down
+/// (`D3D11_STANDARD_MULTISAMPLE_PATTERN`), so results read like MSAA's.
+const PATTERN_1: [[i8; 2]; 1] = [[0, 0]];
+const PATTERN_2: [[i8; 2]; 2] = [[4, 4], [-4, -4]];
+const PATTERN_4: [[i8; 2]; 4] = [[-2, -6], [6, -2], [-6, 2], [2, 6]];
+const PATTERN_8: [[i8; 2]; 8] = [[1, -3], [-1, 3], [5, 1], [-3, -5], [-5, 5], [-7, -1], [3, 7], [7, -7]];
+const PATTERN_16: [[i8; 2]; 16] = [
+    [1, 1],
+    [-1, -3],
+    [-3, 2],
+    [4, -1],
+    [-5, -2],
+    [2, 5],
+    [5, 3],
+    [3, -5],
+    [-2, 6],
+    [0, -7],
+    [-4, -6],
+    [-6, 4],
+    [-8, 0],
+    [7, -4],
+    [6, 7],
+    [-7, -8],
+];
+
+/// Sample counts of the standard patterns.
+pub const STANDARD_COUNTS: [u32; 5] = [1, 2, 4, 8, 16];
+
+/// The standard pattern of `n` samples (1, 2, 4, 8 or 16), in pixels from
+/// the pixel centre; `None` for other counts.
+pub fn standard_pattern(n: u32) -> Option<Vec<Vec2>> {
+    let p: &[[i8; 2]] = match n {
+        1 => &PATTERN_1,
+        2 => &PATTERN_2,
+        4 => &PATTERN_4,
+        8 => &PATTERN_8,
+        16 => &PATTERN_16,
+        _ => return None,
+    };
+    Some(p.iter().map(|&[x, y]| Vec2::new(x as f32, y as f32) / 16.0).collect())
+}
+
+/// A stratified pattern of `side²` samples for the reference: one sample
+/// per cell of a `side × side` grid, at a position inside the cell drawn
+/// from `seed` (deterministic), in pixels from the pixel centre.
+pub fn stratified_pattern(side: u32, seed: u64) -> Vec<Vec2> {
+    let mut x = seed ^ 0x9E37_79B9_7F4A_7C15;
+    let mut unit = move || {
+        x ^= x << 13;
+        x ^= x >> 7;
+        x ^= x << 17;
+        (x >> 40) as f32 / (1u64 << 24) as f32
+    };
+    let mut out = Vec::with_capacity((side * side) as usize);
+    for j in 0..side {
+        for i in 0..side {
+            let (u, v) = (unit(), unit());
+            out.push(Vec2::new((i as f32 + u) / side as f32 - 0.5, (j as f32 + v) / side as f32 - 0.5));
+        }
+    }
+    out
+}
+
+/// A sub-pixel camera path: `frames` image offsets (in pixels) on a
+/// stratified grid inside one pixel, the motion a slow camera pan makes
+/// between frames; every sample of frame `k` is shifted by `path[k]`.
+pub fn subpixel_path(frames: u32, seed: u64) -> Vec<Vec2> {
+    let side = (frames as f32).sqrt().ceil().max(1.0) as u32;
+    stratified_pattern(side, seed ^ 0x5EED).into_iter().take(frames as usize).collect()
+}

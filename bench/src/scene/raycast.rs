@@ -1,0 +1,146 @@
+//! The analytic twin of the G-buffer fill: a ray caster that evaluates a
+//! G-buffer sample of the scene description at any sub-pixel position.
+//!
+//! It computes what the fill pass computes, from the exact shapes instead
+//! of their tessellation: the nearest hit, its material, the door's normal
+//! map sampled trilinearly at the level of detail the pixel footprint gives
+//! (from the same f16 mip chain), Toksvig's α² from the filtered length,
+//! Kaplanyan's α² from the quad's normals (the four rays of the sample's
+//! 2×2 pixel quad meet the *same* shape's extension, as helper invocations
+//! interpolate the same primitive), and the sun's shadow by a shadow ray
+//! (exact visibility, where the fill filters a shadow map). The library's
+//! f32 functions do the filtering, so what differs from the GPU is the
+//! geometry, the texture filter and the shadow test, each of which the
+//! comparison test accounts for.
+
+use super::camera::FAR;
+use super::geometry::Hit;
+use super::{Scene, model};
+use agaa_math::brdf::clamp_a2;
+use agaa_math::gbuffer::GSample;
+use agaa_math::kaplanyan::{
+    KAPLANYAN_BOOST, KAPLANYAN_MAX_FOOTPRINT, kaplanyan_a2, kaplanyan_hpp, kaplanyan_rect, quad_mean_step,
+};
+use agaa_math::toksvig::toksvig_a2;
+use glam::{UVec2, Vec2, Vec3};
+
+/// Which sample-level pre-filters run (the seed's "G-buffer NDF
+/// pre-filtering" switch is both off).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Prefilter {
+    /// Toksvig from the normal map's mip chain.
+    pub toksvig: bool,
+    /// Kaplanyan from the quad's geometric normals.
+    pub kaplanyan: bool,
+}
+
+impl Prefilter {
+    /// Both on (the default).
+    pub const ON: Prefilter = Prefilter { toksvig: true, kaplanyan: true };
+    /// Both off.
+    pub const OFF: Prefilter = Prefilter { toksvig: false, kaplanyan: false };
+}
+
+/// Object id stored for a ray that hits nothing.
+pub const SKY_OBJECT: u32 = 255;
+/// Radiance of the sky, should a ray escape the room.
+pub const SKY: Vec3 = Vec3::new(0.3, 0.4, 0.6);
+/// Offset of a shadow ray's origin along the normal, metres: far above the
+/// f32 rounding of a hit point 10 m away (~1 µm), far below every feature.
+pub const SHADOW_RAY_OFFSET: f32 = 1.0e-3;
+
+/// The nearest object hit by the ray, and where.
+pub fn trace(scene: &Scene, origin: Vec3, dir: Vec3, t_min: f32) -> Option<(usize, Hit)> {
+    let mut best: Option<(usize, Hit)> = None;
+    for (i, o) in scene.objects.iter().enumerate() {
+        if let Some(h) = o.shape.intersect(origin, dir, t_min)
+            && best.is_none_or(|(_, b)| h.t < b.t)
+        {
+            best = Some((i, h));
+        }
+    }
+    best
+}
+
+/// Whether the sun sees `p` (on a surface of geometric normal `n`).
+pub fn sunlit(scene: &Scene, p: Vec3, n: Vec3) -> bool {
+    let origin = p + n * SHADOW_RAY_OFFSET.copysign(n.dot(scene.sun.direction));
+    trace(scene, origin, scene.sun.direction, 0.0).is_none()
+}
+
+/// The G-buffer sample at `offset` pixels from the centre of `pixel` in an
+/// image of `width × height`, and the id of the object it shows.
+pub fn sample(
+    scene: &Scene,
+    width: u32,
+    height: u32,
+    pixel: UVec2,
+    offset: Vec2,
+    prefilter: Prefilter,
+) -> (GSample, u32) {
+    let cam = &scene.camera;
+    let at = |x: u32, y: u32| Vec2::new(x as f32 + 0.5, y as f32 + 0.5) + offset;
+    let (origin, dir) = cam.ray(width, height, at(pixel.x, pixel.y));
+    let Some((object, hit)) = trace(scene, origin, dir, 0.0) else {
+        let s = GSample::new(-dir, FAR, 1.0, model::UNLIT).with_emissive(SKY);
+        return (s, SKY_OBJECT);
+    };
+    let o = &scene.objects[object];
+    let m = o.material;
+    // The 2×2 quad: every lane evaluates the same shape.
+    let (x0, y0) = (pixel.x & !1, pixel.y & !1);
+    let quad: Vec<Hit> = (0..4)
+        .map(|k| {
+            let (ox, oy) = cam.ray(width, height, at(x0 + (k & 1), y0 + (k >> 1)));
+            o.shape.extended_hit(ox, oy).unwrap_or(hit)
+        })
+        .collect();
+    let lane = ((pixel.x & 1) + 2 * (pixel.y & 1)) as usize;
+    let mut quad_hits = quad.clone();
+    quad_hits[lane] = hit;
+    let mut a2 = clamp_a2(m.roughness.powi(4));
+    let n_geo = hit.normal;
+    let tangent =
+        (hit.tangent - n_geo * n_geo.dot(hit.tangent)).normalize_or(agaa_math::guard::orthonormal_tangent(n_geo));
+    let mut normal = n_geo;
+    if m.normal_mapped {
+        let tile = scene.normal_map.tile;
+        let uv = |h: &Hit| h.uv / tile;
+        // Implicit derivatives, per quad (the top-left lane's differences).
+        let duv_dx = uv(&quad_hits[1]) - uv(&quad_hits[0]);
+        let duv_dy = uv(&quad_hits[2]) - uv(&quad_hits[0]);
+        let nt = scene.normal_map.trilinear(uv(&hit), duv_dx, duv_dy);
+        let len = nt.length();
+        if prefilter.toksvig {
+            a2 = toksvig_a2(a2, len);
+        }
+        let bitangent = n_geo.cross(tangent);
+        normal = (tangent * nt.x + bitangent * nt.y + n_geo * nt.z).normalize_or(n_geo);
+    }
+    if prefilter.kaplanyan {
+        a2 = kaplanyan_lanes(&quad_hits, lane, [x0, y0], a2);
+    }
+    let shadow = if sunlit(scene, hit.position, n_geo) { 1.0 } else { 0.0 };
+    let s = GSample::new(normal, cam.view_depth(hit.position), a2, m.model)
+        .with_material(m.base_color, m.metallic, m.specular)
+        .with_emissive(m.emissive)
+        .with_shadow(shadow);
+    (s, object as u32)
+}
+
+/// Kaplanyan's α² at `lane` of a quad whose four lanes see `hits`, with
+/// fine derivatives as `dpdxFine`/`dpdyFine` take them (the difference
+/// along the quad's row or column).
+fn kaplanyan_lanes(hits: &[Hit], lane: usize, origin: [u32; 2], a2: f32) -> f32 {
+    let n = |k: usize| hits[k].normal;
+    let px = |k: usize| origin[0] + (k as u32 & 1);
+    let py = |k: usize| origin[1] + (k as u32 >> 1);
+    let ddx = |f: &dyn Fn(usize) -> Vec3, k: usize| f((k & 2) | 1) - f(k & 2);
+    let ddy = |f: &dyn Fn(usize) -> Vec3, k: usize| f((k & 1) | 2) - f(k & 1);
+    let n_x = |k: usize| quad_mean_step(n(k), ddx(&n, k), px(k));
+    let n_q = |k: usize| quad_mean_step(n_x(k), ddy(&n_x, k), py(k));
+    let tangent = |k: usize| hits[k].tangent;
+    let hpp = |k: usize| kaplanyan_hpp(n(k), tangent(k), n_q(k)).extend(0.0);
+    let rect = kaplanyan_rect(ddx(&hpp, lane).truncate(), ddy(&hpp, lane).truncate(), KAPLANYAN_MAX_FOOTPRINT);
+    kaplanyan_a2(a2, rect, KAPLANYAN_BOOST)
+}

@@ -1,0 +1,118 @@
+// The G-buffer fill: one jittered 1-sample pass per layer, writing each
+// sample's two Rgba32Uint texels (agaa_gbuffer_encode). Sample-level
+// pre-filtering as the seed does it: Toksvig from the normal map's mip chain
+// (the hardware filter returns the unnormalized mean, whose length is |N̄| at
+// the mip it picks), Kaplanyan from fine derivatives of the geometric normal.
+// Rust twin: bench/src/scene/raycast.rs (the analytic ray caster).
+
+struct FillUniforms {
+    // World → clip, shifted by this layer's sample offset.
+    view_proj: mat4x4<f32>,
+    // World → view (view depth is −z).
+    view: mat4x4<f32>,
+    // World → the sun's shadow-map clip space.
+    light_view_proj: mat4x4<f32>,
+    // Unit direction toward the sun; flags: bit 0 Toksvig, bit 1 Kaplanyan.
+    sun_direction: vec3<f32>,
+    flags: u32,
+    // Metres per normal-map tile; world size of a shadow-map texel; its uv size.
+    normal_tile: f32,
+    shadow_texel_world: f32,
+    shadow_texel_uv: f32,
+    shadow_depth_bias: f32,
+}
+
+// One object's material (bench/src/pipeline/gbuffer.rs GpuMaterial).
+struct FillMaterial {
+    base_color: vec3<f32>,
+    metallic: f32,
+    emissive: vec3<f32>,
+    specular: f32,
+    roughness: f32,
+    shading_model: u32,
+    normal_mapped: u32,
+    _pad: u32,
+}
+
+@group(0) @binding(0) var<uniform> fill: FillUniforms;
+@group(0) @binding(1) var<storage, read> materials: array<FillMaterial>;
+@group(0) @binding(2) var normal_map: texture_2d<f32>;
+@group(0) @binding(3) var normal_sampler: sampler;
+@group(0) @binding(4) var shadow_map: texture_depth_2d;
+@group(0) @binding(5) var shadow_sampler: sampler_comparison;
+
+struct FillVertex {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) tangent: vec4<f32>,
+    @location(3) uv: vec2<f32>,
+    @location(4) @interpolate(flat) object: u32,
+}
+
+@vertex
+fn fill_vs(@location(0) position: vec3<f32>, @location(1) normal: vec3<f32>, @location(2) tangent: vec4<f32>, @location(3) uv: vec2<f32>, @location(4) object: u32) -> FillVertex {
+    var out: FillVertex;
+    out.clip = fill.view_proj * vec4<f32>(position, 1.0);
+    out.world = position;
+    out.normal = normal;
+    out.tangent = tangent;
+    out.uv = uv;
+    out.object = object;
+    return out;
+}
+
+struct FillTexels {
+    @location(0) t0: vec4<u32>,
+    @location(1) t1: vec4<u32>,
+}
+
+// The sun's visibility: 3×3 bilinear PCF taps of the shadow map, the
+// receiver pushed off along its geometric normal by 1.5 shadow texels
+// (normal-offset shadows) plus a small constant depth bias.
+fn fill_shadow(world: vec3<f32>, n_geo: vec3<f32>) -> f32 {
+    let side = select(-1.0, 1.0, dot(n_geo, fill.sun_direction) >= 0.0);
+    let p = world + n_geo * (side * 1.5 * fill.shadow_texel_world);
+    let ls = fill.light_view_proj * vec4<f32>(p, 1.0);
+    let uv = ls.xy * vec2<f32>(0.5, -0.5) + vec2<f32>(0.5);
+    var lit = 0.0;
+    for (var j = -1; j <= 1; j++) {
+        for (var i = -1; i <= 1; i++) {
+            let o = vec2<f32>(f32(i), f32(j)) * fill.shadow_texel_uv;
+            lit += textureSampleCompareLevel(shadow_map, shadow_sampler, uv + o, ls.z - fill.shadow_depth_bias);
+        }
+    }
+    return lit / 9.0;
+}
+
+@fragment
+fn fill_fs(in: FillVertex) -> FillTexels {
+    let px = u32(in.clip.x);
+    let py = u32(in.clip.y);
+    let m = materials[in.object];
+    let n_geo = normalize(in.normal);
+    // Derivatives first, in uniform control flow.
+    let n_x = agaa_quad_mean_step(n_geo, dpdxFine(n_geo), px);
+    let n_q = agaa_quad_mean_step(n_x, dpdyFine(n_x), py);
+    let hpp = agaa_kaplanyan_hpp(n_geo, in.tangent.xyz, n_q);
+    let rect = agaa_kaplanyan_rect(dpdxFine(hpp), dpdyFine(hpp), AGAA_KAPLANYAN_MAX_FOOTPRINT);
+    let nt = textureSample(normal_map, normal_sampler, in.uv / fill.normal_tile).xyz;
+    let r2 = m.roughness * m.roughness;
+    var a2 = agaa_clamp_a2(r2 * r2);
+    var normal = n_geo;
+    if m.normal_mapped != 0u {
+        if (fill.flags & 1u) != 0u {
+            a2 = agaa_toksvig_a2(a2, length(nt));
+        }
+        let t = agaa_normalize_or(in.tangent.xyz - n_geo * dot(n_geo, in.tangent.xyz), agaa_orthonormal_tangent(n_geo));
+        let b = cross(n_geo, t);
+        normal = agaa_normalize_or(t * nt.x + b * nt.y + n_geo * nt.z, n_geo);
+    }
+    if (fill.flags & 2u) != 0u {
+        a2 = agaa_kaplanyan_a2(a2, rect, AGAA_KAPLANYAN_BOOST);
+    }
+    let depth = -(fill.view * vec4<f32>(in.world, 1.0)).z;
+    let s = AgaaGSample(normal, depth, m.base_color, m.metallic, m.emissive, m.specular, a2, fill_shadow(in.world, n_geo), m.shading_model, 0u);
+    let texels = agaa_gbuffer_encode(s, in.object);
+    return FillTexels(texels.t0, texels.t1);
+}
