@@ -230,3 +230,59 @@ fn diff_prints_the_table_and_writes_markdown_and_csv() {
     let csv = std::fs::read_to_string(report.with_extension("csv")).unwrap();
     assert!(csv.lines().nth(1).unwrap().starts_with("d_ggx,cpu,"), "{csv}");
 }
+
+/// Decodes a PNG and returns its size.
+fn png_size(path: &std::path::Path) -> (u32, u32) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(path).unwrap()));
+    let reader = decoder.read_info().unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let info = reader.info();
+    (info.width, info.height)
+}
+
+#[test]
+fn gbuffer_writes_one_png_per_attribute() {
+    if agaa_bench::Target::skipped_by_env().unwrap().contains(&agaa_bench::Target::Vulkan) {
+        eprintln!("WARNING: vulkan excluded by AGAA_SKIP_TARGETS; gbuffer not run");
+        return;
+    }
+    let dir = scratch("gbuffer").join("out");
+    let o = run(&["gbuffer", "--size", "64x36", "--samples", "2", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.contains("64x36, 2 samples per pixel (32 B each"), "{text}");
+    let mut names: Vec<String> =
+        std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();
+    names.sort();
+    for attribute in ["base_color", "emissive", "model", "normal", "roughness", "shadow"] {
+        for which in ["sample0", "mean"] {
+            let name = format!("{attribute}_{which}.png");
+            assert!(names.contains(&name), "{name} missing from {names:?}");
+            assert_eq!(png_size(&dir.join(&name)), (64, 36), "{name}");
+        }
+    }
+    assert_eq!(names.len(), 12, "{names:?}");
+}
+
+#[test]
+fn gbuffer_refuses_bad_options_and_keeps_what_exists() {
+    let base = scratch("gbuffer-bad");
+    let kept = base.join("kept");
+    std::fs::create_dir_all(&kept).unwrap();
+    std::fs::write(kept.join("previous.png"), "a previous run").unwrap();
+    let out = base.join("new");
+    let o = out.to_str().unwrap();
+    fails_with(&["gbuffer", "--samples", "3", "--out", o], "", "supported sample counts are 1, 2, 4, 8, 16");
+    fails_with(&["gbuffer", "--size", "0x36", "--out", o], "", "width and height must be at least 1");
+    fails_with(&["gbuffer", "--size", "5000x36", "--out", o], "", "at most 4096 pixels per side");
+    fails_with(&["gbuffer", "--size", "640", "--out", o], "", "write WIDTHxHEIGHT");
+    fails_with(
+        &["gbuffer", "--size", "4096x4096", "--samples", "16", "--out", o],
+        "",
+        "MiB G-buffer; the limit is 1024 MiB",
+    );
+    fails_with(&["gbuffer", "--out", kept.to_str().unwrap()], "", "exists and is not empty");
+    fails_with(&["gbuffer", "--out", "/proc/agaa/out"], "", "cannot");
+    assert_eq!(std::fs::read_to_string(kept.join("previous.png")).unwrap(), "a previous run");
+    assert!(!out.exists(), "nothing written for a refused run");
+    assert_eq!(std::fs::read_dir(&base).unwrap().count(), 1, "no temporary folder left behind");
+}

@@ -2,8 +2,9 @@
 
 mod diff;
 mod eval;
+mod gbuffer;
 
-use clap::{Parser, Subcommand};
+use clap::{Parser, Subcommand, ValueEnum};
 use std::io::Write;
 
 /// The agaa test bench: mirrored shading functions on CPU, f64 and real GPU targets.
@@ -21,6 +22,72 @@ pub enum Command {
     Eval(eval::EvalArgs),
     /// Compare every function on every target against the f64 reference and print the table.
     Diff(diff::DiffArgs),
+    /// Fill the supersampled G-buffer of the default scene and write one PNG per attribute.
+    Gbuffer(gbuffer::GbufferArgs),
+}
+
+/// A GPU target of the pipeline commands.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GpuTarget {
+    /// wgpu's Vulkan backend (Mesa lavapipe here).
+    Vulkan,
+    /// wgpu's GL backend (Mesa llvmpipe here).
+    Gl,
+}
+
+impl GpuTarget {
+    /// The harness's target.
+    pub fn target(self) -> crate::target::Target {
+        match self {
+            GpuTarget::Vulkan => crate::target::Target::Vulkan,
+            GpuTarget::Gl => crate::target::Target::Gl,
+        }
+    }
+}
+
+/// Largest image side the pipeline commands accept: 4096. The G-buffer
+/// and every per-sample buffer live in system memory on a CPU adapter, and
+/// [`MAX_GBUFFER_BYTES`] bounds them; 4096 is also every adapter's minimum
+/// texture size.
+pub const MAX_SIDE: u32 = 4096;
+/// Largest G-buffer (width × height × samples × 32 B) the commands accept: 1 GiB.
+pub const MAX_GBUFFER_BYTES: u64 = 1 << 30;
+
+/// Parses `WxH`.
+pub(crate) fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once(['x', 'X', '×'])
+        .ok_or_else(|| format!("`{s}` is not a size: write WIDTHxHEIGHT, e.g. 640x360"))?;
+    let side =
+        |v: &str| v.trim().parse::<u32>().map_err(|_| format!("`{s}` is not a size: `{v}` is not a whole number"));
+    let (w, h) = (side(w)?, side(h)?);
+    if w == 0 || h == 0 {
+        return Err(format!("`{s}`: width and height must be at least 1"));
+    }
+    if w > MAX_SIDE || h > MAX_SIDE {
+        return Err(format!(
+            "`{s}`: at most {MAX_SIDE} pixels per side (the G-buffer and per-sample buffers live in system memory on a CPU adapter)"
+        ));
+    }
+    Ok((w, h))
+}
+
+/// Checks a sample count against the supported set and the G-buffer budget.
+pub(crate) fn check_samples(samples: u32, (w, h): (u32, u32)) -> Result<(), Failure> {
+    if !crate::scene::camera::STANDARD_COUNTS.contains(&samples) {
+        return Err(bad(format!(
+            "--samples {samples}: supported sample counts are 1, 2, 4, 8, 16 (the D3D standard patterns)"
+        )));
+    }
+    let bytes = w as u64 * h as u64 * samples as u64 * crate::pipeline::gbuffer::BYTES_PER_SAMPLE as u64;
+    if bytes > MAX_GBUFFER_BYTES {
+        return Err(bad(format!(
+            "{w}x{h} at {samples} samples is a {} MiB G-buffer; the limit is {} MiB",
+            bytes >> 20,
+            MAX_GBUFFER_BYTES >> 20
+        )));
+    }
+    Ok(())
 }
 
 /// Parses a seed written in decimal or as `0x` hex.
@@ -37,12 +104,17 @@ pub(crate) fn parse_seed(s: &str) -> Result<u64, String> {
 pub struct Failure {
     /// What went wrong, for stderr.
     pub message: String,
-    /// 1 when the comparison ran and found errors beyond a bound, 2 for bad input.
+    /// 1 when the comparison ran and found errors beyond a bound, 2 for bad
+    /// input, 3 when the environment failed (no adapter, a device error, I/O).
     pub code: i32,
 }
 
 pub(crate) fn bad(message: impl Into<String>) -> Failure {
     Failure { message: message.into(), code: 2 }
+}
+
+pub(crate) fn environment(message: impl Into<String>) -> Failure {
+    Failure { message: message.into(), code: 3 }
 }
 
 pub(crate) fn entry(name: &str) -> Result<&'static agaa_math::registry::Entry, Failure> {
@@ -55,5 +127,6 @@ pub fn run(cli: Cli, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Fai
     match cli.command {
         Command::Eval(args) => eval::run(args, out, log),
         Command::Diff(args) => diff::run(args, out, log),
+        Command::Gbuffer(args) => gbuffer::run(args, out, log),
     }
 }

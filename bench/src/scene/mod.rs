@@ -3,7 +3,7 @@
 //!
 //! | object | the seed's problem |
 //! |---|---|
-//! | `door` | a flat metal panel with a 2-pixel bump map: normal-map aliasing (Toksvig's case) |
+//! | `door` | a flat metal panel whose bumps are 2 pixels wide (a 4-pixel period) at 640×360: normal-map aliasing (Toksvig's case) |
 //! | `pipe` | a thin chrome cylinder whose highlight is narrower than a pixel: curvature aliasing (Kaplanyan's case) |
 //! | `rail*`, `post*` | wires and posts thinner than a pixel, 2 m in front of the wall: aggregates of divergent depths and normals |
 //! | `rug` | shading model 1 (wrapped diffuse) lying on the standard-model floor: pixels straddle the model boundary |
@@ -216,7 +216,7 @@ impl Scene {
         Scene {
             camera,
             objects,
-            normal_map: NormalMap::egg_crate(256, 0.4, 8, 0.45, seed),
+            normal_map: NormalMap::egg_crate(256, 0.4, 5, 0.45, seed),
             sun,
             lights: point_lights(lights, seed),
             regions,
