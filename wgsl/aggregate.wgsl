@@ -13,11 +13,13 @@ fn agaa_aggregate_lobe_toksvig(mean_normal: vec3<f32>, mean_a2: f32) -> AgaaGgxL
     return AgaaGgxLobe(agaa_normalize_or(mean_normal, vec3<f32>(0.0, 0.0, 1.0)), agaa_toksvig_a2(mean_a2, length(mean_normal)));
 }
 
-// SGGX lobe: the mean matrix projected back to GGX, the spread counted as in
-// Toksvig's convention: α² = 2 α̃² − ᾱ² (α̃² from sggx_to_ggx), floored at ᾱ².
-// Mirror: math/src/aggregate.rs aggregate_lobe_sggx
+// SGGX lobe: the mean matrix read about the mean normal n, q = nᵀSn,
+// α̃² = (tr S − q)/(2q), α² = 2α̃² − ᾱ², floored at ᾱ².
+// Mirror: math/src/aggregate/formulas.rs aggregate_lobe_sggx
 fn agaa_aggregate_lobe_sggx(s: AgaaSggx, mean_normal: vec3<f32>, mean_a2: f32) -> AgaaGgxLobe {
-    let lobe = agaa_sggx_to_ggx(s, mean_normal);
+    let n = agaa_normalize_or(mean_normal, vec3<f32>(0.0, 0.0, 1.0));
+    let q = max(agaa_sggx_quad(s, n), AGAA_MIN_SGGX_DET);
+    let trace = s.diag.x + s.diag.y + s.diag.z;
     let mean = agaa_clamp_a2(mean_a2);
-    return AgaaGgxLobe(lobe.normal, agaa_clamp_a2(max(2.0 * lobe.a2_iso - mean, mean)));
+    return AgaaGgxLobe(n, agaa_clamp_a2(max((trace - q) / q - mean, mean)));
 }

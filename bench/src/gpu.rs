@@ -64,14 +64,21 @@ impl Gpu {
             })?;
         let info = adapter.get_info();
         let limits = adapter.limits();
+        // Pass timestamps where the adapter has them (both Mesa adapters do).
+        let features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("agaa-bench"),
-            required_features: wgpu::Features::empty(),
+            required_features: features,
             required_limits: limits,
             ..Default::default()
         }))
         .map_err(|e| DeviceError(format!("{target}: {} refused a device: {e}", info.name)))?;
         Ok(Gpu { target, info, device, queue })
+    }
+
+    /// Whether passes can carry GPU timestamps.
+    pub fn has_timestamps(&self) -> bool {
+        self.device.features().contains(wgpu::Features::TIMESTAMP_QUERY)
     }
 
     /// One line describing the adapter, for logs.

@@ -9,10 +9,10 @@
 //! WGSL twin: `wgsl/aggregate.wgsl` (the lobe builders, mirrored function
 //! for function); the per-pixel loop over samples is the aggregation pass's.
 
-use crate::brdf::{diffuse_color, specular_color};
 use crate::cluster::Clusters;
 use crate::gbuffer::GSample;
-use crate::sggx::{self, GgxLobe, Sggx};
+use crate::sggx::GgxLobe;
+use crate::stages::{StageSample, aggregate_samples};
 use glam::{Vec2, Vec3};
 
 use crate::twin::prelude32 as precision;
@@ -42,9 +42,6 @@ pub enum NdfMode {
 pub struct Aggregate {
     /// The lobe: unit normal and α² of the aggregate's NDF.
     pub lobe: GgxLobe,
-    /// Mean of the samples' SGGX matrices (filled in every mode, for callers
-    /// that evaluate [`sggx::sggx_specular`] directly).
-    pub sggx: Sggx,
     /// Mean diffuse color `base · (1 − metallic)` of the samples.
     pub diffuse_color: Vec3,
     /// Mean specular color F0 of the samples.
@@ -55,6 +52,8 @@ pub struct Aggregate {
     pub position: Vec3,
     /// Mean shadow attenuation.
     pub shadow: f32,
+    /// Shading model of the aggregate (its cluster's).
+    pub model: u32,
     /// Number of samples averaged.
     pub sample_count: u32,
 }
@@ -81,7 +80,8 @@ pub struct PixelCentre {
 /// sample covers the same pixel area, so every mean is plain. The NDF
 /// follows `mode`; the lobe's α² is in `[MIN_A2, 1]` and its normal is unit,
 /// oriented like the mean normal (+Z if the members' normals cancel
-/// exactly).
+/// exactly). This is [`crate::stages::aggregate_samples`], the twin of the
+/// aggregation pass, over `GSample`s.
 pub fn aggregate(
     pixel: &[GSample],
     clusters: &Clusters,
@@ -92,33 +92,18 @@ pub fn aggregate(
     if which > 1 {
         return None;
     }
-    let members: Vec<&GSample> =
-        pixel.iter().enumerate().filter(|(i, _)| clusters.aggregate_of(*i) == which).map(|(_, s)| s).collect();
-    if members.is_empty() {
-        return None;
-    }
-    let w = 1.0 / members.len() as f32;
-    let mean3 = |f: &dyn Fn(&GSample) -> Vec3| members.iter().map(|s| f(s)).sum::<Vec3>() * w;
-    let mean1 = |f: fn(&GSample) -> f32| members.iter().map(|s| f(s)).sum::<f32>() * w;
-    let mean_normal = mean3(&|s| s.normal);
-    let mean_a2 = mean1(|s| s.a2_widened);
-    let s = members
-        .iter()
-        .fold(Sggx::default(), |acc, m| sggx::sggx_add(acc, sggx::sggx_from_normal(m.normal, m.a2_widened), w));
-    let lobe = match mode {
-        NdfMode::None => aggregate_lobe_mean(mean_normal, mean_a2),
-        NdfMode::Toksvig => aggregate_lobe_toksvig(mean_normal, mean_a2),
-        NdfMode::Sggx => aggregate_lobe_sggx(s, mean_normal, mean_a2),
-    };
-    let view_depth = mean1(|s| s.depth);
+    let samples: Vec<StageSample> = pixel.iter().map(StageSample::from).collect();
+    let model = clusters.models[which];
+    let p = aggregate_samples(&samples, clusters.mask, which as u32, model, mode, centre.ndc, centre.tan_half_fov)?;
+    let sample_count = (0..pixel.len()).filter(|&i| clusters.aggregate_of(i) == which).count() as u32;
     Some(Aggregate {
-        lobe,
-        sggx: s,
-        diffuse_color: mean3(&|s| diffuse_color(s.base_color, s.metallic)),
-        specular_color: mean3(&|s| specular_color(s.base_color, s.metallic, s.specular)),
-        view_depth,
-        position: crate::view::view_position(centre.ndc, view_depth, centre.tan_half_fov),
-        shadow: mean1(|s| s.shadow),
-        sample_count: members.len() as u32,
+        lobe: p.lobe,
+        diffuse_color: p.diffuse_color,
+        specular_color: p.specular_color,
+        view_depth: -p.position.z,
+        position: p.position,
+        shadow: p.shadow,
+        model,
+        sample_count,
     })
 }

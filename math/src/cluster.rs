@@ -152,6 +152,25 @@ fn distance(a: &GSample, b: &GSample) -> f32 {
 /// values, never their order, so permuting the input permutes the mask bits
 /// and nothing else.
 pub fn assign_clusters(samples: &[GSample], params: ClusterParams) -> Result<Clusters, ClusterError> {
+    assign_clusters_with_margin(samples, params).map(|(c, _)| c)
+}
+
+/// [`assign_clusters`], and the decision margin: how far the closest of its
+/// decisions was from a tie, in units of [`cluster_distance`].
+///
+/// The decisions are the split (the largest pair distance against
+/// `split_threshold`), the choice of the farthest pair (its distance against
+/// the next pair's), each sample's nearer seed, and, with more than two
+/// models, each demoted sample's nearer aggregate. Where another
+/// implementation (the GPU pass) rounds the distances differently, it can
+/// only decide otherwise where the margin is below twice its distances'
+/// error: the pass harness accepts a disagreement there and nowhere else.
+/// `f32::INFINITY` when no decision was taken (one sample, identical
+/// samples under an infinite threshold).
+pub fn assign_clusters_with_margin(
+    samples: &[GSample],
+    params: ClusterParams,
+) -> Result<(Clusters, f32), ClusterError> {
     let n = samples.len();
     if !SAMPLE_COUNTS.contains(&n) {
         return Err(ClusterError::SampleCount(n));
@@ -169,12 +188,14 @@ pub fn assign_clusters(samples: &[GSample], params: ClusterParams) -> Result<Clu
     }
     let mut mask = 0u32;
     let mut demoted = 0u32;
+    let mut margin = f32::INFINITY;
     let pair: [u32; 2];
     if models.len() == 1 {
         let model = models[0].0;
         pair = [model, model];
         let keys: Vec<[u32; 5]> = samples.iter().map(tie_key).collect();
         let mut seeds: Option<(usize, usize, f32)> = None;
+        let mut runner_up = f32::NEG_INFINITY;
         for i in 0..n {
             for j in i + 1..n {
                 let d = distance(&samples[i], &samples[j]);
@@ -184,14 +205,29 @@ pub fn assign_clusters(samples: &[GSample], params: ClusterParams) -> Result<Clu
                     Some((sa, sb, sd)) => d > sd || (d == sd && (keys[a], keys[b]) < (keys[sa], keys[sb])),
                 };
                 if better {
+                    if let Some((_, _, sd)) = seeds {
+                        runner_up = runner_up.max(sd);
+                    }
                     seeds = Some((a, b, d));
+                } else {
+                    runner_up = runner_up.max(d);
                 }
             }
         }
-        if let Some((a, b, _)) = seeds.filter(|&(_, _, d)| d > params.split_threshold) {
-            for (i, s) in samples.iter().enumerate() {
-                if distance(s, &samples[b]) < distance(s, &samples[a]) {
-                    mask |= 1 << i;
+        if let Some((a, b, d)) = seeds {
+            margin = margin.min((d - params.split_threshold).abs());
+            if d > params.split_threshold {
+                // A runner-up pair at the same distance is a tie the keys
+                // break alike everywhere only if both sides see it exactly.
+                margin = margin.min(d - runner_up);
+                for (i, s) in samples.iter().enumerate() {
+                    let (to_b, to_a) = (distance(s, &samples[b]), distance(s, &samples[a]));
+                    if i != a && i != b {
+                        margin = margin.min((to_b - to_a).abs());
+                    }
+                    if to_b < to_a {
+                        mask |= 1 << i;
+                    }
                 }
             }
         }
@@ -213,12 +249,14 @@ pub fn assign_clusters(samples: &[GSample], params: ClusterParams) -> Result<Clu
                         .map(|o| cluster_distance(0, s.depth, s.normal, 0, o.depth, o.normal))
                         .fold(f32::INFINITY, f32::min)
                 };
-                if nearest(pair[1]) < nearest(pair[0]) {
+                let (to_1, to_0) = (nearest(pair[1]), nearest(pair[0]));
+                margin = margin.min((to_1 - to_0).abs());
+                if to_1 < to_0 {
                     mask |= 1 << i;
                 }
             }
         }
     }
     let ones = mask.count_ones();
-    Ok(Clusters { sample_count: n as u32, mask, models: pair, counts: [n as u32 - ones, ones], demoted })
+    Ok((Clusters { sample_count: n as u32, mask, models: pair, counts: [n as u32 - ones, ones], demoted }, margin))
 }

@@ -23,6 +23,7 @@
 //! | [`gbuffer`] | the G-buffer sample, byte-compatible with WGSL, and its texels |
 //! | [`packing`] | octahedral normals, R11G11B10F colors |
 //! | [`light`] | point-light falloff |
+//! | [`stages`] | the passes' twins over one pixel: aggregate, shade, resolve |
 //! | [`guard`] | NaN-defined clamps and an orthonormal basis |
 
 pub mod aggregate;
@@ -35,6 +36,7 @@ pub mod light;
 pub mod packing;
 pub mod registry;
 pub mod sggx;
+pub mod stages;
 #[cfg(feature = "proptest")]
 pub mod strategies;
 pub mod toksvig;

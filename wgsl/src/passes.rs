@@ -15,17 +15,27 @@ pub enum Pass {
     ShadowDepth,
     /// `wgsl/passes/gbuffer_fill.wgsl`: one jittered G-buffer layer.
     GbufferFill,
+    /// `wgsl/passes/cluster.wgsl`: samples into at most two aggregates.
+    Cluster,
+    /// `wgsl/passes/light.wgsl`: tiled aggregation and lighting (AGAA), or
+    /// per-sample lighting (SSAA).
+    Light,
+    /// `wgsl/passes/resolve.wgsl`: merge, resolve, and both fused.
+    Resolve,
 }
 
 impl Pass {
     /// Every pass.
-    pub const ALL: [Pass; 2] = [Pass::ShadowDepth, Pass::GbufferFill];
+    pub const ALL: [Pass; 5] = [Pass::ShadowDepth, Pass::GbufferFill, Pass::Cluster, Pass::Light, Pass::Resolve];
 
     /// Path of the source relative to the repository root.
     pub fn path(self) -> &'static str {
         match self {
             Pass::ShadowDepth => "wgsl/passes/shadow_depth.wgsl",
             Pass::GbufferFill => "wgsl/passes/gbuffer_fill.wgsl",
+            Pass::Cluster => "wgsl/passes/cluster.wgsl",
+            Pass::Light => "wgsl/passes/light.wgsl",
+            Pass::Resolve => "wgsl/passes/resolve.wgsl",
         }
     }
 
@@ -34,19 +44,40 @@ impl Pass {
         match self {
             Pass::ShadowDepth => include_str!("../passes/shadow_depth.wgsl"),
             Pass::GbufferFill => include_str!("../passes/gbuffer_fill.wgsl"),
+            Pass::Cluster => include_str!("../passes/cluster.wgsl"),
+            Pass::Light => include_str!("../passes/light.wgsl"),
+            Pass::Resolve => include_str!("../passes/resolve.wgsl"),
         }
     }
 
-    /// The library modules the pass calls into.
+    /// The library modules the pass calls into (the frame's declarations
+    /// need `Gbuffer`).
     pub fn modules(self) -> &'static [Module] {
         match self {
             Pass::ShadowDepth => &[],
             Pass::GbufferFill => &[Module::Kaplanyan, Module::Toksvig, Module::Gbuffer],
+            Pass::Cluster => &[Module::Cluster, Module::Gbuffer],
+            Pass::Light => &[Module::Aggregate, Module::Light, Module::View, Module::Cluster, Module::Gbuffer],
+            Pass::Resolve => &[Module::Cluster, Module::Packing, Module::Tonemap, Module::Gbuffer],
         }
     }
 
-    /// The library it needs, then the pass: one source for `wgpu`.
+    /// Whether the pass reads the frame's shared declarations
+    /// (`wgsl/passes/frame.wgsl`).
+    pub fn uses_frame(self) -> bool {
+        matches!(self, Pass::Cluster | Pass::Light | Pass::Resolve)
+    }
+
+    /// The library it needs, the frame's declarations if it uses them, then
+    /// the pass: one source for `wgpu`.
     pub fn composed(self) -> Composed {
-        compose(self.modules()).with(self.path(), self.source())
+        let c = compose(self.modules());
+        let c = if self.uses_frame() { c.with(FRAME_PATH, FRAME_SOURCE) } else { c };
+        c.with(self.path(), self.source())
     }
 }
+
+/// Path of the declarations the frame's passes share.
+pub const FRAME_PATH: &str = "wgsl/passes/frame.wgsl";
+/// Their source.
+pub const FRAME_SOURCE: &str = include_str!("../passes/frame.wgsl");

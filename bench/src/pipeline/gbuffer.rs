@@ -8,6 +8,7 @@
 //! 22.3). Layout per sample: [`agaa_math::gbuffer::GTexels`], 32 bytes.
 //! Shaders: `wgsl/passes/shadow_depth.wgsl`, `wgsl/passes/gbuffer_fill.wgsl`.
 
+use super::timer::Timer;
 use super::{PipelineError, checked, map_read, shader};
 use crate::gpu::Gpu;
 use crate::scene::geometry::Vertex;
@@ -429,6 +430,7 @@ impl GBufferFill {
         target: &GBuffer,
         offsets: &[Vec2],
         prefilter: Prefilter,
+        timer: &mut Timer,
     ) -> Result<(), PipelineError> {
         if offsets.len() as u32 > target.layers {
             return Err(PipelineError::Limit(format!("{} offsets for {} layers", offsets.len(), target.layers)));
@@ -498,7 +500,7 @@ impl GBufferFill {
                     depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
                     stencil_ops: None,
                 }),
-                timestamp_writes: None,
+                timestamp_writes: timer.render("fill"),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
@@ -519,10 +521,9 @@ impl GBufferFill {
         prefilter: Prefilter,
     ) -> Result<(), PipelineError> {
         let mut enc = gpu.device.create_command_encoder(&Default::default());
-        checked(&gpu.device, "gbuffer fill", || self.record(gpu, &mut enc, target, offsets, prefilter))??;
-        gpu.queue.submit([enc.finish()]);
-        gpu.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| PipelineError::Gpu(format!("poll: {e}")))?;
-        Ok(())
+        let mut timer = Timer::new(gpu, 0);
+        checked(&gpu.device, "gbuffer fill", || self.record(gpu, &mut enc, target, offsets, prefilter, &mut timer))??;
+        timer.submit(gpu, enc).map(|_| ())
     }
 }
 

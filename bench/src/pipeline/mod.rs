@@ -1,6 +1,9 @@
 //! Host code of the AGAA passes, one file per pass, on a [`crate::gpu::Gpu`].
 
+pub mod check;
+pub mod frame;
 pub mod gbuffer;
+pub mod timer;
 
 use agaa_wgsl::{Composed, ShaderError};
 use core::fmt;

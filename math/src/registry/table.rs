@@ -182,7 +182,8 @@ pub(super) static REGISTRY: &[Entry] = &[
             reason: "normalize_or (4 ULP, GPU 9); |N̄| (√ of a sum of squares, 2 ULP) enters α'² with relative condition 2(1 − α²)/(L² α'²), which grows as L → 1 at small α² (L's rounding looks like spread); measured 8.5 ULP on this domain, where L near 1 is rare; abs: normal components near 0" },
         hard: [[0.0, 0.0, 0.0, 0.01], [0.0, 0.0, 1.0, 0.01], [0.0, 0.0, 0.99999994, 1.0e-6], [1.0e-20, 0.0, 0.0, 0.5]]),
     entry!(aggregate::aggregate_lobe_sggx(s: SGGX => SggxPair(0.0625, 0.25), mean_normal: V3 => UnitCap(0.9), mean_a2: F32 => LogUniform(0.0625, 0.25)) -> GGX_LOBE,
-        bound: Bound { cpu_ulp: 128.0, gpu_ulp: 2048.0, abs: 4.0e-6, reason: "sggx_to_ggx itself (see there), then 2α̃² − ᾱ², which doubles α̃²'s relative error where the spread is small (α̃² ≈ ᾱ²)" },
+        bound: Bound { cpu_ulp: 64.0, gpu_ulp: 96.0, abs: 4.0e-7,
+            reason: "n: normalize_or (4 ULP, GPU 9); q = nᵀSn and tr S: sums of ≤ 6 terms ≤ 1, ~8ε absolute; tr S − q is ~2α̃²q and cancels, so its relative error is ~16ε/(2α̃²) ≤ 32 ULP at the domain's smallest α² = 1/16; ÷ q, − ᾱ² (which cancels again where the spread is small, ×2) add the rest. abs: normal components near 0" },
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.5, 0.0, 0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.01],
                // Regression: nearly isotropic S; rounding noise chose the axis (128 ULP) before the isotropy test.
                [0.9987335, 0.99913937, 0.99790275, 9.1208005e-4, -9.599631e-5, -7.0702044e-5, 0.7828785, 0.46875995, -0.40910304, 0.9987]]),

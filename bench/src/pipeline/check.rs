@@ -1,0 +1,312 @@
+//! The pass-level harness: every pass of a GPU frame against its Rust twin
+//! (`agaa_math::stages`, `agaa_math::cluster`), on the frame's own
+//! read-back buffers.
+//!
+//! Each pass is checked on the *GPU's* inputs (the lighting twin aggregates
+//! with the GPU's metadata, the merge twin adds emissive to the GPU's lit
+//! colors, ...), so a disagreement points at one pass. Discrete outputs
+//! carry a decision margin: a clustering that differs from the twin's is
+//! accepted only where the twin's closest decision was within what the two
+//! sides' rounding of the distances allows ([`TIE_MARGIN`]); every other
+//! difference is a failure, printed as a replayable case (the pixel's
+//! texels in hex, the twin's and the GPU's results).
+
+use super::frame::{FrameBuffers, Method, Mode, ViewLights};
+use crate::pipeline::frame::Frame;
+use agaa_math::cluster::{ClusterParams, assign_clusters_with_margin, meta_aggregate, meta_model};
+use agaa_math::gbuffer::{GSample, gbuffer_encode};
+use agaa_math::packing::{pack_r11g11b10, unpack_r11g11b10};
+use agaa_math::stages::{StageSample, StageSun, aggregate_samples, resolve_colors, sample_point, shade};
+use glam::{Vec2, Vec3};
+
+/// Relative decision margin below which GPU and twin may cluster a pixel
+/// differently: `cluster_distance` is good to 10 ULP on the GPU targets
+/// (its registry bound), a decision compares two distances, and the GPU's
+/// normals differ from the twin's decode by up to `oct_decode`'s 10 ULP,
+/// which the normal term (÷ its tolerance 0.05) amplifies 20×: about
+/// 2·(10 + 20·10)·2⁻²³ ≈ 5·10⁻⁵ of the largest distance ([`CLUSTER_RANGE`]);
+/// 10⁻⁴ with room.
+pub const TIE_MARGIN: f32 = 1.0e-4;
+
+/// The largest distance between samples of one shading model,
+/// `1/CLUSTER_DEPTH_TOL + 1/CLUSTER_NORMAL_TOL` (`agaa_math::cluster`): the
+/// scale [`TIE_MARGIN`] is relative to.
+pub const CLUSTER_RANGE: f32 = 1.0 / agaa_math::cluster::CLUSTER_DEPTH_TOL + 1.0 / agaa_math::cluster::CLUSTER_NORMAL_TOL;
+
+/// One lit color differs from the twin's by at most this many R11G11B10F
+/// codes per channel: the two f32 sums differ by the functions' rounding
+/// (≲ 10⁻⁴ relative, far below a code's 2⁻⁷), so they round to the same or
+/// to adjacent codes.
+pub const LIT_CODES: u32 = 1;
+
+/// Largest |Δ| per channel of a resolved pixel against the twin's resolve
+/// of the same merged colors: the tone map's division (2.5 ULP on a GPU)
+/// and the sum of ≤ 16 terms below 1: 2⁻¹⁸.
+pub const RESOLVE_TOL: f32 = 1.0 / 262_144.0;
+
+/// The tally of one frame's checks.
+#[derive(Debug, Clone, Default)]
+pub struct PassCheck {
+    /// Pixels whose clustering was compared (AGAA).
+    pub pixels: usize,
+    /// Pixels clustered differently where the margin allowed it.
+    pub accepted_ties: usize,
+    /// Lit colors compared (aggregates or samples).
+    pub lit_compared: usize,
+    /// Lit colors bit-identical to the twin's.
+    pub lit_exact: usize,
+    /// Largest code difference of a lit color channel.
+    pub lit_worst_codes: u32,
+    /// Merged colors compared / bit-identical.
+    pub merged_compared: usize,
+    /// Merged colors bit-identical to the twin's.
+    pub merged_exact: usize,
+    /// Largest |Δ| of a resolved channel against the twin's resolve.
+    pub resolve_worst: f32,
+    /// Failures, each a replayable case.
+    pub failures: Vec<String>,
+}
+
+impl PassCheck {
+    /// Whether nothing failed.
+    pub fn pass(&self) -> bool {
+        self.failures.is_empty()
+    }
+
+    /// A one-paragraph summary.
+    pub fn summary(&self) -> String {
+        format!(
+            "clustering: {} pixels, {} accepted ties; lit: {}/{} bit-exact, worst {} codes; merged: {}/{} bit-exact; resolve: worst {:.2e}; {} failures{}",
+            self.pixels,
+            self.accepted_ties,
+            self.lit_exact,
+            self.lit_compared,
+            self.lit_worst_codes,
+            self.merged_exact,
+            self.merged_compared,
+            self.resolve_worst,
+            self.failures.len(),
+            self.failures.first().map(|f| format!("; first: {f}")).unwrap_or_default()
+        )
+    }
+
+    fn fail(&mut self, what: String) {
+        if self.failures.len() < 20 {
+            self.failures.push(what);
+        }
+    }
+}
+
+/// The twin's inputs for a frame: what the host uploaded.
+pub struct TwinInputs<'a> {
+    /// The lights in view space.
+    pub lights: &'a ViewLights,
+    /// `(tan(fov_x/2), tan(fov_y/2))`.
+    pub tan_half_fov: Vec2,
+}
+
+fn ndc(w: u32, h: u32, x: u32, y: u32, offset: Vec2) -> Vec2 {
+    // As the passes compute it: a product with 2/W, 2/H.
+    let p = Vec2::new(x as f32 + 0.5 + offset.x, y as f32 + 0.5 + offset.y);
+    Vec2::new(p.x * (2.0 / w as f32) - 1.0, 1.0 - p.y * (2.0 / h as f32))
+}
+
+fn replay(px: &[GSample], x: u32, y: u32) -> String {
+    let texels: Vec<String> = px
+        .iter()
+        .map(|s| {
+            let t = gbuffer_encode(*s, 0);
+            format!(
+                "[{:#010x},{:#010x},{:#010x},{:#010x} | {:#010x},{:#010x},{:#010x},{:#010x}]",
+                t.t0.x, t.t0.y, t.t0.z, t.t0.w, t.t1.x, t.t1.y, t.t1.z, t.t1.w
+            )
+        })
+        .collect();
+    format!("pixel ({x}, {y}) texels {}", texels.join(" "))
+}
+
+/// The largest difference, in codes, between two R11G11B10F colors' channels.
+fn code_diff(a: u32, b: u32) -> u32 {
+    let channel = |v: u32, shift: u32, bits: u32| (v >> shift) & ((1 << bits) - 1);
+    [(0, 11), (11, 11), (22, 10)].iter().map(|&(s, k)| channel(a, s, k).abs_diff(channel(b, s, k))).max().unwrap_or(0)
+}
+
+/// Checks every pass of a frame rendered in `mode` against the twins.
+pub fn check_frame(mode: Mode, frame: &Frame, buffers: &FrameBuffers, inputs: &TwinInputs<'_>) -> PassCheck {
+    let g = &buffers.gbuffer;
+    let (w, h, n) = (g.width, g.height, g.layers);
+    let sun = StageSun { direction: inputs.lights.sun_direction, illuminance: inputs.lights.sun_illuminance };
+    let lights = &inputs.lights.points;
+    let mut out = PassCheck::default();
+    for y in 0..h {
+        for x in 0..w {
+            let p = (y * w + x) as usize;
+            let px = g.pixel(x, y);
+            let stage: Vec<StageSample> = px.iter().map(StageSample::from).collect();
+            // Lit colors, on the GPU's own clustering.
+            let slots: Vec<(usize, Vec3)> = match mode.method {
+                Method::Ssaa => (0..n as usize)
+                    .map(|i| {
+                        let point = sample_point(&stage[i], ndc(w, h, x, y, buffers.offsets[i]), inputs.tan_half_fov);
+                        (p * n as usize + i, shade(&point, sun, lights))
+                    })
+                    .collect(),
+                Method::Agaa { ndf, fixed } => {
+                    // An empty aggregate (fixed mode, identical samples) is lit
+                    // by the GPU but read by no sample: not compared.
+                    let meta = buffers.meta_of(p);
+                    out.pixels += 1;
+                    let params = ClusterParams {
+                        split_threshold: if fixed { -1.0 } else { ClusterParams::default().split_threshold },
+                    };
+                    match assign_clusters_with_margin(px, params) {
+                        Ok((c, margin)) => {
+                            if c.meta() != meta {
+                                if margin <= TIE_MARGIN * CLUSTER_RANGE {
+                                    out.accepted_ties += 1;
+                                } else {
+                                    out.fail(format!(
+                                        "clustering: {} → twin {:#06x}, GPU {meta:#06x}, margin {margin:e}",
+                                        replay(px, x, y),
+                                        c.meta()
+                                    ));
+                                }
+                            }
+                            // Models never mix: each aggregate's samples share its model.
+                            for (i, s) in px.iter().enumerate() {
+                                let which = meta_aggregate(meta, i as u32);
+                                if c.demoted == 0 && meta_model(meta, n, which) != s.shading_model {
+                                    out.fail(format!(
+                                        "models mixed: {} sample {i} model {} in aggregate {which} of model {}",
+                                        replay(px, x, y),
+                                        s.shading_model,
+                                        meta_model(meta, n, which)
+                                    ));
+                                }
+                            }
+                        }
+                        Err(e) => out.fail(format!("clustering refused {}: {e}", replay(px, x, y))),
+                    }
+                    let mask = meta & if n > 8 { 0xffff } else { 0xff };
+                    (0..2u32)
+                        .filter_map(|which| {
+                            let model = meta_model(meta, n, which);
+                            aggregate_samples(
+                                &stage,
+                                mask,
+                                which,
+                                model,
+                                ndf,
+                                ndc(w, h, x, y, Vec2::ZERO),
+                                inputs.tan_half_fov,
+                            )
+                            .map(|point| (p * 2 + which as usize, shade(&point, sun, lights)))
+                        })
+                        .collect()
+                }
+            };
+            for (slot, color) in slots {
+                let (twin, gpu) = (pack_r11g11b10(color), buffers.lit[slot]);
+                out.lit_compared += 1;
+                let d = code_diff(twin, gpu);
+                out.lit_worst_codes = out.lit_worst_codes.max(d);
+                if d == 0 {
+                    out.lit_exact += 1;
+                } else if d > LIT_CODES {
+                    out.fail(format!(
+                        "lit slot {slot}: {} → twin {:?} ({twin:#010x}), GPU {:?} ({gpu:#010x})",
+                        replay(px, x, y),
+                        unpack_r11g11b10(twin),
+                        unpack_r11g11b10(gpu)
+                    ));
+                }
+            }
+            // Merge on the GPU's lit colors, then resolve.
+            let colors: Vec<Vec3> = (0..n as usize)
+                .map(|i| {
+                    let slot = match mode.method {
+                        Method::Ssaa => p * n as usize + i,
+                        Method::Agaa { .. } => p * 2 + meta_aggregate(buffers.meta_of(p), i as u32) as usize,
+                    };
+                    unpack_r11g11b10(buffers.lit[slot]) + px[i].emissive
+                })
+                .collect();
+            let resolved_twin = if mode.fused {
+                resolve_colors(&colors)
+            } else {
+                for (i, c) in colors.iter().enumerate() {
+                    let (twin, gpu) = (pack_r11g11b10(*c), buffers.merged[p * n as usize + i]);
+                    out.merged_compared += 1;
+                    if twin == gpu {
+                        out.merged_exact += 1;
+                    } else {
+                        out.fail(format!(
+                            "merged sample {i}: {} → twin {twin:#010x}, GPU {gpu:#010x}",
+                            replay(px, x, y)
+                        ));
+                    }
+                }
+                let merged: Vec<Vec3> =
+                    (0..n as usize).map(|i| unpack_r11g11b10(buffers.merged[p * n as usize + i])).collect();
+                resolve_colors(&merged)
+            };
+            let d = (resolved_twin - frame.image[p]).abs().max_element();
+            out.resolve_worst = out.resolve_worst.max(d);
+            if d > RESOLVE_TOL {
+                out.fail(format!("resolve: {} → twin {resolved_twin:?}, GPU {:?}", replay(px, x, y), frame.image[p]));
+            }
+        }
+    }
+    out
+}
+
+/// The whole frame computed by the twins from the G-buffer alone (their own
+/// clustering, aggregation, lighting, merge, resolve): the Rust pipeline.
+pub fn twin_frame(mode: Mode, buffers: &FrameBuffers, inputs: &TwinInputs<'_>) -> Vec<Vec3> {
+    let g = &buffers.gbuffer;
+    let (w, h, n) = (g.width, g.height, g.layers);
+    let sun = StageSun { direction: inputs.lights.sun_direction, illuminance: inputs.lights.sun_illuminance };
+    let mut image = Vec::with_capacity((w * h) as usize);
+    for y in 0..h {
+        for x in 0..w {
+            let px = g.pixel(x, y);
+            let stage: Vec<StageSample> = px.iter().map(StageSample::from).collect();
+            let lit: Vec<Vec3> = match mode.method {
+                Method::Ssaa => (0..n as usize)
+                    .map(|i| {
+                        let point = sample_point(&stage[i], ndc(w, h, x, y, buffers.offsets[i]), inputs.tan_half_fov);
+                        unpack_r11g11b10(pack_r11g11b10(shade(&point, sun, &inputs.lights.points)))
+                    })
+                    .collect(),
+                Method::Agaa { ndf, fixed } => {
+                    let params = ClusterParams {
+                        split_threshold: if fixed { -1.0 } else { ClusterParams::default().split_threshold },
+                    };
+                    let c = assign_clusters_with_margin(px, params).map(|(c, _)| c).unwrap_or_else(|e| panic!("{e}"));
+                    let agg: Vec<Vec3> = (0..2u32)
+                        .map(|which| {
+                            aggregate_samples(
+                                &stage,
+                                c.mask,
+                                which,
+                                c.models[which as usize],
+                                ndf,
+                                ndc(w, h, x, y, Vec2::ZERO),
+                                inputs.tan_half_fov,
+                            )
+                            .map_or(Vec3::ZERO, |point| {
+                                unpack_r11g11b10(pack_r11g11b10(shade(&point, sun, &inputs.lights.points)))
+                            })
+                        })
+                        .collect();
+                    (0..n as usize).map(|i| agg[c.aggregate_of(i)]).collect()
+                }
+            };
+            let colors: Vec<Vec3> = lit.iter().zip(px).map(|(c, s)| *c + s.emissive).collect();
+            let colors: Vec<Vec3> =
+                if mode.fused { colors } else { colors.iter().map(|c| unpack_r11g11b10(pack_r11g11b10(*c))).collect() };
+            image.push(resolve_colors(&colors));
+        }
+    }
+    image
+}

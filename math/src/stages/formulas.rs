@@ -1,0 +1,186 @@
+// The formulas of `agaa_math::stages`, written once: compiled as the f32
+// module `single` (re-exported by the parent) and, through `include!`, as
+// the f64 `reference` (see math/src/twin.rs). No inner attributes or `//!`
+// comments here: `include!` does not take them.
+
+use super::precision::*;
+use crate::aggregate::NdfMode;
+
+/// Shading model id of UE4's standard model (Lambert + GGX).
+pub const MODEL_STANDARD: u32 = 0;
+/// Shading model id of the wrapped-diffuse model ([`wrap_shading`]).
+pub const MODEL_WRAPPED: u32 = 1;
+/// Shading model id of unlit samples (the sky): emissive only.
+pub const MODEL_UNLIT: u32 = 2;
+/// Wrap of the wrapped-diffuse model.
+pub const WRAP: F = 0.5;
+
+/// One G-buffer sample at this precision (the fields of `GSample`).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StageSample {
+    /// Unit shading normal, view space.
+    pub normal: V3,
+    /// View depth.
+    pub depth: F,
+    /// Base color.
+    pub base_color: V3,
+    /// Metallic.
+    pub metallic: F,
+    /// HDR emissive.
+    pub emissive: V3,
+    /// UE4 specular.
+    pub specular: F,
+    /// α², widened at sample level.
+    pub a2: F,
+    /// Shadow attenuation of the sun.
+    pub shadow: F,
+    /// Shading model.
+    pub model: u32,
+}
+
+/// A point light in view space.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StageLight {
+    /// View-space position.
+    pub position: V3,
+    /// 1 / radius.
+    pub inv_radius: F,
+    /// Intensity (linear RGB).
+    pub intensity: V3,
+}
+
+/// The sun in view space.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct StageSun {
+    /// Unit direction toward the sun, view space.
+    pub direction: V3,
+    /// Illuminance (linear RGB).
+    pub illuminance: V3,
+}
+
+/// What is shaded: an aggregate, or one sample (SSAA).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ShadePoint {
+    /// The lobe's unit normal and α².
+    pub lobe: GgxLobe,
+    /// Diffuse color.
+    pub diffuse_color: V3,
+    /// Specular color F0.
+    pub specular_color: V3,
+    /// View-space position.
+    pub position: V3,
+    /// Sun shadow attenuation.
+    pub shadow: F,
+    /// Shading model.
+    pub model: u32,
+}
+
+/// The aggregate of the samples whose bit in `mask` is `which`, in the
+/// format used for shading: mean diffuse color and F0, the NDF of `mode`,
+/// mean view depth rebuilt at the pixel centre `ndc`, mean shadow; `model`
+/// is the aggregate's shading model (the cluster's). `None` when empty.
+///
+/// The same sums, in the same order, as the aggregation of
+/// `wgsl/passes/light.wgsl`; [`crate::aggregate::aggregate`] is this over
+/// `GSample`s.
+pub fn aggregate_samples(
+    samples: &[StageSample],
+    mask: u32,
+    which: u32,
+    model: u32,
+    mode: NdfMode,
+    ndc: V2,
+    tan_half_fov: V2,
+) -> Option<ShadePoint> {
+    let mut count = 0u32;
+    for (i, _) in samples.iter().enumerate() {
+        if ((mask >> i) & 1) == which {
+            count += 1;
+        }
+    }
+    if count == 0 {
+        return None;
+    }
+    let w = 1.0 / count as F;
+    let mut normal = V3::ZERO;
+    let mut a2 = 0.0;
+    let mut diffuse = V3::ZERO;
+    let mut f0 = V3::ZERO;
+    let mut depth = 0.0;
+    let mut shadow = 0.0;
+    let mut s = Sggx::default();
+    for (i, m) in samples.iter().enumerate() {
+        if ((mask >> i) & 1) != which {
+            continue;
+        }
+        normal += m.normal;
+        a2 += m.a2;
+        diffuse += diffuse_color(m.base_color, m.metallic);
+        f0 += specular_color(m.base_color, m.metallic, m.specular);
+        depth += m.depth;
+        shadow += m.shadow;
+        s = sggx_add(s, sggx_from_normal(m.normal, m.a2), w);
+    }
+    let (normal, a2) = (normal * w, a2 * w);
+    let lobe = match mode {
+        NdfMode::None => aggregate_lobe_mean(normal, a2),
+        NdfMode::Toksvig => aggregate_lobe_toksvig(normal, a2),
+        NdfMode::Sggx => aggregate_lobe_sggx(s, normal, a2),
+    };
+    Some(ShadePoint {
+        lobe,
+        diffuse_color: diffuse * w,
+        specular_color: f0 * w,
+        position: view_position(ndc, depth * w, tan_half_fov),
+        shadow: shadow * w,
+        model,
+    })
+}
+
+/// One sample shaded on its own (SSAA), at its own sub-pixel position `ndc`.
+pub fn sample_point(s: &StageSample, ndc: V2, tan_half_fov: V2) -> ShadePoint {
+    ShadePoint {
+        lobe: GgxLobe { normal: s.normal, a2_iso: clamp_a2(s.a2) },
+        diffuse_color: diffuse_color(s.base_color, s.metallic),
+        specular_color: specular_color(s.base_color, s.metallic, s.specular),
+        position: view_position(ndc, s.depth, tan_half_fov),
+        shadow: s.shadow,
+        model: s.model,
+    }
+}
+
+/// The radiance of `p` toward the camera for a light of unit illuminance
+/// from `l`, in `p`'s shading model (0 for unlit).
+pub fn shade_model(p: &ShadePoint, v: V3, l: V3) -> V3 {
+    if p.model == MODEL_STANDARD {
+        standard_shading(p.diffuse_color, p.specular_color, p.lobe.a2_iso, p.lobe.normal, v, l)
+    } else if p.model == MODEL_WRAPPED {
+        wrap_shading(p.diffuse_color, WRAP, p.lobe.normal, l)
+    } else {
+        V3::ZERO
+    }
+}
+
+/// The lit color of `p`: the sun times its shadow, then every point light in
+/// order, `E = I · light_falloff(d², 1/r)`.
+pub fn shade(p: &ShadePoint, sun: StageSun, lights: &[StageLight]) -> V3 {
+    let v = normalize_or(-p.position, V3::new(0.0, 0.0, 1.0));
+    let mut c = shade_model(p, v, sun.direction) * (sun.illuminance * p.shadow);
+    for light in lights {
+        let d = light.position - p.position;
+        let d2 = d.dot(d);
+        let l = normalize_or(d, V3::new(0.0, 0.0, 1.0));
+        c += shade_model(p, v, l) * (light.intensity * light_falloff(d2, light.inv_radius));
+    }
+    c
+}
+
+/// The resolve of one pixel: the mean of the tone-mapped per-sample colors
+/// `Σ T(cᵢ) / N` (Karis 2014), last, as the seed orders it.
+pub fn resolve_colors(colors: &[V3]) -> V3 {
+    let mut sum = V3::ZERO;
+    for c in colors {
+        sum += tonemap_karis(*c);
+    }
+    if colors.is_empty() { sum } else { sum * (1.0 / colors.len() as F) }
+}

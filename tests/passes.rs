@@ -1,0 +1,75 @@
+//! Every AGAA pass against its Rust twin on every GPU target, 160×90 at 4×
+//! and 8×: clustering identical except accepted ties, lit colors within one
+//! R11G11B10F code, merged colors bit for bit, the resolve within 2⁻¹⁸, the
+//! whole frame within a stated tolerance of the Rust pipeline; AGAA of
+//! identical samples is SSAA; shading models never mix.
+
+use agaa_bench::pipeline::check::{TwinInputs, check_frame, twin_frame};
+use agaa_bench::pipeline::frame::{Mode, Pipeline};
+use agaa_bench::scene::Scene;
+use agaa_bench::scene::raycast::Prefilter;
+use agaa_math::aggregate::NdfMode;
+use agaa_tests::gpu_harnesses;
+use glam::Vec2;
+
+const W: u32 = 160;
+const H: u32 = 90;
+
+/// Largest |Δ| per channel between the GPU frame and the Rust pipeline run
+/// from the same G-buffer: where both cluster alike, their lit colors are
+/// within one R11G11B10F code (2⁻⁶ relative), which the tone map
+/// T(c) = c/(1 + max c) turns into at most 2⁻⁶·T(1 − T) ≤ 2⁻⁸ per sample.
+const FRAME_TOL: f32 = 1.0 / 256.0;
+
+#[test]
+fn every_pass_matches_its_twin() {
+    let scene = Scene::default_scene(16, agaa_bench::scene::DEFAULT_SEED);
+    let modes = [
+        Mode::ssaa(4),
+        Mode::agaa(4, NdfMode::Sggx, false),
+        Mode::agaa(4, NdfMode::Toksvig, true),
+        Mode { fused: true, ..Mode::agaa(8, NdfMode::Sggx, false) },
+        Mode::agaa(8, NdfMode::None, false),
+        Mode::ssaa(8),
+    ];
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let pipeline = Pipeline::new(gpu, &scene, W, H).unwrap_or_else(|e| panic!("{}: {e}", gpu.target));
+        let inputs = TwinInputs { lights: pipeline.view_lights(), tan_half_fov: pipeline.tan_half_fov() };
+        for mode in modes {
+            let (frame, buffers) = pipeline.render_buffers(gpu, mode, Prefilter::ON, Vec2::ZERO).unwrap();
+            let check = check_frame(mode, &frame, &buffers, &inputs);
+            eprintln!("{} {}: {}", gpu.target, mode.name(), check.summary());
+            assert!(check.pass(), "{} {}: {}", gpu.target, mode.name(), check.failures.join("\n"));
+            assert!(check.lit_compared > 0 && check.lit_exact * 10 >= check.lit_compared * 9, "{}", check.summary());
+            let twin = twin_frame(mode, &buffers, &inputs);
+            let worst =
+                twin.iter().zip(&frame.image).map(|(a, b)| (*a - *b).abs().max_element()).fold(0.0f32, f32::max);
+            let mean = twin.iter().zip(&frame.image).map(|(a, b)| (*a - *b).abs().element_sum() as f64).sum::<f64>()
+                / (3 * W * H) as f64;
+            eprintln!("{} {}: against the Rust pipeline worst {worst:.2e}, mean {mean:.2e}", gpu.target, mode.name());
+            assert!(worst <= FRAME_TOL && mean <= 1.0e-5, "{} {}: worst {worst}, mean {mean}", gpu.target, mode.name());
+        }
+    }
+}
+
+/// A G-buffer whose N layers are the same sample (every layer at the pixel
+/// centre): AGAA without NDF filtering is SSAA, bit for bit; with SGGX the
+/// eigen-decomposition rounds, within one code.
+#[test]
+fn agaa_of_identical_samples_is_ssaa() {
+    let scene = Scene::default_scene(8, agaa_bench::scene::DEFAULT_SEED);
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let pipeline = Pipeline::new(gpu, &scene, W, H).unwrap();
+        let same = vec![Vec2::ZERO; 4];
+        let ssaa = pipeline.render_at(gpu, Mode::ssaa(4), Prefilter::ON, &same).unwrap();
+        let none = pipeline.render_at(gpu, Mode::agaa(4, NdfMode::None, false), Prefilter::ON, &same).unwrap();
+        assert_eq!(none.pixels_lit_once, (W * H) as u64, "identical samples form one aggregate");
+        assert_eq!(none.image, ssaa.image, "{}: AGAA (no NDF filter) of identical samples", gpu.target);
+        let sggx = pipeline.render_at(gpu, Mode::agaa(4, NdfMode::Sggx, false), Prefilter::ON, &same).unwrap();
+        let worst =
+            sggx.image.iter().zip(&ssaa.image).map(|(a, b)| (*a - *b).abs().max_element()).fold(0.0f32, f32::max);
+        assert!(worst <= FRAME_TOL, "{}: SGGX of identical samples differs by {worst}", gpu.target);
+    }
+}

@@ -1,0 +1,66 @@
+// What every pass of a frame shares: the frame's uniforms, the lights, and
+// the G-buffer sample loads. Bound by each pass at @group(0).
+// Rust twin: bench/src/pipeline/frame.rs (GpuFrame, GpuLight).
+
+// Capacity of the per-pixel sample arrays of the passes (N ≤ 16).
+const FRAME_MAX_SAMPLES: u32 = 16u;
+// Capacity of the light uniform (and the tile's light bitmask: 8 × 32 bits).
+const FRAME_MAX_LIGHTS: u32 = 256u;
+
+struct Frame {
+    // Image size in pixels.
+    size: vec2<u32>,
+    // Samples per pixel in the G-buffer (layers), and point lights.
+    samples: u32,
+    light_count: u32,
+    // (2/W, 2/H): ndc = (x + 0.5)·2/W − 1, a product on both sides of the mirror.
+    ndc_scale: vec2<f32>,
+    // (tan(fov_x/2), tan(fov_y/2)).
+    tan_half_fov: vec2<f32>,
+    // Unit direction toward the sun, view space; the clustering's split threshold.
+    sun_direction: vec3<f32>,
+    split_threshold: f32,
+    // Sun illuminance; flags: bits 0..2 NDF (0 none, 1 Toksvig, 2 SGGX),
+    // bit 2 fixed (always two aggregates), bit 3 SSAA (light every sample),
+    // bit 4 accumulate the resolve into the output.
+    sun_illuminance: vec3<f32>,
+    flags: u32,
+    // The resolve's scale (1/N, or 1/total over a reference's batches).
+    resolve_scale: f32,
+    pad0: f32,
+    pad1: f32,
+    pad2: f32,
+    // Sub-pixel offset of each layer in pixels, +Y down (xy of each).
+    offsets: array<vec4<f32>, 16>,
+}
+
+struct PassLight {
+    // View-space position; 1/radius.
+    position: vec3<f32>,
+    inv_radius: f32,
+    // Intensity; radius.
+    intensity: vec3<f32>,
+    radius: f32,
+}
+
+struct Lights {
+    items: array<PassLight, 256>,
+}
+
+// Shading model ids: UE4 standard, wrapped diffuse, unlit.
+// Rust twin: math/src/stages/formulas.rs MODEL_STANDARD, MODEL_WRAPPED, MODEL_UNLIT, WRAP
+const MODEL_STANDARD: u32 = 0u;
+const MODEL_WRAPPED: u32 = 1u;
+const MODEL_UNLIT: u32 = 2u;
+const WRAP: f32 = 0.5;
+
+// Decoded sample `layer` of pixel `xy`.
+fn frame_sample(g0: texture_2d_array<u32>, g1: texture_2d_array<u32>, xy: vec2<u32>, layer: u32) -> AgaaGSample {
+    return agaa_gbuffer_decode(textureLoad(g0, xy, layer, 0), textureLoad(g1, xy, layer, 0));
+}
+
+// NDC of a point `offset` pixels from the centre of pixel `xy` (+Y up).
+fn frame_ndc(frame: Frame, xy: vec2<u32>, offset: vec2<f32>) -> vec2<f32> {
+    let p = vec2<f32>(xy) + vec2<f32>(0.5) + offset;
+    return vec2<f32>(p.x * frame.ndc_scale.x - 1.0, 1.0 - p.y * frame.ndc_scale.y);
+}
