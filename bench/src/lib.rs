@@ -12,6 +12,7 @@ pub mod csvio;
 pub mod diff;
 pub mod gpu;
 pub mod harness;
+pub mod measure;
 pub mod output;
 pub mod pipeline;
 pub mod scene;

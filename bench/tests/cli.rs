@@ -286,3 +286,75 @@ fn gbuffer_refuses_bad_options_and_keeps_what_exists() {
     assert!(!out.exists(), "nothing written for a refused run");
     assert_eq!(std::fs::read_dir(&base).unwrap().count(), 1, "no temporary folder left behind");
 }
+
+#[test]
+fn render_writes_pictures_and_a_table_that_parses() {
+    if agaa_bench::Target::skipped_by_env().unwrap().contains(&agaa_bench::Target::Vulkan) {
+        eprintln!("WARNING: vulkan excluded by AGAA_SKIP_TARGETS; render not run");
+        return;
+    }
+    let dir = scratch("render").join("out");
+    let o = run(&[
+        "render",
+        "--size",
+        "64x36",
+        "--lights",
+        "2",
+        "--runs",
+        "1",
+        "--frames",
+        "2",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let modes = ["reference", "ssaa4", "agaa4-sggx", "ssaa8", "agaa8-sggx"];
+    for m in modes {
+        assert_eq!(png_size(&dir.join(format!("{m}.png"))), (64, 36), "{m}");
+        if m != "reference" {
+            assert_eq!(png_size(&dir.join(format!("{m}_flip.png"))), (64, 36), "{m} FLIP map");
+        }
+        for k in 0..2 {
+            assert_eq!(png_size(&dir.join("frames").join(format!("{m}_{k:02}.png"))), (64, 36), "{m} frame {k}");
+        }
+    }
+    let (sw, sh) = png_size(&dir.join("contact_sheet.png"));
+    assert!(sw > 5 * 32 && sh > 5 * 32, "contact sheet {sw}x{sh}");
+    assert_eq!(png_size(&dir.join("temporal.png")).0, 5 * 64);
+    // The table: one row per mode, every number parses.
+    let rows: Vec<&str> = text.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| mode")).collect();
+    assert_eq!(rows.len(), modes.len(), "{text}");
+    for (row, m) in rows.iter().zip(modes) {
+        let cells: Vec<&str> = row.trim_matches('|').split('|').map(str::trim).collect();
+        assert_eq!(cells[0], m, "{row}");
+        let number =
+            |c: &str| c.trim_end_matches('x').trim_end_matches('%').parse::<f64>().is_ok() || c == "-" || c == "inf";
+        assert!(cells[1..].iter().all(|c| number(c)), "{row}");
+        if m != "reference" {
+            let flip: f64 = cells[4].parse().unwrap();
+            assert!(flip > 0.0 && flip < 0.5, "{row}");
+        }
+    }
+    assert_eq!(std::fs::read_to_string(dir.join("table.md")).unwrap().lines().count(), modes.len() + 2);
+}
+
+#[test]
+fn render_refuses_bad_input_and_keeps_what_exists() {
+    let base = scratch("render-bad");
+    let kept = base.join("previous");
+    std::fs::create_dir_all(&kept).unwrap();
+    std::fs::write(kept.join("reference.png"), "a previous run").unwrap();
+    let o = base.join("new");
+    let o = o.to_str().unwrap();
+    fails_with(&["render", "--samples", "4,6", "--out", o], "", "supported sample counts are 1, 2, 4, 8, 16");
+    fails_with(&["render", "--size", "0x0", "--out", o], "", "at least 1");
+    fails_with(&["render", "--size", "8192x8", "--out", o], "", "at most 4096 pixels per side");
+    fails_with(&["render", "--lights", "300", "--out", o], "", "at most 256");
+    fails_with(&["render", "--modes", "msaa", "--out", o], "", "invalid value 'msaa'");
+    fails_with(&["render", "--ndf", "beckmann", "--out", o], "", "invalid value 'beckmann'");
+    fails_with(&["render", "--out", kept.to_str().unwrap()], "", "exists and is not empty");
+    fails_with(&["render", "--out", "/proc/agaa/render"], "", "cannot");
+    assert_eq!(std::fs::read_to_string(kept.join("reference.png")).unwrap(), "a previous run");
+    assert_eq!(std::fs::read_dir(&base).unwrap().count(), 1, "nothing else written");
+}

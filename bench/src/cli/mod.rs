@@ -3,6 +3,7 @@
 mod diff;
 mod eval;
 mod gbuffer;
+mod render;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::io::Write;
@@ -24,6 +25,8 @@ pub enum Command {
     Diff(diff::DiffArgs),
     /// Fill the supersampled G-buffer of the default scene and write one PNG per attribute.
     Gbuffer(gbuffer::GbufferArgs),
+    /// Render the default scene in the reference, SSAA and AGAA: pictures, FLIP maps, the table.
+    Render(render::RenderArgs),
 }
 
 /// A GPU target of the pipeline commands.
@@ -128,5 +131,6 @@ pub fn run(cli: Cli, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Fai
         Command::Eval(args) => eval::run(args, out, log),
         Command::Diff(args) => diff::run(args, out, log),
         Command::Gbuffer(args) => gbuffer::run(args, out, log),
+        Command::Render(args) => render::run(args, out, log),
     }
 }

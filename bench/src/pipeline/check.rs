@@ -31,7 +31,8 @@ pub const TIE_MARGIN: f32 = 1.0e-4;
 /// The largest distance between samples of one shading model,
 /// `1/CLUSTER_DEPTH_TOL + 1/CLUSTER_NORMAL_TOL` (`agaa_math::cluster`): the
 /// scale [`TIE_MARGIN`] is relative to.
-pub const CLUSTER_RANGE: f32 = 1.0 / agaa_math::cluster::CLUSTER_DEPTH_TOL + 1.0 / agaa_math::cluster::CLUSTER_NORMAL_TOL;
+pub const CLUSTER_RANGE: f32 =
+    1.0 / agaa_math::cluster::CLUSTER_DEPTH_TOL + 1.0 / agaa_math::cluster::CLUSTER_NORMAL_TOL;
 
 /// One lit color differs from the twin's by at most this many R11G11B10F
 /// codes per channel: the two f32 sums differ by the functions' rounding

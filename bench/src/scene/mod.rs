@@ -169,12 +169,12 @@ impl Scene {
         add(
             "floor",
             rect(Vec3::new(0.0, 0.0, 2.5), Vec3::Y, Vec3::X, Vec2::new(8.0, 5.5)),
-            Material::dielectric(Vec3::splat(0.45), 0.55),
+            Material::dielectric(Vec3::splat(0.25), 0.55),
         );
         add(
             "wall",
             rect(Vec3::new(0.0, 3.0, -3.0), Vec3::Z, Vec3::X, Vec2::new(8.0, 3.0)),
-            Material::dielectric(Vec3::new(0.62, 0.6, 0.56), 0.8),
+            Material::dielectric(Vec3::new(0.4, 0.38, 0.35), 0.8),
         );
         let mut door = Material::metal(Vec3::new(0.78, 0.78, 0.8), 0.3);
         door.normal_mapped = true;
@@ -205,7 +205,7 @@ impl Scene {
             fov_y: 40f32.to_radians(),
             near: 0.1,
         };
-        let sun = Sun { direction: Vec3::new(0.5, 0.8, 0.6).normalize(), illuminance: Vec3::new(2.5, 2.4, 2.2) };
+        let sun = Sun { direction: Vec3::new(0.5, 0.8, 0.6).normalize(), illuminance: Vec3::new(1.3, 1.25, 1.15) };
         let regions = vec![
             Region { name: "door", at: Vec3::new(-1.7, 1.3, -2.95) },
             Region { name: "pipe", at: Vec3::new(0.7, 1.6, -2.55) },
@@ -297,7 +297,7 @@ impl Scene {
 
 /// `n` point lights in the room, deterministic from `seed`: positions
 /// uniform in the box in front of the wall, radii 2–4 m, saturated hues of
-/// intensity ~1, so that each covers a few tiles and the room is lit by ~5
+/// intensity ~0.5, so that each covers a few tiles and the room is lit by ~5
 /// of them at any point.
 pub fn point_lights(n: usize, seed: u64) -> Vec<PointLight> {
     let mut x = seed ^ 0xD1B5_4A32_D192_ED03;
@@ -314,7 +314,7 @@ pub fn point_lights(n: usize, seed: u64) -> Vec<PointLight> {
             let h = unit() * 6.0;
             let hue = Vec3::new((h - 3.0).abs() - 1.0, 2.0 - (h - 2.0).abs(), 2.0 - (h - 4.0).abs())
                 .clamp(Vec3::ZERO, Vec3::ONE);
-            let intensity = (hue * 0.7 + Vec3::splat(0.3)) * (0.6 + 0.8 * unit());
+            let intensity = (hue * 0.7 + Vec3::splat(0.3)) * (0.3 + 0.5 * unit());
             PointLight { position, radius, intensity }
         })
         .collect()

@@ -1,9 +1,11 @@
-//! Output folders written whole or not at all, and PNG images.
+//! Output folders written whole or not at all, PNG images, and labels.
 //!
 //! A command that writes pictures writes them into a temporary sibling of
 //! the folder the user named, and renames it into place only when every
 //! file is written: a failed run leaves nothing half-written, and a
 //! previous run's folder is never overwritten without `--force`.
+
+pub mod font;
 
 use std::path::{Path, PathBuf};
 

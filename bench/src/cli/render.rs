@@ -1,0 +1,371 @@
+//! `agaa-bench render`: the main job. The default scene in the reference,
+//! SSAA and AGAA at the same sample counts; one PNG per mode, a contact
+//! sheet of the seed's problem cases, FLIP error maps, and a table of
+//! lighting time, speed-up, FLIP, PSNR and memory.
+
+use super::{Failure, GpuTarget, bad, check_samples, environment, parse_size};
+use crate::gpu::Gpu;
+use crate::measure::{display, flip, psnr, temporal_std};
+use crate::output::font::{HEIGHT, text_width};
+use crate::output::{Image, OutputDir};
+use crate::pipeline::frame::{Frame, Method, Mode, Pipeline};
+use crate::scene::camera::subpixel_path;
+use crate::scene::raycast::Prefilter;
+use crate::scene::{DEFAULT_LIGHTS, DEFAULT_SEED, Scene};
+use agaa_math::aggregate::NdfMode;
+use clap::{Args, ValueEnum};
+use glam::{Vec2, Vec3};
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// An anti-aliasing method on the command line.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MethodArg {
+    /// Supersampling: every sample lit.
+    Ssaa,
+    /// Aggregate G-buffer anti-aliasing: at most two aggregates lit per pixel.
+    Agaa,
+}
+
+/// How AGAA builds each aggregate's normal distribution.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum NdfArg {
+    /// Mean normal and mean α², unfiltered.
+    None,
+    /// α² widened by the mean normal's length.
+    Toksvig,
+    /// The samples' mean SGGX matrix.
+    Sggx,
+}
+
+impl NdfArg {
+    pub(crate) fn mode(self) -> NdfMode {
+        match self {
+            NdfArg::None => NdfMode::None,
+            NdfArg::Toksvig => NdfMode::Toksvig,
+            NdfArg::Sggx => NdfMode::Sggx,
+        }
+    }
+}
+
+/// Arguments of `render`.
+#[derive(Args, Debug)]
+pub struct RenderArgs {
+    /// Image size, WIDTHxHEIGHT.
+    #[arg(long, default_value = "640x360", value_parser = parse_size)]
+    size: (u32, u32),
+    /// Sample counts to render each method at (comma-separated: 1, 2, 4, 8, 16).
+    #[arg(long, value_delimiter = ',', default_values_t = [4, 8])]
+    samples: Vec<u32>,
+    /// Methods (comma-separated).
+    #[arg(long, value_enum, value_delimiter = ',', default_values_t = [MethodArg::Ssaa, MethodArg::Agaa])]
+    modes: Vec<MethodArg>,
+    /// AGAA's normal distribution per aggregate.
+    #[arg(long, value_enum, default_value_t = NdfArg::Sggx)]
+    ndf: NdfArg,
+    /// AGAA with always two aggregates per pixel (the I3D paper's), not adaptive.
+    #[arg(long)]
+    fixed: bool,
+    /// Merge and resolve in one pass (no per-sample color buffer).
+    #[arg(long)]
+    fused: bool,
+    /// Point lights (at most 256).
+    #[arg(long, default_value_t = DEFAULT_LIGHTS)]
+    lights: usize,
+    /// Turn Toksvig and Kaplanyan pre-filtering off (the seed's "G-buffer NDF pre-filtering OFF").
+    #[arg(long)]
+    no_prefilter: bool,
+    /// Frames along the sub-pixel camera path (0: a still frame only); writes them and a temporal-instability figure.
+    #[arg(long, default_value_t = 0)]
+    frames: u32,
+    /// Timed runs per mode; the table gives the median lighting time.
+    #[arg(long, default_value_t = 3)]
+    runs: u32,
+    /// Output folder (must not exist or be empty, unless --force).
+    #[arg(long, default_value = "out")]
+    out: PathBuf,
+    /// Replace the output folder if it is not empty.
+    #[arg(long)]
+    force: bool,
+    /// Seed of the scene (lights, bump phases, reference pattern).
+    #[arg(long, value_parser = super::parse_seed, default_value_t = DEFAULT_SEED)]
+    seed: u64,
+    /// The device.
+    #[arg(long, value_enum, default_value_t = GpuTarget::Vulkan)]
+    target: GpuTarget,
+}
+
+/// One rendered mode and its measurements.
+struct Rendered {
+    name: String,
+    mode: Option<Mode>,
+    frame: Frame,
+    display: Vec<Vec3>,
+    light_ms: f64,
+    flip: f64,
+    psnr: f64,
+    temporal: Option<f64>,
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    if v.is_empty() { 0.0 } else { v[v.len() / 2] }
+}
+
+/// Runs `render`.
+pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Failure> {
+    let (w, h) = args.size;
+    if args.samples.is_empty() || args.modes.is_empty() {
+        return Err(bad("--samples and --modes need at least one value"));
+    }
+    for &n in &args.samples {
+        check_samples(n, args.size)?;
+    }
+    if args.lights > crate::pipeline::frame::MAX_LIGHTS {
+        return Err(bad(format!(
+            "--lights {}: at most {} (the light uniform's capacity)",
+            args.lights,
+            crate::pipeline::frame::MAX_LIGHTS
+        )));
+    }
+    if args.runs == 0 {
+        return Err(bad("--runs must be at least 1"));
+    }
+    if args.frames > 64 {
+        return Err(bad(format!("--frames {}: at most 64 frames along the sub-pixel path", args.frames)));
+    }
+    let dir = OutputDir::create(&args.out, args.force).map_err(bad)?;
+    let start = Instant::now();
+    let gpu = Gpu::open(args.target.target()).map_err(|e| environment(e.to_string()))?;
+    let _ = writeln!(log, "adapter {}", gpu.describe());
+    let scene = Scene::default_scene(args.lights, args.seed);
+    let prefilter = if args.no_prefilter { Prefilter::OFF } else { Prefilter::ON };
+    let pipeline = Pipeline::new(&gpu, &scene, w, h).map_err(|e| environment(e.to_string()))?;
+    let mut modes = Vec::new();
+    for &n in &args.samples {
+        for &m in &args.modes {
+            modes.push(match m {
+                MethodArg::Ssaa => Mode { fused: args.fused, ..Mode::ssaa(n) },
+                MethodArg::Agaa => Mode { fused: args.fused, ..Mode::agaa(n, args.ndf.mode(), args.fixed) },
+            });
+        }
+    }
+    let steps = (1 + modes.len() as u64 * args.runs as u64) + args.frames as u64 * (1 + modes.len() as u64);
+    let bar = if std::io::stderr().is_terminal() {
+        indicatif::ProgressBar::new(steps)
+    } else {
+        indicatif::ProgressBar::hidden()
+    };
+    bar.set_message("reference");
+    let gpu_err = |e: crate::pipeline::PipelineError| environment(e.to_string());
+    let reference = pipeline.reference(&gpu, prefilter, Vec2::ZERO).map_err(gpu_err)?;
+    bar.inc(1);
+    let reference_display = display(&reference.image);
+    let mut rendered = vec![Rendered {
+        name: "reference".into(),
+        mode: None,
+        light_ms: reference.ms("light"),
+        display: reference_display.clone(),
+        frame: reference,
+        flip: 0.0,
+        psnr: f64::INFINITY,
+        temporal: None,
+    }];
+    // Runs interleaved across modes (ABAB…), so the machine's drift spreads evenly.
+    let mut times: Vec<Vec<f64>> = vec![Vec::new(); modes.len()];
+    let mut frames: Vec<Option<Frame>> = vec![None; modes.len()];
+    for _ in 0..args.runs {
+        for (k, &mode) in modes.iter().enumerate() {
+            bar.set_message(mode.name());
+            let f = pipeline.render(&gpu, mode, prefilter, Vec2::ZERO).map_err(gpu_err)?;
+            times[k].push(f.ms("light"));
+            frames[k].get_or_insert(f);
+            bar.inc(1);
+        }
+    }
+    for ((mode, f), t) in modes.iter().zip(frames).zip(times) {
+        let f = f.expect("at least one run");
+        let d = display(&f.image);
+        let (fl, map) = flip(&reference_display, &d, w, h);
+        map.write_png(&dir.path(&format!("{}_flip.png", mode.name()))).map_err(environment)?;
+        rendered.push(Rendered {
+            name: mode.name(),
+            mode: Some(*mode),
+            psnr: psnr(&reference_display, &d),
+            display: d,
+            frame: f,
+            light_ms: median(t),
+            flip: fl,
+            temporal: None,
+        });
+    }
+    if args.frames > 0 {
+        temporal(&args, &pipeline, &gpu, prefilter, &mut rendered, &dir, &bar)?;
+    }
+    bar.finish_and_clear();
+    for r in &rendered {
+        Image::from_display(w, h, |x, y| r.display[(y * w + x) as usize])
+            .write_png(&dir.path(&format!("{}.png", r.name)))
+            .map_err(environment)?;
+    }
+    contact_sheet(&scene, w, h, &rendered).write_png(&dir.path("contact_sheet.png")).map_err(environment)?;
+    let table = table(&rendered);
+    std::fs::write(dir.path("table.md"), &table).map_err(|e| environment(format!("cannot write table.md: {e}")))?;
+    let target = dir.commit().map_err(environment)?;
+    let _ = write!(out, "{table}");
+    let _ = writeln!(
+        out,
+        "\n{w}x{h}, {} point lights, {}; pictures in {} ({:.1} s)",
+        args.lights,
+        if args.no_prefilter { "pre-filtering off" } else { "Toksvig and Kaplanyan on" },
+        target.display(),
+        start.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// The sub-pixel camera path: every mode and the reference rendered with
+/// all samples shifted along it; the frames, and the per-pixel temporal
+/// standard deviation of each mode as a figure.
+fn temporal(
+    args: &RenderArgs,
+    pipeline: &Pipeline,
+    gpu: &Gpu,
+    prefilter: Prefilter,
+    rendered: &mut [Rendered],
+    dir: &OutputDir,
+    bar: &indicatif::ProgressBar,
+) -> Result<(), Failure> {
+    let (w, h) = args.size;
+    let path = subpixel_path(args.frames, args.seed);
+    let frames_dir = dir.path("frames");
+    std::fs::create_dir_all(&frames_dir)
+        .map_err(|e| environment(format!("cannot create {}: {e}", frames_dir.display())))?;
+    let mut maps = Vec::new();
+    let mut reference_std = 0.0;
+    for r in rendered.iter_mut() {
+        let mut seq = Vec::new();
+        for (k, &shift) in path.iter().enumerate() {
+            let f = match r.mode {
+                None => pipeline.reference(gpu, prefilter, shift),
+                Some(m) => pipeline.render(gpu, m, prefilter, shift),
+            }
+            .map_err(|e| environment(e.to_string()))?;
+            let d = display(&f.image);
+            Image::from_display(w, h, |x, y| d[(y * w + x) as usize])
+                .write_png(&frames_dir.join(format!("{}_{k:02}.png", r.name)))
+                .map_err(environment)?;
+            seq.push(d);
+            bar.inc(1);
+        }
+        let (mean, per_pixel) = temporal_std(&seq);
+        if r.mode.is_none() {
+            reference_std = mean;
+        }
+        r.temporal = Some(mean - reference_std);
+        maps.push((r.name.clone(), per_pixel));
+    }
+    // The figure: each mode's per-pixel temporal σ (×8, clamped), side by side.
+    let label = 2 * HEIGHT + 4;
+    let mut fig = Image::new(w * maps.len() as u32, h + label);
+    for (k, (name, map)) in maps.iter().enumerate() {
+        for y in 0..h {
+            for x in 0..w {
+                let v = (map[(y * w + x) as usize] * 8.0).clamp(0.0, 1.0);
+                fig.set(
+                    k as u32 * w + x,
+                    y + label,
+                    [(255.0 * v) as u8, (255.0 * v * v) as u8, (80.0 * (1.0 - v)) as u8],
+                );
+            }
+        }
+        fig.text((k as u32 * w + 2) as i32, 2, &format!("{name} sigma x8"), 1, [255, 255, 255]);
+    }
+    fig.write_png(&dir.path("temporal.png")).map_err(environment)
+}
+
+/// Crops of the seed's problem cases (rows) in every mode (columns),
+/// nearest-neighbour ×4, labelled.
+fn contact_sheet(scene: &Scene, w: u32, h: u32, rendered: &[Rendered]) -> Image {
+    let crop = (w / 16).max(8);
+    let zoom = 4;
+    let cell = crop * zoom;
+    let gap = 4;
+    let header = HEIGHT * 2 + 6;
+    let side = 70u32;
+    let cols = rendered.len() as u32;
+    let rows = scene.regions.len() as u32;
+    let mut sheet = Image::new(side + cols * (cell + gap), header + rows * (cell + gap));
+    for (c, r) in rendered.iter().enumerate() {
+        let x0 = side + c as u32 * (cell + gap);
+        // Names longer than the cell are cut to fit.
+        let fits = (cell / text_width("m", 1)) as usize;
+        let name: String = r.name.chars().take(fits).collect();
+        sheet.text(x0 as i32, 2, &name, 1, [255, 255, 255]);
+        if r.mode.is_some() {
+            sheet.text(x0 as i32, 2 + HEIGHT as i32 + 2, &format!("flip {:.3}", r.flip), 1, [200, 200, 200]);
+        }
+    }
+    for (row, region) in scene.regions.iter().enumerate() {
+        let y0 = header + row as u32 * (cell + gap);
+        sheet.text(2, (y0 + cell / 2) as i32, region.name, 1, [255, 255, 255]);
+        let centre = scene.camera.project(w, h, region.at);
+        let cx = (centre.x as i64 - crop as i64 / 2).clamp(0, (w - crop.min(w)) as i64) as u32;
+        let cy = (centre.y as i64 - crop as i64 / 2).clamp(0, (h - crop.min(h)) as i64) as u32;
+        for (c, r) in rendered.iter().enumerate() {
+            let x0 = side + c as u32 * (cell + gap);
+            for y in 0..cell {
+                for x in 0..cell {
+                    let (sx, sy) = ((cx + x / zoom).min(w - 1), (cy + y / zoom).min(h - 1));
+                    let v = r.display[(sy * w + sx) as usize];
+                    sheet.set(x0 + x, y0 + y, v.to_array().map(|c| (c.clamp(0.0, 1.0) * 255.0 + 0.5) as u8));
+                }
+            }
+        }
+    }
+    sheet
+}
+
+/// The printed table (Markdown).
+fn table(rendered: &[Rendered]) -> String {
+    let ssaa_ms = |n: u32| {
+        rendered
+            .iter()
+            .find(|r| matches!(r.mode, Some(Mode { method: Method::Ssaa, samples, .. }) if samples == n))
+            .map(|r| r.light_ms)
+    };
+    let temporal = rendered.iter().any(|r| r.temporal.is_some());
+    let mut s = String::from("| mode | lighting ms | vs SSAA same N | lit once | FLIP | PSNR dB | extra B/px |");
+    if temporal {
+        s.push_str(" temporal σ − ref |");
+    }
+    s.push_str("\n|---|---:|---:|---:|---:|---:|---:|");
+    if temporal {
+        s.push_str("---:|");
+    }
+    s.push('\n');
+    for r in rendered {
+        let pixels = (r.frame.width * r.frame.height) as f64;
+        let (ratio, bytes, once) = match r.mode {
+            Some(m) => (
+                ssaa_ms(m.samples)
+                    .filter(|&t| r.light_ms > 0.0 && t > 0.0)
+                    .map_or("-".into(), |t| format!("{:.2}x", t / r.light_ms)),
+                m.bytes_per_pixel().iter().map(|(_, b)| b).sum::<u32>().to_string(),
+                format!("{:.1}%", 100.0 * r.frame.pixels_lit_once as f64 / pixels),
+            ),
+            None => ("-".into(), "-".into(), "-".into()),
+        };
+        let psnr = if r.psnr.is_finite() { format!("{:.2}", r.psnr) } else { "inf".into() };
+        s.push_str(&format!(
+            "| {} | {:.1} | {ratio} | {once} | {:.4} | {psnr} | {bytes} |",
+            r.name, r.light_ms, r.flip
+        ));
+        if temporal {
+            s.push_str(&r.temporal.map_or(" - |".into(), |t| format!(" {t:.5} |")));
+        }
+        s.push('\n');
+    }
+    s
+}
