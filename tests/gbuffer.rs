@@ -15,8 +15,11 @@ use glam::Vec2;
 const W: u32 = 160;
 const H: u32 = 90;
 
+/// Fills `n` layers with `prefilter` over an `n`-sample footprint; returns
+/// the read-back and the offsets (compare with the same footprint).
 fn fill(h: &agaa_bench::Harness, scene: &Scene, n: u32, prefilter: Prefilter) -> (GBufferData, Vec<Vec2>) {
     let gpu = h.gpu();
+    let prefilter = prefilter.for_samples(n);
     let offsets = standard_pattern(n).unwrap();
     let fill = GBufferFill::new(gpu, scene).unwrap_or_else(|e| panic!("{}: {e}", gpu.target));
     let gb = GBuffer::new(gpu, W, H, n).unwrap();
@@ -29,7 +32,7 @@ fn the_fill_agrees_with_the_ray_caster() {
     let scene = Scene::default_scene(64, agaa_bench::scene::DEFAULT_SEED);
     for h in gpu_harnesses() {
         let (data, offsets) = fill(&h, &scene, 4, Prefilter::ON);
-        let a = compare(&scene, &data, &offsets, Prefilter::ON);
+        let a = compare(&scene, &data, &offsets, Prefilter::ON.for_samples(4));
         eprintln!("{}: {}", h.gpu().target, a.summary());
         assert_eq!(a.samples, (W * H * 4) as usize);
         assert!(a.geometry_share() >= 0.99, "{}: {}", h.gpu().target, a.summary());
@@ -58,7 +61,7 @@ fn kaplanyan_agrees_on_smooth_curvature() {
     let drum = scene.object("drum").unwrap() as u32;
     for h in gpu_harnesses() {
         let (data, offsets) = fill(&h, &scene, 4, Prefilter::ON);
-        let a = compare(&scene, &data, &offsets, Prefilter::ON);
+        let a = compare(&scene, &data, &offsets, Prefilter::ON.for_samples(4));
         eprintln!("{}: {}", h.gpu().target, a.summary());
         assert_eq!(a.count("unexplained"), 0, "{}", a.summary());
         assert!(a.a2_worst <= A2_TOL, "{}", a.summary());
@@ -75,7 +78,7 @@ fn prefiltering_off_leaves_the_material_roughness() {
     let scene = Scene::default_scene(0, agaa_bench::scene::DEFAULT_SEED);
     for h in gpu_harnesses() {
         let (off, offsets) = fill(&h, &scene, 1, Prefilter::OFF);
-        let a = compare(&scene, &off, &offsets, Prefilter::OFF);
+        let a = compare(&scene, &off, &offsets, Prefilter::OFF.for_samples(1));
         assert_eq!(a.count("unexplained"), 0, "{}", a.summary());
         for (s, &o) in off.samples.iter().zip(&off.objects) {
             if let Some(obj) = scene.objects.get(o as usize) {

@@ -15,6 +15,7 @@ pub mod harness;
 pub mod measure;
 pub mod output;
 pub mod pipeline;
+pub mod report;
 pub mod scene;
 pub mod target;
 

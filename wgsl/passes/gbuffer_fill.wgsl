@@ -20,6 +20,12 @@ struct FillUniforms {
     shadow_texel_world: f32,
     shadow_texel_uv: f32,
     shadow_depth_bias: f32,
+    // One sample's footprint in pixels (1/√N) and its log2, the normal map's
+    // LOD bias: each layer's derivatives measure a pixel, a sample covers 1/N.
+    footprint: f32,
+    lod_bias: f32,
+    pad0: f32,
+    pad1: f32,
 }
 
 // One object's material (bench/src/pipeline/gbuffer.rs GpuMaterial).
@@ -95,8 +101,8 @@ fn fill_fs(in: FillVertex) -> FillTexels {
     let n_x = agaa_quad_mean_step(n_geo, dpdxFine(n_geo), px);
     let n_q = agaa_quad_mean_step(n_x, dpdyFine(n_x), py);
     let hpp = agaa_kaplanyan_hpp(n_geo, in.tangent.xyz, n_q);
-    let rect = agaa_kaplanyan_rect(dpdxFine(hpp), dpdyFine(hpp), AGAA_KAPLANYAN_MAX_FOOTPRINT);
-    let nt = textureSample(normal_map, normal_sampler, in.uv / fill.normal_tile).xyz;
+    let rect = agaa_kaplanyan_rect(dpdxFine(hpp) * fill.footprint, dpdyFine(hpp) * fill.footprint, AGAA_KAPLANYAN_MAX_FOOTPRINT);
+    let nt = textureSampleBias(normal_map, normal_sampler, in.uv / fill.normal_tile, fill.lod_bias).xyz;
     let r2 = m.roughness * m.roughness;
     var a2 = agaa_clamp_a2(r2 * r2);
     var normal = n_geo;

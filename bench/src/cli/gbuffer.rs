@@ -55,7 +55,7 @@ pub fn run(args: GbufferArgs, out: &mut dyn Write, log: &mut dyn Write) -> Resul
     let gpu = Gpu::open(args.target.target()).map_err(|e| environment(e.to_string()))?;
     let _ = writeln!(log, "adapter {}", gpu.describe());
     let scene = Scene::default_scene(DEFAULT_LIGHTS, args.seed);
-    let prefilter = if args.no_prefilter { Prefilter::OFF } else { Prefilter::ON };
+    let prefilter = if args.no_prefilter { Prefilter::OFF } else { Prefilter::ON }.for_samples(args.samples);
     let offsets = standard_pattern(args.samples).expect("checked sample count");
     let fill = GBufferFill::new(&gpu, &scene).map_err(|e| environment(e.to_string()))?;
     let gb = GBuffer::new(&gpu, w, h, args.samples).map_err(|e| bad(e.to_string()))?;

@@ -484,7 +484,7 @@ impl Pipeline {
         let mut timer = Timer::new(gpu, n + 4);
         let mut enc = gpu.device.create_command_encoder(&Default::default());
         checked(&gpu.device, "frame", || -> Result<(), PipelineError> {
-            self.fill.record(gpu, &mut enc, &gb, &offsets, prefilter, &mut timer)?;
+            self.fill.record(gpu, &mut enc, &gb, &offsets, prefilter.for_samples(n), &mut timer)?;
             let groups = (w.div_ceil(TILE), h.div_ceil(TILE));
             if agaa {
                 enc.clear_buffer(&meta, 0, None);
@@ -576,7 +576,7 @@ impl Pipeline {
             let mut timer = Timer::new(gpu, REFERENCE_BATCH + 2);
             let mut enc = gpu.device.create_command_encoder(&Default::default());
             checked(&gpu.device, "reference batch", || -> Result<(), PipelineError> {
-                self.fill.record(gpu, &mut enc, &gb, batch, prefilter, &mut timer)?;
+                self.fill.record(gpu, &mut enc, &gb, batch, prefilter.for_samples(total), &mut timer)?;
                 let groups = (w.div_ceil(TILE), h.div_ceil(TILE));
                 let bind = self.bind(
                     gpu,

@@ -41,7 +41,7 @@ struct GpuMaterial {
     _pad: u32,
 }
 
-/// The fill pass's uniforms (`FillUniforms`, 224 bytes).
+/// The fill pass's uniforms (`FillUniforms`, 240 bytes).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
 struct FillUniforms {
@@ -54,6 +54,9 @@ struct FillUniforms {
     shadow_texel_world: f32,
     shadow_texel_uv: f32,
     shadow_depth_bias: f32,
+    footprint: f32,
+    lod_bias: f32,
+    _pad: [f32; 2],
 }
 
 /// Constant depth bias of the shadow test, in shadow-map depth (its range is
@@ -451,6 +454,9 @@ impl GBufferFill {
                 shadow_texel_world: self.shadow_texel_world,
                 shadow_texel_uv: 1.0 / SHADOW_MAP_SIZE as f32,
                 shadow_depth_bias: SHADOW_DEPTH_BIAS,
+                footprint: prefilter.footprint,
+                lod_bias: prefilter.footprint.log2(),
+                _pad: [0.0; 2],
             };
             let at = i * UNIFORM_STRIDE as usize;
             bytes[at..at + core::mem::size_of::<FillUniforms>()].copy_from_slice(bytemuck::bytes_of(&u));

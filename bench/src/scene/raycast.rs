@@ -25,20 +25,33 @@ use agaa_math::toksvig::toksvig_a2;
 use glam::{UVec2, Vec2, Vec3};
 
 /// Which sample-level pre-filters run (the seed's "G-buffer NDF
-/// pre-filtering" switch is both off).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// pre-filtering" switch is both off), and over what footprint.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prefilter {
     /// Toksvig from the normal map's mip chain.
     pub toksvig: bool,
     /// Kaplanyan from the quad's geometric normals.
     pub kaplanyan: bool,
+    /// The width of one sample's footprint in pixels: 1/√N for N samples
+    /// per pixel. Every layer is a pass at the screen's resolution, so its
+    /// derivatives measure a pixel; a sample of N covers 1/N of it, as it
+    /// would in UE4's SSAA, which renders at √N times the resolution. The
+    /// Kaplanyan rectangle is scaled by it and the normal map's level of
+    /// detail biased by `log2(footprint)`; without it, N samples would be
+    /// pre-filtered N times too wide (in variance).
+    pub footprint: f32,
 }
 
 impl Prefilter {
-    /// Both on (the default).
-    pub const ON: Prefilter = Prefilter { toksvig: true, kaplanyan: true };
+    /// Both on, over a pixel's footprint (one sample per pixel).
+    pub const ON: Prefilter = Prefilter { toksvig: true, kaplanyan: true, footprint: 1.0 };
     /// Both off.
-    pub const OFF: Prefilter = Prefilter { toksvig: false, kaplanyan: false };
+    pub const OFF: Prefilter = Prefilter { toksvig: false, kaplanyan: false, footprint: 1.0 };
+
+    /// The same filters over the footprint of one of `samples` samples per pixel.
+    pub fn for_samples(self, samples: u32) -> Prefilter {
+        Prefilter { footprint: 1.0 / (samples.max(1) as f32).sqrt(), ..self }
+    }
 }
 
 /// Object id stored for a ray that hits nothing.
@@ -109,7 +122,8 @@ pub fn sample(
         // Implicit derivatives, per quad (the top-left lane's differences).
         let duv_dx = uv(&quad_hits[1]) - uv(&quad_hits[0]);
         let duv_dy = uv(&quad_hits[2]) - uv(&quad_hits[0]);
-        let nt = scene.normal_map.trilinear(uv(&hit), duv_dx, duv_dy);
+        let f = prefilter.footprint;
+        let nt = scene.normal_map.trilinear(uv(&hit), duv_dx * f, duv_dy * f);
         let len = nt.length();
         if prefilter.toksvig {
             a2 = toksvig_a2(a2, len);
@@ -118,7 +132,7 @@ pub fn sample(
         normal = (tangent * nt.x + bitangent * nt.y + n_geo * nt.z).normalize_or(n_geo);
     }
     if prefilter.kaplanyan {
-        a2 = kaplanyan_lanes(&quad_hits, lane, [x0, y0], a2);
+        a2 = kaplanyan_lanes(&quad_hits, lane, [x0, y0], a2, prefilter.footprint);
     }
     let shadow = if sunlit(scene, hit.position, n_geo) { 1.0 } else { 0.0 };
     let s = GSample::new(normal, cam.view_depth(hit.position), a2, m.model)
@@ -130,8 +144,8 @@ pub fn sample(
 
 /// Kaplanyan's α² at `lane` of a quad whose four lanes see `hits`, with
 /// fine derivatives as `dpdxFine`/`dpdyFine` take them (the difference
-/// along the quad's row or column).
-fn kaplanyan_lanes(hits: &[Hit], lane: usize, origin: [u32; 2], a2: f32) -> f32 {
+/// along the quad's row or column), scaled to the sample's footprint.
+fn kaplanyan_lanes(hits: &[Hit], lane: usize, origin: [u32; 2], a2: f32, footprint: f32) -> f32 {
     let n = |k: usize| hits[k].normal;
     let px = |k: usize| origin[0] + (k as u32 & 1);
     let py = |k: usize| origin[1] + (k as u32 >> 1);
@@ -141,6 +155,7 @@ fn kaplanyan_lanes(hits: &[Hit], lane: usize, origin: [u32; 2], a2: f32) -> f32 
     let n_q = |k: usize| quad_mean_step(n_x(k), ddy(&n_x, k), py(k));
     let tangent = |k: usize| hits[k].tangent;
     let hpp = |k: usize| kaplanyan_hpp(n(k), tangent(k), n_q(k)).extend(0.0);
-    let rect = kaplanyan_rect(ddx(&hpp, lane).truncate(), ddy(&hpp, lane).truncate(), KAPLANYAN_MAX_FOOTPRINT);
+    let (dx, dy) = (ddx(&hpp, lane).truncate() * footprint, ddy(&hpp, lane).truncate() * footprint);
+    let rect = kaplanyan_rect(dx, dy, KAPLANYAN_MAX_FOOTPRINT);
     kaplanyan_a2(a2, rect, KAPLANYAN_BOOST)
 }
