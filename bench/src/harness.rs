@@ -158,9 +158,58 @@ impl Harness {
         self.execute(&p, rows)
     }
 
-    fn execute(&self, p: &Prepared, rows: &[Vec<f64>]) -> Result<Vec<Vec<f64>>, HarnessError> {
+    /// Times `function` of `library` over `rows` on the device: `repeats`
+    /// dispatches, each timed by GPU timestamps around its compute pass;
+    /// returns the milliseconds of each (empty without timestamps) and the
+    /// outputs of the last, as [`Harness::run`] returns them.
+    pub fn time(
+        &self,
+        library: &Composed,
+        function: &str,
+        rows: &[Vec<f64>],
+        repeats: u32,
+    ) -> Result<(Vec<f64>, Vec<Vec<f64>>), HarnessError> {
+        let key = (hash_source(library.source()), function.to_string());
+        let p = self.prepare(key, library, || {
+            let (module, _) = validate(library).map_err(HarnessError::Shader)?;
+            compute_wrapper(&module, function).map_err(HarnessError::Signature)
+        })?;
+        self.time_prepared(&p, rows, repeats)
+    }
+
+    /// [`Harness::time`] with a caller-supplied wrapper.
+    pub fn time_wrapper(
+        &self,
+        library: &Composed,
+        wrapper: Wrapper,
+        rows: &[Vec<f64>],
+        repeats: u32,
+    ) -> Result<(Vec<f64>, Vec<Vec<f64>>), HarnessError> {
+        let key = (hash_source(&format!("{}{}", library.source(), wrapper.source)), wrapper.signature.name.clone());
+        let p = self.prepare(key, library, || Ok(wrapper))?;
+        self.time_prepared(&p, rows, repeats)
+    }
+
+    fn time_prepared(
+        &self,
+        p: &Prepared,
+        rows: &[Vec<f64>],
+        repeats: u32,
+    ) -> Result<(Vec<f64>, Vec<Vec<f64>>), HarnessError> {
+        let input = self.pack(p, rows)?;
+        let mut times = Vec::new();
+        let mut out = Vec::new();
+        for _ in 0..repeats.max(1) {
+            let (words, ms) = self.dispatch(p, &input, rows.len(), SENTINELS[0], true)?;
+            times.extend(ms);
+            out = words;
+        }
+        Ok((times, self.unpack(p, &out)))
+    }
+
+    fn pack(&self, p: &Prepared, rows: &[Vec<f64>]) -> Result<Vec<u32>, HarnessError> {
         let function = p.wrapper.signature.name.as_str();
-        let (w_in, w_out) = (p.wrapper.input_width, p.wrapper.output_width);
+        let w_in = p.wrapper.input_width;
         let mut input = Vec::with_capacity(rows.len() * w_in.max(1));
         for (i, row) in rows.iter().enumerate() {
             if row.len() != w_in {
@@ -185,10 +234,29 @@ impl Harness {
                 });
             }
         }
-        let first = self.dispatch(p, &input, rows.len(), SENTINELS[0])?;
+        Ok(input)
+    }
+
+    fn unpack(&self, p: &Prepared, words: &[u32]) -> Vec<Vec<f64>> {
+        words
+            .chunks(p.wrapper.output_width.max(1))
+            .map(|c| {
+                c.iter()
+                    .zip(&p.output_is_u32)
+                    .map(|(&b, &u)| if u { b as f64 } else { f32::from_bits(b) as f64 })
+                    .collect()
+            })
+            .collect()
+    }
+
+    fn execute(&self, p: &Prepared, rows: &[Vec<f64>]) -> Result<Vec<Vec<f64>>, HarnessError> {
+        let function = p.wrapper.signature.name.as_str();
+        let w_out = p.wrapper.output_width;
+        let input = self.pack(p, rows)?;
+        let (first, _) = self.dispatch(p, &input, rows.len(), SENTINELS[0], false)?;
         let suspicious: Vec<usize> = (0..first.len()).filter(|&k| first[k] == SENTINELS[0]).collect();
         if !suspicious.is_empty() {
-            let second = self.dispatch(p, &input, rows.len(), SENTINELS[1])?;
+            let (second, _) = self.dispatch(p, &input, rows.len(), SENTINELS[1], false)?;
             if let Some(&k) = suspicious.iter().find(|&&k| second[k] == SENTINELS[1]) {
                 return Err(HarnessError::Unwritten {
                     function: function.to_string(),
@@ -197,18 +265,19 @@ impl Harness {
                 });
             }
         }
-        Ok(first
-            .chunks(w_out)
-            .map(|c| {
-                c.iter()
-                    .zip(&p.output_is_u32)
-                    .map(|(&b, &u)| if u { b as f64 } else { f32::from_bits(b) as f64 })
-                    .collect()
-            })
-            .collect())
+        Ok(self.unpack(p, &first))
     }
 
-    fn dispatch(&self, p: &Prepared, input: &[u32], cases: usize, sentinel: u32) -> Result<Vec<u32>, HarnessError> {
+    /// One dispatch over every case; with `timed`, the compute pass's GPU
+    /// milliseconds too (when the device has timestamps).
+    fn dispatch(
+        &self,
+        p: &Prepared,
+        input: &[u32],
+        cases: usize,
+        sentinel: u32,
+        timed: bool,
+    ) -> Result<(Vec<u32>, Option<f64>), HarnessError> {
         let device = &self.gpu.device;
         let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
         let out_len = cases * p.wrapper.output_width;
@@ -247,14 +316,18 @@ impl Harness {
         let max = device.limits().max_compute_workgroups_per_dimension.max(1);
         let (gx, gy) = (groups.min(max), groups.div_ceil(max));
         let mut enc = device.create_command_encoder(&Default::default());
+        let mut timer = crate::pipeline::timer::Timer::new(&self.gpu, if timed { 1 } else { 0 });
         {
-            let mut pass = enc.begin_compute_pass(&Default::default());
+            let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: None,
+                timestamp_writes: timer.compute("kernel"),
+            });
             pass.set_pipeline(&p.pipeline);
             pass.set_bind_group(0, &bind, &[]);
             pass.dispatch_workgroups(gx, gy, 1);
         }
         enc.copy_buffer_to_buffer(&out_buf, 0, &read, 0, (out_len.max(1) * 4) as u64);
-        self.gpu.queue.submit([enc.finish()]);
+        let ms = timer.submit(&self.gpu, enc).map_err(|e| HarnessError::Gpu(e.to_string()))?.get("kernel").copied();
         let slice = read.slice(..);
         let (tx, rx) = std::sync::mpsc::channel();
         slice.map_async(wgpu::MapMode::Read, move |r| {
@@ -271,6 +344,6 @@ impl Harness {
         let out: Vec<u32> = bytemuck::cast_slice(&data)[..out_len].to_vec();
         drop(data);
         read.unmap();
-        Ok(out)
+        Ok((out, ms))
     }
 }

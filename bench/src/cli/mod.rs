@@ -4,6 +4,7 @@ mod diff;
 mod eval;
 mod gbuffer;
 mod render;
+mod report;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::io::Write;
@@ -27,6 +28,8 @@ pub enum Command {
     Gbuffer(gbuffer::GbufferArgs),
     /// Render the default scene in the reference, SSAA and AGAA: pictures, FLIP maps, the table.
     Render(render::RenderArgs),
+    /// Speed against error for every mode: report.md, report.csv and plots.
+    Report(report::ReportArgs),
 }
 
 /// A GPU target of the pipeline commands.
@@ -132,5 +135,6 @@ pub fn run(cli: Cli, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Fai
         Command::Diff(args) => diff::run(args, out, log),
         Command::Gbuffer(args) => gbuffer::run(args, out, log),
         Command::Render(args) => render::run(args, out, log),
+        Command::Report(args) => report::run(args, out, log),
     }
 }

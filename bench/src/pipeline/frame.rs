@@ -231,7 +231,7 @@ struct Passes {
 
 /// A binding of a pass, in binding order (explicit layouts: an entry point
 /// may leave some of its pass's bindings unused).
-#[derive(Clone, Copy)]
+#[derive(Debug, Clone, Copy)]
 enum Slot {
     Uniform,
     Texels,
@@ -255,6 +255,16 @@ pub struct Pipeline {
     view_lights: ViewLights,
     tan_half_fov: Vec2,
     seed: u64,
+    light_count: u32,
+}
+
+/// Where the lighting pass reads the point lights from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LightBinding {
+    /// A uniform buffer (the default: ~20% faster on lavapipe).
+    Uniform,
+    /// A read-only storage buffer.
+    Storage,
 }
 
 fn compute(
@@ -263,8 +273,17 @@ fn compute(
     entry: &str,
     slots: &[Slot],
 ) -> Result<(wgpu::ComputePipeline, wgpu::BindGroupLayout), PipelineError> {
+    compute_source(gpu, &pass.composed(), entry, slots)
+}
+
+fn compute_source(
+    gpu: &Gpu,
+    source: &agaa_wgsl::Composed,
+    entry: &str,
+    slots: &[Slot],
+) -> Result<(wgpu::ComputePipeline, wgpu::BindGroupLayout), PipelineError> {
     let device = &gpu.device;
-    let module = shader(device, entry, &pass.composed())?;
+    let module = shader(device, entry, source)?;
     let entries: Vec<wgpu::BindGroupLayoutEntry> = slots
         .iter()
         .enumerate()
@@ -321,8 +340,20 @@ fn storage(gpu: &Gpu, label: &str, words: u64) -> wgpu::Buffer {
 }
 
 impl Pipeline {
-    /// Builds every pass and uploads `scene` for `width × height`.
+    /// Builds every pass and uploads `scene` for `width × height`, the point
+    /// lights in a uniform buffer.
     pub fn new(gpu: &Gpu, scene: &Scene, width: u32, height: u32) -> Result<Pipeline, PipelineError> {
+        Pipeline::with_light_binding(gpu, scene, width, height, LightBinding::Uniform)
+    }
+
+    /// [`Pipeline::new`] with the point lights bound as `binding`.
+    pub fn with_light_binding(
+        gpu: &Gpu,
+        scene: &Scene,
+        width: u32,
+        height: u32,
+        binding: LightBinding,
+    ) -> Result<Pipeline, PipelineError> {
         if scene.lights.len() > MAX_LIGHTS {
             return Err(PipelineError::Limit(format!(
                 "{} point lights; the light uniform holds {MAX_LIGHTS}",
@@ -332,7 +363,20 @@ impl Pipeline {
         let fill = GBufferFill::new(gpu, scene)?;
         let passes = Passes {
             cluster: compute(gpu, Pass::Cluster, "cluster_main", CLUSTER_SLOTS)?,
-            light: compute(gpu, Pass::Light, "light_main", LIGHT_SLOTS)?,
+            light: match binding {
+                LightBinding::Uniform => compute(gpu, Pass::Light, "light_main", LIGHT_SLOTS)?,
+                LightBinding::Storage => {
+                    let uniform = "@group(0) @binding(1) var<uniform> lights: Lights;";
+                    let storage = "@group(0) @binding(1) var<storage, read> lights: Lights;";
+                    assert!(Pass::Light.source().contains(uniform), "the light pass declares its lights as expected");
+                    let source = agaa_wgsl::compose(Pass::Light.modules())
+                        .with(agaa_wgsl::passes::FRAME_PATH, agaa_wgsl::passes::FRAME_SOURCE)
+                        .with(Pass::Light.path(), &Pass::Light.source().replace(uniform, storage));
+                    let mut slots = LIGHT_SLOTS.to_vec();
+                    slots[1] = Slot::Read;
+                    compute_source(gpu, &source, "light_main", &slots)?
+                }
+            },
             merge: compute(gpu, Pass::Resolve, "merge_main", RESOLVE_SLOTS)?,
             resolve: compute(gpu, Pass::Resolve, "resolve_main", RESOLVE_SLOTS)?,
             merge_resolve: compute(gpu, Pass::Resolve, "merge_resolve_main", RESOLVE_SLOTS)?,
@@ -350,7 +394,7 @@ impl Pipeline {
         let lights = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("lights"),
             contents: bytemuck::cast_slice(&items),
-            usage: wgpu::BufferUsages::UNIFORM,
+            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::STORAGE,
         });
         Ok(Pipeline {
             width,
@@ -359,6 +403,7 @@ impl Pipeline {
             passes,
             lights,
             tan_half_fov: scene.camera.tan_half_fov(width, height),
+            light_count: view_lights.points.len() as u32,
             view_lights,
             seed: crate::scene::DEFAULT_SEED,
         })
@@ -367,6 +412,14 @@ impl Pipeline {
     /// The lights as the passes read them (view space).
     pub fn view_lights(&self) -> &ViewLights {
         &self.view_lights
+    }
+
+    /// Lights only the scene's first `k` point lights (clamped to the
+    /// scene's count) from now on: the scaling measurements vary the light
+    /// count without rebuilding the scene. Returns the count in use.
+    pub fn use_lights(&mut self, k: usize) -> u32 {
+        self.light_count = k.min(self.view_lights.points.len()) as u32;
+        self.light_count
     }
 
     /// `(tan(fov_x/2), tan(fov_y/2))` of the camera at this size.
@@ -389,7 +442,7 @@ impl Pipeline {
         GpuFrame {
             size: [self.width, self.height],
             samples,
-            light_count: self.view_lights.points.len() as u32,
+            light_count: self.light_count,
             ndc_scale: [2.0 / self.width as f32, 2.0 / self.height as f32],
             tan_half_fov: self.tan_half_fov.to_array(),
             sun_direction: self.view_lights.sun_direction.to_array(),
