@@ -4,7 +4,7 @@
 
 // Smallest α²: 2⁻⁶³, so that (α²)² stays a normal f32.
 // Mirror: math/src/brdf.rs MIN_A2
-const AGAA_MIN_A2: f32 = 0x1p-63;
+const AGAA_MIN_A2: f32 = 1.0842021724855044e-19; // 2⁻⁶³
 
 // Bias added to |n·v| in standard_shading: 1e-5, UE4's (a back-facing shading
 // normal is shaded as its mirror image, and n·v never reaches 0).
@@ -13,7 +13,7 @@ const AGAA_N_DOT_V_BIAS: f32 = 1.0e-5;
 
 // Floor of vis_smith_joint_approx's denominator: 2⁻⁶².
 // Mirror: math/src/brdf.rs MIN_VIS_DENOM
-const AGAA_MIN_VIS_DENOM: f32 = 0x1p-62;
+const AGAA_MIN_VIS_DENOM: f32 = 2.168404344971009e-19; // 2⁻⁶²
 
 // α² clamped to [MIN_A2, 1]. Mirror: math/src/brdf.rs clamp_a2
 fn agaa_clamp_a2(a2: f32) -> f32 {

@@ -5,7 +5,7 @@
 
 // Floor of N·q before projecting onto the parallel plane: 2⁻¹⁰.
 // Mirror: math/src/kaplanyan.rs MIN_HPP_DOT
-const AGAA_MIN_HPP_DOT: f32 = 0x1p-10;
+const AGAA_MIN_HPP_DOT: f32 = 0.0009765625; // 2⁻¹⁰
 
 // The seed's AgaKaplanyanRoughnessMaxFootprint and AgaKaplanyanRoughnessBoost.
 // Mirror: math/src/kaplanyan.rs KAPLANYAN_MAX_FOOTPRINT, KAPLANYAN_BOOST

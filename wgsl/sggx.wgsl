@@ -23,14 +23,14 @@ struct AgaaGgxAniso {
 }
 
 // Floor of det S and of ωᵀ adj(S) ω: 2⁻¹²⁶. Mirror: math/src/sggx.rs MIN_SGGX_DET
-const AGAA_MIN_SGGX_DET: f32 = 0x1p-126;
+const AGAA_MIN_SGGX_DET: f32 = 1.1754943508222875e-38; // 2⁻¹²⁶
 
 // Floor of the eigen-solver's scale p: 2⁻⁶³. Mirror: math/src/sggx.rs MIN_EIGEN_SCALE
-const AGAA_MIN_EIGEN_SCALE: f32 = 0x1p-63;
+const AGAA_MIN_EIGEN_SCALE: f32 = 1.0842021724855044e-19; // 2⁻⁶³
 
 // Relative size below which an eigen-direction is undetermined: 2⁻¹⁰.
 // Mirror: math/src/sggx.rs EIGEN_DEGENERATE
-const AGAA_EIGEN_DEGENERATE: f32 = 0x1p-10;
+const AGAA_EIGEN_DEGENERATE: f32 = 0.0009765625; // 2⁻¹⁰
 
 // S = α² I + (1 − α²) n nᵀ (surface-like lobe).
 // Mirror: math/src/sggx.rs sggx_from_normal

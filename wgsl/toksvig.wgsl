@@ -3,7 +3,7 @@
 
 // Lengths within 2⁻²⁰ of 1 are rounding, not spread: they count as 1.
 // Mirror: math/src/toksvig.rs TOKSVIG_LENGTH_SLACK
-const AGAA_TOKSVIG_LENGTH_SLACK: f32 = 0x1p-20;
+const AGAA_TOKSVIG_LENGTH_SLACK: f32 = 9.5367431640625e-7; // 2⁻²⁰
 
 // α'² = min(1, (α²L² + (1 − α²)(1 − L)(1 + L)) / L²), L = |N̄|; the cap is
 // tested before the division, so L = 0 needs no guard.

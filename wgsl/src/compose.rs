@@ -93,12 +93,16 @@ impl Module {
         }
     }
 
-    /// The modules this one calls into directly.
+    /// The modules whose names this one spells, in [`Module::ALL`] order
+    /// (direct dependencies only; [`compose`] follows them transitively).
+    /// Written by hand so that composing parses nothing; the tests check it
+    /// against the import lists derived from naga's IR ([`Module::imports`]).
     pub fn deps(self) -> &'static [Module] {
         match self {
             Module::Guard | Module::View | Module::Tonemap | Module::Gbuffer | Module::Cluster => &[],
             Module::Brdf => &[Module::Guard],
-            Module::Toksvig | Module::Kaplanyan => &[Module::Guard, Module::Brdf],
+            Module::Toksvig => &[Module::Brdf],
+            Module::Kaplanyan => &[Module::Guard, Module::Brdf],
             Module::Sggx => &[Module::Guard, Module::Brdf],
             Module::Aggregate => &[Module::Guard, Module::Brdf, Module::Toksvig, Module::Sggx],
         }

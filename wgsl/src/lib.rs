@@ -19,12 +19,16 @@
 //! ```
 
 mod compose;
+pub mod dialect;
 mod error;
+pub mod imports;
 mod translate;
 pub mod wrapper;
 
 pub use compose::{Composed, Module, compose, library};
+pub use dialect::{Dialect, ExportError, export};
 pub use error::ShaderError;
+pub use imports::{Import, import_graph};
 pub use translate::{Target, translate, validate, validate_source};
 
 /// Names of the library functions marked `// @private` (helpers of the
