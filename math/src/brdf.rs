@@ -1,6 +1,6 @@
 //! UE4's standard shading model: Lambert diffuse plus GGX specular.
 //!
-//! Conventions (DESIGN.md): `roughness` is perceptual R, `a = R²` is GGX α,
+//! Conventions ([the crate's](crate#conventions)): `roughness` is perceptual R, `a = R²` is GGX α,
 //! `a2 = α²`; every function that UE4 passes `a2` to takes `a2`. Dot products
 //! are saturated to `[0, 1]` on entry (NaN maps to 0), the way UE4's callers
 //! pass `saturate(dot(..))`.

@@ -13,8 +13,9 @@
 //! 3. [`kaplanyan_a2`]: the widened α² (`GetAgaKaplanyanRoughness`).
 //!
 //! Departure from the listing: it returns `sqrt(R² + v)` on perceptual
-//! roughness R. Variance adds in slope space, to α² (DESIGN.md: filtering R
-//! under-filters exactly the smooth surfaces that alias), so here
+//! roughness R. Variance adds in slope space, to α² (the crate's
+//! [conventions](crate#conventions): filtering R under-filters exactly the
+//! smooth surfaces that alias), so here
 //! `α'² = α² + v`, i.e. `α' = √(α² + v)`: the listing's formula applied on α.
 //!
 //! WGSL twin: `wgsl/kaplanyan.wgsl`.

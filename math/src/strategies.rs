@@ -8,6 +8,7 @@
 
 use crate::brdf::MIN_A2;
 use crate::gbuffer::GSample;
+#[cfg(feature = "registry")]
 use crate::registry::Entry;
 use crate::sggx::{self, Sggx};
 use glam::Vec3;
@@ -117,10 +118,12 @@ pub fn pixel(n: usize, models: u32) -> impl Strategy<Value = Vec<GSample>> {
     proptest::collection::vec(gsample(models), n)
 }
 
-/// A random flat input row of a registry entry, from its declared domains.
+/// A random flat input row of a registry entry (features `proptest` and `registry`), from its declared domains.
 ///
 /// Drawn from uniforms that proptest shrinks toward 0, so a failing row
 /// shrinks toward the low ends of the domains.
+#[cfg(feature = "registry")]
+#[cfg_attr(docsrs, doc(cfg(feature = "registry")))]
 pub fn registry_row(entry: &'static Entry) -> impl Strategy<Value = Vec<f64>> {
     proptest::collection::vec(0.0f64..1.0, 8 * entry.input_width()).prop_map(move |us| {
         let mut it = us.into_iter().cycle();

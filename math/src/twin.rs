@@ -10,7 +10,8 @@
 //!   same file one level deeper, where `super::precision` is [`prelude64`]:
 //!   `F = f64`, `DVec2`, `DVec3`.
 //!
-//! The f64 copy is the yardstick of the mirror: the same formula, the same
+//! The f64 copy (feature `reference`; a renderer that wants only the f32
+//! math compiles none of it) is the yardstick of the mirror: the same formula, the same
 //! guards, evaluated with 29 more bits. Inside a formulas file every other
 //! module's formulas are in scope at the same precision through the
 //! preludes, so a body calls `d_ggx(..)` and gets its own precision.
@@ -24,7 +25,10 @@
 /// The f64 `reference` module of a formulas file (path relative to `math/src`).
 macro_rules! reference {
     ($path:literal) => {
-        /// The same formulas in f64: the reference every target is measured against.
+        /// The same formulas in f64: the reference every target is measured against
+        /// (feature `reference`).
+        #[cfg(feature = "reference")]
+        #[cfg_attr(docsrs, doc(cfg(feature = "reference")))]
         pub mod reference {
             #[allow(unused_imports)]
             use $crate::twin::prelude64 as precision;
@@ -62,6 +66,7 @@ pub(crate) mod prelude32 {
 }
 
 /// Names visible inside the f64 twin bodies.
+#[cfg(feature = "reference")]
 #[allow(unused_imports)]
 pub(crate) mod prelude64 {
     pub use crate::aggregate::reference::*;

@@ -40,15 +40,8 @@ struct Attributed {
 }
 
 fn parse_error(c: &Composed, e: naga::front::wgsl::ParseError) -> ShaderError {
-    let (path, line, column) = match e.labels().next() {
-        Some((span, _)) if span.is_defined() => {
-            let l = span.location(c.source());
-            let (path, line) = c.locate(l.line_number as usize);
-            (Some(path.to_string()), line, l.line_position as usize)
-        }
-        _ => (None, 0, 0),
-    };
-    ShaderError { stage: "parse", path, line, column, message: e.message().to_string() }
+    let labels = e.labels().map(|(s, l)| (s, l.to_string())).collect();
+    crate::validate::located(c, "parse", e.message().to_string(), labels)
 }
 
 fn attribute() -> Result<Attributed, ShaderError> {

@@ -1,10 +1,8 @@
 //! naga on every module: parse and validate each module with its
-//! dependencies and all together, translate every function's compute
-//! wrapper to SPIR-V, GLSL, HLSL and MSL, and report broken sources with
-//! their file and line.
+//! dependencies and all together, and report broken sources with their
+//! file and line. (Translation: tests/translate.rs.)
 
-use agaa_wgsl::wrapper::{ENTRY_POINT, compute_wrapper};
-use agaa_wgsl::{Module, Target, compose, library, translate, validate, validate_source};
+use agaa_wgsl::{Module, compose, library, validate, validate_source};
 
 #[test]
 fn each_module_validates_with_its_dependencies() {
@@ -31,25 +29,6 @@ fn dependencies_are_declared_not_guessed() {
         let alone = validate_source(m.path(), m.source());
         assert!(alone.is_err(), "{} validates without {:?}: drop them from deps()", m.path(), m.deps());
     }
-}
-
-#[test]
-fn every_function_translates_for_every_target() {
-    let lib = library();
-    let (module, _) = validate(&lib).unwrap();
-    let mut failures = Vec::new();
-    for f in module.functions.iter().filter_map(|(_, f)| f.name.clone()) {
-        let wrapper = compute_wrapper(&module, &f).unwrap_or_else(|e| panic!("{f}: {e}"));
-        let probe = library().with("<wrapper>", &wrapper.source);
-        let (m, info) = validate(&probe).unwrap_or_else(|e| panic!("wrapper of {f}: {e}"));
-        for t in Target::ALL {
-            match translate(&m, &info, t, ENTRY_POINT) {
-                Ok(out) => assert!(!out.is_empty()),
-                Err(e) => failures.push(format!("{f} → {}: {e}", t.name())),
-            }
-        }
-    }
-    assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
 #[test]

@@ -33,6 +33,8 @@ pub const MIN_VIS_DENOM: F = 1.0 / 4611686018427387904.0;
 /// Clamps α² to the domain every BRDF function accepts: `[MIN_A2, 1]`.
 ///
 /// NaN and −∞ map to [`MIN_A2`], +∞ to 1.
+///
+/// The registry's error bound holds for `a2` in [-1, 2].
 #[inline]
 pub fn clamp_a2(a2: F) -> F {
     clamp_nan_lo(a2, MIN_A2, 1.0)
@@ -42,6 +44,8 @@ pub fn clamp_a2(a2: F) -> F {
 ///
 /// Source: UE4 `BRDF.ush`, `Diffuse_Lambert`. Defined for every input;
 /// the caller multiplies by n·l. WGSL twin: `wgsl/brdf.wgsl`.
+///
+/// The registry's error bound holds for `diffuse_color` in [0, 1].
 #[inline]
 pub fn fd_lambert(diffuse_color: V3) -> V3 {
     diffuse_color * (1.0 / PI)
@@ -62,6 +66,8 @@ pub fn fd_lambert(diffuse_color: V3) -> V3 {
 /// (Filament's form) and does not lose it. Domain: `a2` is clamped to `[MIN_A2, 1]`,
 /// `n_dot_h` saturated to `[0, 1]`; the result is finite and ≤ 1/(π·MIN_A2).
 /// WGSL twin: `wgsl/brdf.wgsl`.
+///
+/// The registry's error bound holds for `a2` in [1e-4, 1] (log-uniform), `n_dot_h` in [-0.05, 1].
 #[inline]
 pub fn d_ggx(a2: F, n_dot_h: F) -> F {
     let a2 = clamp_a2(a2);
@@ -87,6 +93,8 @@ pub fn d_ggx(a2: F, n_dot_h: F) -> F {
 /// nothing for unit vectors and keeps D ≤ 1/(π α²) for any others (a
 /// tiny or zero `n` or `h`, where both terms underflow). WGSL twin:
 /// `wgsl/brdf.wgsl`.
+///
+/// The registry's error bound holds for `a2` in [1e-4, 1] (log-uniform), `n` unit, `h` unit.
 #[inline]
 pub fn d_ggx_vec(a2: F, n: V3, h: V3) -> F {
     let a2 = clamp_a2(a2);
@@ -105,6 +113,9 @@ pub fn d_ggx_vec(a2: F, n: V3, h: V3) -> F {
 /// in; UE4 `Vis_Smith` (the one the seed's timings used). Domain: `a2` in
 /// `[MIN_A2, 1]`, dot products saturated; at n·v = n·l = 0 the value is
 /// 1/α², finite. WGSL twin: `wgsl/brdf.wgsl`.
+///
+/// The registry's error bound holds for `a2` in [1e-4, 1] (log-uniform), `n_dot_v` in [-0.05, 1],
+/// `n_dot_l` in [-0.05, 1].
 #[inline]
 pub fn vis_smith(a2: F, n_dot_v: F, n_dot_l: F) -> F {
     let a2 = clamp_a2(a2);
@@ -129,6 +140,9 @@ pub fn vis_smith(a2: F, n_dot_v: F, n_dot_l: F) -> F {
 /// n·v = n·l = 0.01, α² = 10⁻⁴) and 0.26 for n·v, n·l ≥ 0.1. Domain as [`vis_smith`];
 /// the denominator is floored at [`MIN_VIS_DENOM`]. WGSL twin:
 /// `wgsl/brdf.wgsl`.
+///
+/// The registry's error bound holds for `a2` in [1e-4, 1] (log-uniform), `n_dot_v` in [-0.05, 1],
+/// `n_dot_l` in [-0.05, 1].
 #[inline]
 pub fn vis_smith_joint_approx(a2: F, n_dot_v: F, n_dot_l: F) -> F {
     let a = clamp_a2(a2).sqrt();
@@ -147,6 +161,8 @@ pub fn vis_smith_joint_approx(a2: F, n_dot_v: F, n_dot_l: F) -> F {
 /// treated as pre-baked occlusion and darkens the grazing term). Domain:
 /// `v_dot_h` saturated; F(1) = F0, F(0) = sat(50 F0.g). WGSL twin:
 /// `wgsl/brdf.wgsl`.
+///
+/// The registry's error bound holds for `specular_color` in [0, 1], `v_dot_h` in [-0.05, 1].
 #[inline]
 pub fn f_schlick(specular_color: V3, v_dot_h: F) -> V3 {
     let fc = pow5(1.0 - saturate(v_dot_h));
@@ -160,6 +176,8 @@ pub fn f_schlick(specular_color: V3, v_dot_h: F) -> V3 {
 /// the result is within 1.5 ULP for every m, where UE4's difference
 /// cancels as m → 1 and keeps the product's absolute rounding error.
 /// `metallic` is saturated. WGSL twin: `wgsl/brdf.wgsl`.
+///
+/// The registry's error bound holds for `base_color` in [0, 1], `metallic` in [0, 1].
 #[inline]
 pub fn diffuse_color(base_color: V3, metallic: F) -> V3 {
     base_color * (1.0 - saturate(metallic))
@@ -172,6 +190,9 @@ pub fn diffuse_color(base_color: V3, metallic: F) -> V3 {
 /// 0.04. Written `d (1 − m) + base m` so both ends are exact.
 /// `metallic` and `specular` are saturated. WGSL twin:
 /// `wgsl/brdf.wgsl`.
+///
+/// The registry's error bound holds for `base_color` in [0, 1], `metallic` in [0, 1], `specular` in
+/// [0, 1].
 #[inline]
 pub fn specular_color(base_color: V3, metallic: F, specular: F) -> V3 {
     let metallic = saturate(metallic);
@@ -185,6 +206,8 @@ pub fn specular_color(base_color: V3, metallic: F, specular: F) -> V3 {
 /// floored at `MIN_LEN2` and `h` is the zero vector, so every dot product
 /// with it is 0 and the BRDF built on it is finite. WGSL twin:
 /// `wgsl/brdf.wgsl`.
+///
+/// The registry's error bound holds for `v` unit, `l` unit.
 #[inline]
 pub fn half_vector(v: V3, l: V3) -> V3 {
     let s = v + l;
@@ -204,6 +227,9 @@ pub fn half_vector(v: V3, l: V3) -> V3 {
 /// `n`, `v`, `l`; `a2` clamped to `[MIN_A2, 1]`. The result is finite:
 /// D·Vis ≤ 2.7e37 (see [`MIN_A2`]) and it is exactly 0 when n·l ≤ 0.
 /// WGSL twin: `wgsl/brdf.wgsl`.
+///
+/// The registry's error bound holds for `diffuse_color` in [0, 1], `specular_color` in [0, 1], `a2`
+/// in [0.01, 1] (log-uniform), `n` unit, `v` unit, `l` unit.
 #[inline]
 pub fn standard_shading(diffuse_color: V3, specular_color: V3, a2: F, n: V3, v: V3, l: V3) -> V3 {
     let h = half_vector(v, l);

@@ -21,6 +21,10 @@ pub const MIN_CLUSTER_DEPTH: F = 1.0 / 85070591730234615865843651857942052864.0;
 /// unit normals; the result is in `[0, 120]` for the same shading model,
 /// [`CLUSTER_INCOMPATIBLE`] otherwise. Non-finite depths saturate the
 /// depth term (NaN maps to 0). WGSL twin: `wgsl/cluster.wgsl`.
+///
+/// The registry's error bound holds for `model_a` an integer in [0, 1], `depth_a` in [0.1, 1000]
+/// (log-uniform), `normal_a` unit, `model_b` an integer in [0, 1], `depth_b` in [0.1, 1000]
+/// (log-uniform), `normal_b` unit.
 #[inline]
 pub fn cluster_distance(model_a: u32, depth_a: F, normal_a: V3, model_b: u32, depth_b: F, normal_b: V3) -> F {
     if model_a != model_b {
@@ -38,6 +42,9 @@ pub fn cluster_distance(model_a: u32, depth_a: F, normal_a: V3, model_b: u32, de
 /// (the seed's R16_UINT), larger counts the 32-bit one. Bits of `mask`
 /// past `sample_count` and model bits past the field width are dropped.
 /// WGSL twin: `wgsl/cluster.wgsl`.
+///
+/// The registry's error bound holds for `sample_count` an integer in [1, 16], `mask` an integer in
+/// [0, 65535], `model0` an integer in [0, 15], `model1` an integer in [0, 15].
 #[inline]
 pub fn meta_pack(sample_count: u32, mask: u32, model0: u32, model1: u32) -> u32 {
     let wide = sample_count > 8;
@@ -50,6 +57,9 @@ pub fn meta_pack(sample_count: u32, mask: u32, model0: u32, model1: u32) -> u32 
 }
 
 /// The aggregate (0 or 1) that sample `sample_index` belongs to in `packed`. WGSL twin: `wgsl/cluster.wgsl`.
+///
+/// The registry's error bound holds for `packed` an integer in [0, 65535], `sample_index` an
+/// integer in [0, 15].
 #[inline]
 pub fn meta_aggregate(packed: u32, sample_index: u32) -> u32 {
     (packed >> (sample_index & 31)) & 1
@@ -57,6 +67,9 @@ pub fn meta_aggregate(packed: u32, sample_index: u32) -> u32 {
 
 /// The shading model of aggregate `which` (0 or 1) in `packed`, laid out for `sample_count`.
 /// WGSL twin: `wgsl/cluster.wgsl`.
+///
+/// The registry's error bound holds for `packed` an integer in [0, 4294967295], `sample_count` an
+/// integer in [1, 16], `which` an integer in [0, 1].
 #[inline]
 pub fn meta_model(packed: u32, sample_count: u32, which: u32) -> u32 {
     let wide = sample_count > 8;

@@ -25,6 +25,8 @@ pub fn saturate(x: F) -> F {
 }
 
 /// `x⁵` by three multiplies, as UE4's `Pow5`. WGSL twin: `wgsl/guard.wgsl`.
+///
+/// The registry's error bound holds for `x` in [0, 1].
 #[inline]
 pub fn pow5(x: F) -> F {
     let x2 = x * x;
@@ -33,6 +35,8 @@ pub fn pow5(x: F) -> F {
 
 /// `v / |v|`, or `fallback` when `|v|² < MIN_LEN2` (zero or subnormal
 /// length). WGSL twin: `wgsl/guard.wgsl`.
+///
+/// The registry's error bound holds for `v` in [-1, 1], `fallback` unit.
 #[inline]
 pub fn normalize_or(v: V3, fallback: V3) -> V3 {
     let l2 = v.length_squared();
@@ -47,6 +51,8 @@ pub fn normalize_or(v: V3, fallback: V3) -> V3 {
 /// Source: Duff et al. 2017, "Building an Orthonormal Basis, Revisited",
 /// Listing 3 (first basis vector). `sign(0) = +1` on both sides of the
 /// mirror. Domain: unit `n`. WGSL twin: `wgsl/guard.wgsl`.
+///
+/// The registry's error bound holds for `n` unit.
 #[inline]
 pub fn orthonormal_tangent(n: V3) -> V3 {
     let s: F = if n.z >= 0.0 { 1.0 } else { -1.0 };

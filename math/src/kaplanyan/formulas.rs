@@ -32,6 +32,9 @@ pub const MIN_HPP_DOT: F = 1.0 / 1024.0;
 /// by the mixed difference ÷ 4 (`math/tests/kaplanyan.rs`). Source: the
 /// seed, `GetAgaAverageQuadNormal`. Unnormalized, as in the listing.
 /// WGSL twin: `wgsl/kaplanyan.wgsl`.
+///
+/// The registry's error bound holds for `v` unit, `dv` in [-0.5, 0.5], `pixel` an integer in [0,
+/// 4096].
 #[inline]
 pub fn quad_mean_step(v: V3, dv: V3, pixel: u32) -> V3 {
     let offset = (pixel & 1) as F - 0.5;
@@ -48,6 +51,9 @@ pub fn quad_mean_step(v: V3, dv: V3, pixel: u32) -> V3 {
 /// Kaplanyan et al. 2016, eq. 12. Guards: a zero `n` becomes +Z; a tangent
 /// parallel to the normal is replaced by Duff et al.'s tangent; `N·q` is
 /// floored at [`MIN_HPP_DOT`]. WGSL twin: `wgsl/kaplanyan.wgsl`.
+///
+/// The registry's error bound holds for `normal` unit with z ≥ 0.8, `tangent` unit with |z| ≤ 0.2,
+/// `quad_normal` unit with z ≥ 0.8.
 #[inline]
 pub fn kaplanyan_hpp(normal: V3, tangent: V3, quad_normal: V3) -> V2 {
     let frame_n = normalize_or(normal, V3::new(0.0, 0.0, 1.0));
@@ -64,6 +70,9 @@ pub fn kaplanyan_hpp(normal: V3, tangent: V3, quad_normal: V3) -> V2 {
 /// `ddd_fine` is `ddx_fine`). `max_footprint` (the seed uses 0.3) bounds
 /// the first-order footprint at grazing angles; it is floored at 0, and a
 /// NaN extent becomes `max_footprint`. WGSL twin: `wgsl/kaplanyan.wgsl`.
+///
+/// The registry's error bound holds for `dhpp_dx` in [-1, 1], `dhpp_dy` in [-1, 1], `max_footprint`
+/// in [0, 1].
 #[inline]
 pub fn kaplanyan_rect(dhpp_dx: V2, dhpp_dy: V2, max_footprint: F) -> V2 {
     let cap = max_footprint.max(0.0);
@@ -81,6 +90,9 @@ pub fn kaplanyan_rect(dhpp_dx: V2, dhpp_dy: V2, max_footprint: F) -> V2 {
 /// rather than R (module docs). Domain: `a2` clamped to `[MIN_A2, 1]`,
 /// `boost` floored at 0; the result is clamped to `[MIN_A2, 1]`; a zero
 /// rectangle returns `a2`. WGSL twin: `wgsl/kaplanyan.wgsl`.
+///
+/// The registry's error bound holds for `a2` in [1e-4, 1] (log-uniform), `rect` in [0, 0.3],
+/// `boost` in [0, 4].
 #[inline]
 pub fn kaplanyan_a2(a2: F, rect: V2, boost: F) -> F {
     let cov = rect * rect * (2.0 * boost.max(0.0));

@@ -48,7 +48,33 @@ pub fn to_gpu_f32(x: f64) -> f64 {
     if f.is_subnormal() { 0.0 } else { f as f64 }
 }
 
+/// A bound of a domain as the docs write it: `1e-4`, `0.05`, `1`.
+fn num(x: f64) -> String {
+    if x != 0.0 && x.abs() < 1.0e-3 { format!("{x:e}") } else { format!("{x}") }
+}
+
 impl Domain {
+    /// The domain in words, as a function's doc states it: `` `a2` in [1e-4, 1] (log-uniform)``.
+    pub fn describe(&self, param: &str) -> String {
+        match *self {
+            Domain::Uniform(lo, hi) => format!("`{param}` in [{}, {}]", num(lo), num(hi)),
+            Domain::LogUniform(lo, hi) => format!("`{param}` in [{}, {}] (log-uniform)", num(lo), num(hi)),
+            Domain::UnitSphere => format!("`{param}` unit"),
+            Domain::UnitCap(z) => format!("`{param}` unit with z ≥ {}", num(z)),
+            Domain::UnitBand(z) => format!("`{param}` unit with |z| ≤ {}", num(z)),
+            Domain::Integer(lo, hi) => format!("`{param}` an integer in [{lo}, {hi}]"),
+            Domain::SggxSurface(lo, hi) => {
+                format!("`{param}` surface-like (axis z ≥ {}, α² in [{}, {}])", num(SGGX_AXIS_MIN_Z), num(lo), num(hi))
+            }
+            Domain::SggxPair(lo, hi) => {
+                format!("`{param}` the mean of two surface-like lobes ≤ 30° apart (α² in [{}, {}])", num(lo), num(hi))
+            }
+            Domain::SggxAniso(lo, hi) => {
+                format!("`{param}` anisotropic (α_t² in [{}, {}], α_b² = 4 α_t², α_n² = 1)", num(lo), num(hi))
+            }
+        }
+    }
+
     /// Appends one random value of type `ty` to `out`, drawing uniforms in
     /// `[0, 1)` from `u`. Every value is an f32 (or u32), finite and normal.
     pub fn sample(&self, ty: Ty, u: &mut dyn FnMut() -> f64, out: &mut Vec<f64>) {

@@ -198,6 +198,15 @@ impl Entry {
         }
     }
 
+    /// The sentence each registered function's doc ends with: the domain on
+    /// which [`Entry::bound`] holds, e.g. ``The registry's error bound holds for `a2` in [1e-4, 1]
+    /// (log-uniform), `n_dot_h` in [-0.05, 1].`` (`math/tests/docs.rs`
+    /// checks that every function's doc has it.)
+    pub fn domain_doc(&self) -> String {
+        let parts: Vec<String> = self.params.iter().map(|p| p.domain.describe(p.name)).collect();
+        format!("The registry's error bound holds for {}.", parts.join(", "))
+    }
+
     /// Whether each flat input slot is a `u32`.
     pub fn input_is_u32(&self) -> Vec<bool> {
         self.params.iter().flat_map(|p| p.ty.slot_is_u32()).collect()

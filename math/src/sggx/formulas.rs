@@ -9,7 +9,8 @@ use super::precision::*;
 ///
 /// `diag = (Sxx, Syy, Szz)`, `off = (Sxy, Sxz, Syz)`. Domain of every
 /// function below: positive semi-definite with trace ≤ 3 (a weighted
-/// mean of surface-like lobes). WGSL twin: `struct AgaaSggx` in `wgsl/sggx.wgsl`.
+/// mean of surface-like lobes). WGSL twin: `struct AgaaSggx` in `wgsl/sggx.wgsl`,
+/// whose layout (32 bytes, `off` at 16) is [`GpuSggx`](crate::sggx::GpuSggx)'s.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Sggx {
     /// Diagonal `(Sxx, Syy, Szz)`.
@@ -20,8 +21,11 @@ pub struct Sggx {
 
 /// An isotropic GGX lobe: unit mean normal and α².
 ///
-/// WGSL twin: `struct AgaaGgxLobe` in `wgsl/sggx.wgsl`.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+/// WGSL twin: `struct AgaaGgxLobe` in `wgsl/sggx.wgsl`, with the same bytes:
+/// `#[repr(C, align(16))]` + `Pod`, 16 bytes (`normal` at 0, `a2_iso` at 12
+/// fills the `vec3`'s slot), alignment 16 like WGSL's.
+#[repr(C, align(16))]
+#[derive(Debug, Clone, Copy, PartialEq, Default, bytemuck::Pod, bytemuck::Zeroable)]
 pub struct GgxLobe {
     /// Unit mean normal.
     pub normal: V3,
@@ -32,7 +36,8 @@ pub struct GgxLobe {
 
 /// An anisotropic GGX lobe with its orthonormal frame.
 ///
-/// WGSL twin: `struct AgaaGgxAniso` in `wgsl/sggx.wgsl`.
+/// WGSL twin: `struct AgaaGgxAniso` in `wgsl/sggx.wgsl`, whose layout
+/// (48 bytes, `tangent` at 16) is [`GpuGgxAniso`](crate::sggx::GpuGgxAniso)'s.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct GgxAniso {
     /// Unit mean normal.
@@ -71,6 +76,8 @@ pub const EIGEN_DEGENERATE: F = 1.0 / 1024.0;
 ///
 /// Source: Heitz et al. 2015, §4 (surface-like microflakes). Domain: unit
 /// `n`; `a2` clamped to `[MIN_A2, 1]`. WGSL twin: `wgsl/sggx.wgsl`.
+///
+/// The registry's error bound holds for `n` unit, `a2` in [1e-4, 1] (log-uniform).
 #[inline]
 pub fn sggx_from_normal(n: V3, a2: F) -> Sggx {
     let a2 = clamp_a2(a2);
@@ -82,12 +89,18 @@ pub fn sggx_from_normal(n: V3, a2: F) -> Sggx {
 ///
 /// Source: Heitz et al. 2015, §5 (linear filtering). Callers divide by the
 /// total weight, or pass normalized weights. WGSL twin: `wgsl/sggx.wgsl`.
+///
+/// The registry's error bound holds for `acc` surface-like (axis z ≥ 0.8, α² in [0.001, 1]), `s`
+/// surface-like (axis z ≥ 0.8, α² in [0.001, 1]), `weight` in [0, 1].
 #[inline]
 pub fn sggx_add(acc: Sggx, s: Sggx, weight: F) -> Sggx {
     Sggx { diag: acc.diag + s.diag * weight, off: acc.off + s.off * weight }
 }
 
 /// `ωᵀ S ω`, the squared projected area. Private helper of the twins.
+///
+/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in
+/// [0.001, 1]), `w` unit.
 #[inline]
 pub fn sggx_quad(s: Sggx, w: V3) -> F {
     let d = s.diag * w * w;
@@ -99,6 +112,9 @@ pub fn sggx_quad(s: Sggx, w: V3) -> F {
 /// Source: Heitz et al. 2015, eq. 8. Domain: unit `w`; a negative quadratic
 /// form (rounding on a singular S) is clamped to 0. WGSL twin:
 /// `wgsl/sggx.wgsl`.
+///
+/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in
+/// [0.001, 1]), `w` unit.
 #[inline]
 pub fn sggx_sigma(s: Sggx, w: V3) -> F {
     sggx_quad(s, w).max(0.0).sqrt()
@@ -113,6 +129,9 @@ pub fn sggx_sigma(s: Sggx, w: V3) -> F {
 /// is ≤ λ_max for a unit `m`, is capped at `tr S`, so singular matrices and
 /// `m = 0` give a finite value (≤ 9·2⁶³/π for trace ≤ 3). Accuracy degrades with the conditioning of S
 /// (module docs). WGSL twin: `wgsl/sggx.wgsl`.
+///
+/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in
+/// [0.0625, 1]), `m` unit.
 #[inline]
 pub fn sggx_d(s: Sggx, m: V3) -> F {
     let (xx, yy, zz) = (s.diag.x, s.diag.y, s.diag.z);
@@ -216,6 +235,9 @@ pub fn sggx_axis(s: Sggx, lambda: F, hint: V3) -> V3 {
 /// v₀'s, so the second axis no longer depends on the trigonometry to
 /// first order. Degenerate cases as [`sggx_axis`]. Domain: PSD S.
 /// WGSL twin: `wgsl/sggx.wgsl`.
+///
+/// The registry's error bound holds for `s` anisotropic (α_t² in [0.0625, 0.125], α_b² = 4 α_t²,
+/// α_n² = 1), `hint` unit with z ≥ 0.9.
 #[inline]
 pub fn sggx_principal(s: Sggx, hint: V3) -> V3 {
     let v0 = sggx_axis(s, sggx_max_eigenvalue(s), hint);
@@ -235,6 +257,9 @@ pub fn sggx_principal(s: Sggx, hint: V3) -> V3 {
 /// two are good to that tolerance; the last two are sorted so the result
 /// stays ascending. Domain: PSD S; λ₁ is floored at 0. WGSL twin:
 /// `wgsl/sggx.wgsl`.
+///
+/// The registry's error bound holds for `s` anisotropic (α_t² in [0.0625, 0.125], α_b² = 4 α_t²,
+/// α_n² = 1).
 #[inline]
 pub fn sggx_eigenvalues(s: Sggx) -> V3 {
     let n = sggx_principal(s, V3::new(0.0, 0.0, 1.0));
@@ -282,6 +307,9 @@ pub fn sggx_tangent_block(s: Sggx, t: V3, b: V3) -> (F, F, F) {
 /// Source: Heitz et al. 2015, §4; Crassin et al. 2016 (TVCG), §5 for the
 /// projection back to GGX. Domain: PSD S; the result has a unit normal
 /// and α² in `[MIN_A2, 1]`. WGSL twin: `wgsl/sggx.wgsl`.
+///
+/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in
+/// [0.0625, 0.25]), `hint` unit with z ≥ 0.9.
 #[inline]
 pub fn sggx_to_ggx(s: Sggx, hint: V3) -> GgxLobe {
     let n = sggx_principal(s, hint);
@@ -297,6 +325,9 @@ pub fn sggx_to_ggx(s: Sggx, hint: V3) -> GgxLobe {
 /// block (it is arbitrary, and Duff et al.'s tangent, when λ₁ = λ₂).
 /// Source: Heitz et al. 2015, §4. Both α² are in `[MIN_A2, 1]`.
 /// WGSL twin: `wgsl/sggx.wgsl`.
+///
+/// The registry's error bound holds for `s` anisotropic (α_t² in [0.0625, 0.125], α_b² = 4 α_t²,
+/// α_n² = 1), `hint` unit with z ≥ 0.9.
 #[inline]
 pub fn sggx_to_ggx_aniso(s: Sggx, hint: V3) -> GgxAniso {
     let n = sggx_principal(s, hint);
@@ -324,6 +355,9 @@ pub fn sggx_to_ggx_aniso(s: Sggx, hint: V3) -> GgxAniso {
 /// (n·v + σ(v)) and (n·l + σ(l)) is floored at `MIN_A2`, the value its
 /// surface-like minimum α² takes at the smallest α². Multiply by n·l for
 /// radiance, as [`standard_shading`] does. WGSL twin: `wgsl/sggx.wgsl`.
+///
+/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in
+/// [0.0625, 1]), `n` unit, `v` unit, `l` unit, `specular_color` in [0, 1].
 #[inline]
 pub fn sggx_specular(s: Sggx, n: V3, v: V3, l: V3, specular_color: V3) -> V3 {
     let h = half_vector(v, l);

@@ -17,6 +17,8 @@ pub const HDR_MAX: F = 65024.0;
 /// Source: Karis 2014, slide "Resolve". Components are clamped to
 /// `[0, HDR_MAX]` first (NaN maps to 0); the result is in `[0, 1)`.
 /// WGSL twin: `wgsl/tonemap.wgsl`.
+///
+/// The registry's error bound holds for `c` in [0.001, 1000] (log-uniform).
 #[inline]
 pub fn tonemap_karis(c: V3) -> V3 {
     let c = V3::new(clamp_nan_lo(c.x, 0.0, HDR_MAX), clamp_nan_lo(c.y, 0.0, HDR_MAX), clamp_nan_lo(c.z, 0.0, HDR_MAX));
@@ -30,6 +32,8 @@ pub fn tonemap_karis(c: V3) -> V3 {
 /// invertible and can land above it), so it is in `[0, HDR_MAX]`. The inverse is ill-conditioned near 1
 /// (κ = 1/(1 − T)). WGSL twin:
 /// `wgsl/tonemap.wgsl`.
+///
+/// The registry's error bound holds for `t` in [0, 0.999].
 #[inline]
 pub fn tonemap_karis_inv(t: V3) -> V3 {
     let hi = HDR_MAX / (1.0 + HDR_MAX);

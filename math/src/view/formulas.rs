@@ -11,6 +11,9 @@ use super::precision::*;
 /// Source: the inverse of a symmetric perspective projection. Domain:
 /// every finite input gives a finite output while the products stay in
 /// range (|z| · |tan| < f32::MAX). WGSL twin: `wgsl/view.wgsl`.
+///
+/// The registry's error bound holds for `ndc` in [-1, 1], `view_depth` in [0.01, 10000]
+/// (log-uniform), `tan_half_fov` in [0.1, 2].
 #[inline]
 pub fn view_position(ndc: V2, view_depth: F, tan_half_fov: V2) -> V3 {
     let xy = ndc * tan_half_fov * view_depth;
