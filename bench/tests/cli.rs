@@ -230,3 +230,50 @@ fn diff_prints_the_table_and_writes_markdown_and_csv() {
     let csv = std::fs::read_to_string(report.with_extension("csv")).unwrap();
     assert!(csv.lines().nth(1).unwrap().starts_with("d_ggx,cpu,"), "{csv}");
 }
+
+#[test]
+fn wgsl_writes_each_dialect_and_lists_its_files() {
+    for (dialect, names) in [
+        ("plain", vec!["agaa.wgsl".to_string()]),
+        ("naga-oil", agaa_wgsl::Module::ALL.iter().map(|m| format!("{}.wgsl", m.name())).collect()),
+        ("wesl", agaa_wgsl::Module::ALL.iter().map(|m| format!("{}.wesl", m.name())).collect()),
+    ] {
+        let dir = scratch(&format!("wgsl-{dialect}")).join("out");
+        let o = run(&["wgsl", "--dialect", dialect, "--out", dir.to_str().unwrap()]);
+        assert!(o.status.success(), "{dialect}: {}", stderr(&o));
+        let listed: Vec<String> = String::from_utf8(o.stdout).unwrap().lines().map(String::from).collect();
+        let expected: Vec<String> = names.iter().map(|n| dir.join(n).display().to_string()).collect();
+        assert_eq!(listed, expected, "{dialect}");
+        let mut on_disk: Vec<String> =
+            std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().file_name().to_string_lossy().into_owned()).collect();
+        on_disk.sort();
+        let mut names = names.clone();
+        names.sort();
+        assert_eq!(on_disk, names, "{dialect}: exactly the listed files, no temporaries");
+        let files = agaa_wgsl::dialect::files(agaa_wgsl::Dialect::from_name(dialect).unwrap()).unwrap();
+        for (name, text) in files {
+            assert_eq!(std::fs::read_to_string(dir.join(&name)).unwrap(), text, "{dialect}: {name}");
+        }
+    }
+}
+
+#[test]
+fn wgsl_bad_input_exits_2_and_writes_nothing() {
+    let dir = scratch("wgsl-bad");
+    let file = dir.join("a-file");
+    std::fs::write(&file, "keep me").unwrap();
+    for args in [
+        vec!["wgsl", "--dialect", "glsl", "--out", dir.to_str().unwrap()],
+        vec!["wgsl", "--out", dir.to_str().unwrap()],
+        vec!["wgsl", "--dialect", "wesl"],
+        vec!["wgsl", "--dialect", "wesl", "--out", file.to_str().unwrap()],
+    ] {
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+        assert!(!stderr(&o).is_empty(), "{args:?}: says why");
+        assert!(!stderr(&o).contains("panicked"), "{args:?}: {}", stderr(&o));
+    }
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep me");
+    let left: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
+    assert_eq!(left.len(), 1, "nothing but the file: {left:?}");
+}

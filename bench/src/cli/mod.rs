@@ -2,6 +2,7 @@
 
 mod diff;
 mod eval;
+mod wgsl;
 
 use clap::{Parser, Subcommand};
 use std::io::Write;
@@ -21,6 +22,8 @@ pub enum Command {
     Eval(eval::EvalArgs),
     /// Compare every function on every target against the f64 reference and print the table.
     Diff(diff::DiffArgs),
+    /// Write the WGSL library as plain WGSL, naga_oil modules or WESL modules into a directory.
+    Wgsl(wgsl::WgslArgs),
 }
 
 /// Parses a seed written in decimal or as `0x` hex.
@@ -55,5 +58,6 @@ pub fn run(cli: Cli, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Fai
     match cli.command {
         Command::Eval(args) => eval::run(args, out, log),
         Command::Diff(args) => diff::run(args, out, log),
+        Command::Wgsl(args) => wgsl::run(args, out, log),
     }
 }
