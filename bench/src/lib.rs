@@ -4,6 +4,21 @@
 //! that evaluates each mirrored WGSL function on Mesa's lavapipe (Vulkan)
 //! and llvmpipe (GL), the comparison against the Rust f32 function and the
 //! f64 reference, and the `agaa-bench` command line.
+//!
+//! | module | what |
+//! |---|---|
+//! | [`target`] | the targets: `cpu`, `ref`, `vulkan`, `gl` |
+//! | [`gpu`] | a wgpu device on one backend, chosen by backend and name |
+//! | [`harness`] | one library function over a batch of cases on a device, through its generated compute wrapper |
+//! | [`cases`] | random and hard input rows from the registry's domains |
+//! | [`compare`] | evaluation on a target and the distance to the f64 reference |
+//! | [`diff`] | every function on every target, as a table |
+//! | [`csvio`] | the CSV input and output of `eval` |
+//! | [`cli`] | the `agaa-bench` commands: `eval`, `diff`, `wgsl` |
+//!
+//! No features. It enables `agaa-math`'s `registry` and `agaa-wgsl`'s
+//! `harness`. `examples/consumer.rs` is a renderer's use of both crates
+//! (its own pass, composed plain, under naga_oil and under WESL).
 
 pub mod cases;
 pub mod cli;

@@ -21,8 +21,8 @@
 //! | [`tonemap`] | Karis' tone map and the tone-mapped resolve | `tonemap.wgsl` |
 //! | [`gbuffer`] | the G-buffer sample, byte-compatible with WGSL | `gbuffer.wgsl` |
 //! | [`guard`] | NaN-defined clamps and an orthonormal basis | `guard.wgsl` |
-//! | [`registry`] | the mirror's table: domains, bounds, hard cases (feature `registry`) | |
-//! | [`strategies`] | proptest strategies (feature `proptest`) | |
+//! | `registry` | the mirror's table: domains, bounds, hard cases (feature `registry`) | |
+//! | `strategies` | proptest strategies (feature `proptest`) | |
 //!
 //! Each module's f64 copy is `<module>::reference` (feature `reference`).
 //!
@@ -32,8 +32,8 @@
 //! |---|---|---|
 //! | (none, the default) | the f32 functions and the GPU-layout types | a renderer |
 //! | `reference` | `<module>::reference`: every formula in f64 | accuracy measurements |
-//! | `registry` | [`registry`] (implies `reference`) | the test bench, `agaa-bench eval --list` |
-//! | `proptest` | [`strategies`] (with `registry`, also `registry_row`) | a renderer's own property tests |
+//! | `registry` | `registry` (implies `reference`) | the test bench, `agaa-bench eval --list` |
+//! | `proptest` | `strategies` (with `registry`, also `registry_row`) | a renderer's own property tests |
 //!
 //! [`glam`] and [`bytemuck`] are re-exported, so a renderer uses the same
 //! versions as this crate without pinning them.

@@ -51,16 +51,16 @@
 //! | [`dialect`] | the naga_oil and WESL forms, [`export`] |
 //! | [`imports`] | each module's imports, derived from naga's IR |
 //! | [`validate`], [`validate_source`] | naga validation with errors located in the library's files |
-//! | [`translate`](mod@translate) | SPIR-V words and GLSL/HLSL/MSL text, versions and binding slots (feature `translate`) |
-//! | [`wrapper`] | compute wrappers generated from a function's signature (feature `harness`) |
+//! | `translate` | SPIR-V words and GLSL/HLSL/MSL text, versions and binding slots (feature `translate`) |
+//! | `wrapper` | compute wrappers generated from a function's signature (feature `harness`) |
 //!
 //! ## Features
 //!
 //! | feature | adds | naga features it enables |
 //! |---|---|---|
 //! | (none, the default) | sources, [`compose`], [`dialect`], [`imports`], [`validate`] | `wgsl-in` |
-//! | `translate` | [`translate`](mod@translate) | `spv-out`, `glsl-out`, `hlsl-out`, `msl-out` |
-//! | `harness` | [`wrapper`] | |
+//! | `translate` | `translate` | `spv-out`, `glsl-out`, `hlsl-out`, `msl-out` |
+//! | `harness` | `wrapper` | |
 //!
 //! [`naga`] is re-exported, so a renderer that reads the validated module
 //! uses the same naga as this crate.
