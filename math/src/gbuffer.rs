@@ -121,6 +121,8 @@ pub struct GTexels {
 /// pass does, with the same packing functions ([`crate::packing`]), so a
 /// G-buffer built on the CPU has the GPU's bits. WGSL twin:
 /// `agaa_gbuffer_encode` in `wgsl/gbuffer.wgsl`.
+///
+/// The registry's error bound holds for `s` a valid G-buffer sample (unit normal, depth in [0.1, 1000]), `object` an integer in [0, 255].
 pub fn gbuffer_encode(s: GSample, object: u32) -> GTexels {
     use crate::packing::{f16_bits, oct_encode, unorm_bits};
     let oct = oct_encode(s.normal);
@@ -139,6 +141,8 @@ pub fn gbuffer_encode(s: GSample, object: u32) -> GTexels {
 /// exactly, unorm fields by [`crate::packing::unorm_value`], the normal by
 /// [`crate::packing::oct_decode`]. The object id is [`gbuffer_object`].
 /// WGSL twin: `wgsl/gbuffer.wgsl`.
+///
+/// The registry's error bound holds for `t0` the first texel of a valid sample, `t1` the second texel of a valid sample.
 pub fn gbuffer_decode(t0: glam::UVec4, t1: glam::UVec4) -> GSample {
     use crate::packing::{f16_value, oct_decode, unorm_value};
     let byte = |w: u32, i: u32| unorm_value((w >> (8 * i)) & 0xff, 8);

@@ -42,6 +42,7 @@ impl From<&crate::gbuffer::GSample> for StageSample {
     }
 }
 
+#[cfg(feature = "reference")]
 impl From<&crate::gbuffer::GSample> for reference::StageSample {
     fn from(s: &crate::gbuffer::GSample) -> Self {
         reference::StageSample {

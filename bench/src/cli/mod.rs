@@ -5,6 +5,7 @@ mod eval;
 mod gbuffer;
 mod render;
 mod report;
+mod wgsl;
 
 use clap::{Parser, Subcommand, ValueEnum};
 use std::io::Write;
@@ -30,6 +31,8 @@ pub enum Command {
     Render(render::RenderArgs),
     /// Speed against error for every mode: report.md, report.csv and plots.
     Report(report::ReportArgs),
+    /// Write the WGSL library as plain WGSL, naga_oil modules or WESL modules into a directory.
+    Wgsl(wgsl::WgslArgs),
 }
 
 /// A GPU target of the pipeline commands.
@@ -136,5 +139,6 @@ pub fn run(cli: Cli, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Fai
         Command::Gbuffer(args) => gbuffer::run(args, out, log),
         Command::Render(args) => render::run(args, out, log),
         Command::Report(args) => report::run(args, out, log),
+        Command::Wgsl(args) => wgsl::run(args, out, log),
     }
 }

@@ -123,14 +123,20 @@ pub struct Decomposition {
     pub regions: Vec<(String, [f64; 3])>,
 }
 
+/// One method's scaling: name, points `(x, median light ms)`, fitted `(intercept, slope)`.
+pub type Fitted = (String, Vec<(f64, f64)>, (f64, f64));
+
 /// A fitted scaling measurement.
 #[derive(Debug, Clone)]
 pub struct Scaling {
     /// What varies (`samples`, `lights`, `megapixels`).
     pub variable: &'static str,
-    /// Per method: name, points `(x, median light ms)`, fitted `(intercept, slope)`.
-    pub series: Vec<(String, Vec<(f64, f64)>, (f64, f64))>,
+    /// Per method.
+    pub series: Vec<Fitted>,
 }
+
+/// A crop region: name, and `(x, y, side)` in pixels (`None`: the whole image).
+type Region = (String, Option<(u32, u32, u32)>);
 
 /// Everything the report writes.
 #[derive(Debug, Clone)]
@@ -309,7 +315,7 @@ fn decompose(scene: &Scene, w: u32, h: u32, reference: &[Vec3], rows: &[ModeRow]
         let t = nv_flip::FlipImageRgb8::with_data(w, h, &crate::measure::to_rgb8(b));
         nv_flip::flip(r, t, crate::measure::PIXELS_PER_DEGREE).to_vec()
     };
-    let mut regions: Vec<(String, Option<(u32, u32, u32)>)> = vec![("all".into(), None)];
+    let mut regions: Vec<Region> = vec![("all".into(), None)];
     regions.extend(scene.regions.iter().map(|r| (r.name.to_string(), Some(crop_rect(scene, w, h, r.at)))));
     let mut out = Vec::new();
     for row in rows.iter().filter(|r| matches!(r.mode.method, Method::Agaa { .. }) && r.prefilter) {

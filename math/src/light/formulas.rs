@@ -24,6 +24,8 @@ pub const LIGHT_MIN_DIST2: F = 1.0e-4;
 /// anyway (relative condition ≈ 8x²/(1 − x²) in d²). Domain: `dist2 ≥ 0` and `inv_radius ≥ 0` (negative or
 /// NaN `dist2` is taken as 0); the result is in `[0, 10⁴]`. WGSL twin:
 /// `wgsl/light.wgsl`.
+///
+/// The registry's error bound holds for `dist2` in [0.001, 100] (log-uniform), `inv_radius` in [0, 0.09].
 #[inline]
 pub fn light_falloff(dist2: F, inv_radius: F) -> F {
     let d2 = dist2.max(0.0);

@@ -31,6 +31,8 @@ pub fn sign_not_zero(x: F) -> F {
 /// 16-bit form loses 2⁻¹⁵). Domain: any `n`; the L1 norm is floored at
 /// `MIN_LEN2`, so `n = 0` encodes as (0, 0), which decodes to +Z. WGSL twin:
 /// `wgsl/packing.wgsl`.
+///
+/// The registry's error bound holds for `n` unit.
 #[inline]
 pub fn oct_encode(n: V3) -> V2 {
     let l1 = (n.x.abs() + n.y.abs() + n.z.abs()).max(MIN_LEN2);
@@ -46,6 +48,8 @@ pub fn oct_encode(n: V3) -> V2 {
 /// L1 norm of `v` is 1 before normalizing, folded or not, so its length is
 /// at least 1/√3 and never needs the fallback.
 /// WGSL twin: `wgsl/packing.wgsl`.
+///
+/// The registry's error bound holds for `e` in [-1, 1].
 #[inline]
 pub fn oct_decode(e: V2) -> V3 {
     let e = V2::new(clamp_nan_lo(e.x, -1.0, 1.0), clamp_nan_lo(e.y, -1.0, 1.0));
@@ -106,6 +110,8 @@ pub fn unpack_ufloat(code: u32, mantissa_bits: u32) -> F {
 /// `[0, B10_MAX]` (blue), NaN to 0: every input has a finite code. Relative
 /// error ≤ 2⁻⁷ (red, green) and 2⁻⁶ (blue) in the normal range (x ≥ 2⁻¹⁴),
 /// absolute ≤ 2⁻²¹ / 2⁻²⁰ below. WGSL twin: `wgsl/packing.wgsl`.
+///
+/// The registry's error bound holds for `c` in [1e-6, 60000] (log-uniform).
 #[inline]
 pub fn pack_r11g11b10(c: V3) -> u32 {
     pack_ufloat(c.x, 6, R11_MAX) | (pack_ufloat(c.y, 6, R11_MAX) << 11) | (pack_ufloat(c.z, 5, B10_MAX) << 22)
@@ -113,6 +119,8 @@ pub fn pack_r11g11b10(c: V3) -> u32 {
 
 /// The color of R11G11B10F bits (see [`pack_r11g11b10`]); exact.
 /// WGSL twin: `wgsl/packing.wgsl`.
+///
+/// The registry's error bound holds for `packed` an integer in [0, 4294967295].
 #[inline]
 pub fn unpack_r11g11b10(packed: u32) -> V3 {
     V3::new(unpack_ufloat(packed & 0x7ff, 6), unpack_ufloat((packed >> 11) & 0x7ff, 6), unpack_ufloat(packed >> 22, 5))
@@ -125,6 +133,8 @@ pub fn unpack_r11g11b10(packed: u32) -> V3 {
 /// Source: WGSL's `pack4x8unorm`/`pack2x16unorm` per component, written out
 /// so both sides of the mirror round alike (the builtins' rounding differs
 /// between implementations). WGSL twin: `wgsl/packing.wgsl`.
+///
+/// The registry's error bound holds for `x` in [-0.1, 1.1], `bits` an integer in [8, 16].
 #[inline]
 pub fn unorm_bits(x: F, bits: u32) -> u32 {
     let max = ((1u32 << bits.clamp(1, 16)) - 1) as f32;
@@ -138,6 +148,8 @@ pub fn unorm_bits(x: F, bits: u32) -> u32 {
 /// (multiplication is correctly rounded everywhere; WGSL's division is not).
 /// `bits` is clamped to `[1, 16]` as in [`unorm_bits`]. WGSL twin:
 /// `wgsl/packing.wgsl`.
+///
+/// The registry's error bound holds for `code` an integer in [0, 65535], `bits` an integer in [16, 16].
 #[inline]
 pub fn unorm_value(code: u32, bits: u32) -> F {
     let max = ((1u32 << bits.clamp(1, 16)) - 1) as f32;
@@ -152,6 +164,8 @@ pub fn unorm_value(code: u32, bits: u32) -> F {
 /// rounding to the implementation). Finite inputs of magnitude ≥ 65520
 /// round to ±∞, as round-to-nearest-even requires. WGSL twin:
 /// `wgsl/packing.wgsl`.
+///
+/// The registry's error bound holds for `x` in [1e-9, 70000] (log-uniform).
 #[inline]
 pub fn f16_bits(x: F) -> u32 {
     let b = (x as f32).to_bits();
@@ -173,6 +187,8 @@ pub fn f16_bits(x: F) -> u32 {
 
 /// The value of binary16 bits (the low 16 of `h`); exact, infinities and
 /// NaNs included. WGSL twin: `wgsl/packing.wgsl`.
+///
+/// The registry's error bound holds for `h` an integer in [0, 31743].
 #[inline]
 pub fn f16_value(h: u32) -> F {
     let exponent = (h >> 10) & 31;
