@@ -210,14 +210,14 @@ fn write_fields(@builtin(global_invocation_id) id: vec3<u32>) {
 #[test]
 fn texels_decode_alike_on_both_sides() {
     let texels: Vec<GTexels> = probe_samples().iter().enumerate().map(|(i, s)| gbuffer_encode(*s, i as u32)).collect();
-    let want: Vec<GSample> = texels.iter().map(|t| gbuffer_decode(t.t0, t.t1)).collect();
+    let want: Vec<GSample> = texels.iter().map(|t| gbuffer_decode(t.surface, t.material)).collect();
     let pass = "
 @group(0) @binding(0) var<storage, read> texels: array<AgaaGTexels>;
 @group(0) @binding(1) var<storage, read_write> decoded: array<AgaaGSample>;
 @compute @workgroup_size(64)
 fn decode_all(@builtin(global_invocation_id) id: vec3<u32>) {
     let t = texels[id.x];
-    decoded[id.x] = agaa_gbuffer_decode(t.t0, t.t1);
+    decoded[id.x] = agaa_gbuffer_decode(t.surface, t.material);
 }
 ";
     let composed = agaa_wgsl::compose(&[agaa_wgsl::Module::Gbuffer]).with("decode_probe.wgsl", pass);

@@ -14,13 +14,13 @@ struct AgaaGSample {
     _pad: u32,
 }
 
-// The two Rgba32Uint texels of a sample: t0 = (depth, oct.x, oct.y, α²) as
-// f32 bits; t1 = (base rgb + metallic unorm8, specular + shadow unorm16,
-// emissive rg f16, emissive b f16 | model << 16 | object << 24).
+// The two Rgba32Uint texels of a sample: surface = (depth, oct.x, oct.y, α²)
+// as f32 bits; material = (base rgb + metallic unorm8, specular + shadow
+// unorm16, emissive rg f16, emissive b f16 | model << 16 | object << 24).
 // Mirror: math/src/gbuffer.rs GTexels
 struct AgaaGTexels {
-    t0: vec4<u32>,
-    t1: vec4<u32>,
+    surface: vec4<u32>,
+    material: vec4<u32>,
 }
 
 // Encodes a sample and its object id (the fill pass's output).
@@ -40,7 +40,9 @@ fn agaa_gbuffer_encode(s: AgaaGSample, object: u32) -> AgaaGTexels {
 
 // Decodes the two texels of a sample.
 // Mirror: math/src/gbuffer.rs gbuffer_decode
-fn agaa_gbuffer_decode(t0: vec4<u32>, t1: vec4<u32>) -> AgaaGSample {
+fn agaa_gbuffer_decode(surface: vec4<u32>, material: vec4<u32>) -> AgaaGSample {
+    let t0 = surface;
+    let t1 = material;
     let normal = agaa_oct_decode(vec2<f32>(bitcast<f32>(t0.y), bitcast<f32>(t0.z)));
     let base = vec3<f32>(agaa_unorm_value(t1.x & 0xffu, 8u), agaa_unorm_value((t1.x >> 8u) & 0xffu, 8u), agaa_unorm_value((t1.x >> 16u) & 0xffu, 8u));
     let emissive = vec3<f32>(agaa_f16_value(t1.z & 0xffffu), agaa_f16_value(t1.z >> 16u), agaa_f16_value(t1.w & 0xffffu));

@@ -95,13 +95,16 @@ pub const GSAMPLE_SIZE: usize = core::mem::size_of::<GSample>();
 ///
 /// | word | bits |
 /// |---|---|
-/// | `t0.x` | view depth, f32 |
-/// | `t0.y`, `t0.z` | octahedral normal ([`crate::packing::oct_encode`]), f32 each |
-/// | `t0.w` | α², f32 |
-/// | `t1.x` | base color r, g, b and metallic, unorm8 each (`pack4x8unorm`) |
-/// | `t1.y` | specular, shadow, unorm16 each (`pack2x16unorm`) |
-/// | `t1.z` | emissive r, g, f16 each (`pack2x16float`) |
-/// | `t1.w` | emissive b f16 (bits 0..16), shading model (16..24), object id (24..32) |
+/// | `surface.x` | view depth, f32 |
+/// | `surface.y`, `surface.z` | octahedral normal ([`crate::packing::oct_encode`]), f32 each |
+/// | `surface.w` | α², f32 |
+/// | `material.x` | base color r, g, b and metallic, unorm8 each |
+/// | `material.y` | specular, shadow, unorm16 each |
+/// | `material.z` | emissive r, g, f16 each |
+/// | `material.w` | emissive b f16 (bits 0..16), shading model (16..24), object id (24..32) |
+///
+/// (The fields are `surface` and `material`, not `t0`/`t1`: naga_oil
+/// rejects struct members whose names end in a digit.)
 ///
 /// Depth, normal and α² keep full f32 precision because clustering and the
 /// NDF filters are sensitive to them; the material needs no more than
@@ -112,9 +115,9 @@ pub const GSAMPLE_SIZE: usize = core::mem::size_of::<GSample>();
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Pod, Zeroable)]
 pub struct GTexels {
     /// Depth, octahedral normal, α².
-    pub t0: glam::UVec4,
+    pub surface: glam::UVec4,
     /// Material, shadow, emissive, shading model, object id.
-    pub t1: glam::UVec4,
+    pub material: glam::UVec4,
 }
 
 /// Encodes a sample (and the id of the object it belongs to) as the fill
@@ -134,7 +137,7 @@ pub fn gbuffer_encode(s: GSample, object: u32) -> GTexels {
         f16_bits(s.emissive.x) | f16_bits(s.emissive.y) << 16,
         f16_bits(s.emissive.z) | (s.shading_model & 0xff) << 16 | (object & 0xff) << 24,
     );
-    GTexels { t0, t1 }
+    GTexels { surface: t0, material: t1 }
 }
 
 /// Decodes the two texels of a sample ([`GTexels`]): f32 and f16 fields
@@ -142,8 +145,9 @@ pub fn gbuffer_encode(s: GSample, object: u32) -> GTexels {
 /// [`crate::packing::oct_decode`]. The object id is [`gbuffer_object`].
 /// WGSL twin: `wgsl/gbuffer.wgsl`.
 ///
-/// The registry's error bound holds for `t0` the first texel of a valid sample, `t1` the second texel of a valid sample.
-pub fn gbuffer_decode(t0: glam::UVec4, t1: glam::UVec4) -> GSample {
+/// The registry's error bound holds for `surface` the first texel of a valid sample, `material` the second texel of a valid sample.
+pub fn gbuffer_decode(surface: glam::UVec4, material: glam::UVec4) -> GSample {
+    let (t0, t1) = (surface, material);
     use crate::packing::{f16_value, oct_decode, unorm_value};
     let byte = |w: u32, i: u32| unorm_value((w >> (8 * i)) & 0xff, 8);
     let word = |w: u32, i: u32| unorm_value((w >> (16 * i)) & 0xffff, 16);
@@ -154,7 +158,7 @@ pub fn gbuffer_decode(t0: glam::UVec4, t1: glam::UVec4) -> GSample {
         .with_shadow(word(t1.y, 1))
 }
 
-/// The object id stored with a sample (bits 24..32 of `t1.w`).
-pub fn gbuffer_object(t1: glam::UVec4) -> u32 {
-    t1.w >> 24
+/// The object id stored with a sample (bits 24..32 of `material.w`).
+pub fn gbuffer_object(material: glam::UVec4) -> u32 {
+    material.w >> 24
 }

@@ -1,7 +1,7 @@
 //! The pipeline's stages over one pixel: the Rust twins of the AGAA passes.
 //!
 //! Each pass in `wgsl/passes/` has a twin here, written once for f32 and f64
-//! (`stages/formulas.rs`, [`reference`]), over the pixel's samples:
+//! (`stages/formulas.rs` and its `reference` copy), over the pixel's samples:
 //!
 //! | pass | twin |
 //! |---|---|

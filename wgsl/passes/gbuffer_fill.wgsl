@@ -120,5 +120,5 @@ fn fill_fs(in: FillVertex) -> FillTexels {
     let depth = -(fill.view * vec4<f32>(in.world, 1.0)).z;
     let s = AgaaGSample(normal, depth, m.base_color, m.metallic, m.emissive, m.specular, a2, fill_shadow(in.world, n_geo), m.shading_model, 0u);
     let texels = agaa_gbuffer_encode(s, in.object);
-    return FillTexels(texels.t0, texels.t1);
+    return FillTexels(texels.surface, texels.material);
 }

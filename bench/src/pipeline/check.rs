@@ -119,7 +119,14 @@ fn replay(px: &[GSample], x: u32, y: u32) -> String {
             let t = gbuffer_encode(*s, 0);
             format!(
                 "[{:#010x},{:#010x},{:#010x},{:#010x} | {:#010x},{:#010x},{:#010x},{:#010x}]",
-                t.t0.x, t.t0.y, t.t0.z, t.t0.w, t.t1.x, t.t1.y, t.t1.z, t.t1.w
+                t.surface.x,
+                t.surface.y,
+                t.surface.z,
+                t.surface.w,
+                t.material.x,
+                t.material.y,
+                t.material.z,
+                t.material.w
             )
         })
         .collect();

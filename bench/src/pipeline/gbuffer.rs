@@ -72,10 +72,10 @@ pub struct GBuffer {
     pub height: u32,
     /// Samples (layers) per pixel.
     pub layers: u32,
-    /// Texels `t0` of every sample (`Rgba32Uint`, one layer per sample).
-    pub t0: wgpu::Texture,
-    /// Texels `t1`.
-    pub t1: wgpu::Texture,
+    /// The `surface` texels of every sample (`Rgba32Uint`, one layer per sample).
+    pub surface: wgpu::Texture,
+    /// The `material` texels.
+    pub material: wgpu::Texture,
     depth: wgpu::Texture,
 }
 
@@ -123,7 +123,14 @@ impl GBuffer {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
             view_formats: &[],
         });
-        Ok(GBuffer { width, height, layers, t0: array("gbuffer t0"), t1: array("gbuffer t1"), depth })
+        Ok(GBuffer {
+            width,
+            height,
+            layers,
+            surface: array("gbuffer surface"),
+            material: array("gbuffer material"),
+            depth,
+        })
     }
 
     /// Bytes of the G-buffer's sample data (the two arrays).
@@ -133,7 +140,7 @@ impl GBuffer {
 
     /// A view of one array, all layers, for a pass to read.
     pub fn array_view(&self, which: u32) -> wgpu::TextureView {
-        let t = if which == 0 { &self.t0 } else { &self.t1 };
+        let t = if which == 0 { &self.surface } else { &self.material };
         t.create_view(&wgpu::TextureViewDescriptor {
             dimension: Some(wgpu::TextureViewDimension::D2Array),
             ..Default::default()
@@ -162,9 +169,9 @@ impl GBuffer {
                 mapped_at_creation: false,
             })
         };
-        let (b0, b1) = (staging("gbuffer t0 read-back"), staging("gbuffer t1 read-back"));
+        let (b0, b1) = (staging("gbuffer surface read-back"), staging("gbuffer material read-back"));
         let mut enc = gpu.device.create_command_encoder(&Default::default());
-        for (t, b) in [(&self.t0, &b0), (&self.t1, &b1)] {
+        for (t, b) in [(&self.surface, &b0), (&self.material, &b1)] {
             enc.copy_texture_to_buffer(
                 wgpu::TexelCopyTextureInfo {
                     texture: t,
@@ -489,7 +496,8 @@ impl GBufferFill {
         let clear = |t: UVec4| wgpu::Color { r: t.x as f64, g: t.y as f64, b: t.z as f64, a: t.w as f64 };
         let depth_view = target.depth.create_view(&Default::default());
         for (i, _) in offsets.iter().enumerate() {
-            let (v0, v1) = (GBuffer::layer_view(&target.t0, i as u32), GBuffer::layer_view(&target.t1, i as u32));
+            let (v0, v1) =
+                (GBuffer::layer_view(&target.surface, i as u32), GBuffer::layer_view(&target.material, i as u32));
             let attach = |view, c| {
                 Some(wgpu::RenderPassColorAttachment {
                     view,
@@ -500,7 +508,7 @@ impl GBufferFill {
             };
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("gbuffer fill"),
-                color_attachments: &[attach(&v0, clear(sky.t0)), attach(&v1, clear(sky.t1))],
+                color_attachments: &[attach(&v0, clear(sky.surface)), attach(&v1, clear(sky.material))],
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &depth_view,
                     depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),

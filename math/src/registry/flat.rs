@@ -118,7 +118,7 @@ impl FromFlat for GSample {
 
 impl ToFlat for GTexels {
     fn flat(&self, out: &mut Vec<f64>) {
-        self.t0.flat(out);
-        self.t1.flat(out);
+        self.surface.flat(out);
+        self.material.flat(out);
     }
 }

@@ -116,8 +116,8 @@ pub const GSAMPLE: Ty = Ty::Struct(
     ],
 );
 
-/// `struct AgaaGTexels { t0: vec4<u32>, t1: vec4<u32> }`
-pub const GTEXELS: Ty = Ty::Struct("AgaaGTexels", &[("t0", Ty::UVec4), ("t1", Ty::UVec4)]);
+/// `struct AgaaGTexels { surface: vec4<u32>, material: vec4<u32> }`
+pub const GTEXELS: Ty = Ty::Struct("AgaaGTexels", &[("surface", Ty::UVec4), ("material", Ty::UVec4)]);
 
 /// A parameter of a mirrored function.
 #[derive(Debug, Clone, Copy, PartialEq)]

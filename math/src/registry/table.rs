@@ -304,7 +304,10 @@ pub(super) static REGISTRY: &[Entry] = &[
     Entry {
         name: "gbuffer_decode",
         module: "gbuffer",
-        params: &[Param { name: "t0", ty: UVec4, domain: Texel0 }, Param { name: "t1", ty: UVec4, domain: Texel1 }],
+        params: &[
+            Param { name: "surface", ty: UVec4, domain: Texel0 },
+            Param { name: "material", ty: UVec4, domain: Texel1 },
+        ],
         output: GSAMPLE,
         cpu: gbuffer_decode_flat::<false>,
         reference: gbuffer_decode_flat::<true>,
