@@ -405,3 +405,40 @@ fn wgsl_bad_input_exits_2_and_writes_nothing() {
     let left: Vec<_> = std::fs::read_dir(&dir).unwrap().collect();
     assert_eq!(left.len(), 1, "nothing but the file: {left:?}");
 }
+
+#[test]
+fn report_quick_writes_every_file_well_formed() {
+    if agaa_bench::Target::skipped_by_env().unwrap().contains(&agaa_bench::Target::Vulkan) {
+        eprintln!("WARNING: vulkan excluded by AGAA_SKIP_TARGETS; report not run");
+        return;
+    }
+    let dir = scratch("report").join("out");
+    let o = run(&["report", "--quick", "--kernels", "--runs", "1", "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(dir.join("report.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let grid = agaa_bench::report::mode_grid(&[1, 2, 4, 8, 16]);
+    assert_eq!(rows.len(), grid.len(), "one row per mode");
+    for (row, (mode, on)) in rows.iter().zip(&grid) {
+        assert_eq!(row.len(), header.len(), "{row:?}");
+        let name = if *on { mode.name() } else { format!("{}-noprefilter", mode.name()) };
+        assert_eq!(row[0], name);
+        for (k, cell) in row.iter().enumerate().skip(6) {
+            assert!(cell.is_empty() || cell.parse::<f64>().is_ok(), "{}: {} = `{cell}`", row[0], header[k]);
+        }
+        let flip: f64 = row[header.iter().position(|h| *h == "flip").unwrap()].parse().unwrap();
+        assert!(flip > 0.0 && flip < 0.5, "{}: FLIP {flip}", row[0]);
+    }
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    for section in
+        ["## Headline", "## Every mode", "## Error decomposed", "## Scaling", "## Kernels", "commit:", "adapter:"]
+    {
+        assert!(md.contains(section), "report.md lacks {section}");
+    }
+    for png in ["pareto.png", "scaling_samples.png", "scaling_lights.png", "scaling_resolution.png"] {
+        let (w, h) = png_size(&dir.join(png));
+        assert!(w > 100 && h > 100, "{png}: {w}x{h}");
+    }
+}
