@@ -3,7 +3,7 @@
 //! cases plus the hard cases per function, then a proptest property over
 //! batches so that a failure shrinks to a small input.
 
-use agaa_bench::cases::{DEFAULT_CASES, DEFAULT_SEED, hard_rows, random_rows};
+use agaa_bench::cases::{DEFAULT_CASES, hard_rows, random_rows};
 use agaa_bench::compare::compare;
 use agaa_math::registry::{Entry, registry};
 use agaa_math::strategies::registry_row;
@@ -12,7 +12,7 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
 
 fn seed() -> u64 {
-    std::env::var("AGAA_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(DEFAULT_SEED)
+    agaa_bench::cases::seed_from_env().unwrap_or_else(|m| panic!("{m}"))
 }
 
 #[test]

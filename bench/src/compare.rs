@@ -55,7 +55,12 @@ pub struct Stats {
     pub failures: usize,
     /// The first few failures, fully described.
     pub examples: Vec<String>,
+    /// Indices of the first failing cases (at most [`KEPT_FAILURES`]).
+    pub failing_cases: Vec<usize>,
 }
+
+/// Failing cases kept per function and target for `failures.csv`.
+pub const KEPT_FAILURES: usize = 64;
 
 impl Stats {
     /// Whether every case is within the bound.
@@ -106,6 +111,7 @@ pub fn compare(
         }
     };
     let mut examples = Vec::new();
+    let mut failing_cases = Vec::new();
     for (i, ((g_row, r_row), row)) in got.iter().zip(reference).zip(rows).enumerate() {
         for (k, (&g, &r)) in g_row.iter().zip(r_row).enumerate() {
             let u = ulp_distance(g, r);
@@ -125,6 +131,9 @@ pub fn compare(
             }
             if !ok {
                 failures += 1;
+                if failing_cases.len() < KEPT_FAILURES && failing_cases.last() != Some(&i) {
+                    failing_cases.push(i);
+                }
                 if examples.len() < 5 {
                     examples.push(format!(
                         "{} on {target}: case {i} [{}] {}: got {g:e} ({:#010x}){c_text}, ref {r:e}: {u:.1} ULP, bound {bound_ulp} ULP or {:e} abs ({})",
@@ -156,5 +165,6 @@ pub fn compare(
         bound_used,
         failures,
         examples,
+        failing_cases,
     }
 }

@@ -31,11 +31,8 @@ pub fn parse_input(entry: &Entry, text: &str, allow_non_finite: bool) -> Result<
         let mut row = Vec::with_capacity(names.len());
         for (k, &c) in column_of.iter().enumerate() {
             let f = fields[c];
-            let x: f64 =
-                f.parse().map_err(|_| format!("line {}, column `{}`: `{f}` is not a number", line_no + 1, names[k]))?;
-            if is_u32[k] && (x.fract() != 0.0 || !(0.0..=u32::MAX as f64).contains(&x)) {
-                return Err(format!("line {}, column `{}`: `{f}` is not a u32", line_no + 1, names[k]));
-            }
+            let x =
+                parse_value(f, is_u32[k]).map_err(|m| format!("line {}, column `{}`: {m}", line_no + 1, names[k]))?;
             if !is_u32[k] && !allow_non_finite && !(x as f32).is_finite() {
                 return Err(format!(
                     "line {}, column `{}`: `{f}` is not a finite f32 (GPU targets assume finite math)",
@@ -51,6 +48,58 @@ pub fn parse_input(entry: &Entry, text: &str, allow_non_finite: bool) -> Result<
         return Err("no data rows after the header".into());
     }
     Ok(rows)
+}
+
+/// Parses one input value. An f32 slot takes a decimal (`0.25`, `1e-3`,
+/// `inf`, `NaN`), a hex float (`0x1.8p-3`, `-0x1p-126`: C's `%a`) or an f32
+/// bit pattern (`0x3e800000`: `0x` and exactly eight hex digits, no `p`), so
+/// a value printed as bits reads back bit for bit, NaN payloads included.
+/// A `u32` slot takes a whole number in decimal (`3`, `3.0`) or `0x` hex.
+pub fn parse_value(text: &str, is_u32: bool) -> Result<f64, String> {
+    let (neg, body) = match text.strip_prefix('-') {
+        Some(rest) => (true, rest),
+        None => (false, text.strip_prefix('+').unwrap_or(text)),
+    };
+    let hex = body.strip_prefix("0x").or_else(|| body.strip_prefix("0X"));
+    if is_u32 {
+        let v = match hex {
+            Some(h) if !neg => u32::from_str_radix(h, 16).ok(),
+            // A whole number, also as a float (`3.0`, `1e3`).
+            None if !neg => {
+                body.parse::<f64>().ok().filter(|x| x.fract() == 0.0 && *x <= u32::MAX as f64).map(|x| x as u32)
+            }
+            _ => None,
+        };
+        return v.map(f64::from).ok_or_else(|| format!("`{text}` is not a u32"));
+    }
+    let x = match hex {
+        Some(h) if h.contains(['p', 'P']) => parse_hex_float(h),
+        Some(h) if h.len() == 8 => u32::from_str_radix(h, 16).ok().map(|b| f32::from_bits(b) as f64),
+        Some(_) => None,
+        None => body.parse::<f64>().ok(),
+    };
+    let x = x.ok_or_else(|| {
+        format!("`{text}` is not a number (decimal, a hex float such as 0x1.8p-3, or f32 bits such as 0x3f800000)")
+    })?;
+    Ok(if neg { -x } else { x })
+}
+
+/// A hex float's digits after `0x`: `h.hhhp±d`, exact in f64 for up to 13
+/// fraction digits (every f32 and f64 `%a` spelling).
+fn parse_hex_float(h: &str) -> Option<f64> {
+    let (mantissa, exp) = h.split_once(['p', 'P'])?;
+    let exp: i32 = exp.parse().ok()?;
+    let (int, frac) = mantissa.split_once('.').unwrap_or((mantissa, ""));
+    if int.is_empty() && frac.is_empty() || frac.len() > 13 || int.len() > 1 {
+        return None;
+    }
+    let digits = |s: &str| if s.is_empty() { Some(0) } else { u64::from_str_radix(s, 16).ok() };
+    let m = (digits(int)? << (4 * frac.len())) | digits(frac)?;
+    // m · 2^(exp − 4·frac) in two steps, so neither factor over- or underflows
+    // before the product does.
+    let e = exp - 4 * frac.len() as i32;
+    let half = e / 2;
+    Some(m as f64 * 2f64.powi(half) * 2f64.powi(e - half))
 }
 
 /// Formats output rows: the header, then one line per row. f32 results are

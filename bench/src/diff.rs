@@ -3,6 +3,7 @@
 
 use crate::cases::{hard_rows, random_rows};
 use crate::compare::{Stats, compare, evaluate};
+use crate::failures::FailureRow;
 use crate::harness::Harness;
 use crate::target::Target;
 use agaa_math::registry::Entry;
@@ -33,11 +34,17 @@ pub fn open_devices(targets: &[Target], log: &mut dyn Write) -> Result<BTreeMap<
     Ok(out)
 }
 
-/// Runs the comparison over `library` and returns one row per function × target.
-pub fn run_diff(opts: &DiffOptions, library: &Composed, log: &mut dyn Write) -> Result<Vec<Stats>, String> {
+/// Runs the comparison over `library` and returns one row per function ×
+/// target, and the first failing cases of each as replayable rows.
+pub fn run_diff(
+    opts: &DiffOptions,
+    library: &Composed,
+    log: &mut dyn Write,
+) -> Result<(Vec<Stats>, Vec<FailureRow>), String> {
     let devices = open_devices(&opts.targets, log)?;
     let _ = writeln!(log, "seed {:#x}, {} random cases per function plus its hard cases", opts.seed, opts.cases);
     let mut stats = Vec::new();
+    let mut failing = Vec::new();
     for &e in &opts.functions {
         let mut rows = random_rows(e, opts.cases, opts.seed);
         rows.extend(hard_rows(e, true));
@@ -53,10 +60,11 @@ pub fn run_diff(opts: &DiffOptions, library: &Composed, log: &mut dyn Write) -> 
             for ex in &s.examples {
                 let _ = writeln!(log, "FAIL {ex}");
             }
+            failing.extend(s.failing_cases.iter().map(|&i| FailureRow::new(e, t, &rows[i])));
             stats.push(s);
         }
     }
-    Ok(stats)
+    Ok((stats, failing))
 }
 
 fn cells(s: &Stats) -> [String; COLUMNS] {

@@ -14,7 +14,9 @@
 //! | [`compare`] | evaluation on a target and the distance to the f64 reference |
 //! | [`diff`] | every function on every target, as a table |
 //! | [`csvio`] | the CSV input and output of `eval` |
-//! | [`cli`] | the `agaa-bench` commands: `eval`, `diff`, `wgsl` |
+//! | [`failures`] | failing cases as replayable rows (`target/agaa/failures.csv`) |
+//! | [`fuzz`] | hostile inputs for every function on the CPU: the robustness contract |
+//! | [`cli`] | the `agaa-bench` commands: `eval`, `diff`, `fuzz`, `gbuffer`, `render`, `report`, `wgsl` |
 //!
 //! No features. It enables `agaa-math`'s `registry` and `agaa-wgsl`'s
 //! `harness`. `examples/consumer.rs` is a renderer's use of both crates
@@ -25,6 +27,8 @@ pub mod cli;
 pub mod compare;
 pub mod csvio;
 pub mod diff;
+pub mod failures;
+pub mod fuzz;
 pub mod gpu;
 pub mod harness;
 pub mod measure;

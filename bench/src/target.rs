@@ -4,7 +4,7 @@ use core::fmt;
 use core::str::FromStr;
 
 /// Where a mirrored function runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, clap::ValueEnum)]
 pub enum Target {
     /// The Rust f32 function.
     Cpu,

@@ -28,13 +28,20 @@ fn list_names_every_function_with_its_arity() {
     let o = run(&["eval", "--list"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = String::from_utf8(o.stdout).unwrap();
-    assert_eq!(text.lines().count(), registry().len());
+    let heads: Vec<&str> = text.lines().filter(|l| !l.starts_with(' ')).collect();
+    assert_eq!(heads.len(), registry().len());
     for e in registry() {
-        let line = text
+        let at = text
             .lines()
-            .find(|l| l.split_whitespace().next() == Some(e.name))
+            .position(|l| l.split_whitespace().next() == Some(e.name))
             .unwrap_or_else(|| panic!("{} missing", e.name));
-        assert!(line.contains(&format!("[{} outputs]", e.output_width())), "{line}");
+        let lines: Vec<&str> = text.lines().skip(at).take(3).collect();
+        assert!(lines[0].contains(&format!("[{} outputs]", e.output_width())), "{}", lines[0]);
+        assert_eq!(
+            lines[1].trim(),
+            format!("domain: {}", e.params.iter().map(|p| p.domain.describe(p.name)).collect::<Vec<_>>().join(", "))
+        );
+        assert!(lines[2].trim().starts_with("bound: ") && lines[2].ends_with(e.bound.reason), "{}", lines[2]);
     }
 }
 
@@ -151,7 +158,7 @@ fn fails_with(args: &[&str], stdin: &str, needle: &str) {
 fn bad_input_gets_a_clear_error_and_exit_code_2() {
     let ok = "a2,n_dot_h\n0.5,0.5\n";
     fails_with(&["eval", "no_such_fn"], ok, "unknown function `no_such_fn`");
-    fails_with(&["eval", "d_ggx", "--target", "metal"], ok, "unknown target `metal`");
+    fails_with(&["eval", "d_ggx", "--target", "metal"], ok, "invalid value 'metal' for '--target <TARGET>'");
     fails_with(&["eval", "d_ggx"], "a2\n0.5\n", "missing column `n_dot_h`");
     fails_with(&["eval", "d_ggx"], "a2,n_dot_h,extra\n0.5,0.5,1\n", "unknown column `extra`");
     fails_with(&["eval", "d_ggx"], "a2,n_dot_h\n0.5,zero\n", "line 2, column `n_dot_h`: `zero` is not a number");
@@ -160,10 +167,16 @@ fn bad_input_gets_a_clear_error_and_exit_code_2() {
     fails_with(&["eval", "d_ggx"], "", "the input is empty");
     fails_with(&["eval", "meta_aggregate"], "packed,sample_index\n1.5,0\n", "`1.5` is not a u32");
     fails_with(&["eval", "d_ggx", "--target", "vulkan"], "a2,n_dot_h\nnan,0.5\n", "not a finite f32");
-    fails_with(&["eval"], "", "eval needs a FUNCTION, or --list");
-    fails_with(&["eval", "d_ggx", "--input", "/nonexistent/in.csv"], "", "cannot read /nonexistent/in.csv");
+    fails_with(&["eval"], "", "eval needs a FUNCTION, --list or --replay FILE");
+    fails_with(&["eval", "d_ggx", "--json"], "", "--list");
+    fails_with(&["eval", "d_ggx"], "a2,n_dot_h\n0x1.8,0.5\n", "`0x1.8` is not a number");
+    fails_with(&["eval", "d_ggx"], "a2,n_dot_h\n0x3f80000,0.5\n", "`0x3f80000` is not a number");
     fails_with(&["diff", "--functions", "nope"], "", "unknown function `nope`");
-    fails_with(&["diff", "--targets", "cpu,dx12"], "", "unknown target `dx12`");
+    fails_with(&["diff", "--targets", "cpu,dx12"], "", "invalid value 'dx12' for '--targets <TARGETS>'");
+    fails_with(&["diff", "--targets", "ref"], "", "the f64 reference is what every target is compared against");
+    fails_with(&["fuzz", "--cases", "0"], "", "--cases 0 leaves nothing to fuzz");
+    fails_with(&["fuzz", "--functions", "nope"], "", "unknown function `nope`");
+    fails_with(&["fuzz", "--seed", "0xzz"], "", "`0xzz` is not a seed");
 }
 
 #[test]
@@ -175,7 +188,7 @@ fn a_missing_adapter_names_the_packages_to_install() {
             "a2,n_dot_h\n0.5,0.5\n",
         );
         let err = stderr(&o);
-        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert_eq!(o.status.code(), Some(3), "an environment failure: {err}");
         assert!(
             err.contains(&format!("no {target} adapter")) && err.contains(package) && err.contains("AGAA_SKIP_TARGETS"),
             "{err}"
@@ -441,4 +454,90 @@ fn report_quick_writes_every_file_well_formed() {
         let (w, h) = png_size(&dir.join(png));
         assert!(w > 100 && h > 100, "{png}: {w}x{h}");
     }
+}
+
+#[test]
+fn io_failures_exit_3() {
+    let o = run(&["eval", "d_ggx", "--input", "/nonexistent/in.csv"]);
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+    assert!(stderr(&o).contains("cannot read /nonexistent/in.csv"), "{}", stderr(&o));
+    let o = run(&["eval", "--replay", "/nonexistent/failures.csv"]);
+    assert_eq!(o.status.code(), Some(3), "{}", stderr(&o));
+}
+
+#[test]
+fn eval_reads_hex_floats_and_f32_bit_patterns() {
+    // 0x1p-2 = 0.25 as a hex float, 0x3f800000 = 1.0 as f32 bits, and the
+    // next f32 above 0.5 as bits: every spelling is the exact f32.
+    let o = run_with_stdin(&["eval", "d_ggx"], &[], "a2,n_dot_h\n0x1p-2,0x3f800000\n0x3f000001,-0x1.8p-1\n");
+    assert!(o.status.success(), "{}", stderr(&o));
+    let a = agaa_math::brdf::d_ggx(0.25, 1.0);
+    let b = agaa_math::brdf::d_ggx(f32::from_bits(0x3f00_0001), -0.75);
+    assert_eq!(String::from_utf8(o.stdout).unwrap(), format!("out\n{a:?}\n{b:?}\n"));
+}
+
+#[test]
+fn replay_reads_failure_rows_back_bit_for_bit() {
+    use agaa_bench::failures::{FailureRow, failures_file};
+    use agaa_bench::target::Target;
+    let dir = scratch("replay");
+    let vec_entry = agaa_math::registry::find("half_vector").unwrap();
+    let scalar = agaa_math::registry::find("d_ggx").unwrap();
+    let packed = agaa_math::registry::find("meta_aggregate").unwrap();
+    // A NaN with a payload, a negative zero, a subnormal, a u32 word.
+    let rows = vec![
+        FailureRow::new(scalar, Target::Cpu, &[f32::from_bits(0x7fc0_1234) as f64, -0.0]),
+        FailureRow::new(vec_entry, Target::Ref, &[1.0e-40, 0.0, 1.0, 0.0, 0.6, 0.8]),
+        FailureRow::new(packed, Target::Cpu, &[4_000_000_000.0, 3.0]),
+    ];
+    let path = dir.join("failures.csv");
+    std::fs::write(&path, failures_file(&rows)).unwrap();
+    let o = run(&["eval", "--replay", path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 3, "{text}");
+    for (line, row) in lines.iter().zip(&rows) {
+        assert!(line.starts_with(&row.to_line()), "{line} does not start with {}", row.to_line());
+        let parsed = FailureRow::parse(&row.to_line()).unwrap();
+        let bits = |v: &[f64]| v.iter().map(|x| (*x as f32).to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&parsed.inputs), bits(&row.inputs), "{line}");
+    }
+    let want = agaa_math::brdf::d_ggx(f32::from_bits(0x7fc0_1234), -0.0);
+    assert!(lines[0].contains(&format!("out={want:?} ({:#010x})", want.to_bits())), "{}", lines[0]);
+    // On another target than the recorded one, and a row GPUs cannot take.
+    let o = run(&["eval", "--replay", path.to_str().unwrap(), "--target", "vulkan"]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("non-finite input"), "{}", stderr(&o));
+}
+
+#[test]
+fn list_json_names_every_function_once() {
+    let o = run(&["eval", "--list", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.starts_with("[\n{") && text.ends_with("}\n]\n"), "{text}");
+    let objects: Vec<&str> = text.lines().filter(|l| l.starts_with('{')).collect();
+    assert_eq!(objects.len(), registry().len());
+    for (line, e) in objects.iter().zip(registry()) {
+        assert!(line.starts_with(&format!("{{\"name\":\"{}\",\"module\":\"{}\"", e.name, e.module)), "{line}");
+        assert!(line.contains(&format!("\"cpu_ulp\":{}", e.bound.cpu_ulp)), "{line}");
+    }
+}
+
+#[test]
+fn fuzz_keeps_the_robustness_contract_on_every_function() {
+    let dir = scratch("fuzz");
+    let failures = dir.join("failures.csv");
+    let o = run(&["fuzz", "--cases", "100000", "--failures", failures.to_str().unwrap()]);
+    let out = String::from_utf8_lossy(&o.stdout).into_owned();
+    assert!(o.status.success(), "{out}\n{}", stderr(&o));
+    // One row per function, each with the cases asked for and no failure.
+    for e in registry() {
+        let row = out.lines().find(|l| l.split_whitespace().next() == Some(e.name)).unwrap_or_else(|| panic!("{out}"));
+        let cells: Vec<&str> = row.split_whitespace().collect();
+        assert_eq!(cells[1], "100000", "{row}");
+        assert_eq!((cells[3], cells[4]), ("0", "0"), "{row}");
+    }
+    assert!(!failures.exists(), "no failures, no file");
 }

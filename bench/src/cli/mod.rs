@@ -2,6 +2,7 @@
 
 mod diff;
 mod eval;
+mod fuzz;
 mod gbuffer;
 mod render;
 mod report;
@@ -25,6 +26,8 @@ pub enum Command {
     Eval(eval::EvalArgs),
     /// Compare every function on every target against the f64 reference and print the table.
     Diff(diff::DiffArgs),
+    /// Hostile and random inputs for every function on the CPU: no panic, no NaN from finite input.
+    Fuzz(fuzz::FuzzArgs),
     /// Fill the supersampled G-buffer of the default scene and write one PNG per attribute.
     Gbuffer(gbuffer::GbufferArgs),
     /// Render the default scene in the reference, SSAA and AGAA: pictures, FLIP maps, the table.
@@ -99,14 +102,7 @@ pub(crate) fn check_samples(samples: u32, (w, h): (u32, u32)) -> Result<(), Fail
     Ok(())
 }
 
-/// Parses a seed written in decimal or as `0x` hex.
-pub(crate) fn parse_seed(s: &str) -> Result<u64, String> {
-    let r = match s.strip_prefix("0x") {
-        Some(hex) => u64::from_str_radix(hex, 16),
-        None => s.parse(),
-    };
-    r.map_err(|e| format!("`{s}` is not a seed: {e}"))
-}
+pub(crate) use crate::cases::parse_seed;
 
 /// A command's failure: the message and the exit code.
 #[derive(Debug)]
@@ -136,6 +132,7 @@ pub fn run(cli: Cli, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Fai
     match cli.command {
         Command::Eval(args) => eval::run(args, out, log),
         Command::Diff(args) => diff::run(args, out, log),
+        Command::Fuzz(args) => fuzz::run(args, out, log),
         Command::Gbuffer(args) => gbuffer::run(args, out, log),
         Command::Render(args) => render::run(args, out, log),
         Command::Report(args) => report::run(args, out, log),

@@ -14,10 +14,12 @@
 //! one slot (a `u32` as its integer value), `vec2`/`vec3` two/three, a struct
 //! its fields in order.
 
+mod contract;
 mod domain;
 mod flat;
 mod table;
 
+pub use contract::{BIT_DECODERS, SPURIOUS_OVERFLOW, contract_violation};
 pub use domain::{Domain, SGGX_AXIS_MIN_Z, to_gpu_f32};
 
 /// A WGSL-compatible parameter or result type.
