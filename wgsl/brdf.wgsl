@@ -107,8 +107,9 @@ fn agaa_standard_shading(diffuse_color: vec3<f32>, specular_color: vec3<f32>, a2
     let n_dot_l = saturate(dot(n, l));
     let n_dot_v = saturate(abs(dot(n, v)) + AGAA_N_DOT_V_BIAS);
     let v_dot_h = saturate(dot(v, h));
-    let spec = agaa_d_ggx_vec(a2, n, h) * agaa_vis_smith(a2, n_dot_v, n_dot_l);
-    return (agaa_fd_lambert(diffuse_color) + agaa_f_schlick(specular_color, v_dot_h) * spec) * n_dot_l;
+    // n·l multiplies D·Vis before F does (no overflow short of the result's).
+    let spec = agaa_d_ggx_vec(a2, n, h) * agaa_vis_smith(a2, n_dot_v, n_dot_l) * n_dot_l;
+    return agaa_fd_lambert(diffuse_color) * n_dot_l + agaa_f_schlick(specular_color, v_dot_h) * spec;
 }
 
 // The second shading model: wrapped Lambert, c_diff/π · saturate((n·l + w)/(1 + w)).

@@ -236,8 +236,10 @@ pub fn standard_shading(diffuse_color: V3, specular_color: V3, a2: F, n: V3, v: 
     let n_dot_l = saturate(n.dot(l));
     let n_dot_v = saturate(n.dot(v).abs() + N_DOT_V_BIAS);
     let v_dot_h = saturate(v.dot(h));
-    let spec = d_ggx_vec(a2, n, h) * vis_smith(a2, n_dot_v, n_dot_l);
-    (fd_lambert(diffuse_color) + f_schlick(specular_color, v_dot_h) * spec) * n_dot_l
+    // n·l multiplies D·Vis (≤ 2.7e37, see MIN_A2) before F does, so the
+    // product overflows only where the result itself is past f32::MAX.
+    let spec = d_ggx_vec(a2, n, h) * vis_smith(a2, n_dot_v, n_dot_l) * n_dot_l;
+    fd_lambert(diffuse_color) * n_dot_l + f_schlick(specular_color, v_dot_h) * spec
 }
 
 /// Radiance of the second shading model (id 1): wrapped Lambert, no

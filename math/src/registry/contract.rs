@@ -1,9 +1,11 @@
 //! agaa-math's robustness contract, as one check the tests and the fuzz share.
 //!
-//! - A finite input gives no NaN. It gives ±∞ only where the exact result
-//!   (the f64 reference) lies beyond [`SPURIOUS_OVERFLOW`] in magnitude.
-//!   Decoders of bit patterns ([`BIT_DECODERS`]) are the exception: a code
-//!   that encodes NaN or ±∞ decodes to it, as the reference does.
+//! - A finite input of magnitude at most [`CONTRACT_MAX`] in every slot
+//!   gives no NaN, and no ±∞ where the exact result (the f64 reference)
+//!   is a finite f32. Decoders of bit patterns ([`BIT_DECODERS`]) are the
+//!   exception: a code that encodes NaN or ±∞ decodes to it, as the
+//!   reference does. Larger finite inputs never panic; their result is
+//!   unspecified (see [`CONTRACT_MAX`]).
 //! - A non-finite input gives, in each slot, a finite result exactly where
 //!   the f64 reference does. The reference runs the same guards, whose
 //!   documented handling is the contract: a clamped parameter maps NaN to
@@ -13,12 +15,18 @@
 
 use super::Entry;
 
-/// Results whose exact magnitude exceeds 2¹⁰⁴ = `f32::MAX`·2⁻²⁴ may come out
-/// as ±∞: a product of three or four operands overflows f32 within 24
-/// binades of the top before the quotient that brings it back. No value the
-/// library handles lives there: colors stop at `HDR_MAX` = 65024, view
-/// depths and distances at 10⁶, α² at 1, the SGGX entries at 1.
-pub const SPURIOUS_OVERFLOW: f64 = 2.028_240_960_365_167e31; // 2¹⁰⁴ exactly
+/// The largest input magnitude the finite-result promise covers: 2³².
+///
+/// Up to it no square, cube or product of four inputs leaves f32's range
+/// (2¹²⁸ ≥ (2³²)⁴), so every guard sees a finite value. Past it a length or
+/// determinant can overflow to ∞ and come back as ∞ − ∞; keeping those
+/// finite would take a rescaling by the largest component before every dot
+/// product and normalization (3 to 4 more operations per vector operation
+/// on the GPU) for inputs no renderer makes: colors stop at `HDR_MAX` =
+/// 65024, view depths and distances at 10⁶, α² and the SGGX entries at 1,
+/// and every vector parameter is a direction. Past it a function still
+/// never panics; its result is unspecified.
+pub const CONTRACT_MAX: f64 = 4_294_967_296.0;
 
 /// Functions that decode bit patterns: a NaN or infinite code (an f16 or
 /// f32 field) decodes to what it encodes.
@@ -29,6 +37,13 @@ pub const BIT_DECODERS: &[&str] = &["f16_value", "gbuffer_decode"];
 pub fn contract_violation(entry: &Entry, row: &[f64], got: &[f64]) -> Option<String> {
     let is_u32 = entry.input_is_u32();
     let finite_in = row.iter().zip(&is_u32).all(|(x, u)| *u || x.is_finite());
+    if row.iter().zip(&is_u32).any(|(x, u)| !*u && x.abs() > CONTRACT_MAX) {
+        return None;
+    }
+    // The common case, finite in and finite out, needs no reference.
+    if finite_in && got.iter().all(|g| g.is_finite()) {
+        return None;
+    }
     let want = (entry.reference)(row);
     let names = entry.output_names();
     for (k, (&g, &r)) in got.iter().zip(&want).enumerate() {
@@ -38,8 +53,8 @@ pub fn contract_violation(entry: &Entry, row: &[f64], got: &[f64]) -> Option<Str
                     .then_some("a code decoded unlike the reference")
             } else if g.is_nan() {
                 Some("finite input, NaN result")
-            } else if g.is_infinite() && r.abs() <= SPURIOUS_OVERFLOW {
-                Some("finite input, an infinite result where the exact one is below 2^104")
+            } else if g.is_infinite() && r.abs() <= f32::MAX as f64 {
+                Some("finite input, an infinite result where the exact one is a finite f32")
             } else {
                 None
             }

@@ -19,7 +19,7 @@ mod domain;
 mod flat;
 mod table;
 
-pub use contract::{BIT_DECODERS, SPURIOUS_OVERFLOW, contract_violation};
+pub use contract::{BIT_DECODERS, CONTRACT_MAX, contract_violation};
 pub use domain::{Domain, SGGX_AXIS_MIN_Z, to_gpu_f32};
 
 /// A WGSL-compatible parameter or result type.
