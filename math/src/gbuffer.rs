@@ -6,7 +6,7 @@
 //! 32), the struct is 64 bytes with no padding bytes, and its alignment is
 //! WGSL's 16, so it can sit inside a larger `#[repr(C)]` struct at the offset
 //! WGSL gives it. The last word is explicit, private padding: build samples
-//! with [`GSample::new`] and the `with_*` methods. `math/tests/gbuffer.rs`
+//! with [`GSample::new`] and the `with_*` methods. `math/tests/all/gbuffer.rs`
 //! checks the offsets; `wgsl/tests/layout.rs` compares them with naga's
 //! layout of the WGSL struct.
 //!

@@ -18,7 +18,7 @@
 //! Why a file and not a macro body: tools that read source, not expansions,
 //! see a formulas file as ordinary code. cargo-mutants in particular does
 //! not mutate inside macro invocations; it mutates `formulas.rs`, and both
-//! copies change with it, so only an independent oracle (`math/tests/`),
+//! copies change with it, so only an independent oracle (`math/tests/all/`),
 //! never the f64 twin, can catch the mutant.
 
 /// The f64 `reference` module of a formulas file (path relative to `math/src`).

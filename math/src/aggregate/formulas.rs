@@ -48,7 +48,7 @@ pub fn aggregate_lobe_toksvig(mean_normal: V3, mean_a2: F) -> GgxLobe {
 /// `λ_t/λ₃ ≥ ᾱ²` holds exactly (S − ᾱ² I is PSD and λ₃ ≤ 1), the floor
 /// only absorbs rounding. On four normals tilted 16.7° at α² = 0.01 it
 /// gives 0.101, Toksvig 0.099, the mixture's slope variance 0.100 (Heitz's
-/// ratio alone, 0.0554, counts the spread once; `math/tests/aggregate.rs`).
+/// ratio alone, 0.0554, counts the spread once; `math/tests/all/aggregate.rs`).
 /// Normal oriented like the mean normal. Source: Heitz et al. 2015, §5;
 /// Crassin et al. 2016, §5.2. WGSL twin: `wgsl/aggregate.wgsl`.
 #[inline]

@@ -121,7 +121,7 @@ pub fn vis_smith(a2: F, n_dot_v: F, n_dot_l: F) -> F {
 ///
 /// Source: Heitz 2014, "Understanding the Masking-Shadowing Function",
 /// approximated as in UE4 `Vis_SmithJointApprox` (Karis). Measured on a
-/// 201³ grid over α² ∈ [10⁻⁴, 1] and n·v, n·l ∈ [0, 1] (`tests/brdf.rs`):
+/// 201³ grid over α² ∈ [10⁻⁴, 1] and n·v, n·l ∈ [0, 1] (`math/tests/all/brdf.rs`):
 /// against the separable [`vis_smith`] the shadowing term `G = 4(n·v)(n·l)Vis`
 /// differs by at most 0.223 (at grazing n·v = n·l ≈ 0.02, smooth α²: the
 /// separable form double-counts correlated masking); against the exact

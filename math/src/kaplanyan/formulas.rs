@@ -29,7 +29,7 @@ pub const MIN_HPP_DOT: F = 1.0 / 1024.0;
 /// which is the exact mean of the quad's four values for any field (the
 /// y-derivative of `n_x` is the difference of the two row means), where
 /// two independent derivatives of `n` leave the four pixels disagreeing
-/// by the mixed difference ÷ 4 (`math/tests/kaplanyan.rs`). Source: the
+/// by the mixed difference ÷ 4 (`math/tests/all/kaplanyan.rs`). Source: the
 /// seed, `GetAgaAverageQuadNormal`. Unnormalized, as in the listing.
 /// WGSL twin: `wgsl/kaplanyan.wgsl`.
 #[inline]
