@@ -239,9 +239,15 @@ pub fn find(name: &str) -> Option<&'static Entry> {
 
 /// Distance of `got` from `reference` in f32 ULPs at the reference
 /// (fractional; 0 when equal, +∞ when either is NaN or infinite unless both
-/// are the same infinity). The ULP of a reference below the smallest normal
-/// is the normal spacing 2⁻¹⁴⁹·2²³ = 2⁻¹²⁶·2⁻²³, because subnormals are
-/// flushed on the GPU targets.
+/// are the same infinity).
+///
+/// `ulp(r) = 2^(e − 23)` with `e = ⌊log₂ |r|⌋` read from the exponent bits
+/// of the f64 `r` (exact, where `log2().floor()` rounds up to the next
+/// integer just below a power of two and doubles the ULP). References
+/// below the smallest normal f32 take the ULP of the lowest normal binade,
+/// 2⁻¹²⁶·2⁻²³ = 2⁻¹⁴⁹, which is also the spacing of the f32 subnormals:
+/// the GPU targets flush subnormals, so a result there is measured on the
+/// grid of the normal numbers next to it.
 pub fn ulp_distance(got: f64, reference: f64) -> f64 {
     if got == reference {
         return 0.0;
@@ -250,8 +256,9 @@ pub fn ulp_distance(got: f64, reference: f64) -> f64 {
         return f64::INFINITY;
     }
     let r = reference.abs().max(f32::MIN_POSITIVE as f64);
-    let ulp = 2f64.powi(r.log2().floor() as i32 - 23);
-    (got - reference).abs() / ulp
+    // r is a normal f64 (≥ 2⁻¹²⁶): its biased exponent is e + 1023.
+    let e = ((r.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    (got - reference).abs() / 2f64.powi(e - 23)
 }
 
 /// Whether `got` is within `bound` of `reference` for a CPU (`gpu = false`)

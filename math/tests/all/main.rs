@@ -14,6 +14,7 @@ mod gbuffer;
 mod guard;
 mod hard_cases;
 mod kaplanyan;
+mod registry;
 mod sggx;
 mod toksvig;
 mod tonemap;
