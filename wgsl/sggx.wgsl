@@ -51,14 +51,46 @@ fn agaa_sggx_quad(s: AgaaSggx, w: vec3<f32>) -> f32 {
     return d.x + d.y + d.z + 2.0 * (s.off.x * w.x * w.y + s.off.y * w.x * w.z + s.off.z * w.y * w.z);
 }
 
+// @private
+// S ω. Mirror: math/src/sggx.rs sggx_mul
+fn agaa_sggx_mul(s: AgaaSggx, w: vec3<f32>) -> vec3<f32> {
+    return vec3<f32>(
+        s.diag.x * w.x + s.off.x * w.y + s.off.y * w.z,
+        s.off.x * w.x + s.diag.y * w.y + s.off.z * w.z,
+        s.off.y * w.x + s.off.z * w.y + s.diag.z * w.z,
+    );
+}
+
 // σ(ω) = √(ωᵀ S ω). Mirror: math/src/sggx.rs sggx_sigma
 fn agaa_sggx_sigma(s: AgaaSggx, w: vec3<f32>) -> f32 {
     return sqrt(max(agaa_sggx_quad(s, w), 0.0));
 }
 
-// D(m) = (|S| / q)² / (π √|S|), q = mᵀ adj(S) m (no inverse).
+// D(m) = D_adj(RᵀSR, Rᵀm), R = (t, b, n): the adjugate form applied to S in
+// the frame of its principal axis n, where S is nearly diagonal and only the
+// 2×2 tangent block cancels: ~ε/α² relative where the entries' form loses ~ε/α⁴.
 // Mirror: math/src/sggx.rs sggx_d
 fn agaa_sggx_d(s: AgaaSggx, m: vec3<f32>) -> f32 {
+    let n = agaa_sggx_principal(s, vec3<f32>(0.0, 0.0, 1.0));
+    let t = agaa_orthonormal_tangent(n);
+    let b = cross(n, t);
+    return agaa_sggx_d_adjugate(agaa_sggx_in_frame(s, t, b, n), vec3<f32>(dot(m, t), dot(m, b), dot(m, n)));
+}
+
+// @private
+// The coefficients of RᵀSR for the orthonormal frame R = (x, y, z).
+// Mirror: math/src/sggx.rs sggx_in_frame
+fn agaa_sggx_in_frame(s: AgaaSggx, x: vec3<f32>, y: vec3<f32>, z: vec3<f32>) -> AgaaSggx {
+    let sx = agaa_sggx_mul(s, x);
+    let sy = agaa_sggx_mul(s, y);
+    let sz = agaa_sggx_mul(s, z);
+    return AgaaSggx(vec3<f32>(dot(x, sx), dot(y, sy), dot(z, sz)), vec3<f32>(dot(x, sy), dot(x, sz), dot(y, sz)));
+}
+
+// D(m) = (|S| / q)² / (π √|S|), q = mᵀ adj(S) m, from the entries (no inverse,
+// no eigen-solve): cheap, relative error ~4ε/α⁴ (rough lobes only).
+// Mirror: math/src/sggx.rs sggx_d_adjugate
+fn agaa_sggx_d_adjugate(s: AgaaSggx, m: vec3<f32>) -> f32 {
     let xx = s.diag.x;
     let yy = s.diag.y;
     let zz = s.diag.z;
@@ -155,12 +187,7 @@ fn agaa_sggx_principal(s: AgaaSggx, hint: vec3<f32>) -> vec3<f32> {
 fn agaa_sggx_tangent_block(s: AgaaSggx, t: vec3<f32>, b: vec3<f32>) -> vec3<f32> {
     let a = agaa_sggx_quad(s, t);
     let c = agaa_sggx_quad(s, b);
-    let st = vec3<f32>(
-        s.diag.x * t.x + s.off.x * t.y + s.off.y * t.z,
-        s.off.x * t.x + s.diag.y * t.y + s.off.z * t.z,
-        s.off.y * t.x + s.off.z * t.y + s.diag.z * t.z,
-    );
-    let off = dot(st, b);
+    let off = dot(agaa_sggx_mul(s, t), b);
     let m = 0.5 * (a + c);
     let h = 0.5 * (a - c);
     let r = sqrt(h * h + off * off);

@@ -1,8 +1,10 @@
-//! Speed of the BRDF terms on the CPU: the exact separable Smith against
-//! UE4's joint approximation, in one group so their ratio is read from one
-//! run. Inputs: a fixed-seed batch, behind `black_box`.
+//! Speed of the BRDF terms on the CPU, each pair in one group so their
+//! ratio is read from one run: the exact separable Smith against UE4's
+//! joint approximation; GGX from a cosine (`d_ggx` of `n·h`, the dot
+//! product included) against GGX from the vectors (`d_ggx_vec`, |n × h|²).
+//! Inputs: a fixed-seed batch, behind `black_box`.
 
-use agaa_math::brdf::{d_ggx, standard_shading, vis_smith, vis_smith_joint_approx};
+use agaa_math::brdf::{d_ggx, d_ggx_vec, standard_shading, vis_smith, vis_smith_joint_approx};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec3;
 use rand::rngs::StdRng;
@@ -38,6 +40,21 @@ fn visibility(c: &mut Criterion) {
     g.finish();
 }
 
+fn distribution(c: &mut Criterion) {
+    let xs = inputs();
+    let mut rng = StdRng::seed_from_u64(0xD66);
+    let pairs: Vec<(Vec3, Vec3)> = (0..N).map(|_| (unit(&mut rng), unit(&mut rng))).collect();
+    let mut g = c.benchmark_group("ggx");
+    g.throughput(Throughput::Elements(N as u64));
+    g.bench_function("d_ggx(a2, n.dot(h))", |b| {
+        b.iter(|| black_box(&pairs).iter().zip(&xs).map(|(&(n, h), &(a2, _, _))| d_ggx(a2, n.dot(h))).sum::<f32>())
+    });
+    g.bench_function("d_ggx_vec(a2, n, h)", |b| {
+        b.iter(|| black_box(&pairs).iter().zip(&xs).map(|(&(n, h), &(a2, _, _))| d_ggx_vec(a2, n, h)).sum::<f32>())
+    });
+    g.finish();
+}
+
 fn shading(c: &mut Criterion) {
     let xs = inputs();
     let mut rng = StdRng::seed_from_u64(0x5EED);
@@ -57,5 +74,5 @@ fn shading(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, visibility, shading);
+criterion_group!(benches, visibility, distribution, shading);
 criterion_main!(benches);

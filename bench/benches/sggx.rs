@@ -1,11 +1,13 @@
-//! Speed of the two ways to light an SGGX aggregate on the CPU: evaluating
-//! the matrix directly (`sggx_specular`) against projecting it back to GGX
-//! once (`sggx_to_ggx`) and lighting that lobe, and the two NDF builders of
-//! an aggregate (Toksvig against SGGX), each pair in one group.
+//! Speed of the SGGX routes on the CPU, each pair in one group so their
+//! ratio is read from one run: the accurate eigen-frame `sggx_d` against
+//! the cheap `sggx_d_adjugate`; the two ways to light an SGGX aggregate,
+//! evaluating the matrix directly (`sggx_specular`) against projecting it
+//! back to GGX once (`sggx_to_ggx`) and lighting that lobe; and the two NDF
+//! builders of an aggregate (Toksvig against SGGX).
 
 use agaa_math::aggregate::{aggregate_lobe_sggx, aggregate_lobe_toksvig};
 use agaa_math::brdf::{d_ggx, f_schlick, half_vector, vis_smith};
-use agaa_math::sggx::{Sggx, sggx_add, sggx_from_normal, sggx_specular, sggx_to_ggx};
+use agaa_math::sggx::{Sggx, sggx_add, sggx_d, sggx_d_adjugate, sggx_from_normal, sggx_specular, sggx_to_ggx};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec3;
 use rand::rngs::StdRng;
@@ -32,6 +34,21 @@ fn aggregates() -> Vec<(Vec3, f32, Sggx)> {
             (ns.iter().sum::<Vec3>() * 0.25, a2, s)
         })
         .collect()
+}
+
+fn distribution(c: &mut Criterion) {
+    let aggs = aggregates();
+    let mut rng = StdRng::seed_from_u64(0xD15);
+    let dirs: Vec<Vec3> = (0..N).map(|_| unit_cap(&mut rng)).collect();
+    let mut g = c.benchmark_group("sggx_d");
+    g.throughput(Throughput::Elements(N as u64));
+    g.bench_function("sggx_d (eigen frame)", |b| {
+        b.iter(|| black_box(&aggs).iter().zip(&dirs).map(|((_, _, s), m)| sggx_d(*s, *m)).sum::<f32>())
+    });
+    g.bench_function("sggx_d_adjugate", |b| {
+        b.iter(|| black_box(&aggs).iter().zip(&dirs).map(|((_, _, s), m)| sggx_d_adjugate(*s, *m)).sum::<f32>())
+    });
+    g.finish();
 }
 
 fn lighting(c: &mut Criterion) {
@@ -72,5 +89,5 @@ fn ndf_builders(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, lighting, ndf_builders);
+criterion_group!(benches, distribution, lighting, ndf_builders);
 criterion_main!(benches);

@@ -9,12 +9,14 @@
 //! normal and (anisotropic) GGX roughness.
 //!
 //! Conditioning: the determinant of a nearly singular S (a smooth lobe, small
-//! α², in a rotated frame) cancels in f32: its absolute error is a few ε·|S|³
-//! while its value is about α⁴. The relative error of [`sggx_d`] therefore
-//! grows like ε/α⁴ away from the axes; the registry states the domain on
-//! which its bound holds, and [`sggx_to_ggx`] + `d_ggx` is the accurate route
-//! for smooth lobes (its small eigenvalues come from a 2×2 block that does
-//! not cancel).
+//! α², in a rotated frame) cancels in f32 when it is computed from the
+//! entries: its absolute error is a few ε·|S|³ while its value is about α⁴,
+//! so the direct [`sggx_d_adjugate`] has a relative error of ~ε/α⁴ (10% at
+//! α² = 10⁻³). [`sggx_d`] evaluates the same D in the eigen frame (the
+//! principal axis, then the 2×2 tangent block, whose entries are the small
+//! eigenvalues themselves), which is good to ~ε/α², what rounding S to f32
+//! already costs; [`sggx_specular`] uses it. The eigen-solver's small
+//! eigenvalues come from that block too, not from the trigonometric formula.
 //!
 //! WGSL twin: `wgsl/sggx.wgsl`.
 

@@ -45,7 +45,8 @@ pub struct GgxAniso {
     pub a2_b: F,
 }
 
-/// Floor of `det S` and of `ωᵀ adj(S) ω` in [`sggx_d`]: 2⁻¹²⁶.
+/// Floor of `det S` and of `ωᵀ adj(S) ω` in [`sggx_d`] and
+/// [`sggx_d_adjugate`]: 2⁻¹²⁶.
 ///
 /// The smallest normal f32. A surface-like lobe at `MIN_A2` = 2⁻⁶³ has
 /// det = α⁴ = 2⁻¹²⁶ exactly, so the floor only acts on singular matrices
@@ -94,6 +95,16 @@ pub fn sggx_quad(s: Sggx, w: V3) -> F {
     d.x + d.y + d.z + 2.0 * (s.off.x * w.x * w.y + s.off.y * w.x * w.z + s.off.z * w.y * w.z)
 }
 
+/// `S ω`, the matrix-vector product. Private helper of the twins.
+#[inline]
+pub fn sggx_mul(s: Sggx, w: V3) -> V3 {
+    V3::new(
+        s.diag.x * w.x + s.off.x * w.y + s.off.y * w.z,
+        s.off.x * w.x + s.diag.y * w.y + s.off.z * w.z,
+        s.off.y * w.x + s.off.z * w.y + s.diag.z * w.z,
+    )
+}
+
 /// Projected area of the microflakes along ω: `σ(ω) = √(ωᵀ S ω)`.
 ///
 /// Source: Heitz et al. 2015, eq. 8. Domain: unit `w`; a negative quadratic
@@ -104,17 +115,64 @@ pub fn sggx_sigma(s: Sggx, w: V3) -> F {
     sggx_quad(s, w).max(0.0).sqrt()
 }
 
-/// SGGX normal distribution without a matrix inverse.
+/// SGGX normal distribution, evaluated in the eigen frame of S: the
+/// accurate route, for every lobe including glossy ones.
+///
+/// `D(m) = D_adj(S', m')`, `S' = Rᵀ S R`, `m' = Rᵀ m`, `R = (t, b, n)`:
+/// [`sggx_d_adjugate`] applied to S written in the frame of its principal
+/// axis `n` ([`sggx_principal`]) and Duff et al.'s tangents `t, b` of it.
+///
+/// Source: Heitz et al. 2015, eq. 9; D is invariant under the rotation.
+/// Why: the entries of an aggregated S are O(1) while its small
+/// eigenvalues are the lobe's α² (times λ₃), so |S| and adj(S) from the
+/// entries cancel from O(1) to α⁴ and α², a relative error of ~ε/α⁴. In
+/// the principal frame S' is nearly diagonal: diag(tᵀSt, bᵀSb, λ₃) with
+/// off-diagonal terms between the axis and the tangents of the size of the
+/// axis' error, so the same adjugate formula only cancels inside the 2×2
+/// tangent block (`ac − o²`, entries O(α²)): the entries of S' are
+/// quadratic forms good to ~2ε·λ₃ absolute, D is good to ~4ε·λ₃/λ₁
+/// relative, which is also what rounding S's entries to f32 costs (the
+/// route is backward stable). The axis' error rotates the frame, which D
+/// does not see; the off-diagonal terms it leaves are kept, not dropped,
+/// so a nearly isotropic S (whose axis is any vector) is exact too. Cost:
+/// one eigenvector solve (`acos`, `cos`, two axis passes) and the
+/// rotation, per call (`bench/benches/sggx.rs`). Domain and guards as
+/// [`sggx_d_adjugate`]: a singular S or `m = 0` gives a finite value.
+/// WGSL twin: `wgsl/sggx.wgsl`.
+#[inline]
+pub fn sggx_d(s: Sggx, m: V3) -> F {
+    let n = sggx_principal(s, V3::new(0.0, 0.0, 1.0));
+    let t = orthonormal_tangent(n);
+    let b = n.cross(t);
+    sggx_d_adjugate(sggx_in_frame(s, t, b, n), V3::new(m.dot(t), m.dot(b), m.dot(n)))
+}
+
+/// The coefficients of `Rᵀ S R` for the orthonormal frame `R = (x, y, z)`:
+/// S written in that frame. Private helper of the twins.
+#[inline]
+pub fn sggx_in_frame(s: Sggx, x: V3, y: V3, z: V3) -> Sggx {
+    let (sx, sy, sz) = (sggx_mul(s, x), sggx_mul(s, y), sggx_mul(s, z));
+    Sggx { diag: V3::new(x.dot(sx), y.dot(sy), z.dot(sz)), off: V3::new(x.dot(sy), x.dot(sz), y.dot(sz)) }
+}
+
+/// SGGX normal distribution from the matrix entries, without a matrix
+/// inverse or an eigen-decomposition: cheap, and accurate only for rough
+/// lobes.
 ///
 /// `D(m) = 1 / (π √|S| (mᵀ S⁻¹ m)²) = (|S| / q)² / (π √|S|)`, `q = mᵀ adj(S) m`
 ///
-/// Source: Heitz et al. 2015, eq. 9, with `S⁻¹ = adj(S)/|S|`. Domain: unit
-/// `m`; `|S|` and `q` are floored at [`MIN_SGGX_DET`], and `|S|/q`, which
-/// is ≤ λ_max for a unit `m`, is capped at `tr S`, so singular matrices and
-/// `m = 0` give a finite value (≤ 9·2⁶³/π for trace ≤ 3). Accuracy degrades with the conditioning of S
-/// (module docs). WGSL twin: `wgsl/sggx.wgsl`.
+/// Source: Heitz et al. 2015, eq. 9, with `S⁻¹ = adj(S)/|S|`. Accuracy:
+/// `|S|` and the adjugate cancel from O(|S|³) and O(|S|²) entries to α⁴
+/// and α² (a lobe of α², in a frame that is not its own), so the relative
+/// error grows like ~4ε/α⁴ (module docs): within 2⁻¹³ (1024 ULP) on
+/// mixtures of lobes with α² ≥ 1/16 (the registry's domain), and ~10% at
+/// α² = 10⁻³. Use [`sggx_d`] for anything smoother. Domain: unit `m`;
+/// `|S|` and `q` are floored at [`MIN_SGGX_DET`], and `|S|/q`, which is ≤
+/// λ_max for a unit `m`, is capped at `tr S`, so singular matrices and
+/// `m = 0` give a finite value (≤ 9·2⁶³/π for trace ≤ 3). WGSL twin:
+/// `wgsl/sggx.wgsl`.
 #[inline]
-pub fn sggx_d(s: Sggx, m: V3) -> F {
+pub fn sggx_d_adjugate(s: Sggx, m: V3) -> F {
     let (xx, yy, zz) = (s.diag.x, s.diag.y, s.diag.z);
     let (xy, xz, yz) = (s.off.x, s.off.y, s.off.z);
     let a_xx = yy * zz - yz * yz;
@@ -252,12 +310,7 @@ pub fn sggx_eigenvalues(s: Sggx) -> V3 {
 pub fn sggx_tangent_block(s: Sggx, t: V3, b: V3) -> (F, F, F) {
     let a = sggx_quad(s, t);
     let c = sggx_quad(s, b);
-    let st = V3::new(
-        s.diag.x * t.x + s.off.x * t.y + s.off.y * t.z,
-        s.off.x * t.x + s.diag.y * t.y + s.off.z * t.z,
-        s.off.y * t.x + s.off.z * t.y + s.diag.z * t.z,
-    );
-    let off = st.dot(b);
+    let off = sggx_mul(s, t).dot(b);
     let m = 0.5 * (a + c);
     let h = 0.5 * (a - c);
     let r = (h * h + off * off).sqrt();
