@@ -174,3 +174,114 @@ proptest! {
         }
     }
 }
+
+/// The plain lobe: the mean normal normalized (f64 reference by glam) and
+/// the mean α² clamped.
+#[test]
+fn mean_lobe_is_the_normalized_mean_and_the_clamped_alpha() {
+    use agaa_math::aggregate::aggregate_lobe_mean;
+    let mut x = 0x1234_5678u32;
+    let mut u = || {
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        x as f32 / u32::MAX as f32 * 2.0 - 1.0
+    };
+    for _ in 0..10_000 {
+        let m = Vec3::new(u(), u(), u()) * 0.6;
+        if m.length() < 1.0e-3 {
+            continue;
+        }
+        let a2 = u().abs();
+        let lobe = aggregate_lobe_mean(m, a2);
+        let want = m.as_dvec3().normalize();
+        assert!((lobe.normal.as_dvec3() - want).abs().max_element() <= 4.0 * f32::EPSILON as f64, "{m:?}");
+        assert_eq!(lobe.a2_iso, a2.clamp(agaa_math::brdf::MIN_A2, 1.0));
+    }
+    assert_eq!(aggregate_lobe_mean(Vec3::ZERO, 2.0).normal, Vec3::Z);
+    assert_eq!(aggregate_lobe_mean(Vec3::ZERO, 2.0).a2_iso, 1.0);
+}
+
+/// The Toksvig lobe at a mean normal of length L is `α² + (1 − α²) tan² θ̄`,
+/// cos θ̄ = L (the definition, by acos and tan in f64), along the mean.
+#[test]
+fn toksvig_lobe_at_a_length_is_the_tan2_of_its_mean_angle() {
+    let mut x = 0x9E37_79B9u32;
+    let mut u = || {
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        x as f64 / u32::MAX as f64
+    };
+    for _ in 0..10_000 {
+        let z = 2.0 * u() - 1.0;
+        let phi = core::f64::consts::TAU * u();
+        let dir = DVec3::new((1.0 - z * z).sqrt() * phi.cos(), (1.0 - z * z).sqrt() * phi.sin(), z);
+        let len = 0.72 + 0.2799 * u();
+        let a2 = (1.0e-4f64.ln() * u()).exp();
+        let mean = (dir * len).as_vec3();
+        let l32 = mean.as_dvec3().length();
+        let lobe = aggregate_lobe_toksvig(mean, a2 as f32);
+        let a = a2 as f32 as f64;
+        let want = (a + (1.0 - a) * l32.acos().tan().powi(2)).min(1.0);
+        // |N̄|'s rounding enters with condition 2(1 − α²)/(L² α'²) (toksvig.rs).
+        let kappa = 2.0 * (1.0 - a) / (l32 * l32 * want) + 4.0;
+        assert!(
+            (lobe.a2_iso as f64 / want - 1.0).abs() <= kappa * 2.0 * f32::EPSILON as f64,
+            "L {l32} α² {a}: {} vs {want}",
+            lobe.a2_iso
+        );
+        assert!((lobe.normal.as_dvec3() - dir).abs().max_element() <= 8.0 * f32::EPSILON as f64);
+    }
+}
+
+/// The SGGX lobe of two lobes tilted ±θ in the xz plane, in closed form:
+/// the mean of their surface matrices has eigenvalues α² + (1 − α²) sin²θ
+/// (x), α² (y) and α² + (1 − α²) cos²θ (z, the normal for θ < 45°), so
+/// α̃² = (λx + λy)/(2 λz) and the lobe is 2α̃² − α².
+#[test]
+fn sggx_lobe_of_two_tilted_lobes_is_its_closed_form() {
+    for deg in [0.0f64, 1.0, 5.0, 16.7, 30.0, 44.0] {
+        for a2 in [1.0e-3f64, 0.01, 0.1, 0.5] {
+            let (s, c) = deg.to_radians().sin_cos();
+            let normals = [Vec3::new(s as f32, 0.0, c as f32), Vec3::new(-s as f32, 0.0, c as f32)];
+            let a32 = a2 as f32;
+            let sg = normals.iter().fold(Sggx::default(), |acc, n| sggx_add(acc, sggx_from_normal(*n, a32), 0.5));
+            let mean_normal = (normals[0] + normals[1]) * 0.5;
+            let lobe = aggregate_lobe_sggx(sg, mean_normal, a32);
+            let a = a32 as f64;
+            let (lx, ly, lz) = (a + (1.0 - a) * s * s, a, a + (1.0 - a) * c * c);
+            let want = (2.0 * (lx + ly) / (2.0 * lz) - a).clamp(a, 1.0);
+            // sggx_to_ggx's 64 ULP relative, doubled by 2α̃² − ᾱ² where the spread is small.
+            let tol = 256.0 * f32::EPSILON as f64 * (lx + ly) / lz + 4.0 * f32::EPSILON as f64 * want;
+            assert!((lobe.a2_iso as f64 - want).abs() <= tol, "{deg}° α² {a2}: {} vs {want}", lobe.a2_iso);
+            assert!(lobe.normal.abs_diff_eq(Vec3::Z, 1.0e-6), "{:?}", lobe.normal);
+        }
+    }
+}
+
+/// The mean S of identical samples is the sample's S, and its SGGX lobe is
+/// the sample's normal and α²: the definition of aggregation on one lobe.
+#[test]
+fn sggx_lobe_of_identical_samples_is_the_sample() {
+    let mut x = 0xC0FF_EE11u32;
+    let mut u = || {
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        x as f64 / u32::MAX as f64
+    };
+    for _ in 0..4000 {
+        let z = 2.0 * u() - 1.0;
+        let phi = core::f64::consts::TAU * u();
+        let n = DVec3::new((1.0 - z * z).sqrt() * phi.cos(), (1.0 - z * z).sqrt() * phi.sin(), z).as_vec3();
+        let a2 = (1.0e-3f64.ln() * u()).exp() as f32;
+        let k = 1 + (u() * 15.0) as usize;
+        let one = sggx_from_normal(n, a2);
+        let s = (0..k).fold(Sggx::default(), |acc, _| sggx_add(acc, one, 1.0 / k as f32));
+        let lobe = aggregate_lobe_sggx(s, n, a2);
+        // S's entries carry ~kε absolute from the sum: α² good to that over α².
+        assert!((lobe.a2_iso / a2 - 1.0).abs() <= 64.0 * f32::EPSILON / a2, "α² {} for {a2}", lobe.a2_iso);
+        assert!(lobe.normal.dot(n) > 1.0 - 1.0e-5);
+    }
+}

@@ -137,3 +137,53 @@ fn bad_pixels_are_errors() {
     );
     assert!(assign_clusters(&[bad; 16], ClusterParams::default()).is_ok(), "16 samples have 8-bit model ids");
 }
+
+/// The packed layouts of the module docs, bit by bit, from hand-written
+/// constants: bits 0..8 the mask, 8..12 and 12..16 the models for N ≤ 8;
+/// 0..16, 16..24, 24..32 for N = 16.
+#[test]
+fn metadata_layouts_are_the_documented_bits() {
+    assert_eq!(meta_pack(4, 0b1010, 3, 5), 0x530A);
+    assert_eq!(meta_pack(4, 0xFF, 3, 5), 0x530F, "mask bits past the sample count dropped");
+    assert_eq!(meta_pack(2, 0, 0x13, 0x2F), 0xF300, "model bits past 4 dropped");
+    assert_eq!(meta_pack(8, 0x1A5, 0xF, 0x1), 0x1FA5, "N = 8 is the 16-bit layout");
+    assert_eq!(meta_pack(16, 0x1_BEEF, 0x12, 0x134), 0x3412_BEEF);
+    assert_eq!(meta_pack(9, 0x1FF, 0xAB, 0xCD), 0xCDAB_01FF, "N > 8 is the 32-bit layout");
+    assert_eq!(meta_pack(32, u32::MAX, 0, 0), 0xFFFF, "at most 16 mask bits");
+    for (i, bit) in [0, 1, 0, 1, 0, 0, 0, 0].iter().enumerate() {
+        assert_eq!(meta_aggregate(0x530A, i as u32), *bit);
+    }
+    assert_eq!(meta_aggregate(0x8000_0000, 31), 1);
+    assert_eq!(meta_aggregate(0x2, 33), 1, "index taken mod 32");
+    assert_eq!([meta_model(0x530A, 4, 0), meta_model(0x530A, 4, 1)], [3, 5]);
+    assert_eq!([meta_model(0x3412_BEEF, 16, 0), meta_model(0x3412_BEEF, 16, 1)], [0x12, 0x34]);
+    assert_eq!(meta_model(0x530A, 4, 3), 5, "which taken mod 2");
+    assert_eq!(meta_model(0xCDAB_01FF, 9, 1), 0xCD);
+}
+
+/// The metric at the values its docs give, computed by hand: the depth term
+/// is the relative gap over 1%, the normal term (1 − cos θ)/2 over 0.05.
+#[test]
+fn distance_at_documented_values() {
+    use agaa_math::cluster::{CLUSTER_DEPTH_TOL, CLUSTER_NORMAL_TOL};
+    let d = |za: f32, na: Vec3, zb: f32, nb: Vec3| cluster_distance(0, za, na, 0, zb, nb);
+    assert_eq!((CLUSTER_DEPTH_TOL, CLUSTER_NORMAL_TOL), (0.01, 0.05));
+    assert_eq!(d(2.0, Vec3::Z, 2.0, Vec3::Z), 0.0);
+    assert!((d(2.0, Vec3::Z, 2.0, Vec3::X) - 10.0).abs() < 1.0e-5, "perpendicular normals: ½ / 0.05");
+    assert!((d(2.0, Vec3::Z, 2.0, -Vec3::Z) - 20.0).abs() < 1.0e-5, "opposite normals: 1 / 0.05");
+    // The ~25° claim: (1 − cos θ)/2 = 0.05 at cos θ = 0.9, θ = 25.84°.
+    let theta = 0.9f64.acos();
+    assert!((theta.to_degrees() - 25.84).abs() < 0.01);
+    let tilted = Vec3::new(theta.sin() as f32, 0.0, theta.cos() as f32);
+    assert!((d(2.0, Vec3::Z, 2.0, tilted) - 1.0).abs() < 1.0e-5, "{}", d(2.0, Vec3::Z, 2.0, tilted));
+    // 1% of depth is one unit, whatever the distance (perspective invariance).
+    for z in [0.01f32, 1.0, 300.0] {
+        assert!((d(z, Vec3::Z, 0.99 * z, Vec3::Z) - 1.0).abs() < 1.0e-4, "z {z}");
+        assert!((d(-z, Vec3::Z, -0.99 * z, Vec3::Z) - 1.0).abs() < 1.0e-4, "negative z {z}");
+    }
+    // Depths of opposite sign are as far apart as depths can be: 1/0.01.
+    assert_eq!(d(1.0, Vec3::Z, -1.0, Vec3::Z), 100.0);
+    assert_eq!(d(-3.0, Vec3::Z, 0.5, Vec3::Z), 100.0);
+    // Different shading models never aggregate.
+    assert_eq!(cluster_distance(0, 1.0, Vec3::Z, 1, 1.0, Vec3::Z), CLUSTER_INCOMPATIBLE);
+}

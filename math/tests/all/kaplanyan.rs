@@ -105,3 +105,30 @@ fn degenerate_frames_have_finite_values() {
     assert_eq!(hpp, Vec2::new(1024.0, 0.0));
     assert_eq!(kaplanyan_rect(Vec2::NAN, Vec2::ZERO, 0.3), Vec2::splat(0.3));
 }
+
+/// One quad step moves half the fine derivative, toward the pair's mean:
+/// `+∂v/2` in the even pixel, `−∂v/2` in the odd one (parity of the integer
+/// coordinate, whatever its size).
+#[test]
+fn quad_mean_step_moves_half_the_derivative_by_parity() {
+    let (v, dv) = (Vec3::new(0.25, -0.5, 1.0), Vec3::new(0.5, 0.25, -1.0));
+    assert_eq!(quad_mean_step(v, dv, 0), Vec3::new(0.5, -0.375, 0.5));
+    assert_eq!(quad_mean_step(v, dv, 4096), Vec3::new(0.5, -0.375, 0.5));
+    assert_eq!(quad_mean_step(v, dv, 1), Vec3::new(0.0, -0.625, 1.5));
+    assert_eq!(quad_mean_step(v, dv, u32::MAX), Vec3::new(0.0, -0.625, 1.5));
+}
+
+/// The rectangle and the widening at hand-evaluated points.
+#[test]
+fn rect_and_alpha_at_documented_values() {
+    let (dx, dy) = (Vec2::new(0.25, -0.5), Vec2::new(-0.125, 0.0625));
+    assert_eq!(kaplanyan_rect(dx, dy, 1.0), Vec2::new(0.1875, 0.28125));
+    assert_eq!(kaplanyan_rect(dx, dy, 0.2), Vec2::new(0.1875, 0.2));
+    assert_eq!(kaplanyan_rect(dx, dy, -1.0), Vec2::ZERO, "cap floored at 0");
+    // α'² = α² + max(2b r.x², 2b r.y²): 0.01 + 2·2·0.1² = 0.05, whichever edge is longer.
+    assert!((kaplanyan_a2(0.01, Vec2::new(0.1, 0.05), 2.0) - 0.05).abs() < 1.0e-8);
+    assert!((kaplanyan_a2(0.01, Vec2::new(0.05, 0.1), 2.0) - 0.05).abs() < 1.0e-8);
+    assert!((kaplanyan_a2(0.01, Vec2::new(0.1, 0.0), 1.0) - 0.03).abs() < 1.0e-8, "boost scales the variance");
+    assert_eq!(kaplanyan_a2(0.01, Vec2::new(0.1, 0.1), -1.0), 0.01, "boost floored at 0");
+    assert_eq!(kaplanyan_a2(0.9, Vec2::new(0.3, 0.3), 2.0), 1.0, "clamped at 1");
+}

@@ -97,3 +97,35 @@ fn bad_sizes_are_errors() {
     assert_eq!(NormalMips::build(0, 4, vec![]), Err(MipError::Empty));
     assert_eq!(NormalMips::build(2, 2, vec![Vec3::Z; 3]), Err(MipError::SizeMismatch { expected: 4, got: 3 }));
 }
+
+/// The length slack: lengths within 2⁻²⁰ of 1 are rounding and give α²
+/// exactly; the first f32 below the slack already widens, by the formula.
+#[test]
+fn the_length_slack_is_exactly_two_to_the_minus_twenty() {
+    use agaa_math::toksvig::TOKSVIG_LENGTH_SLACK;
+    assert_eq!(TOKSVIG_LENGTH_SLACK, 2f32.powi(-20));
+    let edge = 1.0 - TOKSVIG_LENGTH_SLACK; // exact in f32
+    let below = f32::from_bits(edge.to_bits() - 1);
+    for a2 in [1.0e-6f32, 1.0e-4, 0.01, 0.3] {
+        assert_eq!(toksvig_a2(a2, edge), a2, "at the slack");
+        assert_eq!(toksvig_a2(a2, 0.9999999), a2, "inside the slack");
+        let got = toksvig_a2(a2, below) as f64;
+        let (a, theta) = (a2 as f64, (below as f64).acos());
+        let want = a + (1.0 - a) * theta.tan().powi(2);
+        // At L ≈ 1 − 2⁻²⁰, 1 − L² is exact (Sterbenz) and the spread ≈ 2⁻¹⁹.
+        assert!((got - want).abs() <= 4.0 * f32::EPSILON as f64 * want, "α² {a2}: {got} vs {want}");
+        assert!(got > a, "just past the slack the lobe widens");
+    }
+}
+
+/// A mean angle of 45° or more (L ≤ 1/√2, tan² θ̄ ≥ 1) is the widest lobe;
+/// just inside it is not.
+#[test]
+fn forty_five_degrees_of_spread_is_the_widest_lobe() {
+    let l = core::f64::consts::FRAC_1_SQRT_2;
+    assert_eq!(toksvig_a2(0.01, (l - 1.0e-6) as f32), 1.0);
+    let inside = toksvig_a2(0.01, (l + 1.0e-3) as f32) as f64;
+    let theta = (l + 1.0e-3).acos();
+    let want = 0.01 + 0.99 * theta.tan().powi(2);
+    assert!(inside < 1.0 && (inside / want - 1.0).abs() < 1.0e-5, "{inside} vs {want}");
+}

@@ -33,3 +33,41 @@ fn resolve_averages_tone_mapped_samples() {
     assert!(tonemap_karis(hdr_mean).x > 0.99 && r.x < 0.33);
     assert_eq!(resolve(&[]), Vec3::ZERO);
 }
+
+/// Karis' T(c) = c / (1 + max c) and its inverse at hand-evaluated points,
+/// and against the closed form in f64 over the HDR range.
+#[test]
+fn tone_map_and_inverse_are_karis_closed_forms() {
+    assert_eq!(tonemap_karis(Vec3::new(1.0, 0.5, 0.0)), Vec3::new(0.5, 0.25, 0.0));
+    assert_eq!(tonemap_karis(Vec3::new(3.0, 1.0, 2.0)), Vec3::new(0.75, 0.25, 0.5));
+    assert_eq!(tonemap_karis(Vec3::new(0.0, 0.0, 7.0)), Vec3::new(0.0, 0.0, 0.875));
+    assert_eq!(tonemap_karis_inv(Vec3::new(0.5, 0.25, 0.0)), Vec3::new(1.0, 0.5, 0.0));
+    assert_eq!(tonemap_karis_inv(Vec3::new(0.25, 0.0, 0.75)), Vec3::new(1.0, 0.0, 3.0));
+    assert_eq!(tonemap_karis(Vec3::new(1.0e9, 0.0, 0.0)).x, HDR_MAX / (1.0 + HDR_MAX), "clamped at HDR_MAX");
+    let mut x = 0xBADC_0FFEu32;
+    let mut u = || {
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        x as f64 / u32::MAX as f64
+    };
+    for _ in 0..10_000 {
+        let c = Vec3::new(
+            (u() * 14.0 - 7.0).exp() as f32,
+            (u() * 14.0 - 7.0).exp() as f32,
+            (u() * 14.0 - 7.0).exp() as f32,
+        );
+        let c64 = c.as_dvec3();
+        let want = c64 / (1.0 + c64.max_element());
+        let got = tonemap_karis(c).as_dvec3();
+        assert!((got - want).abs().cmple(want * 2.0 * f32::EPSILON as f64).all(), "T({c:?}) = {got:?}, want {want:?}");
+        let t = Vec3::new(u() as f32, u() as f32, u() as f32) * 0.999;
+        let t64 = t.as_dvec3();
+        let want = t64 / (1.0 - t64.max_element());
+        let got = tonemap_karis_inv(t).as_dvec3();
+        assert!(
+            (got - want).abs().cmple(want * 2.0 * f32::EPSILON as f64).all(),
+            "T⁻¹({t:?}) = {got:?}, want {want:?}"
+        );
+    }
+}

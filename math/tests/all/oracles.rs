@@ -1,0 +1,196 @@
+//! Every mirrored function has an independent oracle: a test against a value
+//! its own f64 twin did not compute (a closed form evaluated differently, an
+//! identity across modules, a quadrature, a finite difference on an analytic
+//! surface, an independent algorithm). The f64 twin is the same formula, so
+//! it cannot see a mistake in the formula (`math/src/twin.rs`); these can,
+//! and `math/MUTANTS.md` measures how many they catch.
+//!
+//! The table below is checked against the registry both ways, and every test
+//! it names must exist in the file of its module.
+
+use agaa_math::registry::registry;
+
+/// `(registry function, ["module::test", ...])`.
+const ORACLES: &[(&str, &[&str])] = &[
+    (
+        "fd_lambert",
+        &[
+            "brdf_closed_form::fd_lambert_reflects_its_color_over_the_hemisphere",
+            "brdf_furnace::lambert_part_of_the_furnace_is_the_diffuse_color",
+        ],
+    ),
+    ("clamp_a2", &["brdf_closed_form::clamp_a2_keeps_the_documented_range"]),
+    ("d_ggx", &["brdf_closed_form::d_ggx_is_walters_closed_form", "brdf::d_ggx_is_normalized"]),
+    (
+        "d_ggx_vec",
+        &[
+            "brdf_closed_form::d_ggx_vec_is_walters_d_at_the_angle_of_its_vectors",
+            "brdf_closed_form::d_ggx_vec_agrees_with_d_ggx_where_the_cosine_is_accurate",
+        ],
+    ),
+    ("vis_smith", &["brdf::vis_smith_is_smith_g1_product"]),
+    ("vis_smith_joint_approx", &["brdf_closed_form::vis_smith_joint_approx_is_karis_expanded"]),
+    ("f_schlick", &["brdf_closed_form::f_schlick_interior_is_the_lerp_by_powi_5"]),
+    ("diffuse_color", &["brdf_closed_form::metallic_workflow_is_ue4s_lerp"]),
+    ("specular_color", &["brdf_closed_form::metallic_workflow_is_ue4s_lerp"]),
+    ("half_vector", &["brdf_closed_form::half_vector_bisects_at_half_the_angle"]),
+    (
+        "standard_shading",
+        &[
+            "brdf::standard_shading_is_lambert_plus_ggx_times_n_dot_l",
+            "brdf_furnace::standard_shading_is_reciprocal",
+            "brdf_furnace::white_furnace_specular_reflects_at_most_what_arrives",
+        ],
+    ),
+    ("pow5", &["guard::pow5_is_x_to_the_fifth"]),
+    ("normalize_or", &["guard::normalize_or_is_the_f64_direction_down_to_min_len2"]),
+    (
+        "orthonormal_tangent",
+        &["guard::tangent_is_unit_and_orthogonal", "guard::orthonormal_tangent_at_the_axes_is_duffs_listing"],
+    ),
+    (
+        "toksvig_a2",
+        &[
+            "toksvig::is_alpha2_plus_tan2_of_the_mean_angle",
+            "toksvig::the_length_slack_is_exactly_two_to_the_minus_twenty",
+        ],
+    ),
+    ("sggx_from_normal", &["sggx_closed_form::surface_lobes_have_their_normal_as_an_axis"]),
+    ("sggx_add", &["sggx_closed_form::sggx_add_is_the_weighted_matrix_sum"]),
+    ("sggx_quad", &["sggx_closed_form::sggx_quad_is_the_quadratic_form"]),
+    ("sggx_sigma", &["sggx_closed_form::projected_area_of_d_is_sigma"]),
+    (
+        "sggx_d",
+        &[
+            "sggx_closed_form::d_is_the_inverse_form_for_glossy_and_rough_lobes",
+            "sggx_closed_form::d_integrates_to_the_mean_projected_area",
+            "sggx_closed_form::projected_area_of_d_is_sigma",
+        ],
+    ),
+    (
+        "sggx_d_adjugate",
+        &[
+            "sggx_closed_form::d_is_the_inverse_form_for_glossy_and_rough_lobes",
+            "sggx_closed_form::projected_area_of_d_is_sigma",
+        ],
+    ),
+    ("sggx_principal", &["sggx_eigen::principal_is_jacobis_top_eigenvector_in_the_hints_hemisphere"]),
+    ("sggx_eigenvalues", &["sggx_eigen::eigenvalues_are_jacobis", "sggx_eigen::degenerate_spectra_match_jacobi"]),
+    ("sggx_to_ggx", &["sggx_eigen::to_ggx_is_the_mean_tangent_ratio_of_jacobis_eigenvalues"]),
+    ("sggx_to_ggx_aniso", &["sggx_eigen::to_ggx_aniso_is_jacobis_frame_and_ratios"]),
+    (
+        "sggx_specular",
+        &[
+            "sggx_closed_form::sggx_specular_is_heitz_model_with_schlick",
+            "sggx::sggx_specular_of_a_surface_is_ue4_specular",
+        ],
+    ),
+    ("aggregate_lobe_mean", &["aggregate::mean_lobe_is_the_normalized_mean_and_the_clamped_alpha"]),
+    (
+        "aggregate_lobe_toksvig",
+        &[
+            "aggregate::toksvig_lobe_at_a_length_is_the_tan2_of_its_mean_angle",
+            "aggregate::both_ndf_modes_estimate_the_mixture",
+        ],
+    ),
+    (
+        "aggregate_lobe_sggx",
+        &[
+            "aggregate::sggx_lobe_of_two_tilted_lobes_is_its_closed_form",
+            "aggregate::sggx_lobe_of_identical_samples_is_the_sample",
+            "aggregate::both_ndf_modes_estimate_the_mixture",
+        ],
+    ),
+    (
+        "quad_mean_step",
+        &[
+            "kaplanyan::the_four_pixels_of_a_quad_agree_on_the_exact_mean",
+            "kaplanyan::quad_mean_step_moves_half_the_derivative_by_parity",
+        ],
+    ),
+    (
+        "kaplanyan_hpp",
+        &[
+            "kaplanyan_surface::hpp_is_the_tangent_of_the_quad_normals_angle_in_the_fragments_frame",
+            "kaplanyan_surface::the_chain_on_a_sphere_and_a_cylinder_follows_the_curvature",
+            "kaplanyan_surface::a_cylinder_widens_across_its_axis_only",
+        ],
+    ),
+    (
+        "kaplanyan_rect",
+        &[
+            "kaplanyan_surface::the_chain_on_a_sphere_and_a_cylinder_follows_the_curvature",
+            "kaplanyan::rect_and_alpha_at_documented_values",
+        ],
+    ),
+    (
+        "kaplanyan_a2",
+        &[
+            "kaplanyan_surface::the_chain_on_a_sphere_and_a_cylinder_follows_the_curvature",
+            "kaplanyan_surface::a_tight_curve_is_capped_at_the_seeds_footprint",
+            "kaplanyan::rect_and_alpha_at_documented_values",
+        ],
+    ),
+    ("cluster_distance", &["cluster::distance_at_documented_values"]),
+    ("meta_pack", &["cluster::metadata_layouts_are_the_documented_bits"]),
+    ("meta_aggregate", &["cluster::metadata_layouts_are_the_documented_bits"]),
+    ("meta_model", &["cluster::metadata_layouts_are_the_documented_bits"]),
+    ("view_position", &["view::position_projects_back_to_its_pixel"]),
+    ("tonemap_karis", &["tonemap::tone_map_and_inverse_are_karis_closed_forms"]),
+    ("tonemap_karis_inv", &["tonemap::tone_map_and_inverse_are_karis_closed_forms", "tonemap::inverse_round_trips"]),
+];
+
+/// The source of each test module, to check that a named test exists.
+const SOURCES: &[(&str, &str)] = &[
+    ("aggregate", include_str!("aggregate.rs")),
+    ("brdf", include_str!("brdf.rs")),
+    ("brdf_closed_form", include_str!("brdf_closed_form.rs")),
+    ("brdf_furnace", include_str!("brdf_furnace.rs")),
+    ("cluster", include_str!("cluster.rs")),
+    ("guard", include_str!("guard.rs")),
+    ("kaplanyan", include_str!("kaplanyan.rs")),
+    ("kaplanyan_surface", include_str!("kaplanyan_surface.rs")),
+    ("sggx", include_str!("sggx.rs")),
+    ("sggx_closed_form", include_str!("sggx_closed_form.rs")),
+    ("sggx_eigen", include_str!("sggx_eigen.rs")),
+    ("tonemap", include_str!("tonemap.rs")),
+    ("toksvig", include_str!("toksvig.rs")),
+    ("view", include_str!("view.rs")),
+];
+
+#[test]
+fn every_registry_function_has_an_oracle_and_every_oracle_a_function() {
+    let mut problems = Vec::new();
+    for e in registry() {
+        match ORACLES.iter().find(|(f, _)| *f == e.name) {
+            None => problems.push(format!("{}: no oracle (add a test and a row here)", e.name)),
+            Some((_, [])) => problems.push(format!("{}: empty oracle list", e.name)),
+            _ => {}
+        }
+    }
+    for (f, _) in ORACLES {
+        if !registry().iter().any(|e| e.name == *f) {
+            problems.push(format!("{f}: has oracles but is not in the registry"));
+        }
+        if ORACLES.iter().filter(|(g, _)| g == f).count() > 1 {
+            problems.push(format!("{f}: listed twice"));
+        }
+    }
+    assert!(problems.is_empty(), "{}", problems.join("\n"));
+}
+
+#[test]
+fn every_named_oracle_test_exists() {
+    let mut missing = Vec::new();
+    for (f, tests) in ORACLES {
+        for t in *tests {
+            let (module, name) = t.split_once("::").unwrap_or(("", t));
+            let found =
+                SOURCES.iter().find(|(m, _)| *m == module).is_some_and(|(_, src)| src.contains(&format!("fn {name}(")));
+            if !found {
+                missing.push(format!("{f}: {t} not found in math/tests/all/{module}.rs"));
+            }
+        }
+    }
+    assert!(missing.is_empty(), "{}", missing.join("\n"));
+}

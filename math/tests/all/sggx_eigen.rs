@@ -1,0 +1,189 @@
+//! Oracles for the SGGX eigen-solver (`sggx_max_eigenvalue`, `sggx_axis`,
+//! `sggx_principal`, `sggx_tangent_block`, `sggx_eigenvalues`,
+//! `sggx_to_ggx`, `sggx_to_ggx_aniso`) against cyclic Jacobi rotations in
+//! f64 (`support::jacobi`), a different algorithm: no trigonometry, no
+//! cross products, no Rayleigh step.
+//!
+//! Error model (backward stability): the f32 routes see S to ~ε·λ₃, so an
+//! eigenvalue is good to a few ε·λ₃ absolute and an eigenvector to a few
+//! ε·λ₃ over its eigenvalue gap.
+
+use super::support::{SplitMix, coeffs_of, jacobi, mat_of};
+use agaa_math::sggx::{self, Sggx};
+use glam::{DMat3, DVec3, Vec3};
+
+const EPS: f64 = f32::EPSILON as f64;
+
+fn mat(s: Sggx) -> DMat3 {
+    mat_of(s.diag.as_dvec3(), s.off.as_dvec3())
+}
+
+/// A case: S (f32), Jacobi's eigenvalues and eigenvectors of exactly that
+/// f32 matrix, and a hint in the hemisphere of the principal axis.
+struct Case {
+    s: Sggx,
+    lambda: [f64; 3],
+    axes: [DVec3; 3],
+    hint: Vec3,
+}
+
+/// Random S of three kinds: a rotated diagonal with separated eigenvalues
+/// (anisotropic, λ₁/λ₃ down to 10⁻⁴), and means of 2 to 4 surface lobes
+/// within 40° (what aggregation builds), none surface-like.
+fn cases(seed: u64, n: usize) -> Vec<Case> {
+    let mut rng = SplitMix(seed);
+    (0..n)
+        .map(|i| {
+            let (diag, off) = if i % 2 == 0 {
+                let l3 = rng.range(0.5, 1.0);
+                let l1 = rng.log_range(1.0e-4, 0.3) * l3;
+                let l2 = l1 + rng.range(0.05, 0.4) * l3;
+                coeffs_of(rng.rotation(), DVec3::new(l1, l2, l3))
+            } else {
+                let axis = rng.unit();
+                let k = 2 + (i / 2) % 3;
+                let mut m = DMat3::ZERO;
+                for _ in 0..k {
+                    let n = (axis + rng.unit() * rng.range(0.0, 0.7)).normalize();
+                    let a2 = rng.log_range(1.0e-4, 0.3);
+                    m += (DMat3::from_diagonal(DVec3::splat(a2))
+                        + DMat3::from_cols(n * n.x, n * n.y, n * n.z) * (1.0 - a2))
+                        * (1.0 / k as f64);
+                }
+                (DVec3::new(m.x_axis.x, m.y_axis.y, m.z_axis.z), DVec3::new(m.y_axis.x, m.z_axis.x, m.z_axis.y))
+            };
+            let s = Sggx { diag: diag.as_vec3(), off: off.as_vec3() };
+            let (lambda, axes) = jacobi(mat(s));
+            let hint = (axes[2] * axes[2].dot(rng.unit()).signum() + rng.unit() * 0.3).normalize().as_vec3();
+            Case { s, lambda, axes, hint }
+        })
+        .collect()
+}
+
+/// `|a ∓ b|` for the nearer sign (eigenvectors have no sign).
+fn axis_err(a: Vec3, b: DVec3) -> f64 {
+    let a = a.as_dvec3();
+    (a - b).length().min((a + b).length())
+}
+
+#[test]
+fn max_eigenvalue_is_jacobis_largest() {
+    for c in cases(0xE16, 4000) {
+        let got = sggx::sggx_max_eigenvalue(c.s) as f64;
+        // Smith's formula: acos and cos of r ≈ ±1 lose √ε in the angle but
+        // λ₃ = q + 2p cos(φ) is flat there; a few ε·λ₃, 64 with the trig.
+        assert!((got - c.lambda[2]).abs() <= 64.0 * EPS * c.lambda[2], "{got} vs {:?}", c.lambda);
+    }
+}
+
+#[test]
+fn axis_of_the_exact_eigenvalue_is_the_eigenvector() {
+    for c in cases(0xA715, 4000) {
+        let v = sggx::sggx_axis(c.s, c.lambda[2] as f32, c.hint);
+        let gap = c.lambda[2] - c.lambda[1];
+        assert!((v.as_dvec3().length() - 1.0).abs() <= 4.0 * EPS, "unit");
+        assert!(axis_err(v, c.axes[2]) <= 64.0 * EPS * c.lambda[2] / gap, "{v:?} vs {:?}", c.axes[2]);
+        assert!(v.dot(c.hint) >= 0.0, "in the hint's hemisphere");
+    }
+}
+
+#[test]
+fn principal_is_jacobis_top_eigenvector_in_the_hints_hemisphere() {
+    for c in cases(0x9121, 4000) {
+        let v = sggx::sggx_principal(c.s, c.hint);
+        let gap = c.lambda[2] - c.lambda[1];
+        assert!(axis_err(v, c.axes[2]) <= 32.0 * EPS * c.lambda[2] / gap, "{v:?} vs {:?} ({:?})", c.axes[2], c.lambda);
+        assert!(v.dot(c.hint) > 0.0, "{v:?} against hint {:?}", c.hint);
+    }
+}
+
+#[test]
+fn eigenvalues_are_jacobis() {
+    for c in cases(0xE1, 4000) {
+        let got = sggx::sggx_eigenvalues(c.s).as_dvec3();
+        for k in 0..3 {
+            assert!((got[k] - c.lambda[k]).abs() <= 16.0 * EPS * c.lambda[2], "λ{k}: {got:?} vs {:?}", c.lambda);
+        }
+    }
+}
+
+#[test]
+fn tangent_block_in_the_exact_frame_gives_the_tangent_eigenpairs() {
+    for c in cases(0x7B, 4000) {
+        let n = c.axes[2].as_vec3();
+        let t = agaa_math::guard::orthonormal_tangent(n);
+        let b = n.cross(t);
+        let (l1, l2, angle) = sggx::sggx_tangent_block(c.s, t, b);
+        let tol = 16.0 * EPS * c.lambda[2];
+        assert!(
+            (l1 as f64 - c.lambda[0]).abs() <= tol && (l2 as f64 - c.lambda[1]).abs() <= tol,
+            "{l1} {l2} vs {:?}",
+            c.lambda
+        );
+        // λ₁'s axis at `angle` from t toward b (0 where λ₁ ≈ λ₂ within
+        // EIGEN_DEGENERATE, by design).
+        let axis = t * angle.cos() + b * angle.sin();
+        let gap = c.lambda[1] - c.lambda[0];
+        // The block's r = (λ₂ − λ₁)/2 against EIGEN_DEGENERATE · m, with 4× margin.
+        let threshold = sggx::EIGEN_DEGENERATE as f64 * (c.lambda[0] + c.lambda[1]);
+        if gap > 4.0 * threshold {
+            assert!(axis_err(axis, c.axes[0]) <= 32.0 * EPS * c.lambda[2] / gap, "{axis:?} vs {:?}", c.axes[0]);
+        } else if gap < 0.25 * threshold {
+            assert_eq!(angle, 0.0);
+        }
+    }
+}
+
+#[test]
+fn to_ggx_is_the_mean_tangent_ratio_of_jacobis_eigenvalues() {
+    for c in cases(0x6611, 4000) {
+        let lobe = sggx::sggx_to_ggx(c.s, c.hint);
+        let want = (0.5 * (c.lambda[0] + c.lambda[1]) / c.lambda[2]).clamp(agaa_math::brdf::MIN_A2 as f64, 1.0);
+        assert!((lobe.a2_iso as f64 - want).abs() <= 16.0 * EPS, "α² {} vs {want}", lobe.a2_iso);
+        let gap = c.lambda[2] - c.lambda[1];
+        assert!(axis_err(lobe.normal, c.axes[2]) <= 32.0 * EPS * c.lambda[2] / gap);
+        assert!(lobe.normal.dot(c.hint) > 0.0);
+    }
+}
+
+#[test]
+fn to_ggx_aniso_is_jacobis_frame_and_ratios() {
+    for c in cases(0xA115, 4000) {
+        let lobe = sggx::sggx_to_ggx_aniso(c.s, c.hint);
+        let (want_t, want_b) = (c.lambda[0] / c.lambda[2], c.lambda[1] / c.lambda[2]);
+        assert!((lobe.a2_t as f64 - want_t).abs() <= 16.0 * EPS, "α_t² {} vs {want_t}", lobe.a2_t);
+        assert!((lobe.a2_b as f64 - want_b).abs() <= 16.0 * EPS, "α_b² {} vs {want_b}", lobe.a2_b);
+        let gap_n = c.lambda[2] - c.lambda[1];
+        let gap_t = c.lambda[1] - c.lambda[0];
+        assert!(axis_err(lobe.normal, c.axes[2]) <= 32.0 * EPS * c.lambda[2] / gap_n);
+        assert!(lobe.tangent.as_dvec3().dot(lobe.normal.as_dvec3()).abs() <= 8.0 * EPS);
+        assert!((lobe.tangent.as_dvec3().length() - 1.0).abs() <= 8.0 * EPS);
+        // The tangent is λ₁'s axis and n × t λ₂'s (a right-handed frame),
+        // except where λ₁ ≈ λ₂ within EIGEN_DEGENERATE (the axis is arbitrary
+        // there by design); 4× that keeps rounding off the threshold.
+        if gap_t > 4.0 * sggx::EIGEN_DEGENERATE as f64 * (c.lambda[0] + c.lambda[1]) {
+            let tol = 64.0 * EPS * c.lambda[2] / gap_t;
+            assert!(axis_err(lobe.tangent, c.axes[0]) <= tol, "{:?} vs {:?} λ {:?}", lobe.tangent, c.axes[0], c.lambda);
+            assert!(axis_err(lobe.normal.cross(lobe.tangent), c.axes[1]) <= tol + 64.0 * EPS * c.lambda[2] / gap_n);
+        }
+    }
+}
+
+#[test]
+fn degenerate_spectra_match_jacobi() {
+    // Isotropic, rank one, two equal mirrors, and a crease of two mirrors.
+    for (diag, off) in [
+        (Vec3::ONE, Vec3::ZERO),
+        (Vec3::new(0.0, 0.0, 1.0), Vec3::ZERO),
+        (Vec3::new(0.5, 0.0, 0.5), Vec3::ZERO),
+        (Vec3::new(0.36, 0.0, 0.64), Vec3::new(0.0, 0.48, 0.0)),
+        (Vec3::new(0.25, 0.25, 0.5), Vec3::new(0.25, 0.0, 0.0)),
+    ] {
+        let s = Sggx { diag, off };
+        let (lambda, _) = jacobi(mat(s));
+        let got = sggx::sggx_eigenvalues(s).as_dvec3();
+        for k in 0..3 {
+            assert!((got[k] - lambda[k]).abs() <= 1.0e-6, "{s:?}: {got:?} vs {lambda:?}");
+        }
+    }
+}
