@@ -4,11 +4,11 @@
 // Mirror: math/src/cluster.rs CLUSTER_DEPTH_TOL, CLUSTER_NORMAL_TOL,
 // CLUSTER_INCOMPATIBLE, MIN_CLUSTER_DEPTH
 const AGAA_CLUSTER_DEPTH_TOL: f32 = 0.01;
-const AGAA_CLUSTER_NORMAL_TOL: f32 = 0.05;
+const AGAA_CLUSTER_NORMAL_TOL: f32 = 0.2236068;
 const AGAA_CLUSTER_INCOMPATIBLE: f32 = 1048576.0;
 const AGAA_MIN_CLUSTER_DEPTH: f32 = 0x1p-126;
 
-// d = Δz_rel / CLUSTER_DEPTH_TOL + (|n_a − n_b|²/4) / CLUSTER_NORMAL_TOL,
+// d = Δz_rel / CLUSTER_DEPTH_TOL + (|n_a − n_b|/2) / CLUSTER_NORMAL_TOL, a metric,
 // CLUSTER_INCOMPATIBLE across shading models.
 // Mirror: math/src/cluster.rs cluster_distance
 fn agaa_cluster_distance(model_a: u32, depth_a: f32, normal_a: vec3<f32>, model_b: u32, depth_b: f32, normal_b: vec3<f32>) -> f32 {
@@ -18,7 +18,7 @@ fn agaa_cluster_distance(model_a: u32, depth_a: f32, normal_a: vec3<f32>, model_
     let scale = max(max(abs(depth_a), abs(depth_b)), AGAA_MIN_CLUSTER_DEPTH);
     let dz = saturate(abs(depth_a - depth_b) / scale);
     let dn_v = normal_a - normal_b;
-    let dn = saturate(0.25 * dot(dn_v, dn_v));
+    let dn = saturate(0.5 * sqrt(dot(dn_v, dn_v)));
     return dz / AGAA_CLUSTER_DEPTH_TOL + dn / AGAA_CLUSTER_NORMAL_TOL;
 }
 

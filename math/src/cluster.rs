@@ -4,25 +4,67 @@
 //! locality while avoiding aggregating together very divergent normal
 //! directions") but not the metric. Ours:
 //!
-//! `d(a, b) = Δz_rel / CLUSTER_DEPTH_TOL + (1 − n_a·n_b)/2 / CLUSTER_NORMAL_TOL`,
-//! `Δz_rel = |z_a − z_b| / max(|z_a|, |z_b|)` clamped to 1,
+//! `d(a, b) = Δz_rel / CLUSTER_DEPTH_TOL + (|n_a − n_b|/2) / CLUSTER_NORMAL_TOL`,
+//! `Δz_rel = min(1, |z_a − z_b| / max(|z_a|, |z_b|))`,
 //!
-//! and `CLUSTER_INCOMPATIBLE` between different shading models. The normal
-//! term is evaluated as `|n_a − n_b|²/4`, equal for unit normals and free of
-//! the cancellation of `1 − n_a·n_b` when they are close (it is exactly 0 for
-//! a sample against itself). Relative
+//! and `CLUSTER_INCOMPATIBLE` between different shading models. Relative
 //! depth is the perspective-invariant measure of a silhouette (what is
-//! behind is farther in proportion to its distance); `(1 − cos)/2` measures
-//! how far apart two lobes point. With the tolerances below `d ≤ 1` means
-//! "one surface": samples of a plane tilted 80° at 1080p and 60° fov differ
-//! by ~0.6% in depth across a pixel; normals within ~25°.
+//! behind is farther in proportion to its distance); the chord
+//! `|n_a − n_b|/2 = sin(θ/2)` measures how far apart two lobes point. With
+//! the tolerances `d ≤ 1` means "one surface": samples of a plane tilted
+//! 80° at 1080p and 60° fov differ by ~0.6% in depth across a pixel;
+//! normals within 25.8° (cos θ = 0.9).
+//!
+//! `d` is a metric: the truncated relative difference `min(1, |a − b| /
+//! max(|a|, |b|))` satisfies the triangle inequality on the reals (for
+//! `0 < a ≤ b ≤ c`, `(1 − a/b) + (1 − b/c) − (1 − a/c) = (1 − a/b)(1 − b/c)
+//! ≥ 0`; pairs of opposite sign are at the cap), the chord is half a
+//! Euclidean distance, a weighted sum of metrics is one, and
+//! `CLUSTER_INCOMPATIBLE` exceeds twice any compatible distance
+//! (`math/tests/all/cluster.rs` checks the inequality on hostile triples).
+//! The squared chord `(1 − cos θ)/2` used before is not (0°, 45°, 90°:
+//! 0.146 + 0.146 < 0.5).
 //!
 //! [`assign_clusters`] seeds the two aggregates with the farthest pair of
-//! samples and gives each sample to its nearer seed: the classic
-//! farthest-point heuristic for the 2-centre problem, a 2-approximation of
-//! the smallest possible largest in-aggregate distance, which is the error
-//! that pre-filtering an aggregate makes. When all pairs are within
-//! `split_threshold` the pixel gets a single aggregate and is lit once.
+//! samples and gives each sample to its nearer seed. The second seed is the
+//! sample farthest from the first, so this is Gonzalez's farthest-point
+//! heuristic for the 2-centre problem and, because `d` is a metric, a
+//! 2-approximation of the smallest possible largest in-aggregate distance
+//! (the third point farthest from both seeds is at least that far from
+//! each, two of the three share an optimal aggregate; checked by brute
+//! force in `math/tests/all/cluster.rs`). When all pairs are within
+//! `split_threshold` (default 0: only when the samples are identical) the
+//! pixel gets a single aggregate and is lit once.
+//!
+//! What it optimizes, measured (`math/tests/all/cluster_study.rs`, which
+//! prints this table): the shading error of lighting aggregates instead of
+//! samples, `|Σ_k (n_k/N) T(lit(aggregate_k)) − Σ_i T(lit(sample_i))/N|`
+//! (largest channel, Karis-tone-mapped, so in display units of [0, 1)),
+//! over random pixels (silhouettes with depth gaps, normal-mapped bumps,
+//! creases, shading-model boundaries) under a directional and three point
+//! lights, SGGX lobes. Mean / p99 over 600 pixels × 4 lights per N:
+//!
+//! | N | previous: (1 − cos)/2, threshold 1 | `assign_clusters`: chord, threshold 0 | best partition per pixel | best per pixel and light |
+//! |---|---|---|---|---|
+//! | 2 | 0.00141 / 0.0278 | 0.00024 / 0.0023 | 0.00024 / 0.0022 | 0.00024 / 0.0022 |
+//! | 4 | 0.00336 / 0.0623 | 0.00200 / 0.0365 | 0.00155 / 0.0258 | 0.00122 / 0.0193 |
+//! | 8 | 0.00418 / 0.0716 | 0.00337 / 0.0661 | 0.00230 / 0.0452 | 0.00182 / 0.0325 |
+//! | 16 | 0.00378 / 0.0642 | 0.00290 / 0.0547 | – (2¹⁵ partitions) | – |
+//!
+//! ("Best" is brute force over all 2^(N−1) partitions, knowing the lights:
+//! a floor, not a heuristic.) What the columns say: the threshold, not the
+//! metric's shape, is what costs error. Lighting "one surface" pixels once
+//! (threshold 1) lit creases under 25.8° and gentle bumps as one lobe and
+//! cost 10× the error on creases; with threshold 0 the squared chord and
+//! the chord are within 3% of each other at every N (the chord is kept for
+//! the guarantee above), and edges, creases and model boundaries are at the
+//! floor. What remains, 1.0×, 1.3× and 1.5× the best per-pixel partition
+//! at N = 2, 4, 8, is normal-mapped bumps: two lobes cannot hold a pixel's
+//! whole NDF, and the best split depends on the lights. A roughness-scaled
+//! normal term (not a metric) changed the mean by under 2%. Three Lloyd
+//! (k-means) steps after the seeding lower the mean by 5% and the p99 by
+//! 10 to 15% at N = 8 and 16 (nothing at N ≤ 4); not adopted, for three
+//! more passes over the samples and the loss of the factor-2 guarantee.
 //!
 //! Metadata, as the seed's `R16_UINT` for N ≤ 8: bits 0..8 one bit per
 //! sample (its aggregate), bits 8..12 and 12..16 the two aggregates' shading
@@ -58,9 +100,12 @@ pub struct ClusterParams {
 }
 
 impl Default for ClusterParams {
-    /// `split_threshold = 1`: split only what the metric calls two surfaces.
+    /// `split_threshold = 0`: two aggregates whenever the samples differ, as
+    /// the seed lights two per pixel. A threshold of 1 ("one surface") lights
+    /// creases under 25.8° once and costs 2× to 20× their shading error
+    /// (module docs).
     fn default() -> Self {
-        ClusterParams { split_threshold: 1.0 }
+        ClusterParams { split_threshold: 0.0 }
     }
 }
 

@@ -7,20 +7,28 @@ use super::precision::*;
 
 /// Relative depth difference that counts as one unit of distance: 1%.
 pub const CLUSTER_DEPTH_TOL: F = 0.01;
-/// Normal divergence `(1 − cos)/2` that counts as one unit: 0.05 (≈ 25°).
-pub const CLUSTER_NORMAL_TOL: F = 0.05;
-/// Distance between samples of different shading models: 2²⁰, above the
-/// largest compatible distance `1/0.01 + 1/0.05 = 120`.
+/// Normal chord `|n_a − n_b|/2 = sin(θ/2)` that counts as one unit:
+/// √0.05 = 0.2236068, so one unit is θ = 25.84° (cos θ = 0.9).
+pub const CLUSTER_NORMAL_TOL: F = 0.2236068;
+/// Distance between samples of different shading models: 2²⁰, above twice
+/// the largest compatible distance `1/0.01 + 1/√0.05 = 104.47` (so the
+/// triangle inequality holds across models too).
 pub const CLUSTER_INCOMPATIBLE: F = 1048576.0;
 /// Floor of `max(|z_a|, |z_b|)`: 2⁻¹²⁶, so two zero depths are distance 0.
 pub const MIN_CLUSTER_DEPTH: F = 1.0 / 85070591730234615865843651857942052864.0;
 
 /// Distance between two G-buffer samples (module docs for the formula).
 ///
-/// Source: this crate's design (the seed states only the goal). Domain:
-/// unit normals; the result is in `[0, 120]` for the same shading model,
-/// [`CLUSTER_INCOMPATIBLE`] otherwise. Non-finite depths saturate the
-/// depth term (NaN maps to 0). WGSL twin: `wgsl/cluster.wgsl`.
+/// `d = Δz_rel / CLUSTER_DEPTH_TOL + (|n_a − n_b|/2) / CLUSTER_NORMAL_TOL`,
+/// `Δz_rel = min(1, |z_a − z_b| / max(|z_a|, |z_b|))`
+///
+/// A metric (symmetric, zero on itself, triangle inequality): both terms
+/// are, and so is their weighted sum. Source: this crate's design, chosen
+/// on shading error (`math/tests/all/cluster_study.rs`; the seed states
+/// only the goal). Domain: unit normals; the result is in `[0, 104.48]`
+/// for the same shading model, [`CLUSTER_INCOMPATIBLE`] otherwise.
+/// Non-finite depths saturate the depth term (NaN maps to 0). WGSL twin:
+/// `wgsl/cluster.wgsl`.
 #[inline]
 pub fn cluster_distance(model_a: u32, depth_a: F, normal_a: V3, model_b: u32, depth_b: F, normal_b: V3) -> F {
     if model_a != model_b {
@@ -28,7 +36,7 @@ pub fn cluster_distance(model_a: u32, depth_a: F, normal_a: V3, model_b: u32, de
     }
     let scale = depth_a.abs().max(depth_b.abs()).max(MIN_CLUSTER_DEPTH);
     let dz = saturate((depth_a - depth_b).abs() / scale);
-    let dn = saturate(0.25 * (normal_a - normal_b).length_squared());
+    let dn = saturate(0.5 * (normal_a - normal_b).length());
     dz / CLUSTER_DEPTH_TOL + dn / CLUSTER_NORMAL_TOL
 }
 

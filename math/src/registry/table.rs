@@ -210,7 +210,7 @@ pub(super) static REGISTRY: &[Entry] = &[
     entry!(cluster::cluster_distance(model_a: U32 => Integer(0, 1), depth_a: F32 => LogUniform(0.1, 1000.0), normal_a: V3 => UnitSphere,
             model_b: U32 => Integer(0, 1), depth_b: F32 => LogUniform(0.1, 1000.0), normal_b: V3 => UnitSphere) -> F32,
         bound: Bound { cpu_ulp: 8.0, gpu_ulp: 10.0, abs: 0.0,
-            reason: "|Δz|/max: 2 roundings (GPU ÷ 2.5); |n_a − n_b|²/4: three differences, squares and sums of non-negative terms ≤ 4, ×¼ exact; each term ÷ its tolerance (1 rounding) and a sum of non-negative terms (1): ≤ 7" },
+            reason: "|Δz|/max: 2 roundings (GPU ÷ 2.5); |n_a − n_b|/2: three differences, squares and a sum of non-negative terms ≤ 4, √ halves it and adds 0.5 (GPU: inherits inverseSqrt, 2), ×½ exact; each term ÷ its tolerance (1 rounding) and a sum of non-negative terms (1): ≤ 7.5" },
         hard: [[0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0], [0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0],
                [0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 1.0e-30, 0.0, 0.0, 1.0, 0.0, 1.0e30, 0.0, 0.0, -1.0],
                [0.0, 5.0, 1.0, 0.0, 0.0, 0.0, 5.0, -1.0, 0.0, 0.0]]),

@@ -110,7 +110,7 @@ proptest! {
         if a.shading_model != b.shading_model {
             prop_assert_eq!(d(&a, &b), CLUSTER_INCOMPATIBLE);
         } else {
-            prop_assert!(d(&a, &b) <= 120.0);
+            prop_assert!(d(&a, &b) <= 100.0 + 20f32.sqrt() * (1.0 + f32::EPSILON));
         }
     }
 }
@@ -162,20 +162,27 @@ fn metadata_layouts_are_the_documented_bits() {
 }
 
 /// The metric at the values its docs give, computed by hand: the depth term
-/// is the relative gap over 1%, the normal term (1 − cos θ)/2 over 0.05.
+/// is the relative gap over 1%, the normal term the chord sin(θ/2) over
+/// √0.05 (one unit at cos θ = 0.9, 25.84°).
 #[test]
 fn distance_at_documented_values() {
     use agaa_math::cluster::{CLUSTER_DEPTH_TOL, CLUSTER_NORMAL_TOL};
     let d = |za: f32, na: Vec3, zb: f32, nb: Vec3| cluster_distance(0, za, na, 0, zb, nb);
-    assert_eq!((CLUSTER_DEPTH_TOL, CLUSTER_NORMAL_TOL), (0.01, 0.05));
+    assert_eq!(CLUSTER_DEPTH_TOL, 0.01);
+    assert_eq!(CLUSTER_NORMAL_TOL, 0.05f32.sqrt());
     assert_eq!(d(2.0, Vec3::Z, 2.0, Vec3::Z), 0.0);
-    assert!((d(2.0, Vec3::Z, 2.0, Vec3::X) - 10.0).abs() < 1.0e-5, "perpendicular normals: ½ / 0.05");
-    assert!((d(2.0, Vec3::Z, 2.0, -Vec3::Z) - 20.0).abs() < 1.0e-5, "opposite normals: 1 / 0.05");
-    // The ~25° claim: (1 − cos θ)/2 = 0.05 at cos θ = 0.9, θ = 25.84°.
+    // Perpendicular normals: sin 45° / √0.05 = √10; opposite: 1 / √0.05 = √20.
+    assert!((d(2.0, Vec3::Z, 2.0, Vec3::X) as f64 - 10f64.sqrt()).abs() < 1.0e-5, "{}", d(2.0, Vec3::Z, 2.0, Vec3::X));
+    assert!((d(2.0, Vec3::Z, 2.0, -Vec3::Z) as f64 - 20f64.sqrt()).abs() < 1.0e-5);
+    // The ~25° claim: sin(θ/2) = √0.05 at cos θ = 0.9, θ = 25.84°.
     let theta = 0.9f64.acos();
     assert!((theta.to_degrees() - 25.84).abs() < 0.01);
     let tilted = Vec3::new(theta.sin() as f32, 0.0, theta.cos() as f32);
     assert!((d(2.0, Vec3::Z, 2.0, tilted) - 1.0).abs() < 1.0e-5, "{}", d(2.0, Vec3::Z, 2.0, tilted));
+    // Small angles count linearly (the squared chord made a 5° bump 0.04 units).
+    let five = 5f64.to_radians();
+    let n5 = Vec3::new(five.sin() as f32, 0.0, five.cos() as f32);
+    assert!((d(2.0, Vec3::Z, 2.0, n5) as f64 - (five / 2.0).sin() / 0.05f64.sqrt()).abs() < 1.0e-5);
     // 1% of depth is one unit, whatever the distance (perspective invariance).
     for z in [0.01f32, 1.0, 300.0] {
         assert!((d(z, Vec3::Z, 0.99 * z, Vec3::Z) - 1.0).abs() < 1.0e-4, "z {z}");
@@ -186,4 +193,89 @@ fn distance_at_documented_values() {
     assert_eq!(d(-3.0, Vec3::Z, 0.5, Vec3::Z), 100.0);
     // Different shading models never aggregate.
     assert_eq!(cluster_distance(0, 1.0, Vec3::Z, 1, 1.0, Vec3::Z), CLUSTER_INCOMPATIBLE);
+}
+
+/// The triangle inequality, which the farthest-pair seeding's factor 2
+/// needs (module docs), on random triples: hostile ones (depths of both
+/// signs and zero, opposite normals, mixed models) and near-collinear ones.
+/// f32 rounding: each distance is good to a few ε relative, so the slack
+/// is 16ε of the larger side.
+#[test]
+fn distance_is_a_metric() {
+    let mut x = 0x7E1A_4612u32;
+    let mut u = || {
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        x as f32 / u32::MAX as f32
+    };
+    let unit = |u: &mut dyn FnMut() -> f32| {
+        let z = 2.0 * u() - 1.0;
+        let phi = core::f32::consts::TAU * u();
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        Vec3::new(r * phi.cos(), r * phi.sin(), z)
+    };
+    let depths = [0.0f32, 1.0, -1.0, 0.5, 2.0, -3.0, 100.0, 1.0e-30];
+    for i in 0..200_000 {
+        let sample = |u: &mut dyn FnMut() -> f32| {
+            let depth = if i % 3 == 0 {
+                depths[(u() * 7.99) as usize]
+            } else {
+                (u() * 8.0).exp() * if u() < 0.1 { -1.0 } else { 1.0 }
+            };
+            let model = if i % 5 == 0 { (u() * 1.99) as u32 } else { 0 };
+            (model, depth, unit(u))
+        };
+        let (a, b, c) = (sample(&mut u), sample(&mut u), sample(&mut u));
+        // Near-collinear normals: b between a and c.
+        let b = if i % 4 == 1 { (b.0, b.1, (a.2 + c.2).normalize_or(a.2)) } else { b };
+        let d = |p: (u32, f32, Vec3), q: (u32, f32, Vec3)| cluster_distance(p.0, p.1, p.2, q.0, q.1, q.2);
+        let (ab, bc, ac) = (d(a, b), d(b, c), d(a, c));
+        assert!(ac <= (ab + bc) * (1.0 + 16.0 * f32::EPSILON), "{a:?} {b:?} {c:?}: {ac} > {ab} + {bc}");
+        assert_eq!(ab, d(b, a));
+    }
+    // The squared chord it replaced fails at 0°, 45°, 90°: 0.146 + 0.146 < 0.5.
+    let sq = |t: f32| (1.0 - t.to_radians().cos()) / 2.0;
+    assert!(sq(90.0) > sq(45.0) + sq(45.0));
+}
+
+/// With a metric, the farthest-pair seeding is Gonzalez's 2-centre
+/// heuristic: its largest in-aggregate distance is at most twice the
+/// smallest any 2-partition achieves (brute force over all of them).
+#[test]
+fn farthest_pair_split_is_within_twice_the_best_diameter() {
+    let mut x = 0x2A99_0011u32;
+    let mut u = move || {
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        x as f32 / u32::MAX as f32
+    };
+    for i in 0..3000 {
+        let n = [2usize, 4, 8][i % 3];
+        let axis = Vec3::new(u() - 0.5, u() - 0.5, 1.0).normalize();
+        let spread = 2.0 * u();
+        let px: Vec<GSample> = (0..n)
+            .map(|_| {
+                let normal = (axis + Vec3::new(u() - 0.5, u() - 0.5, u() - 0.5) * spread).normalize();
+                let depth = 2.0 * (1.0 + 0.2 * u() * u());
+                GSample::new(normal, depth, 0.1, 0)
+            })
+            .collect();
+        let d = |a: &GSample, b: &GSample| cluster_distance(0, a.depth, a.normal, 0, b.depth, b.normal);
+        let diameter = |mask: u32| {
+            let mut worst = 0.0f32;
+            for i in 0..n {
+                for j in i + 1..n {
+                    if (mask >> i) & 1 == (mask >> j) & 1 {
+                        worst = worst.max(d(&px[i], &px[j]));
+                    }
+                }
+            }
+            worst
+        };
+        let best = (0..1u32 << (n - 1)).map(|m| diameter(m << 1)).fold(f32::INFINITY, f32::min);
+        let got = diameter(assign_clusters(&px, ClusterParams::default()).unwrap().mask);
+        assert!(got <= 2.0 * best * (1.0 + 16.0 * f32::EPSILON), "N {n}: diameter {got} > 2 × best {best}");
+    }
 }

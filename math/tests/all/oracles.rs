@@ -131,7 +131,7 @@ const ORACLES: &[(&str, &[&str])] = &[
             "kaplanyan::rect_and_alpha_at_documented_values",
         ],
     ),
-    ("cluster_distance", &["cluster::distance_at_documented_values"]),
+    ("cluster_distance", &["cluster::distance_at_documented_values", "cluster::distance_is_a_metric"]),
     ("meta_pack", &["cluster::metadata_layouts_are_the_documented_bits"]),
     ("meta_aggregate", &["cluster::metadata_layouts_are_the_documented_bits"]),
     ("meta_model", &["cluster::metadata_layouts_are_the_documented_bits"]),
