@@ -68,10 +68,14 @@ pub(super) static REGISTRY: &[Entry] = &[
             reason: "d: 1−x and 1+x exact or 0.5 ULP, two products and a sum ≤ 2 ULP relative (no cancellation: both terms ≥ 0); d² doubles it to 4, π·d² and the division add 1 (GPU: ÷ is 2.5 ULP)" },
         hard: [[0.0, 1.0], [SUB, 1.0], [1.0, 1.0], [1.0, 0.0], [1.0e-4, NEAR1], [1.0e-4, 1.0], [0.5, -1.0e-3]]),
     entry!(brdf::d_ggx_vec(a2: F32 => A2, n: V3 => UnitSphere, h: V3 => UnitSphere) -> F32,
-        bound: Bound { cpu_ulp: 24.0, gpu_ulp: 32.0, abs: 0.0,
-            reason: "|n × h|²: differences of products of unit components carry ~2ε absolute per component, relative ε/sinθ in sin²θ, and d = sin²θ + c²α² ≥ α² + … makes that ≤ ε/α relative at the worst angle θ = α; the domain's α² ≥ 10⁻⁴ (α = 10⁻²) would allow 100 ULP, measured ≤ 16; d² doubles, π·d² and ÷ add 1.5 (GPU ÷ 2.5)" },
+        bound: Bound { cpu_ulp: 384.0, gpu_ulp: 400.0, abs: 0.0,
+            reason: "|n × h|²: each component n_y h_z − n_z h_y is two products of unit components and a difference, ≤ u absolute, so sin²θ is good to 2√3·u·sinθ absolute, 3.5u/θ relative, and d = sin²θ + c²α² ≥ α² + … to 3.5u·θ/(θ² + α²) ≤ 1.75u/α at θ = α; D doubles it: ≤ 3.5/α ULP = 350 at the domain's α = 10⁻² (measured 111 at θ ≈ α, which random unit pairs almost never reach: the hard cases do); d², π·d² and ÷ add a few (GPU ÷ 2.5)" },
         hard: [[1.0e-4, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0], [1.0e-4, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0], [0.5, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0],
-               [SUB, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0], [0.01, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0]]),
+               [SUB, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0], [0.01, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+               // The denominator floor: a short h (not unit) with n·h > 0 and n × h = 0 gives d = (n·h)²α² < α².
+               [0.01, 0.0, 0.0, 1.0, 0.0, 0.0, 0.001],
+               // θ ≈ α at α² ≈ 10⁻⁴: where |n × h|² carries its largest relative error (111 ULP).
+               [1.0726786e-4, -0.70622855, 0.70731097, -0.030861733, -0.7123084, 0.7010961, -0.032877952]]),
     entry!(brdf::vis_smith(a2: F32 => A2, n_dot_v: F32 => DOT, n_dot_l: F32 => DOT) -> F32,
         bound: Bound { cpu_ulp: 8.0, gpu_ulp: 14.0, abs: 0.0,
             reason: "each factor: x(x − x·α²) + α² ≤ 2 ULP (terms ≥ 0), √ halves it, + x adds 0.5; product and reciprocal add 1.5. GPU: √ inherits inverseSqrt (2 ULP) and ÷ is 2.5 ULP" },
@@ -110,7 +114,9 @@ pub(super) static REGISTRY: &[Entry] = &[
     entry!(guard::normalize_or(v: V3 => Uniform(-1.0, 1.0), fallback: V3 => UnitSphere) -> V3,
         bound: Bound { cpu_ulp: 4.0, gpu_ulp: 9.0, abs: 0.0,
             reason: "|v|² (squares, no cancellation) 3, √ halves it and adds 1, ÷ adds 1: 3.5; GPU √ from inverseSqrt 2 + ÷ 2.5, then ÷ 2.5: 8.5" },
-        hard: [[0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [1.0e-20, 0.0, 0.0, 0.0, 1.0, 0.0], [1.0e-19, 0.0, 0.0, 0.0, 1.0, 0.0], [3.0, 4.0, 0.0, 1.0, 0.0, 0.0]]),
+        hard: [[0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [1.0e-20, 0.0, 0.0, 0.0, 1.0, 0.0], [1.0e-19, 0.0, 0.0, 0.0, 1.0, 0.0], [3.0, 4.0, 0.0, 1.0, 0.0, 0.0],
+               // |v|² = MIN_LEN2 exactly (2⁻⁶³ squared): the guard's edge, which normalizes.
+               [1.0842022e-19, 0.0, 0.0, 0.0, 1.0, 0.0]]),
     entry!(guard::orthonormal_tangent(n: V3 => UnitSphere) -> V3,
         bound: Bound { cpu_ulp: 4.0, gpu_ulp: 6.0, abs: 2.4e-7,
             reason: "1/(s + n.z) and ≤ 3 products: 4 ULP; GPU ÷ 2.5. abs: 1 + s·x²·a cancels toward 0 near n = ±X" },
@@ -118,7 +124,9 @@ pub(super) static REGISTRY: &[Entry] = &[
     entry!(toksvig::toksvig_a2(a2: F32 => A2, normal_length: F32 => Uniform(0.0, 1.0)) -> F32,
         bound: Bound { cpu_ulp: 6.0, gpu_ulp: 8.0, abs: 0.0,
             reason: "1 − α² and 1 − |N̄| each 0.5 ULP (exact by Sterbenz near 1); numerator and denominator are sums of non-negative terms, ≤ 2.5 ULP each; the division adds 0.5 (GPU 2.5)" },
-        hard: [[0.0, 1.0], [1.0, 0.0], [0.0, 0.0], [1.0e-4, 1.0], [1.0e-4, 0.0], [0.5, NEAR1], [0.5, SUB], [0.3, 2.0], [0.3, -1.0]]),
+        hard: [[0.0, 1.0], [1.0, 0.0], [0.0, 0.0], [1.0e-4, 1.0], [1.0e-4, 0.0], [0.5, NEAR1], [0.5, SUB], [0.3, 2.0], [0.3, -1.0],
+               // The length slack's edge 1 − 2⁻²⁰ (counts as 1) and the f32 below it (widens by ~2⁻¹⁹: 2% of α² = 10⁻⁴).
+               [1.0e-4, 0.99999905], [1.0e-4, 0.9999990]]),
     entry!(sggx::sggx_from_normal(n: V3 => UnitSphere, a2: F32 => A2) -> SGGX,
         bound: Bound { cpu_ulp: 3.0, gpu_ulp: 3.0, abs: 1.2e-7,
             reason: "α² + (1 − α²)n²: two products and a sum of non-negative terms; off-diagonals: two products. abs: off-diagonals cross 0" },
@@ -199,7 +207,9 @@ pub(super) static REGISTRY: &[Entry] = &[
         bound: Bound { cpu_ulp: 32.0, gpu_ulp: 64.0, abs: 2.0e-6,
             reason: "on the domain (normal and quad normal within 37° of +Z, tangent within 12° of the XY plane) N·q ≥ 0.28 and the tangent is ≥ 25° from the normal, so Gram-Schmidt amplifies by ≤ 1/sin 25° = 2.4: two normalizations (4 ULP each, GPU 9), a cross product, and dot products whose ~4ε absolute error is amplified by 1/(N·q) ≤ 3.6: 2e-6 absolute for components near 0, ~32 ULP elsewhere. The floor case N·q < 2⁻¹⁰ is in the hard cases" },
         hard: [[0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0],
-               [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0], [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0]]),
+               [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0], [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0],
+               // An interpolated (non-unit) normal and a tangent with a normal component: the function normalizes both.
+               [0.0, 0.0, 2.0, 1.0, 0.0, 0.5, 0.3, 0.2, 1.0], [0.0, 0.48, 0.36, 0.6, 0.8, 0.0, 0.1, 0.7, 0.7]]),
     entry!(kaplanyan::kaplanyan_rect(dhpp_dx: V2 => Uniform(-1.0, 1.0), dhpp_dy: V2 => Uniform(-1.0, 1.0), max_footprint: F32 => Uniform(0.0, 1.0)) -> V2,
         bound: Bound { cpu_ulp: 1.0, gpu_ulp: 1.0, abs: 0.0, reason: "|a| + |b| then an exact ×½ and a min: one rounding" },
         hard: [[0.0, 0.0, 0.0, 0.0, 0.3], [1.0e30, 0.0, 0.0, 0.0, 0.3], [0.1, 0.1, 0.1, 0.1, -1.0]]),
@@ -213,7 +223,9 @@ pub(super) static REGISTRY: &[Entry] = &[
             reason: "|Δz|/max: 2 roundings (GPU ÷ 2.5); |n_a − n_b|/2: three differences, squares and a sum of non-negative terms ≤ 4, √ halves it and adds 0.5 (GPU: inherits inverseSqrt, 2), ×½ exact; each term ÷ its tolerance (1 rounding) and a sum of non-negative terms (1): ≤ 7.5" },
         hard: [[0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0], [0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0],
                [0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 1.0e-30, 0.0, 0.0, 1.0, 0.0, 1.0e30, 0.0, 0.0, -1.0],
-               [0.0, 5.0, 1.0, 0.0, 0.0, 0.0, 5.0, -1.0, 0.0, 0.0]]),
+               [0.0, 5.0, 1.0, 0.0, 0.0, 0.0, 5.0, -1.0, 0.0, 0.0],
+               // Depths of one negative sign (a view space looking down +Z): the scale is max(|z|), not max(z).
+               [0.0, -3.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0, 0.6, 0.8], [0.0, -2.0, 0.0, 0.0, 1.0, 0.0, 0.5, 0.0, 0.0, 1.0]]),
     entry!(cluster::meta_pack(sample_count: U32 => Integer(1, 16), mask: U32 => Integer(0, 65535), model0: U32 => Integer(0, 15), model1: U32 => Integer(0, 15)) -> U32,
         bound: Bound { cpu_ulp: 0.0, gpu_ulp: 0.0, abs: 0.0, reason: "integer bit operations are exact" },
         // The last row is a regression: u32::MAX was once rounded through f32 to 2³².
