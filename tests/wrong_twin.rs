@@ -1,46 +1,381 @@
-//! The diff catches a WGSL twin that drifted from its Rust function.
+//! The mirror diff catches WGSL twins that drifted from their Rust
+//! functions: hand mutants of the real sources, one or more per function
+//! family, each required to be caught on every GPU target.
 //!
-//! The test-only module is `wgsl/brdf.wgsl` with `d_ggx` written in UE4's
-//! original form `((n·h α² − n·h) n·h + 1)`, which cancels near n·h = 1: a
-//! realistic drift (the same formula on paper) that the harness must see.
+//! WGSL has no mutation tool, so this is the list (math/MUTANTS.md has
+//! cargo-mutants' results for the Rust side). Each mutant replaces one
+//! anchor, which must occur exactly once in its module, and is caught when
+//! the mirror diff of its function fails: a result outside the registry's
+//! bound against f64, or a GPU result that leaves its measured agreement
+//! with the Rust f32 result. The second check exists because the f64 bound
+//! of a function allows for every rounding WGSL permits, while Mesa's
+//! lavapipe and llvmpipe, the CI targets, return the Rust result bit for bit
+//! on most functions (`AGREEMENT`): a drift to an equivalent-looking formula
+//! that rounds differently, or that departs only a few ULP, passes the first
+//! check and fails the second. Where a mutant hides where no random case
+//! goes, the registry carries a hard case that reaches it (the rows
+//! commented in `math/src/registry/table.rs`).
 
+use agaa_bench::Harness;
 use agaa_bench::cases::{hard_rows, random_rows};
 use agaa_bench::compare::compare;
-use agaa_math::registry::find;
+use agaa_math::registry::{Entry, find, ulp_distance};
 use agaa_tests::gpu_harnesses;
 use agaa_wgsl::{Composed, Module, compose};
 
-fn library_with_drifted_d_ggx() -> Composed {
-    let good = "    let d = (1.0 - c) * (1.0 + c) + c * c * a;";
-    let drifted = "    let d = (c * a - c) * c + 1.0;";
-    let brdf = Module::Brdf.source();
-    assert!(brdf.contains(good), "the test's anchor line moved: update it");
+/// One hand mutant of a WGSL twin.
+struct HandMutant {
+    /// The module whose source is edited.
+    module: Module,
+    /// The registry function whose mirror diff must catch it.
+    function: &'static str,
+    /// The line (or part of one) replaced; it must occur exactly once.
+    anchor: &'static str,
+    /// What replaces it.
+    mutant: &'static str,
+    /// The drift it stands for.
+    what: &'static str,
+}
+
+const fn m(
+    module: Module,
+    function: &'static str,
+    anchor: &'static str,
+    mutant: &'static str,
+    what: &'static str,
+) -> HandMutant {
+    HandMutant { module, function, anchor, mutant, what }
+}
+
+use Module::{Aggregate, Brdf, Cluster, Guard, Kaplanyan, Sggx, Toksvig, Tonemap, View};
+
+const MUTANTS: &[HandMutant] = &[
+    m(
+        Brdf,
+        "d_ggx",
+        "let d = (1.0 - c) * (1.0 + c) + c * c * a;",
+        "let d = (c * a - c) * c + 1.0;",
+        "UE4's form of the denominator, which cancels near n·h = 1",
+    ),
+    m(
+        Brdf,
+        "f_schlick",
+        "saturate(50.0 * specular_color.y)",
+        "saturate(50.0 * specular_color.x)",
+        "the occlusion term read from red instead of green",
+    ),
+    m(
+        Brdf,
+        "standard_shading",
+        "saturate(abs(dot(n, v)) + AGAA_N_DOT_V_BIAS)",
+        "saturate(dot(n, v) + AGAA_N_DOT_V_BIAS)",
+        "back-facing normals shaded black (|n·v| lost)",
+    ),
+    m(
+        Brdf,
+        "half_vector",
+        "return s * (1.0 / sqrt(max(dot(s, s), AGAA_MIN_LEN2)));",
+        "return s * 0.5;",
+        "the half vector not normalized",
+    ),
+    m(
+        Brdf,
+        "d_ggx_vec",
+        "let d = max(sin2 + c * c * a, a);",
+        "let d = sin2 + c * c * a;",
+        "the denominator floor dropped (a short h)",
+    ),
+    m(Guard, "pow5", "return x2 * x2 * x;", "return x2 * x2;", "x⁴ for x⁵"),
+    m(
+        Guard,
+        "orthonormal_tangent",
+        "let s = select(-1.0, 1.0, n.z >= 0.0);",
+        "let s = select(-1.0, 1.0, n.z > 0.0);",
+        "sign(0) = −1 (n.z = 0 exactly)",
+    ),
+    m(
+        Guard,
+        "normalize_or",
+        "if l2 >= AGAA_MIN_LEN2 {",
+        "if l2 > AGAA_MIN_LEN2 {",
+        "the guard's edge moved by one (|v|² = MIN_LEN2)",
+    ),
+    m(
+        Toksvig,
+        "toksvig_a2",
+        "l0 >= 1.0 - AGAA_TOKSVIG_LENGTH_SLACK",
+        "l0 > 1.0 - AGAA_TOKSVIG_LENGTH_SLACK",
+        "the length slack's edge excluded",
+    ),
+    m(
+        Toksvig,
+        "toksvig_a2",
+        "let num = a * len2 + (1.0 - a) * ((1.0 - len) * (1.0 + len));",
+        "let num = a * len2 + (1.0 - len) * (1.0 + len);",
+        "the (1 − α²) weight of the spread dropped",
+    ),
+    m(
+        Sggx,
+        "sggx_d",
+        "vec3<f32>(dot(m, t), dot(m, b), dot(m, n))",
+        "vec3<f32>(dot(m, b), dot(m, t), dot(m, n))",
+        "the eigen frame's tangents swapped",
+    ),
+    m(
+        Sggx,
+        "sggx_d_adjugate",
+        "+ 2.0 * (a_xy * m.x * m.y",
+        "+ (a_xy * m.x * m.y",
+        "the adjugate's off-diagonal terms counted once",
+    ),
+    m(
+        Sggx,
+        "sggx_to_ggx_aniso",
+        "angle = 0.5 * atan2(-off, -h);",
+        "angle = 0.5 * atan2(off, -h);",
+        "the tangent block's angle mirrored",
+    ),
+    m(
+        Sggx,
+        "sggx_quad",
+        "+ 2.0 * (s.off.x * w.x * w.y",
+        "+ (s.off.x * w.x * w.y",
+        "the quadratic form's off-diagonal terms counted once",
+    ),
+    m(
+        Sggx,
+        "sggx_from_normal",
+        "vec3<f32>(a) + n * n * k",
+        "vec3<f32>(a) + n * n - n * n * a",
+        "the same matrix rounded differently (within the f64 bound)",
+    ),
+    m(
+        Sggx,
+        "sggx_specular",
+        "(n_dot_v + agaa_sggx_sigma(s, v))",
+        "(n_dot_v + agaa_sggx_sigma(s, l))",
+        "σ of the light in the view's masking term",
+    ),
+    m(
+        Kaplanyan,
+        "kaplanyan_hpp",
+        "let frame_t = cross(frame_n, frame_s);",
+        "let frame_t = cross(frame_s, frame_n);",
+        "the bitangent's sign flipped",
+    ),
+    m(
+        Kaplanyan,
+        "kaplanyan_hpp",
+        "let frame_n = agaa_normalize_or(normal, vec3<f32>(0.0, 0.0, 1.0));",
+        "let frame_n = normal;",
+        "an interpolated normal not normalized",
+    ),
+    m(
+        Kaplanyan,
+        "kaplanyan_rect",
+        "let r = (abs(dhpp_dx) + abs(dhpp_dy)) * 0.5;",
+        "let r = abs(dhpp_dx + dhpp_dy) * 0.5;",
+        "|a + b| for |a| + |b|",
+    ),
+    m(
+        Kaplanyan,
+        "quad_mean_step",
+        "let offset = f32(pixel & 1u) - 0.5;",
+        "let offset = 0.5 - f32(pixel & 1u);",
+        "the step toward the wrong neighbour",
+    ),
+    m(Kaplanyan, "kaplanyan_a2", "max(cov.x, cov.y)", "min(cov.x, cov.y)", "the shorter edge of the rectangle"),
+    m(
+        Cluster,
+        "cluster_distance",
+        "max(max(abs(depth_a), abs(depth_b)), AGAA_MIN_CLUSTER_DEPTH)",
+        "max(max(depth_a, depth_b), AGAA_MIN_CLUSTER_DEPTH)",
+        "depths assumed positive",
+    ),
+    m(
+        Cluster,
+        "cluster_distance",
+        "let dn = saturate(0.5 * sqrt(dot(dn_v, dn_v)));",
+        "let dn = saturate(0.25 * dot(dn_v, dn_v));",
+        "the squared chord (the previous, non-metric term)",
+    ),
+    m(Cluster, "meta_pack", "let keep = (1u << n) - 1u;", "let keep = 1u << n;", "the sample mask off by one bit"),
+    m(
+        Aggregate,
+        "aggregate_lobe_sggx",
+        "max(2.0 * lobe.a2_iso - mean, mean)",
+        "max(lobe.a2_iso, mean)",
+        "Heitz's ratio alone (the spread counted once)",
+    ),
+    m(
+        Aggregate,
+        "aggregate_lobe_toksvig",
+        "agaa_toksvig_a2(mean_a2, length(mean_normal))",
+        "agaa_toksvig_a2(mean_a2, dot(mean_normal, mean_normal))",
+        "|N̄|² for |N̄|",
+    ),
+    m(
+        Tonemap,
+        "tonemap_karis",
+        "cc / (1.0 + max(max(cc.x, cc.y), cc.z))",
+        "cc / (1.0 + max(cc.x, cc.y))",
+        "blue left out of the max",
+    ),
+    m(
+        Tonemap,
+        "tonemap_karis_inv",
+        "(1.0 - max(max(tt.x, tt.y), tt.z))",
+        "(1.0 - max(tt.x, tt.y))",
+        "blue left out of the inverse's max",
+    ),
+    m(
+        View,
+        "view_position",
+        "vec3<f32>(xy.x, xy.y, -view_depth)",
+        "vec3<f32>(xy.x, xy.y, view_depth)",
+        "view space looking down +Z",
+    ),
+    m(
+        View,
+        "view_position",
+        "let xy = ndc * tan_half_fov * view_depth;",
+        "let xy = ndc * tan_half_fov;",
+        "the ray not scaled by depth",
+    ),
+];
+
+/// Agreement of the real twins with the Rust f32 result on Mesa's
+/// llvmpipe (lavapipe for `vulkan`, llvmpipe GL for `gl`; Mesa 22.3.6),
+/// measured on this test's rows: `(function, vulkan ULP, gl ULP)`, the
+/// largest ULP distance of any slot from the CPU result, 0 for bit-identical
+/// (small ones as measured, large ones to the next power of two). The
+/// test fails when a real twin leaves its agreement, and when the agreement
+/// is more than twice what is measured (a stale expectation hides drift).
+/// Where they differ: llvmpipe's GLSL path rounds `length`/`normalize` and
+/// some sums in another order (a few ULP, more on components near 0), and
+/// the SGGX eigen-axis goes through each driver's `acos`/`cos`, whose
+/// ε-level difference moves the frame (components near 0 again).
+const AGREEMENT: &[(&str, f64, f64)] = &[
+    ("d_ggx", 0.0, 0.0),
+    ("f_schlick", 0.0, 0.0),
+    ("standard_shading", 0.0, 256.0),
+    ("half_vector", 0.0, 3.0),
+    ("d_ggx_vec", 0.0, 7.0),
+    ("pow5", 0.0, 0.0),
+    ("orthonormal_tangent", 0.0, 128.0),
+    ("normalize_or", 0.0, 2.0),
+    ("toksvig_a2", 0.0, 0.0),
+    ("sggx_d", 8192.0, 8192.0),
+    ("sggx_d_adjugate", 0.0, 0.0),
+    ("sggx_to_ggx_aniso", 65536.0, 65536.0),
+    ("sggx_quad", 0.0, 0.0),
+    ("sggx_from_normal", 0.0, 0.0),
+    ("sggx_specular", 16384.0, 16384.0),
+    ("kaplanyan_hpp", 0.0, 2048.0),
+    ("kaplanyan_rect", 0.0, 0.0),
+    ("quad_mean_step", 0.0, 0.0),
+    ("kaplanyan_a2", 0.0, 0.0),
+    ("cluster_distance", 0.0, 2.0),
+    ("meta_pack", 0.0, 0.0),
+    ("aggregate_lobe_sggx", 4096.0, 4096.0),
+    ("aggregate_lobe_toksvig", 0.0, 16.0),
+    ("tonemap_karis", 0.0, 0.0),
+    ("tonemap_karis_inv", 0.0, 0.0),
+    ("view_position", 0.0, 0.0),
+];
+
+/// The library with `anchor` replaced by `mutant` in `module`.
+fn mutated_library(module: Module, anchor: &str, mutant: &str) -> Composed {
+    let src = module.source();
+    let count = src.matches(anchor).count();
+    assert_eq!(count, 1, "anchor `{anchor}` occurs {count} times in {}: update it", module.path());
     let mut c = compose(&[]);
     for m in Module::ALL {
-        let src = if m == Module::Brdf { brdf.replace(good, drifted) } else { m.source().to_string() };
-        c = c.with(m.path(), &src);
+        let s = if m == module { src.replace(anchor, mutant) } else { m.source().to_string() };
+        c = c.with(m.path(), &s);
     }
     c
 }
 
-#[test]
-fn a_drifted_twin_is_caught_on_every_target() {
-    let e = find("d_ggx").unwrap();
-    let lib = library_with_drifted_d_ggx();
+/// The rows of the mirror diff: seeded random cases plus the hard cases.
+fn rows(e: &Entry) -> Vec<Vec<f64>> {
     let mut rows = random_rows(e, 4096, 7);
     rows.extend(hard_rows(e, true));
+    rows
+}
+
+/// The largest ULP distance from the CPU result over all slots (0 when
+/// every slot is bit-identical).
+fn disagreement(got: &[Vec<f64>], cpu: &[Vec<f64>]) -> f64 {
+    got.iter().zip(cpu).flat_map(|(g, c)| g.iter().zip(c).map(|(&g, &c)| ulp_distance(g, c))).fold(0.0, f64::max)
+}
+
+fn agreement(function: &str, h: &Harness) -> Option<f64> {
+    let (_, vk, gl) = AGREEMENT.iter().find(|(f, _, _)| *f == function)?;
+    if !h.gpu().info.name.contains("llvmpipe") {
+        return None; // measured on Mesa only; another adapter has only the f64 bound
+    }
+    Some(match h.gpu().target {
+        agaa_bench::Target::Vulkan => *vk,
+        _ => *gl,
+    })
+}
+
+/// How `library` fares on `e` and `h`: `(within the f64 bound, disagreement
+/// with the CPU in ULP)`, with the first failure when there is one.
+fn diff(e: &'static Entry, h: &Harness, library: &Composed, rows: &[Vec<f64>]) -> (bool, f64, Option<String>) {
     let reference: Vec<Vec<f64>> = rows.iter().map(|r| (e.reference)(r)).collect();
     let cpu: Vec<Vec<f64>> = rows.iter().map(|r| (e.cpu)(r)).collect();
-    for h in gpu_harnesses() {
-        let good = h.run(&agaa_wgsl::library(), &e.wgsl_name(), &rows).unwrap();
-        assert!(compare(e, h.gpu().target, &rows, &good, &reference, Some(&cpu)).pass(), "the real twin passes");
-        let bad = h.run(&lib, &e.wgsl_name(), &rows).unwrap();
-        let s = compare(e, h.gpu().target, &rows, &bad, &reference, Some(&cpu));
-        assert!(!s.pass(), "{}: the drifted d_ggx passed", h.gpu().target);
-        let first = &s.examples[0];
-        assert!(first.starts_with(&format!("d_ggx on {}", h.gpu().target)) && first.contains("a2=0x"), "{first}");
-        eprintln!("caught: {first}");
+    let got = h.run(library, &e.wgsl_name(), rows).unwrap_or_else(|err| panic!("{}: {err}", e.name));
+    let s = compare(e, h.gpu().target, rows, &got, &reference, Some(&cpu));
+    (s.pass(), disagreement(&got, &cpu), s.examples.first().cloned())
+}
+
+#[test]
+fn every_hand_mutant_is_caught_on_every_target() {
+    let harnesses = gpu_harnesses();
+    let mut escaped = Vec::new();
+    for e in MUTANTS.iter().map(|mu| mu.function) {
+        assert!(AGREEMENT.iter().any(|(f, _, _)| *f == e), "{e}: no AGREEMENT row");
     }
+    for h in &harnesses {
+        let target = h.gpu().target;
+        // The real twins pass both checks: otherwise catching means nothing.
+        for (f, _, _) in AGREEMENT {
+            let e = find(f).unwrap();
+            let rows = rows(e);
+            let (pass, worst, first) = diff(e, h, &agaa_wgsl::library(), &rows);
+            assert!(pass, "{f} on {target}: the real twin fails its bound: {first:?}");
+            eprintln!("{f} on {target}: the real twin is {worst} ULP from the CPU");
+            if let Some(limit) = agreement(f, h) {
+                assert!(
+                    worst <= limit,
+                    "{f} on {target}: the real twin is {worst} ULP from the CPU, agreement allows {limit}"
+                );
+                assert!(
+                    limit <= 2.0 * worst,
+                    "{f} on {target}: agreement {limit} ULP is stale, measured {worst}: tighten it"
+                );
+            }
+        }
+        for mu in MUTANTS {
+            let e = find(mu.function).unwrap();
+            let lib = mutated_library(mu.module, mu.anchor, mu.mutant);
+            let rows = rows(e);
+            let (pass, worst, first) = diff(e, h, &lib, &rows);
+            let limit = agreement(mu.function, h);
+            let by = match (pass, limit) {
+                (false, _) => format!("the f64 bound ({})", first.unwrap_or_default()),
+                (true, Some(l)) if worst > l => format!("agreement with the CPU ({worst} ULP > {l})"),
+                _ => {
+                    escaped.push(format!("{} on {target}: `{}` ({}) escaped", mu.function, mu.mutant, mu.what));
+                    continue;
+                }
+            };
+            eprintln!("caught on {target}: {} / {}: {by}", mu.function, mu.what);
+        }
+    }
+    assert!(escaped.is_empty(), "{}", escaped.join("\n"));
 }
 
 #[test]
