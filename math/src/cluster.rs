@@ -190,12 +190,16 @@ fn distance(a: &GSample, b: &GSample) -> f32 {
 /// while a pixel has at most two; aggregate 0 takes the smaller id. (2) With
 /// one model, if every pair is within `params.split_threshold` all samples
 /// form aggregate 0; otherwise the farthest pair seeds the two aggregates and
-/// each sample joins its nearer seed (module docs). (3) With more than two
-/// models the two most frequent (ties: smaller id) get the aggregates and the
-/// rest join the aggregate holding their nearest sample by the depth-normal
-/// metric; they are counted in `demoted`. Ties are broken by the samples'
-/// values, never their order, so permuting the input permutes the mask bits
-/// and nothing else.
+/// each sample joins its nearer seed (module docs): aggregate 0 holds the
+/// seed that comes first in the samples' value order (shading model, depth,
+/// normal x, y, z, numerically) and the samples as near to it as to the other
+/// seed; among equally far pairs the one whose samples come first in that
+/// order seeds. (3) With more than two models the two most frequent (ties:
+/// smaller id) get the aggregates and the rest join the aggregate holding
+/// their nearest sample by the depth-normal metric (ties: aggregate 0); they
+/// are counted in `demoted`. Ties are broken by the samples' values, never
+/// their order, so permuting the input permutes the mask bits and nothing
+/// else.
 pub fn assign_clusters(samples: &[GSample], params: ClusterParams) -> Result<Clusters, ClusterError> {
     let n = samples.len();
     if !SAMPLE_COUNTS.contains(&n) {

@@ -285,3 +285,22 @@ fn sggx_lobe_of_identical_samples_is_the_sample() {
         assert!(lobe.normal.dot(n) > 1.0 - 1.0e-5);
     }
 }
+
+/// Both aggregates of a split pixel exist, each with its own members'
+/// means; there is no third.
+#[test]
+fn both_aggregates_of_a_split_pixel_hold_their_members() {
+    let near = GSample::new(Vec3::Z, 1.0, 0.01, 0).with_shadow(1.0);
+    let far = GSample::new(Vec3::Z, 3.0, 0.25, 0).with_shadow(0.0);
+    let px = [near, far, near, far];
+    let c = assign_clusters(&px, ClusterParams::default()).unwrap();
+    assert_eq!(c.counts, [2, 2]);
+    for mode in MODES {
+        let (a0, a1) = (aggregate(&px, &c, 0, mode, CENTRE).unwrap(), aggregate(&px, &c, 1, mode, CENTRE).unwrap());
+        let (d0, d1) = if a0.view_depth < a1.view_depth { (a0, a1) } else { (a1, a0) };
+        assert_eq!((d0.view_depth, d0.shadow, d0.sample_count), (1.0, 1.0, 2));
+        assert_eq!((d1.view_depth, d1.shadow, d1.sample_count), (3.0, 0.0, 2));
+        assert!((d0.lobe.a2_iso - 0.01).abs() < 1e-6 && (d1.lobe.a2_iso - 0.25).abs() < 1e-6);
+        assert!(aggregate(&px, &c, 2, mode, CENTRE).is_none());
+    }
+}

@@ -279,3 +279,119 @@ fn farthest_pair_split_is_within_twice_the_best_diameter() {
         assert!(got <= 2.0 * best * (1.0 + 16.0 * f32::EPSILON), "N {n}: diameter {got} > 2 × best {best}");
     }
 }
+
+/// All permutations of `px`, by Heap's algorithm.
+fn permutations(px: &[GSample]) -> Vec<Vec<GSample>> {
+    fn heap(k: usize, a: &mut Vec<GSample>, out: &mut Vec<Vec<GSample>>) {
+        if k <= 1 {
+            out.push(a.clone());
+            return;
+        }
+        for i in 0..k {
+            heap(k - 1, a, out);
+            let j = if k.is_multiple_of(2) { i } else { 0 };
+            a.swap(j, k - 1);
+        }
+    }
+    let mut out = Vec::new();
+    heap(px.len(), &mut px.to_vec(), &mut out);
+    out
+}
+
+/// Ties, where the documented order decides: four normals on the corners of
+/// a square about +Z have two equally far diagonal pairs. The pair whose
+/// samples come first numerically seeds, (−s, 0, c) with (s, 0, c) (x is
+/// compared before y); the other two are as near to either seed and stay
+/// with the first, (−s, 0, c). So (s, 0, c) is alone, in aggregate 1,
+/// whatever the order of the samples.
+#[test]
+fn ties_are_broken_by_the_samples_values_in_the_documented_order() {
+    let (s, c) = (0.6f32, 0.8f32);
+    let n = |x: f32, y: f32| GSample::new(Vec3::new(x, y, c), 2.0, 0.1, 0);
+    let px = [n(-s, 0.0), n(0.0, -s), n(s, 0.0), n(0.0, s)];
+    let alone = px[2];
+    for p in permutations(&px) {
+        let cl = assign_clusters(&p, ClusterParams::default()).unwrap();
+        for (i, smp) in p.iter().enumerate() {
+            assert_eq!(cl.aggregate_of(i), (*smp == alone) as usize, "{p:?}: mask {:#b}", cl.mask);
+        }
+    }
+    // Depth is compared before the normal: with the diagonals tied, the pair
+    // holding the nearer sample seeds. Here the y pair is nearer.
+    let px = [
+        n(-s, 0.0),
+        GSample::new(Vec3::new(0.0, -s, c), 1.5, 0.1, 0),
+        n(s, 0.0),
+        GSample::new(Vec3::new(0.0, s, c), 1.5, 0.1, 0),
+    ];
+    let first = assign_clusters(&px, ClusterParams::default()).unwrap();
+    for p in permutations(&px) {
+        let cl = assign_clusters(&p, ClusterParams::default()).unwrap();
+        let groups = |q: &[GSample], m: u32| {
+            let mut g: Vec<Vec<u8>> = q
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| (m >> i) & 1 == 1)
+                .map(|(_, x)| bytemuck::bytes_of(x).to_vec())
+                .collect();
+            g.sort();
+            g
+        };
+        assert_eq!(groups(&p, cl.mask), groups(&px, first.mask), "order-dependent result");
+    }
+    // Opposite signs of one component are distinct samples, not a tie.
+    let px = [n(-s, 0.0), n(s, 0.0)];
+    let cl = assign_clusters(&px, ClusterParams::default()).unwrap();
+    assert_eq!(cl.mask, 0b10);
+}
+
+/// The threshold is exclusive: a pixel whose farthest pair is exactly at
+/// `split_threshold` keeps one aggregate, one ULP below it splits.
+#[test]
+fn split_threshold_is_exclusive() {
+    let a = GSample::new(Vec3::Z, 2.0, 0.1, 0);
+    let b = GSample::new(Vec3::new(0.6, 0.0, 0.8), 2.5, 0.1, 0);
+    let d = cluster_distance(0, a.depth, a.normal, 0, b.depth, b.normal);
+    assert_eq!(assign_clusters(&[a, b], ClusterParams { split_threshold: d }).unwrap().mask, 0);
+    let below = f32::from_bits(d.to_bits() - 1);
+    assert_eq!(assign_clusters(&[a, b], ClusterParams { split_threshold: below }).unwrap().mask, 0b10);
+    // Identical samples never split, even at a negative threshold.
+    assert_eq!(assign_clusters(&[a; 4], ClusterParams { split_threshold: -1.0 }).unwrap().mask, 0);
+}
+
+/// With three models the two most frequent get aggregates even when they
+/// are not the smallest ids; a demoted sample as near to both goes to 0.
+#[test]
+fn three_models_keep_the_most_frequent_and_demote_ties_to_aggregate_0() {
+    let s = |model: u32, depth: f32| GSample::new(Vec3::Z, depth, 0.1, model);
+    let px = [s(3, 1.0), s(3, 1.0), s(3, 1.0), s(1, 4.0), s(1, 4.0), s(2, 1.5), s(3, 1.0), s(3, 1.0)];
+    let c = assign_clusters(&px, ClusterParams::default()).unwrap();
+    assert_eq!(c.models, [1, 3], "model 3 (5 samples) and 1 (2) beat 2 (1)");
+    assert_eq!(c.counts, [2, 6]);
+    assert_eq!((c.aggregate_of(5), c.demoted), (1, 1), "depth 1.5 is nearer depth 1 (model 3, ⅓) than 4 (⅝)");
+    // Equidistant demotion: depth 2 between 1 and 4 in relative terms is
+    // |2 − 1|/2 = ½ and |2 − 4|/4 = ½.
+    let px = [s(3, 1.0), s(3, 1.0), s(3, 1.0), s(1, 4.0), s(1, 4.0), s(2, 2.0), s(1, 4.0), s(3, 1.0)];
+    let c = assign_clusters(&px, ClusterParams::default()).unwrap();
+    assert_eq!(c.models, [1, 3]);
+    assert_eq!(c.aggregate_of(5), 0, "a tie joins aggregate 0");
+}
+
+#[test]
+fn eight_samples_use_the_16_bit_metadata_and_its_4_bit_models() {
+    let bad = GSample::new(Vec3::Z, 1.0, 0.1, 16);
+    assert_eq!(
+        assign_clusters(&[bad; 8], ClusterParams::default()),
+        Err(ClusterError::ShadingModel { model: 16, limit: 16 })
+    );
+    let bad = GSample::new(Vec3::Z, 1.0, 0.1, 256);
+    assert_eq!(
+        assign_clusters(&[bad; 16], ClusterParams::default()),
+        Err(ClusterError::ShadingModel { model: 256, limit: 256 })
+    );
+    assert_eq!(ClusterError::SampleCount(3).to_string(), "3 samples per pixel; supported: 1, 2, 4, 8, 16");
+    assert_eq!(
+        ClusterError::ShadingModel { model: 16, limit: 16 }.to_string(),
+        "shading model 16 does not fit the metadata (ids below 16)"
+    );
+}

@@ -129,3 +129,51 @@ fn forty_five_degrees_of_spread_is_the_widest_lobe() {
     let want = 0.01 + 0.99 * theta.tan().powi(2);
     assert!(inside < 1.0 && (inside / want - 1.0).abs() < 1.0e-5, "{inside} vs {want}");
 }
+
+/// A 5×3 map of distinct texels: every level's size, every texel's value
+/// as the mean of the texels it covers (computed here by brute force over
+/// level-0 coordinates), and no texel outside the level.
+#[test]
+fn mip_chain_of_a_non_square_map_is_the_block_means() {
+    let (w, h) = (5u32, 3u32);
+    let texel = |x: u32, y: u32| Vec3::new(x as f32, 10.0 * y as f32, 1.0 + (x * y) as f32);
+    let mips = NormalMips::build(w, h, (0..h).flat_map(|y| (0..w).map(move |x| texel(x, y))).collect()).unwrap();
+    // 5×3 → 2×1 → 1×1: odd edges join the texel before them.
+    assert_eq!(mips.level_count(), 3);
+    assert_eq!(
+        [mips.size(0), mips.size(1), mips.size(2), mips.size(3)],
+        [Some((5, 3)), Some((2, 1)), Some((1, 1)), None]
+    );
+    for y in 0..h {
+        for x in 0..w {
+            assert_eq!(mips.texel(0, x, y), Some(texel(x, y)));
+        }
+    }
+    // Level 1, texel (i, 0) covers x ∈ {2i, 2i + 1} (plus x = 4 for i = 1) and every y.
+    for (i, xs) in [(0u32, vec![0u32, 1]), (1, vec![2, 3, 4])] {
+        let cover: Vec<Vec3> = xs.iter().flat_map(|&x| (0..h).map(move |y| texel(x, y))).collect();
+        let mean = cover.iter().sum::<Vec3>() / cover.len() as f32;
+        assert!(mips.texel(1, i, 0).unwrap().abs_diff_eq(mean, 1e-5), "level 1 ({i}, 0)");
+    }
+    let all = (0..h).flat_map(|y| (0..w).map(move |x| texel(x, y))).sum::<Vec3>() / 15.0;
+    // Level 2 is the mean of level 1's two texels (6 and 9 texels: not the plain mean of all 15).
+    let l1 = (mips.texel(1, 0, 0).unwrap() + mips.texel(1, 1, 0).unwrap()) * 0.5;
+    assert!(mips.texel(2, 0, 0).unwrap().abs_diff_eq(l1, 1e-5) && !l1.abs_diff_eq(all, 1e-3));
+    assert_eq!(mips.texel(0, 5, 0), None);
+    assert_eq!(mips.texel(0, 0, 3), None);
+    assert_eq!(mips.texel(1, 2, 0), None);
+    assert_eq!(mips.texel(1, 0, 1), None);
+    assert_eq!(mips.toksvig_a2(0, 5, 0, 0.1), None);
+    // A 1×4 column halves only its height.
+    let mips = NormalMips::build(1, 4, vec![Vec3::Z; 4]).unwrap();
+    assert_eq!([mips.size(1), mips.size(2)], [Some((1, 2)), Some((1, 1))]);
+}
+
+#[test]
+fn mip_errors_say_what_is_wrong() {
+    assert_eq!(MipError::Empty.to_string(), "normal map has zero width or height");
+    assert_eq!(
+        MipError::SizeMismatch { expected: 4, got: 3 }.to_string(),
+        "normal map needs width x height = 4 texels, got 3"
+    );
+}
