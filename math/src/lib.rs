@@ -10,6 +10,15 @@
 //! Conventions (UE4's): `roughness` is perceptual R, `a = R²` is GGX α and
 //! `a2 = α²`; filters widen α², never R.
 //!
+//! The f64 `reference` measures rounding, not correctness: it is the same
+//! formula. Every mirrored function also has an independent oracle in
+//! `math/tests/all/` (a closed form evaluated another way, a quadrature, an
+//! identity across modules, an analytic surface; `oracles.rs` lists them
+//! and checks the list against the [`registry`]), and mutation testing
+//! measures whether they would notice a mistake: the result, and every
+//! surviving mutant with its disposition, is `math/MUTANTS.md`, rendered
+//! here as [`mutation_testing`].
+//!
 //! | module | what |
 //! |---|---|
 //! | [`brdf`] | Lambert, GGX, Smith, Schlick, UE4's standard shading model |
@@ -37,6 +46,10 @@ pub mod toksvig;
 pub mod tonemap;
 mod twin;
 pub mod view;
+
+/// `math/MUTANTS.md`: cargo-mutants on this crate (documentation only).
+#[doc = include_str!("../MUTANTS.md")]
+pub mod mutation_testing {}
 
 pub use aggregate::{Aggregate, NdfMode, PixelCentre};
 pub use cluster::{ClusterParams, Clusters};

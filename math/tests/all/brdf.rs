@@ -181,3 +181,20 @@ fn half_vector_of_opposite_directions_is_zero() {
     let l = Vec3::new(0.6, 0.0, 0.8);
     assert!(brdf::standard_shading(Vec3::ONE, Vec3::ONE, 0.1, Vec3::Z, -l, l).is_finite());
 }
+
+/// At a view exactly in the tangent plane (n·v = 0) UE4's bias is all of
+/// n·v: Vis takes n·v = +1e-5, not 0 (and not −1e-5 saturated to 0), which
+/// for a smooth lobe moves the view factor n·v + √((n·v)²(1 − α²) + α²) by
+/// 0.1% at α² = 10⁻⁴.
+#[test]
+fn a_grazing_view_is_shaded_with_n_dot_v_of_the_bias() {
+    let (n, v) = (Vec3::Z, Vec3::X);
+    let l = Vec3::new(-0.6, 0.0, 0.8);
+    let a2 = 1.0e-4f32;
+    let got = brdf::standard_shading(Vec3::ZERO, Vec3::ONE, a2, n, v, l);
+    let h = brdf::half_vector(v, l);
+    let want = brdf::d_ggx_vec(a2, n, h) * brdf::vis_smith(a2, 1.0e-5, 0.8) * 0.8;
+    let unbiased = brdf::d_ggx_vec(a2, n, h) * brdf::vis_smith(a2, 0.0, 0.8) * 0.8;
+    assert!((got.x / want - 1.0).abs() < 1.0e-5, "{got:?} vs {want}");
+    assert!((unbiased / want - 1.0).abs() > 5.0e-4, "the bias is visible here");
+}

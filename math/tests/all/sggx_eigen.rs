@@ -27,18 +27,28 @@ struct Case {
     hint: Vec3,
 }
 
-/// Random S of three kinds: a rotated diagonal with separated eigenvalues
-/// (anisotropic, λ₁/λ₃ down to 10⁻⁴), and means of 2 to 4 surface lobes
-/// within 40° (what aggregation builds), none surface-like.
+/// Random S of four kinds: a rotated diagonal with separated eigenvalues
+/// (anisotropic, λ₁/λ₃ down to 10⁻⁴); one whose top two eigenvalues are
+/// within 0.5% to 5% (an ill-conditioned axis, where the eigen-solver's
+/// degeneracy tests sit close to their thresholds); means of 2 to 4 surface
+/// lobes within 40° (what aggregation builds), none surface-like; every
+/// kind also scaled down by up to 10³ (SGGX is defined up to scale, and the
+/// solver's tolerances must be relative).
 fn cases(seed: u64, n: usize) -> Vec<Case> {
     let mut rng = SplitMix(seed);
     (0..n)
         .map(|i| {
-            let (diag, off) = if i % 2 == 0 {
+            let scale = if i % 3 == 0 { rng.log_range(1.0e-3, 1.0) } else { 1.0 };
+            let (diag, off) = if i % 4 == 0 {
                 let l3 = rng.range(0.5, 1.0);
                 let l1 = rng.log_range(1.0e-4, 0.3) * l3;
                 let l2 = l1 + rng.range(0.05, 0.4) * l3;
-                coeffs_of(rng.rotation(), DVec3::new(l1, l2, l3))
+                coeffs_of(rng.rotation(), DVec3::new(l1, l2, l3) * scale)
+            } else if i % 4 == 2 {
+                let l3 = rng.range(0.5, 1.0);
+                let l1 = rng.log_range(1.0e-4, 0.5) * l3;
+                let l2 = l3 * (1.0 - rng.log_range(5.0e-3, 5.0e-2));
+                coeffs_of(rng.rotation(), DVec3::new(l1, l2, l3) * scale)
             } else {
                 let axis = rng.unit();
                 let k = 2 + (i / 2) % 3;
@@ -48,7 +58,7 @@ fn cases(seed: u64, n: usize) -> Vec<Case> {
                     let a2 = rng.log_range(1.0e-4, 0.3);
                     m += (DMat3::from_diagonal(DVec3::splat(a2))
                         + DMat3::from_cols(n * n.x, n * n.y, n * n.z) * (1.0 - a2))
-                        * (1.0 / k as f64);
+                        * (scale / k as f64);
                 }
                 (DVec3::new(m.x_axis.x, m.y_axis.y, m.z_axis.z), DVec3::new(m.y_axis.x, m.z_axis.x, m.z_axis.y))
             };
@@ -186,4 +196,63 @@ fn degenerate_spectra_match_jacobi() {
             assert!((got[k] - lambda[k]).abs() <= 1.0e-6, "{s:?}: {got:?} vs {lambda:?}");
         }
     }
+}
+
+/// Isotropy to EIGEN_DEGENERATE: for S = diag(λ − δ, λ, λ + δ) the rows of
+/// S − (λ + δ)I are (−2δ, 0, 0) and (0, −δ, 0), so S counts as isotropic,
+/// and the hint comes back, while 2δ ≤ EIGEN_DEGENERATE · tr S = 3λ·2⁻¹⁰;
+/// past that the axis is Z.
+#[test]
+fn nearly_isotropic_matrices_return_the_hint_up_to_the_documented_tolerance() {
+    let hint = Vec3::new(0.3, 0.5, 0.81).normalize();
+    for lambda in [0.5f32, 1.0e-3] {
+        let at = |f: f32| {
+            let delta = f * sggx::EIGEN_DEGENERATE * lambda;
+            let s = Sggx { diag: Vec3::new(lambda - delta, lambda, lambda + delta), off: Vec3::ZERO };
+            (sggx::sggx_axis(s, lambda + delta, hint), sggx::sggx_principal(s, hint))
+        };
+        // 2δ = 2.4 ED·λ < 3 ED·λ: isotropic.
+        assert_eq!(at(1.2), (hint, hint), "λ {lambda}");
+        // 2δ = 4 ED·λ > 3 ED·λ: the axis.
+        let (axis, principal) = at(2.0);
+        assert!(axis.abs_diff_eq(Vec3::Z, 1.0e-6) && principal.abs_diff_eq(Vec3::Z, 1.0e-6), "{axis:?} {principal:?}");
+    }
+}
+
+/// A repeated largest eigenvalue in a rotated frame: two perpendicular
+/// mirrors n₁, n₂ (S = ½(n₁n₁ᵀ + n₂n₂ᵀ)). Every vector of their plane is an
+/// eigenvector; the documented one is the hint projected onto the plane.
+/// Rounding leaves the rows' crosses at ~ε², which must not be taken for
+/// an axis.
+#[test]
+fn a_repeated_top_eigenvalue_gives_the_hint_projected_onto_its_plane() {
+    let mut rng = SplitMix(0xC2EA5E);
+    for _ in 0..2000 {
+        let r = rng.rotation();
+        let (n1, n2) = (r.col(0), r.col(1));
+        let m = (DMat3::from_cols(n1 * n1.x, n1 * n1.y, n1 * n1.z) + DMat3::from_cols(n2 * n2.x, n2 * n2.y, n2 * n2.z))
+            * 0.5;
+        let s = Sggx {
+            diag: DVec3::new(m.x_axis.x, m.y_axis.y, m.z_axis.z).as_vec3(),
+            off: DVec3::new(m.y_axis.x, m.z_axis.x, m.z_axis.y).as_vec3(),
+        };
+        let hint = rng.unit();
+        let plane_normal = r.col(2);
+        let in_plane = hint - plane_normal * plane_normal.dot(hint);
+        if in_plane.length() < 0.1 {
+            continue; // the hint nearly along the plane's normal: the projection is ill-conditioned
+        }
+        let got = sggx::sggx_principal(s, hint.as_vec3()).as_dvec3();
+        assert!((got - in_plane.normalize()).length() <= 1.0e-5, "{got:?} vs {:?}", in_plane.normalize());
+    }
+}
+
+/// A matrix too small for f32's normal range (rows with subnormal squared
+/// lengths) is isotropic to f32: the hint comes back (the CPU contract;
+/// GPUs flush such inputs).
+#[test]
+fn a_subnormal_scale_matrix_returns_the_hint() {
+    let s = Sggx { diag: Vec3::new(1.0e-20, 2.0e-20, 4.0e-20), off: Vec3::new(1.0e-21, 0.0, 0.0) };
+    let hint = Vec3::new(0.6, 0.0, 0.8);
+    assert_eq!(sggx::sggx_axis(s, 4.0e-20, hint), hint);
 }

@@ -44,6 +44,13 @@ fn tone_map_and_inverse_are_karis_closed_forms() {
     assert_eq!(tonemap_karis_inv(Vec3::new(0.5, 0.25, 0.0)), Vec3::new(1.0, 0.5, 0.0));
     assert_eq!(tonemap_karis_inv(Vec3::new(0.25, 0.0, 0.75)), Vec3::new(1.0, 0.0, 3.0));
     assert_eq!(tonemap_karis(Vec3::new(1.0e9, 0.0, 0.0)).x, HDR_MAX / (1.0 + HDR_MAX), "clamped at HDR_MAX");
+    // Display values past T(HDR_MAX) (1 or more: not a tone-mapped color) are
+    // clamped to T(HDR_MAX) = 65024/65025 before inverting: the result is
+    // HDR_MAX there and the other channels are scaled by 1/(1 − T(HDR_MAX)) = 65025.
+    let back = tonemap_karis_inv(Vec3::new(1.5, 1.0e-3, 0.0));
+    assert_eq!(back.x, HDR_MAX);
+    assert!((back.y as f64 / 65.025 - 1.0).abs() < 1.0e-3, "{back:?}");
+    assert_eq!(tonemap_karis_inv(Vec3::splat(2.0)), Vec3::splat(HDR_MAX));
     let mut x = 0xBADC_0FFEu32;
     let mut u = || {
         x ^= x << 13;
