@@ -237,12 +237,14 @@ pub fn longest3(a: V3, b: V3, c: V3) -> (V3, F) {
 ///
 /// The rows of `S − λ₃I` span the plane orthogonal to the eigenvector; the
 /// longest of their three cross products is used (Kopp 2008). When the
-/// rows are below [`EIGEN_DEGENERATE`] · tr S, S is isotropic to that
+/// rows are at or below [`EIGEN_DEGENERATE`] · tr S, S is isotropic to that
 /// precision (S ≈ λI: every direction is an eigenvector, and rounding
 /// noise would pick one at random) and `hint` itself is returned (+Z if
-/// ~0). When λ₃ is repeated (rows of rank 1, crosses below
+/// ~0). When λ₃ is repeated (rows of rank 1, crosses at or below
 /// [`EIGEN_DEGENERATE`] relative to the rows) every vector orthogonal to
 /// the largest row is an eigenvector: the one nearest `hint` is returned.
+/// (At the tolerances themselves either answer is as good: which branch an
+/// exact tie takes is a convention, not a contract.)
 #[inline]
 pub fn sggx_axis(s: Sggx, lambda: F, hint: V3) -> V3 {
     let r0 = V3::new(s.diag.x - lambda, s.off.x, s.off.y);
