@@ -7,7 +7,11 @@
 
 use agaa_math::aggregate::{aggregate_lobe_sggx, aggregate_lobe_toksvig};
 use agaa_math::brdf::{d_ggx, f_schlick, half_vector, vis_smith};
-use agaa_math::sggx::{Sggx, sggx_add, sggx_d, sggx_d_adjugate, sggx_from_normal, sggx_specular, sggx_to_ggx};
+use agaa_math::guard::orthonormal_tangent;
+use agaa_math::sggx::{
+    Sggx, sggx_add, sggx_d, sggx_d_adjugate, sggx_from_normal, sggx_in_frame, sggx_principal, sggx_specular,
+    sggx_to_ggx,
+};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::Vec3;
 use rand::rngs::StdRng;
@@ -47,6 +51,26 @@ fn distribution(c: &mut Criterion) {
     });
     g.bench_function("sggx_d_adjugate", |b| {
         b.iter(|| black_box(&aggs).iter().zip(&dirs).map(|((_, _, s), m)| sggx_d_adjugate(*s, *m)).sum::<f32>())
+    });
+    // sggx_d with its frame built once per aggregate (outside the loop, as a
+    // pass lighting many lights would): the per-light cost of the accurate route.
+    let frames: Vec<(Vec3, Vec3, Vec3, Sggx)> = aggs
+        .iter()
+        .map(|(_, _, s)| {
+            let n = sggx_principal(*s, Vec3::Z);
+            let t = orthonormal_tangent(n);
+            let bt = n.cross(t);
+            (t, bt, n, sggx_in_frame(*s, t, bt, n))
+        })
+        .collect();
+    g.bench_function("sggx_d, frame once per aggregate", |b| {
+        b.iter(|| {
+            black_box(&frames)
+                .iter()
+                .zip(&dirs)
+                .map(|((t, bt, n, local), m)| sggx_d_adjugate(*local, Vec3::new(m.dot(*t), m.dot(*bt), m.dot(*n))))
+                .sum::<f32>()
+        })
     });
     g.finish();
 }

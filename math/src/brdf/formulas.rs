@@ -80,9 +80,11 @@ pub fn d_ggx(a2: F, n_dot_h: F) -> F {
 /// ε even when n ≈ h, while `1 − (n·h)²` from a rounded cosine has an
 /// absolute one. The error of D is then ~ε/α relative at its peak (the
 /// conditioning of D in the angle between n and h), against ~ε/α² for
-/// [`d_ggx`] of a computed cosine. Domain: unit `n`, `h`; `a2` clamped to
-/// `[MIN_A2, 1]`; where n·h ≤ 0 the value is `d_ggx(a2, 0) = α²/π`, as
-/// [`d_ggx`] of the saturated cosine. For unit vectors the denominator
+/// [`d_ggx`] of a computed cosine: at α² = 10⁻⁴ a factor ~10² at the peak.
+/// Cost (`bench/benches/brdf.rs`, one CPU run): 1.4× `d_ggx(a2, n.dot(h))`,
+/// about 1 ns, 5% of [`standard_shading`], which uses it. Domain: unit `n`,
+/// `h`; `a2` clamped to `[MIN_A2, 1]`; where n·h ≤ 0 the value is
+/// `d_ggx(a2, 0) = α²/π`, as [`d_ggx`] of the saturated cosine. For unit vectors the denominator
 /// `d = 1 − (n·h)²(1 − α²)` is ≥ α²; it is floored there, which changes
 /// nothing for unit vectors and keeps D ≤ 1/(π α²) for any others (a
 /// tiny or zero `n` or `h`, where both terms underflow). WGSL twin:

@@ -134,9 +134,14 @@ pub fn sggx_sigma(s: Sggx, w: V3) -> F {
 /// relative, which is also what rounding S's entries to f32 costs (the
 /// route is backward stable). The axis' error rotates the frame, which D
 /// does not see; the off-diagonal terms it leaves are kept, not dropped,
-/// so a nearly isotropic S (whose axis is any vector) is exact too. Cost:
-/// one eigenvector solve (`acos`, `cos`, two axis passes) and the
-/// rotation, per call (`bench/benches/sggx.rs`). Domain and guards as
+/// so a nearly isotropic S (whose axis is any vector) is exact too. Cost
+/// (`bench/benches/sggx.rs`, one CPU run, both sides): one eigenvector
+/// solve (`acos`, `cos`, two axis passes) and the rotation per call, ~15×
+/// [`sggx_d_adjugate`] (~160 ns against ~11 ns). A pass that lights an
+/// aggregate many times builds the frame once (`n = sggx_principal(s, +Z)`,
+/// `t = orthonormal_tangent(n)`, `b = n × t`, `S' = sggx_in_frame(s, t, b, n)`)
+/// and per light evaluates `sggx_d_adjugate(S', (h·t, h·b, h·n))`, which
+/// is this function, at 1.2× the cheap route's cost. Domain and guards as
 /// [`sggx_d_adjugate`]: a singular S or `m = 0` gives a finite value.
 /// WGSL twin: `wgsl/sggx.wgsl`.
 #[inline]
