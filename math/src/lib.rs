@@ -65,6 +65,17 @@
 //! WGSL `vec3<f32>` is 16-aligned and glam's `Vec3` is not. `agaa-wgsl`'s
 //! layout test compares each with naga's layout of the WGSL struct.
 //!
+//! ## Oracles and mutation testing
+//!
+//! The f64 `reference` measures rounding, not correctness: it is the same
+//! formula. Every mirrored function also has an independent oracle in
+//! `math/tests/all/` (a closed form evaluated another way, a quadrature, an
+//! identity across modules, an analytic surface; `oracles.rs` lists them
+//! and checks the list against the `registry`), and mutation testing
+//! measures whether they would notice a mistake: the result, and every
+//! surviving mutant with its disposition, is `math/MUTANTS.md`, rendered
+//! here as [`mutation_testing`].
+//!
 //! ## Sources
 //!
 //! "The seed" is Bavoil & Crassin 2016, "Aggregate G-Buffer Anti-Aliasing
@@ -98,6 +109,10 @@ pub mod toksvig;
 pub mod tonemap;
 mod twin;
 pub mod view;
+
+/// `math/MUTANTS.md`: cargo-mutants on this crate (documentation only).
+#[doc = include_str!("../MUTANTS.md")]
+pub mod mutation_testing {}
 
 pub use aggregate::{Aggregate, NdfMode, PixelCentre};
 pub use cluster::{ClusterParams, Clusters};

@@ -11,6 +11,7 @@
 //! difference is a failure, printed as a replayable case (the pixel's
 //! texels in hex, the twin's and the GPU's results).
 
+use super::frame::ADAPTIVE_SPLIT_THRESHOLD;
 use super::frame::{FrameBuffers, Method, Mode, ViewLights};
 use crate::pipeline::frame::Frame;
 use agaa_math::cluster::{ClusterParams, assign_clusters_with_margin, meta_aggregate, meta_model};
@@ -164,9 +165,7 @@ pub fn check_frame(mode: Mode, frame: &Frame, buffers: &FrameBuffers, inputs: &T
                     // by the GPU but read by no sample: not compared.
                     let meta = buffers.meta_of(p);
                     out.pixels += 1;
-                    let params = ClusterParams {
-                        split_threshold: if fixed { -1.0 } else { ClusterParams::default().split_threshold },
-                    };
+                    let params = ClusterParams { split_threshold: if fixed { -1.0 } else { ADAPTIVE_SPLIT_THRESHOLD } };
                     match assign_clusters_with_margin(px, params) {
                         Ok((c, margin)) => {
                             if c.meta() != meta {
@@ -287,9 +286,7 @@ pub fn twin_frame(mode: Mode, buffers: &FrameBuffers, inputs: &TwinInputs<'_>) -
                     })
                     .collect(),
                 Method::Agaa { ndf, fixed } => {
-                    let params = ClusterParams {
-                        split_threshold: if fixed { -1.0 } else { ClusterParams::default().split_threshold },
-                    };
+                    let params = ClusterParams { split_threshold: if fixed { -1.0 } else { ADAPTIVE_SPLIT_THRESHOLD } };
                     let c = assign_clusters_with_margin(px, params).map(|(c, _)| c).unwrap_or_else(|e| panic!("{e}"));
                     let agg: Vec<Vec3> = (0..2u32)
                         .map(|which| {

@@ -17,7 +17,6 @@ use crate::scene::Scene;
 use crate::scene::camera::{standard_pattern, stratified_pattern};
 use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
-use agaa_math::cluster::ClusterParams;
 use agaa_wgsl::passes::Pass;
 use bytemuck::{Pod, Zeroable};
 use glam::{Vec2, Vec3};
@@ -34,6 +33,19 @@ pub const REFERENCE_SIDE: u32 = 8;
 /// Tile side of the lighting pass (its workgroup is one tile).
 pub const TILE: u32 = 8;
 
+/// The adaptive mode's split threshold: pixels whose samples are all
+/// within [`cluster_distance`](agaa_math::cluster::cluster_distance) 1 of
+/// each other ("one surface": relative depths within
+/// `CLUSTER_DEPTH_TOL`, normals within 25.8°) are lit once.
+///
+/// Not the library's default ([`ClusterParams::default`](agaa_math::cluster::ClusterParams::default), 0: split whenever
+/// the samples differ): that one is chosen on shading error alone, where
+/// `math/tests/all/cluster_study.rs` measures a threshold of 1 costing up to
+/// 10× the error on creases under 25.8°. This one buys speed with it, and
+/// `agaa-bench report` measures both sides of the trade, fixed and adaptive,
+/// in the same run.
+pub const ADAPTIVE_SPLIT_THRESHOLD: f32 = 1.0;
+
 /// How a frame is anti-aliased.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Method {
@@ -43,8 +55,8 @@ pub enum Method {
     Agaa {
         /// How each aggregate's NDF is built.
         ndf: NdfMode,
-        /// Always two aggregates (the I3D paper's), or one where the
-        /// samples agree (adaptive).
+        /// Always two aggregates (the I3D paper's), or one where every
+        /// pair of samples is within [`ADAPTIVE_SPLIT_THRESHOLD`] (adaptive).
         fixed: bool,
     },
 }
@@ -519,7 +531,7 @@ impl Pipeline {
                     NdfMode::Toksvig => 1,
                     NdfMode::Sggx => 2,
                 };
-                (ndf | if fixed { 4 } else { 0 }, if fixed { -1.0 } else { ClusterParams::default().split_threshold })
+                (ndf | if fixed { 4 } else { 0 }, if fixed { -1.0 } else { ADAPTIVE_SPLIT_THRESHOLD })
             }
         };
         let agaa = matches!(mode.method, Method::Agaa { .. });

@@ -49,7 +49,7 @@ pub fn aggregate_lobe_toksvig(mean_normal: V3, mean_a2: F) -> GgxLobe {
 /// ratio ([`crate::sggx::sggx_to_ggx`]). The axis is the mean normal rather
 /// than the principal eigenvector for two reasons: the lobe is centred where
 /// the aggregate's normals are (as Toksvig's, and as the mixture's second
-/// moment about N̄ that `math/tests/aggregate.rs` fits), and the eigenvector
+/// moment about N̄ that `math/tests/all/aggregate.rs` fits), and the eigenvector
 /// is discontinuous where λ₂ ≈ λ₃ (normals spread in a plane, such as the
 /// two sides of a thin post): there rounding flipped it between the GPU and
 /// the CPU (one pixel of 14,400 at 160×90, two samples 92° apart), and no

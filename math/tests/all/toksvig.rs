@@ -97,3 +97,83 @@ fn bad_sizes_are_errors() {
     assert_eq!(NormalMips::build(0, 4, vec![]), Err(MipError::Empty));
     assert_eq!(NormalMips::build(2, 2, vec![Vec3::Z; 3]), Err(MipError::SizeMismatch { expected: 4, got: 3 }));
 }
+
+/// The length slack: lengths within 2⁻²⁰ of 1 are rounding and give α²
+/// exactly; the first f32 below the slack already widens, by the formula.
+#[test]
+fn the_length_slack_is_exactly_two_to_the_minus_twenty() {
+    use agaa_math::toksvig::TOKSVIG_LENGTH_SLACK;
+    assert_eq!(TOKSVIG_LENGTH_SLACK, 2f32.powi(-20));
+    let edge = 1.0 - TOKSVIG_LENGTH_SLACK; // exact in f32
+    let below = f32::from_bits(edge.to_bits() - 1);
+    for a2 in [1.0e-6f32, 1.0e-4, 0.01, 0.3] {
+        assert_eq!(toksvig_a2(a2, edge), a2, "at the slack");
+        assert_eq!(toksvig_a2(a2, 0.9999999), a2, "inside the slack");
+        let got = toksvig_a2(a2, below) as f64;
+        let (a, theta) = (a2 as f64, (below as f64).acos());
+        let want = a + (1.0 - a) * theta.tan().powi(2);
+        // At L ≈ 1 − 2⁻²⁰, 1 − L² is exact (Sterbenz) and the spread ≈ 2⁻¹⁹.
+        assert!((got - want).abs() <= 4.0 * f32::EPSILON as f64 * want, "α² {a2}: {got} vs {want}");
+        assert!(got > a, "just past the slack the lobe widens");
+    }
+}
+
+/// A mean angle of 45° or more (L ≤ 1/√2, tan² θ̄ ≥ 1) is the widest lobe;
+/// just inside it is not.
+#[test]
+fn forty_five_degrees_of_spread_is_the_widest_lobe() {
+    let l = core::f64::consts::FRAC_1_SQRT_2;
+    assert_eq!(toksvig_a2(0.01, (l - 1.0e-6) as f32), 1.0);
+    let inside = toksvig_a2(0.01, (l + 1.0e-3) as f32) as f64;
+    let theta = (l + 1.0e-3).acos();
+    let want = 0.01 + 0.99 * theta.tan().powi(2);
+    assert!(inside < 1.0 && (inside / want - 1.0).abs() < 1.0e-5, "{inside} vs {want}");
+}
+
+/// A 5×3 map of distinct texels: every level's size, every texel's value
+/// as the mean of the texels it covers (computed here by brute force over
+/// level-0 coordinates), and no texel outside the level.
+#[test]
+fn mip_chain_of_a_non_square_map_is_the_block_means() {
+    let (w, h) = (5u32, 3u32);
+    let texel = |x: u32, y: u32| Vec3::new(x as f32, 10.0 * y as f32, 1.0 + (x * y) as f32);
+    let mips = NormalMips::build(w, h, (0..h).flat_map(|y| (0..w).map(move |x| texel(x, y))).collect()).unwrap();
+    // 5×3 → 2×1 → 1×1: odd edges join the texel before them.
+    assert_eq!(mips.level_count(), 3);
+    assert_eq!(
+        [mips.size(0), mips.size(1), mips.size(2), mips.size(3)],
+        [Some((5, 3)), Some((2, 1)), Some((1, 1)), None]
+    );
+    for y in 0..h {
+        for x in 0..w {
+            assert_eq!(mips.texel(0, x, y), Some(texel(x, y)));
+        }
+    }
+    // Level 1, texel (i, 0) covers x ∈ {2i, 2i + 1} (plus x = 4 for i = 1) and every y.
+    for (i, xs) in [(0u32, vec![0u32, 1]), (1, vec![2, 3, 4])] {
+        let cover: Vec<Vec3> = xs.iter().flat_map(|&x| (0..h).map(move |y| texel(x, y))).collect();
+        let mean = cover.iter().sum::<Vec3>() / cover.len() as f32;
+        assert!(mips.texel(1, i, 0).unwrap().abs_diff_eq(mean, 1e-5), "level 1 ({i}, 0)");
+    }
+    let all = (0..h).flat_map(|y| (0..w).map(move |x| texel(x, y))).sum::<Vec3>() / 15.0;
+    // Level 2 is the mean of level 1's two texels (6 and 9 texels: not the plain mean of all 15).
+    let l1 = (mips.texel(1, 0, 0).unwrap() + mips.texel(1, 1, 0).unwrap()) * 0.5;
+    assert!(mips.texel(2, 0, 0).unwrap().abs_diff_eq(l1, 1e-5) && !l1.abs_diff_eq(all, 1e-3));
+    assert_eq!(mips.texel(0, 5, 0), None);
+    assert_eq!(mips.texel(0, 0, 3), None);
+    assert_eq!(mips.texel(1, 2, 0), None);
+    assert_eq!(mips.texel(1, 0, 1), None);
+    assert_eq!(mips.toksvig_a2(0, 5, 0, 0.1), None);
+    // A 1×4 column halves only its height.
+    let mips = NormalMips::build(1, 4, vec![Vec3::Z; 4]).unwrap();
+    assert_eq!([mips.size(1), mips.size(2)], [Some((1, 2)), Some((1, 1))]);
+}
+
+#[test]
+fn mip_errors_say_what_is_wrong() {
+    assert_eq!(MipError::Empty.to_string(), "normal map has zero width or height");
+    assert_eq!(
+        MipError::SizeMismatch { expected: 4, got: 3 }.to_string(),
+        "normal map needs width x height = 4 texels, got 3"
+    );
+}

@@ -1,0 +1,397 @@
+//! Properties of `agaa_math::cluster`: shading models never mix, the result
+//! does not depend on sample order, metadata round-trips, bad input errors.
+
+use agaa_math::cluster::{
+    CLUSTER_INCOMPATIBLE, ClusterError, ClusterParams, SAMPLE_COUNTS, assign_clusters, cluster_distance,
+    meta_aggregate, meta_model, meta_pack,
+};
+use agaa_math::gbuffer::GSample;
+use agaa_math::strategies::{gsample, pixel};
+use glam::Vec3;
+use proptest::prelude::*;
+use std::collections::BTreeSet;
+
+/// The partition as a set of sets of sample bit patterns (labels forgotten).
+fn partition(samples: &[GSample], mask: u32) -> BTreeSet<Vec<Vec<u8>>> {
+    let mut groups = [Vec::new(), Vec::new()];
+    for (i, s) in samples.iter().enumerate() {
+        groups[((mask >> i) & 1) as usize].push(bytemuck::bytes_of(s).to_vec());
+    }
+    groups
+        .iter_mut()
+        .map(|g| {
+            g.sort();
+            g.clone()
+        })
+        .filter(|g| !g.is_empty())
+        .collect()
+}
+
+fn counts() -> impl Strategy<Value = usize> {
+    proptest::sample::select(&SAMPLE_COUNTS[..])
+}
+
+proptest! {
+    #[test]
+    fn shading_models_never_share_an_aggregate(px in counts().prop_flat_map(|n| pixel(n, 2)), t in 0.0f32..10.0) {
+        let c = assign_clusters(&px, ClusterParams { split_threshold: t }).unwrap();
+        for (i, s) in px.iter().enumerate() {
+            prop_assert_eq!(s.shading_model, c.models[c.aggregate_of(i)]);
+        }
+        prop_assert_eq!(c.demoted, 0);
+        prop_assert_eq!(c.counts[0] + c.counts[1], px.len() as u32);
+        // The packed metadata says the same.
+        let meta = c.meta();
+        for i in 0..px.len() {
+            prop_assert_eq!(meta_aggregate(meta, i as u32) as usize, c.aggregate_of(i));
+        }
+        prop_assert_eq!([meta_model(meta, c.sample_count, 0), meta_model(meta, c.sample_count, 1)], c.models);
+        prop_assert_eq!(c.meta16().is_some(), px.len() <= 8);
+    }
+
+    #[test]
+    fn permuting_samples_permutes_the_mask_only(
+        px in counts().prop_flat_map(|n| pixel(n, 3)),
+        seed in any::<u64>(),
+    ) {
+        let c = assign_clusters(&px, ClusterParams::default()).unwrap();
+        let mut order: Vec<usize> = (0..px.len()).collect();
+        // Fisher-Yates from the seed.
+        let mut x = seed | 1;
+        for i in (1..order.len()).rev() {
+            x ^= x << 13; x ^= x >> 7; x ^= x << 17;
+            order.swap(i, (x % (i as u64 + 1)) as usize);
+        }
+        let shuffled: Vec<GSample> = order.iter().map(|&i| px[i]).collect();
+        let d = assign_clusters(&shuffled, ClusterParams::default()).unwrap();
+        prop_assert_eq!(partition(&px, c.mask), partition(&shuffled, d.mask));
+        prop_assert_eq!(c.models, d.models);
+        prop_assert_eq!(c.demoted, d.demoted);
+    }
+
+    #[test]
+    fn one_surface_stays_one_aggregate(s in gsample(1), n in counts()) {
+        let c = assign_clusters(&vec![s; n], ClusterParams::default()).unwrap();
+        prop_assert_eq!(c.mask, 0);
+        prop_assert_eq!(c.counts, [n as u32, 0]);
+    }
+
+    #[test]
+    fn a_silhouette_splits(s in gsample(1), n in proptest::sample::select(&SAMPLE_COUNTS[1..])) {
+        // Half the samples 50% farther away: a depth discontinuity.
+        let mut px = vec![s; n];
+        px[n / 2..].iter_mut().for_each(|t| t.depth *= 1.5);
+        let c = assign_clusters(&px, ClusterParams::default()).unwrap();
+        prop_assert_eq!(c.counts, [n as u32 / 2, n as u32 / 2]);
+        for i in 0..n {
+            prop_assert_eq!(c.aggregate_of(i), c.aggregate_of(if i < n / 2 { 0 } else { n - 1 }));
+        }
+    }
+
+    #[test]
+    fn metadata_round_trips(n in counts(), mask in any::<u32>(), m0 in 0u32..256, m1 in 0u32..256) {
+        let (mask, m0, m1) = if n <= 8 { (mask & ((1 << n) - 1), m0 & 15, m1 & 15) } else { (mask & ((1 << n) - 1), m0, m1) };
+        let meta = meta_pack(n as u32, mask, m0, m1);
+        if n <= 8 {
+            prop_assert!(meta <= u16::MAX as u32, "fits R16_UINT");
+        }
+        for i in 0..n as u32 {
+            prop_assert_eq!(meta_aggregate(meta, i), (mask >> i) & 1);
+        }
+        prop_assert_eq!(meta_model(meta, n as u32, 0), m0);
+        prop_assert_eq!(meta_model(meta, n as u32, 1), m1);
+    }
+
+    #[test]
+    fn distance_is_symmetric_and_zero_on_itself(a in gsample(2), b in gsample(2)) {
+        let d = |x: &GSample, y: &GSample| cluster_distance(x.shading_model, x.depth, x.normal, y.shading_model, y.depth, y.normal);
+        prop_assert_eq!(d(&a, &b), d(&b, &a));
+        prop_assert_eq!(d(&a, &a), 0.0);
+        if a.shading_model != b.shading_model {
+            prop_assert_eq!(d(&a, &b), CLUSTER_INCOMPATIBLE);
+        } else {
+            prop_assert!(d(&a, &b) <= 100.0 + 20f32.sqrt() * (1.0 + f32::EPSILON));
+        }
+    }
+}
+
+#[test]
+fn three_models_demote_the_rarest() {
+    let s = |model: u32, depth: f32| GSample::new(Vec3::Z, depth, 0.1, model);
+    let px = [s(1, 1.0), s(1, 1.0), s(2, 5.0), s(2, 5.0), s(3, 4.9), s(1, 1.0), s(2, 5.0), s(1, 1.0)];
+    let c = assign_clusters(&px, ClusterParams::default()).unwrap();
+    assert_eq!(c.models, [1, 2]);
+    assert_eq!(c.demoted, 1);
+    assert_eq!(c.aggregate_of(4), 1, "depth 4.9 joins the depth-5 aggregate");
+}
+
+#[test]
+fn bad_pixels_are_errors() {
+    let s = GSample::default();
+    assert_eq!(assign_clusters(&[s; 3], ClusterParams::default()), Err(ClusterError::SampleCount(3)));
+    assert_eq!(assign_clusters(&[], ClusterParams::default()), Err(ClusterError::SampleCount(0)));
+    let bad = GSample::new(Vec3::Z, 1.0, 0.1, 16);
+    assert_eq!(
+        assign_clusters(&[bad; 4], ClusterParams::default()),
+        Err(ClusterError::ShadingModel { model: 16, limit: 16 })
+    );
+    assert!(assign_clusters(&[bad; 16], ClusterParams::default()).is_ok(), "16 samples have 8-bit model ids");
+}
+
+/// The packed layouts of the module docs, bit by bit, from hand-written
+/// constants: bits 0..8 the mask, 8..12 and 12..16 the models for N ≤ 8;
+/// 0..16, 16..24, 24..32 for N = 16.
+#[test]
+fn metadata_layouts_are_the_documented_bits() {
+    assert_eq!(meta_pack(4, 0b1010, 3, 5), 0x530A);
+    assert_eq!(meta_pack(4, 0xFF, 3, 5), 0x530F, "mask bits past the sample count dropped");
+    assert_eq!(meta_pack(2, 0, 0x13, 0x2F), 0xF300, "model bits past 4 dropped");
+    assert_eq!(meta_pack(8, 0x1A5, 0xF, 0x1), 0x1FA5, "N = 8 is the 16-bit layout");
+    assert_eq!(meta_pack(16, 0x1_BEEF, 0x12, 0x134), 0x3412_BEEF);
+    assert_eq!(meta_pack(9, 0x1FF, 0xAB, 0xCD), 0xCDAB_01FF, "N > 8 is the 32-bit layout");
+    assert_eq!(meta_pack(32, u32::MAX, 0, 0), 0xFFFF, "at most 16 mask bits");
+    for (i, bit) in [0, 1, 0, 1, 0, 0, 0, 0].iter().enumerate() {
+        assert_eq!(meta_aggregate(0x530A, i as u32), *bit);
+    }
+    assert_eq!(meta_aggregate(0x8000_0000, 31), 1);
+    assert_eq!(meta_aggregate(0x2, 33), 1, "index taken mod 32");
+    assert_eq!([meta_model(0x530A, 4, 0), meta_model(0x530A, 4, 1)], [3, 5]);
+    assert_eq!([meta_model(0x3412_BEEF, 16, 0), meta_model(0x3412_BEEF, 16, 1)], [0x12, 0x34]);
+    assert_eq!(meta_model(0x530A, 4, 3), 5, "which taken mod 2");
+    assert_eq!(meta_model(0xCDAB_01FF, 9, 1), 0xCD);
+}
+
+/// The metric at the values its docs give, computed by hand: the depth term
+/// is the relative gap over 1%, the normal term the chord sin(θ/2) over
+/// √0.05 (one unit at cos θ = 0.9, 25.84°).
+#[test]
+fn distance_at_documented_values() {
+    use agaa_math::cluster::{CLUSTER_DEPTH_TOL, CLUSTER_NORMAL_TOL};
+    let d = |za: f32, na: Vec3, zb: f32, nb: Vec3| cluster_distance(0, za, na, 0, zb, nb);
+    assert_eq!(CLUSTER_DEPTH_TOL, 0.01);
+    assert_eq!(CLUSTER_NORMAL_TOL, 0.05f32.sqrt());
+    assert_eq!(d(2.0, Vec3::Z, 2.0, Vec3::Z), 0.0);
+    // Perpendicular normals: sin 45° / √0.05 = √10; opposite: 1 / √0.05 = √20.
+    assert!((d(2.0, Vec3::Z, 2.0, Vec3::X) as f64 - 10f64.sqrt()).abs() < 1.0e-5, "{}", d(2.0, Vec3::Z, 2.0, Vec3::X));
+    assert!((d(2.0, Vec3::Z, 2.0, -Vec3::Z) as f64 - 20f64.sqrt()).abs() < 1.0e-5);
+    // The ~25° claim: sin(θ/2) = √0.05 at cos θ = 0.9, θ = 25.84°.
+    let theta = 0.9f64.acos();
+    assert!((theta.to_degrees() - 25.84).abs() < 0.01);
+    let tilted = Vec3::new(theta.sin() as f32, 0.0, theta.cos() as f32);
+    assert!((d(2.0, Vec3::Z, 2.0, tilted) - 1.0).abs() < 1.0e-5, "{}", d(2.0, Vec3::Z, 2.0, tilted));
+    // Small angles count linearly (the squared chord made a 5° bump 0.04 units).
+    let five = 5f64.to_radians();
+    let n5 = Vec3::new(five.sin() as f32, 0.0, five.cos() as f32);
+    assert!((d(2.0, Vec3::Z, 2.0, n5) as f64 - (five / 2.0).sin() / 0.05f64.sqrt()).abs() < 1.0e-5);
+    // 1% of depth is one unit, whatever the distance (perspective invariance).
+    for z in [0.01f32, 1.0, 300.0] {
+        assert!((d(z, Vec3::Z, 0.99 * z, Vec3::Z) - 1.0).abs() < 1.0e-4, "z {z}");
+        assert!((d(-z, Vec3::Z, -0.99 * z, Vec3::Z) - 1.0).abs() < 1.0e-4, "negative z {z}");
+    }
+    // Depths of opposite sign are as far apart as depths can be: 1/0.01.
+    assert_eq!(d(1.0, Vec3::Z, -1.0, Vec3::Z), 100.0);
+    assert_eq!(d(-3.0, Vec3::Z, 0.5, Vec3::Z), 100.0);
+    // Different shading models never aggregate.
+    assert_eq!(cluster_distance(0, 1.0, Vec3::Z, 1, 1.0, Vec3::Z), CLUSTER_INCOMPATIBLE);
+}
+
+/// The triangle inequality, which the farthest-pair seeding's factor 2
+/// needs (module docs), on random triples: hostile ones (depths of both
+/// signs and zero, opposite normals, mixed models) and near-collinear ones.
+/// f32 rounding: each distance is good to a few ε relative, so the slack
+/// is 16ε of the larger side.
+#[test]
+fn distance_is_a_metric() {
+    let mut x = 0x7E1A_4612u32;
+    let mut u = || {
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        x as f32 / u32::MAX as f32
+    };
+    let unit = |u: &mut dyn FnMut() -> f32| {
+        let z = 2.0 * u() - 1.0;
+        let phi = core::f32::consts::TAU * u();
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        Vec3::new(r * phi.cos(), r * phi.sin(), z)
+    };
+    let depths = [0.0f32, 1.0, -1.0, 0.5, 2.0, -3.0, 100.0, 1.0e-30];
+    for i in 0..200_000 {
+        let sample = |u: &mut dyn FnMut() -> f32| {
+            let depth = if i % 3 == 0 {
+                depths[(u() * 7.99) as usize]
+            } else {
+                (u() * 8.0).exp() * if u() < 0.1 { -1.0 } else { 1.0 }
+            };
+            let model = if i % 5 == 0 { (u() * 1.99) as u32 } else { 0 };
+            (model, depth, unit(u))
+        };
+        let (a, b, c) = (sample(&mut u), sample(&mut u), sample(&mut u));
+        // Near-collinear normals: b between a and c.
+        let b = if i % 4 == 1 { (b.0, b.1, (a.2 + c.2).normalize_or(a.2)) } else { b };
+        let d = |p: (u32, f32, Vec3), q: (u32, f32, Vec3)| cluster_distance(p.0, p.1, p.2, q.0, q.1, q.2);
+        let (ab, bc, ac) = (d(a, b), d(b, c), d(a, c));
+        assert!(ac <= (ab + bc) * (1.0 + 16.0 * f32::EPSILON), "{a:?} {b:?} {c:?}: {ac} > {ab} + {bc}");
+        assert_eq!(ab, d(b, a));
+    }
+    // The squared chord it replaced fails at 0°, 45°, 90°: 0.146 + 0.146 < 0.5.
+    let sq = |t: f32| (1.0 - t.to_radians().cos()) / 2.0;
+    assert!(sq(90.0) > sq(45.0) + sq(45.0));
+}
+
+/// With a metric, the farthest-pair seeding is Gonzalez's 2-centre
+/// heuristic: its largest in-aggregate distance is at most twice the
+/// smallest any 2-partition achieves (brute force over all of them).
+#[test]
+fn farthest_pair_split_is_within_twice_the_best_diameter() {
+    let mut x = 0x2A99_0011u32;
+    let mut u = move || {
+        x ^= x << 13;
+        x ^= x >> 17;
+        x ^= x << 5;
+        x as f32 / u32::MAX as f32
+    };
+    for i in 0..3000 {
+        let n = [2usize, 4, 8][i % 3];
+        let axis = Vec3::new(u() - 0.5, u() - 0.5, 1.0).normalize();
+        let spread = 2.0 * u();
+        let px: Vec<GSample> = (0..n)
+            .map(|_| {
+                let normal = (axis + Vec3::new(u() - 0.5, u() - 0.5, u() - 0.5) * spread).normalize();
+                let depth = 2.0 * (1.0 + 0.2 * u() * u());
+                GSample::new(normal, depth, 0.1, 0)
+            })
+            .collect();
+        let d = |a: &GSample, b: &GSample| cluster_distance(0, a.depth, a.normal, 0, b.depth, b.normal);
+        let diameter = |mask: u32| {
+            let mut worst = 0.0f32;
+            for i in 0..n {
+                for j in i + 1..n {
+                    if (mask >> i) & 1 == (mask >> j) & 1 {
+                        worst = worst.max(d(&px[i], &px[j]));
+                    }
+                }
+            }
+            worst
+        };
+        let best = (0..1u32 << (n - 1)).map(|m| diameter(m << 1)).fold(f32::INFINITY, f32::min);
+        let got = diameter(assign_clusters(&px, ClusterParams::default()).unwrap().mask);
+        assert!(got <= 2.0 * best * (1.0 + 16.0 * f32::EPSILON), "N {n}: diameter {got} > 2 × best {best}");
+    }
+}
+
+/// All permutations of `px`, by Heap's algorithm.
+fn permutations(px: &[GSample]) -> Vec<Vec<GSample>> {
+    fn heap(k: usize, a: &mut Vec<GSample>, out: &mut Vec<Vec<GSample>>) {
+        if k <= 1 {
+            out.push(a.clone());
+            return;
+        }
+        for i in 0..k {
+            heap(k - 1, a, out);
+            let j = if k.is_multiple_of(2) { i } else { 0 };
+            a.swap(j, k - 1);
+        }
+    }
+    let mut out = Vec::new();
+    heap(px.len(), &mut px.to_vec(), &mut out);
+    out
+}
+
+/// Ties, where the documented order decides: four normals on the corners of
+/// a square about +Z have two equally far diagonal pairs. The pair whose
+/// samples come first numerically seeds, (−s, 0, c) with (s, 0, c) (x is
+/// compared before y); the other two are as near to either seed and stay
+/// with the first, (−s, 0, c). So (s, 0, c) is alone, in aggregate 1,
+/// whatever the order of the samples.
+#[test]
+fn ties_are_broken_by_the_samples_values_in_the_documented_order() {
+    let (s, c) = (0.6f32, 0.8f32);
+    let n = |x: f32, y: f32| GSample::new(Vec3::new(x, y, c), 2.0, 0.1, 0);
+    let px = [n(-s, 0.0), n(0.0, -s), n(s, 0.0), n(0.0, s)];
+    let alone = px[2];
+    for p in permutations(&px) {
+        let cl = assign_clusters(&p, ClusterParams::default()).unwrap();
+        for (i, smp) in p.iter().enumerate() {
+            assert_eq!(cl.aggregate_of(i), (*smp == alone) as usize, "{p:?}: mask {:#b}", cl.mask);
+        }
+    }
+    // Depth is compared before the normal: with the diagonals tied, the pair
+    // holding the nearer sample seeds. Here the y pair is nearer.
+    let px = [
+        n(-s, 0.0),
+        GSample::new(Vec3::new(0.0, -s, c), 1.5, 0.1, 0),
+        n(s, 0.0),
+        GSample::new(Vec3::new(0.0, s, c), 1.5, 0.1, 0),
+    ];
+    let first = assign_clusters(&px, ClusterParams::default()).unwrap();
+    for p in permutations(&px) {
+        let cl = assign_clusters(&p, ClusterParams::default()).unwrap();
+        let groups = |q: &[GSample], m: u32| {
+            let mut g: Vec<Vec<u8>> = q
+                .iter()
+                .enumerate()
+                .filter(|(i, _)| (m >> i) & 1 == 1)
+                .map(|(_, x)| bytemuck::bytes_of(x).to_vec())
+                .collect();
+            g.sort();
+            g
+        };
+        assert_eq!(groups(&p, cl.mask), groups(&px, first.mask), "order-dependent result");
+    }
+    // Opposite signs of one component are distinct samples, not a tie.
+    let px = [n(-s, 0.0), n(s, 0.0)];
+    let cl = assign_clusters(&px, ClusterParams::default()).unwrap();
+    assert_eq!(cl.mask, 0b10);
+}
+
+/// The threshold is exclusive: a pixel whose farthest pair is exactly at
+/// `split_threshold` keeps one aggregate, one ULP below it splits.
+#[test]
+fn split_threshold_is_exclusive() {
+    let a = GSample::new(Vec3::Z, 2.0, 0.1, 0);
+    let b = GSample::new(Vec3::new(0.6, 0.0, 0.8), 2.5, 0.1, 0);
+    let d = cluster_distance(0, a.depth, a.normal, 0, b.depth, b.normal);
+    assert_eq!(assign_clusters(&[a, b], ClusterParams { split_threshold: d }).unwrap().mask, 0);
+    let below = f32::from_bits(d.to_bits() - 1);
+    assert_eq!(assign_clusters(&[a, b], ClusterParams { split_threshold: below }).unwrap().mask, 0b10);
+    // Identical samples never split, even at a negative threshold.
+    assert_eq!(assign_clusters(&[a; 4], ClusterParams { split_threshold: -1.0 }).unwrap().mask, 0);
+}
+
+/// With three models the two most frequent get aggregates even when they
+/// are not the smallest ids; a demoted sample as near to both goes to 0.
+#[test]
+fn three_models_keep_the_most_frequent_and_demote_ties_to_aggregate_0() {
+    let s = |model: u32, depth: f32| GSample::new(Vec3::Z, depth, 0.1, model);
+    let px = [s(3, 1.0), s(3, 1.0), s(3, 1.0), s(1, 4.0), s(1, 4.0), s(2, 1.5), s(3, 1.0), s(3, 1.0)];
+    let c = assign_clusters(&px, ClusterParams::default()).unwrap();
+    assert_eq!(c.models, [1, 3], "model 3 (5 samples) and 1 (2) beat 2 (1)");
+    assert_eq!(c.counts, [2, 6]);
+    assert_eq!((c.aggregate_of(5), c.demoted), (1, 1), "depth 1.5 is nearer depth 1 (model 3, ⅓) than 4 (⅝)");
+    // Equidistant demotion: depth 2 between 1 and 4 in relative terms is
+    // |2 − 1|/2 = ½ and |2 − 4|/4 = ½.
+    let px = [s(3, 1.0), s(3, 1.0), s(3, 1.0), s(1, 4.0), s(1, 4.0), s(2, 2.0), s(1, 4.0), s(3, 1.0)];
+    let c = assign_clusters(&px, ClusterParams::default()).unwrap();
+    assert_eq!(c.models, [1, 3]);
+    assert_eq!(c.aggregate_of(5), 0, "a tie joins aggregate 0");
+}
+
+#[test]
+fn eight_samples_use_the_16_bit_metadata_and_its_4_bit_models() {
+    let bad = GSample::new(Vec3::Z, 1.0, 0.1, 16);
+    assert_eq!(
+        assign_clusters(&[bad; 8], ClusterParams::default()),
+        Err(ClusterError::ShadingModel { model: 16, limit: 16 })
+    );
+    let bad = GSample::new(Vec3::Z, 1.0, 0.1, 256);
+    assert_eq!(
+        assign_clusters(&[bad; 16], ClusterParams::default()),
+        Err(ClusterError::ShadingModel { model: 256, limit: 256 })
+    );
+    assert_eq!(ClusterError::SampleCount(3).to_string(), "3 samples per pixel; supported: 1, 2, 4, 8, 16");
+    assert_eq!(
+        ClusterError::ShadingModel { model: 16, limit: 16 }.to_string(),
+        "shading model 16 does not fit the metadata (ids below 16)"
+    );
+}
