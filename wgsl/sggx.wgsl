@@ -24,6 +24,7 @@ struct AgaaGgxAniso {
 
 // Floor of det S and of ωᵀ adj(S) ω: 2⁻¹²⁶. Mirror: math/src/sggx.rs MIN_SGGX_DET
 const AGAA_MIN_SGGX_DET: f32 = 1.1754943508222875e-38; // 2⁻¹²⁶
+const AGAA_MAX_SGGX_D_VIS: f32 = 1.9807040628566084e28; // 2⁹⁴
 
 // Floor of the eigen-solver's scale p: 2⁻⁶³. Mirror: math/src/sggx.rs MIN_EIGEN_SCALE
 const AGAA_MIN_EIGEN_SCALE: f32 = 1.0842021724855044e-19; // 2⁻⁶³
@@ -239,5 +240,5 @@ fn agaa_sggx_specular(s: AgaaSggx, n: vec3<f32>, v: vec3<f32>, l: vec3<f32>, spe
     let v_dot_h = saturate(dot(v, h));
     let vis_denom = (n_dot_v + agaa_sggx_sigma(s, v)) * (n_dot_l + agaa_sggx_sigma(s, l));
     let vis = 1.0 / max(vis_denom, AGAA_MIN_A2);
-    return agaa_f_schlick(specular_color, v_dot_h) * (agaa_sggx_d(s, h) * vis);
+    return agaa_f_schlick(specular_color, v_dot_h) * min(agaa_sggx_d(s, h) * vis, AGAA_MAX_SGGX_D_VIS);
 }

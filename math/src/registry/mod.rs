@@ -255,6 +255,7 @@ pub const CONSTANTS: &[(&str, f32)] = &[
     ("N_DOT_V_BIAS", crate::brdf::N_DOT_V_BIAS),
     ("TOKSVIG_LENGTH_SLACK", crate::toksvig::TOKSVIG_LENGTH_SLACK),
     ("MIN_SGGX_DET", crate::sggx::MIN_SGGX_DET),
+    ("MAX_SGGX_D_VIS", crate::sggx::MAX_SGGX_D_VIS),
     ("MIN_EIGEN_SCALE", crate::sggx::MIN_EIGEN_SCALE),
     ("EIGEN_DEGENERATE", crate::sggx::EIGEN_DEGENERATE),
     ("MIN_HPP_DOT", crate::kaplanyan::MIN_HPP_DOT),

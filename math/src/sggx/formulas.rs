@@ -59,6 +59,18 @@ pub struct GgxAniso {
 /// `D ≤ λ_max² · 2⁶³ / π` finite.
 pub const MIN_SGGX_DET: F = 1.0 / 85070591730234615865843651857942052864.0;
 
+/// Cap of `D·Vis` in [`sggx_specular`]: 2⁹⁴.
+///
+/// Chosen so that `F·D·Vis` stays finite for every input the contract
+/// covers: F is at most 2³³ for colors up to 2³² (`CONTRACT_MAX` in the
+/// registry), and 2⁹⁴·2³³ < f32::MAX. A matrix outside the domain (not
+/// positive semi-definite, or a trace of 10⁸) makes f32's D arbitrary
+/// (it cancels), so without the cap it overflowed where the f64 value is
+/// small. For valid lobes the cap acts only past 2⁹⁴ ≈ 2·10²⁸, which needs
+/// both D near its peak for α² < 10⁻¹⁸ and Vis near 1/α² (view and light
+/// both grazing): a firefly either way, and one that n·l ≈ 0 then scales.
+pub const MAX_SGGX_D_VIS: F = 19807040628566084398385987584.0;
+
 /// Floor of the eigen-solver's scale `p`: 2⁻⁶³.
 ///
 /// `p² = ‖S − (tr S/3) I‖²_F / 6` is 0 for an isotropic S; flooring it keeps
@@ -426,5 +438,5 @@ pub fn sggx_specular(s: Sggx, n: V3, v: V3, l: V3, specular_color: V3) -> V3 {
     let v_dot_h = saturate(v.dot(h));
     let vis_denom = (n_dot_v + sggx_sigma(s, v)) * (n_dot_l + sggx_sigma(s, l));
     let vis = 1.0 / vis_denom.max(MIN_A2);
-    f_schlick(specular_color, v_dot_h) * (sggx_d(s, h) * vis)
+    f_schlick(specular_color, v_dot_h) * (sggx_d(s, h) * vis).min(MAX_SGGX_D_VIS)
 }

@@ -1,12 +1,13 @@
 //! The hard-case catalogue, run on every change.
 //!
-//! Contract (agaa-math's robustness promise): for every finite input no NaN
-//! comes out, and no infinity where the exact result is a finite f32; at the
-//! documented edges the documented value comes out; NaN and infinite inputs
-//! give the documented result and never a panic.
+//! Contract (agaa-math's robustness promise, `registry::contract_violation`):
+//! for every finite input up to `CONTRACT_MAX` no NaN comes out, and no
+//! infinity where the exact result is a finite f32; at the documented edges
+//! the documented value comes out; NaN and infinite inputs give the
+//! documented result and never a panic.
 
 use agaa_math::brdf::{self, MIN_A2};
-use agaa_math::registry::{Entry, registry};
+use agaa_math::registry::{Entry, contract_violation, registry};
 use agaa_math::{kaplanyan, sggx, toksvig, tonemap};
 use glam::{Vec2, Vec3};
 
@@ -28,22 +29,12 @@ fn offsets(e: &Entry) -> Vec<usize> {
         .collect()
 }
 
-/// Decoders of bit patterns: a NaN or infinite *code* (an f16 or f32 field
-/// of a texel) decodes to what it encodes, as documented; every other
-/// function must not make a NaN of finite inputs.
-const DECODERS: &[&str] = &["f16_value", "gbuffer_decode"];
-
+/// The robustness contract (`agaa_math::registry::contract_violation`,
+/// which `agaa-bench fuzz` checks on 10⁷ random hostile cases per function).
 fn check_row(e: &Entry, row: &[f64], failures: &mut Vec<String>) {
     let got = (e.cpu)(row);
-    let want = (e.reference)(row);
-    for (k, (&g, &r)) in got.iter().zip(&want).enumerate() {
-        if DECODERS.contains(&e.name) && !r.is_finite() && (g.to_bits() == r.to_bits() || (g.is_nan() && r.is_nan())) {
-            continue;
-        }
-        let representable = r.is_finite() && r.abs() <= f32::MAX as f64;
-        if g.is_nan() || (representable && !g.is_finite()) {
-            failures.push(format!("{}({row:?}) slot {k}: {g} (reference {r})", e.name));
-        }
+    if let Some(why) = contract_violation(e, row, &got) {
+        failures.push(format!("{}({row:?}): {why}", e.name));
     }
 }
 
