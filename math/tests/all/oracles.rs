@@ -135,6 +135,45 @@ const ORACLES: &[(&str, &[&str])] = &[
     ("meta_pack", &["cluster::metadata_layouts_are_the_documented_bits"]),
     ("meta_aggregate", &["cluster::metadata_layouts_are_the_documented_bits"]),
     ("meta_model", &["cluster::metadata_layouts_are_the_documented_bits"]),
+    (
+        "pack_r11g11b10",
+        &[
+            "packing_r11g11b10::pack_returns_every_finite_code_and_never_writes_exponent_31",
+            "packing_r11g11b10::pack_rounds_midpoints_to_even_and_neighbours_to_the_nearer",
+            "packing_r11g11b10::pack_clamps_negative_and_nan_to_zero",
+            "packing_r11g11b10::channels_sit_in_their_documented_bits",
+            "packing_r11g11b10::pack_is_the_nearest_code_of_random_colors",
+        ],
+    ),
+    (
+        "unpack_r11g11b10",
+        &[
+            "packing_r11g11b10::unpack_is_the_small_float_definition_on_every_code",
+            "packing_r11g11b10::channels_sit_in_their_documented_bits",
+        ],
+    ),
+    (
+        "unorm_bits",
+        &[
+            "packing_unorm::unorm_bits_returns_every_code",
+            "packing_unorm::unorm_bits_is_the_nearest_code",
+            "packing_unorm::unorm_bits_saturates_and_clamps_the_width",
+        ],
+    ),
+    (
+        "unorm_value",
+        &["packing_unorm::unorm_value_is_the_quotient_on_every_code", "packing_unorm::unorm_bits_returns_every_code"],
+    ),
+    (
+        "f16_bits",
+        &[
+            "packing_f16::f16_bits_returns_every_finite_code_and_the_infinities",
+            "packing_f16::f16_bits_rounds_midpoints_to_even_and_neighbours_to_the_nearer",
+            "packing_f16::f16_bits_of_nan_is_a_quiet_nan_and_tiny_values_are_signed_zeros",
+            "packing_f16::f16_bits_is_the_nearest_code_of_random_f32",
+        ],
+    ),
+    ("f16_value", &["packing_f16::f16_value_is_the_binary16_definition_on_every_code"]),
     ("view_position", &["view::position_projects_back_to_its_pixel"]),
     ("tonemap_karis", &["tonemap::tone_map_and_inverse_are_karis_closed_forms"]),
     ("tonemap_karis_inv", &["tonemap::tone_map_and_inverse_are_karis_closed_forms", "tonemap::inverse_round_trips"]),
@@ -150,6 +189,9 @@ const SOURCES: &[(&str, &str)] = &[
     ("guard", include_str!("guard.rs")),
     ("kaplanyan", include_str!("kaplanyan.rs")),
     ("kaplanyan_surface", include_str!("kaplanyan_surface.rs")),
+    ("packing_f16", include_str!("packing_f16.rs")),
+    ("packing_r11g11b10", include_str!("packing_r11g11b10.rs")),
+    ("packing_unorm", include_str!("packing_unorm.rs")),
     ("sggx", include_str!("sggx.rs")),
     ("sggx_closed_form", include_str!("sggx_closed_form.rs")),
     ("sggx_eigen", include_str!("sggx_eigen.rs")),
