@@ -24,6 +24,7 @@ mod kaplanyan;
 mod kaplanyan_surface;
 mod oracles;
 mod packing_f16;
+mod packing_oct;
 mod packing_r11g11b10;
 mod packing_unorm;
 mod registry;

@@ -136,6 +136,22 @@ const ORACLES: &[(&str, &[&str])] = &[
     ("meta_aggregate", &["cluster::metadata_layouts_are_the_documented_bits"]),
     ("meta_model", &["cluster::metadata_layouts_are_the_documented_bits"]),
     (
+        "oct_encode",
+        &[
+            "packing_oct::oct_encode_of_points_known_by_hand",
+            "packing_oct::oct_encode_is_the_face_map_and_its_l1_geometry",
+            "packing_oct::oct_decode_of_oct_encode_is_the_direction",
+        ],
+    ),
+    (
+        "oct_decode",
+        &[
+            "packing_oct::oct_decode_is_the_face_map_and_unit",
+            "packing_oct::oct_decode_of_points_known_by_hand_and_its_clamp",
+            "packing_oct::oct_decode_of_oct_encode_is_the_direction",
+        ],
+    ),
+    (
         "pack_r11g11b10",
         &[
             "packing_r11g11b10::pack_returns_every_finite_code_and_never_writes_exponent_31",
@@ -190,6 +206,7 @@ const SOURCES: &[(&str, &str)] = &[
     ("kaplanyan", include_str!("kaplanyan.rs")),
     ("kaplanyan_surface", include_str!("kaplanyan_surface.rs")),
     ("packing_f16", include_str!("packing_f16.rs")),
+    ("packing_oct", include_str!("packing_oct.rs")),
     ("packing_r11g11b10", include_str!("packing_r11g11b10.rs")),
     ("packing_unorm", include_str!("packing_unorm.rs")),
     ("sggx", include_str!("sggx.rs")),
