@@ -42,6 +42,14 @@ const ORACLES: &[(&str, &[&str])] = &[
             "brdf_furnace::white_furnace_specular_reflects_at_most_what_arrives",
         ],
     ),
+    (
+        "wrap_shading",
+        &[
+            "brdf_wrap::wrap_shading_is_greens_wrap_of_the_angle",
+            "brdf_wrap::wrap_shading_without_wrap_is_lambert_and_its_known_values",
+            "brdf_wrap::wrap_shading_reaches_exactly_to_cos_theta_minus_w",
+        ],
+    ),
     ("pow5", &["guard::pow5_is_x_to_the_fifth"]),
     ("normalize_or", &["guard::normalize_or_is_the_f64_direction_down_to_min_len2"]),
     (
@@ -190,6 +198,15 @@ const ORACLES: &[(&str, &[&str])] = &[
         ],
     ),
     ("f16_value", &["packing_f16::f16_value_is_the_binary16_definition_on_every_code"]),
+    (
+        "light_falloff",
+        &[
+            "light::falloff_is_the_windowed_inverse_square_closed_form",
+            "light::falloff_is_exactly_zero_from_the_radius_on",
+            "light::falloff_without_a_radius_is_the_inverse_square_law",
+            "light::falloff_decreases_with_distance",
+        ],
+    ),
     ("view_position", &["view::position_projects_back_to_its_pixel"]),
     ("tonemap_karis", &["tonemap::tone_map_and_inverse_are_karis_closed_forms"]),
     ("tonemap_karis_inv", &["tonemap::tone_map_and_inverse_are_karis_closed_forms", "tonemap::inverse_round_trips"]),
@@ -201,10 +218,12 @@ const SOURCES: &[(&str, &str)] = &[
     ("brdf", include_str!("brdf.rs")),
     ("brdf_closed_form", include_str!("brdf_closed_form.rs")),
     ("brdf_furnace", include_str!("brdf_furnace.rs")),
+    ("brdf_wrap", include_str!("brdf_wrap.rs")),
     ("cluster", include_str!("cluster.rs")),
     ("guard", include_str!("guard.rs")),
     ("kaplanyan", include_str!("kaplanyan.rs")),
     ("kaplanyan_surface", include_str!("kaplanyan_surface.rs")),
+    ("light", include_str!("light.rs")),
     ("packing_f16", include_str!("packing_f16.rs")),
     ("packing_oct", include_str!("packing_oct.rs")),
     ("packing_r11g11b10", include_str!("packing_r11g11b10.rs")),
