@@ -19,6 +19,7 @@ mod brdf_wrap;
 mod cluster;
 mod cluster_study;
 mod gbuffer;
+mod gbuffer_codec;
 mod guard;
 mod hard_cases;
 mod kaplanyan;

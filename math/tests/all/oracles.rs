@@ -210,6 +210,20 @@ const ORACLES: &[(&str, &[&str])] = &[
     ("view_position", &["view::position_projects_back_to_its_pixel"]),
     ("tonemap_karis", &["tonemap::tone_map_and_inverse_are_karis_closed_forms"]),
     ("tonemap_karis_inv", &["tonemap::tone_map_and_inverse_are_karis_closed_forms", "tonemap::inverse_round_trips"]),
+    (
+        "gbuffer_encode",
+        &[
+            "gbuffer_codec::encode_writes_the_documented_words",
+            "gbuffer_codec::decode_of_encode_is_the_sample_within_each_fields_quantization",
+        ],
+    ),
+    (
+        "gbuffer_decode",
+        &[
+            "gbuffer_codec::decode_reads_the_documented_words",
+            "gbuffer_codec::decode_of_encode_is_the_sample_within_each_fields_quantization",
+        ],
+    ),
 ];
 
 /// The source of each test module, to check that a named test exists.
@@ -220,6 +234,7 @@ const SOURCES: &[(&str, &str)] = &[
     ("brdf_furnace", include_str!("brdf_furnace.rs")),
     ("brdf_wrap", include_str!("brdf_wrap.rs")),
     ("cluster", include_str!("cluster.rs")),
+    ("gbuffer_codec", include_str!("gbuffer_codec.rs")),
     ("guard", include_str!("guard.rs")),
     ("kaplanyan", include_str!("kaplanyan.rs")),
     ("kaplanyan_surface", include_str!("kaplanyan_surface.rs")),
