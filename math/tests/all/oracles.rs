@@ -42,6 +42,14 @@ const ORACLES: &[(&str, &[&str])] = &[
             "brdf_furnace::white_furnace_specular_reflects_at_most_what_arrives",
         ],
     ),
+    (
+        "wrap_shading",
+        &[
+            "brdf_wrap::wrap_shading_is_greens_wrap_of_the_angle",
+            "brdf_wrap::wrap_shading_without_wrap_is_lambert_and_its_known_values",
+            "brdf_wrap::wrap_shading_reaches_exactly_to_cos_theta_minus_w",
+        ],
+    ),
     ("pow5", &["guard::pow5_is_x_to_the_fifth"]),
     ("normalize_or", &["guard::normalize_or_is_the_f64_direction_down_to_min_len2"]),
     (
@@ -135,9 +143,87 @@ const ORACLES: &[(&str, &[&str])] = &[
     ("meta_pack", &["cluster::metadata_layouts_are_the_documented_bits"]),
     ("meta_aggregate", &["cluster::metadata_layouts_are_the_documented_bits"]),
     ("meta_model", &["cluster::metadata_layouts_are_the_documented_bits"]),
+    (
+        "oct_encode",
+        &[
+            "packing_oct::oct_encode_of_points_known_by_hand",
+            "packing_oct::oct_encode_is_the_face_map_and_its_l1_geometry",
+            "packing_oct::oct_decode_of_oct_encode_is_the_direction",
+        ],
+    ),
+    (
+        "oct_decode",
+        &[
+            "packing_oct::oct_decode_is_the_face_map_and_unit",
+            "packing_oct::oct_decode_of_points_known_by_hand_and_its_clamp",
+            "packing_oct::oct_decode_of_oct_encode_is_the_direction",
+        ],
+    ),
+    (
+        "pack_r11g11b10",
+        &[
+            "packing_r11g11b10::pack_returns_every_finite_code_and_never_writes_exponent_31",
+            "packing_r11g11b10::pack_rounds_midpoints_to_even_and_neighbours_to_the_nearer",
+            "packing_r11g11b10::pack_clamps_negative_and_nan_to_zero",
+            "packing_r11g11b10::channels_sit_in_their_documented_bits",
+            "packing_r11g11b10::pack_is_the_nearest_code_of_random_colors",
+        ],
+    ),
+    (
+        "unpack_r11g11b10",
+        &[
+            "packing_r11g11b10::unpack_is_the_small_float_definition_on_every_code",
+            "packing_r11g11b10::channels_sit_in_their_documented_bits",
+        ],
+    ),
+    (
+        "unorm_bits",
+        &[
+            "packing_unorm::unorm_bits_returns_every_code",
+            "packing_unorm::unorm_bits_is_the_nearest_code",
+            "packing_unorm::unorm_bits_saturates_and_clamps_the_width",
+        ],
+    ),
+    (
+        "unorm_value",
+        &["packing_unorm::unorm_value_is_the_quotient_on_every_code", "packing_unorm::unorm_bits_returns_every_code"],
+    ),
+    (
+        "f16_bits",
+        &[
+            "packing_f16::f16_bits_returns_every_finite_code_and_the_infinities",
+            "packing_f16::f16_bits_rounds_midpoints_to_even_and_neighbours_to_the_nearer",
+            "packing_f16::f16_bits_of_nan_is_a_quiet_nan_and_tiny_values_are_signed_zeros",
+            "packing_f16::f16_bits_is_the_nearest_code_of_random_f32",
+        ],
+    ),
+    ("f16_value", &["packing_f16::f16_value_is_the_binary16_definition_on_every_code"]),
+    (
+        "light_falloff",
+        &[
+            "light::falloff_is_the_windowed_inverse_square_closed_form",
+            "light::falloff_is_exactly_zero_from_the_radius_on",
+            "light::falloff_without_a_radius_is_the_inverse_square_law",
+            "light::falloff_decreases_with_distance",
+        ],
+    ),
     ("view_position", &["view::position_projects_back_to_its_pixel"]),
     ("tonemap_karis", &["tonemap::tone_map_and_inverse_are_karis_closed_forms"]),
     ("tonemap_karis_inv", &["tonemap::tone_map_and_inverse_are_karis_closed_forms", "tonemap::inverse_round_trips"]),
+    (
+        "gbuffer_encode",
+        &[
+            "gbuffer_codec::encode_writes_the_documented_words",
+            "gbuffer_codec::decode_of_encode_is_the_sample_within_each_fields_quantization",
+        ],
+    ),
+    (
+        "gbuffer_decode",
+        &[
+            "gbuffer_codec::decode_reads_the_documented_words",
+            "gbuffer_codec::decode_of_encode_is_the_sample_within_each_fields_quantization",
+        ],
+    ),
 ];
 
 /// The source of each test module, to check that a named test exists.
@@ -146,10 +232,17 @@ const SOURCES: &[(&str, &str)] = &[
     ("brdf", include_str!("brdf.rs")),
     ("brdf_closed_form", include_str!("brdf_closed_form.rs")),
     ("brdf_furnace", include_str!("brdf_furnace.rs")),
+    ("brdf_wrap", include_str!("brdf_wrap.rs")),
     ("cluster", include_str!("cluster.rs")),
+    ("gbuffer_codec", include_str!("gbuffer_codec.rs")),
     ("guard", include_str!("guard.rs")),
     ("kaplanyan", include_str!("kaplanyan.rs")),
     ("kaplanyan_surface", include_str!("kaplanyan_surface.rs")),
+    ("light", include_str!("light.rs")),
+    ("packing_f16", include_str!("packing_f16.rs")),
+    ("packing_oct", include_str!("packing_oct.rs")),
+    ("packing_r11g11b10", include_str!("packing_r11g11b10.rs")),
+    ("packing_unorm", include_str!("packing_unorm.rs")),
     ("sggx", include_str!("sggx.rs")),
     ("sggx_closed_form", include_str!("sggx_closed_form.rs")),
     ("sggx_eigen", include_str!("sggx_eigen.rs")),
