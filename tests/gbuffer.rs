@@ -238,11 +238,14 @@ fn decode_all(@builtin(global_invocation_id) id: vec3<u32>) {
             assert_eq!(fg[3..], fw[3..], "{}: sample {i}", h.gpu().target);
             for k in 0..3 {
                 let (a, b) = (g.normal[k] as f64, w.normal[k] as f64);
-                assert!(
-                    agaa_math::registry::within(&bound, true, a, b),
-                    "{}: sample {i} normal {k}: {a} vs {b}",
-                    h.gpu().target
-                );
+                // The GPU's expectation for oct_decode against the Rust result,
+                // or off Mesa both bounds (the triangle through f64).
+                let u = agaa_math::registry::ulp_distance(a, b);
+                let ok = match agaa_bench::expect::expected("oct_decode", h.gpu().target, &h.gpu().info.name) {
+                    Some(x) => x.admits(u, f64::INFINITY),
+                    None => u <= bound.gpu_ulp + bound.cpu_ulp,
+                };
+                assert!(ok, "{}: sample {i} normal {k}: {a} vs {b}", h.gpu().target);
             }
         }
     }

@@ -3,8 +3,9 @@
 //! cases plus the hard cases per function, then a proptest property over
 //! batches so that a failure shrinks to a small input.
 
-use agaa_bench::cases::{DEFAULT_CASES, hard_rows, random_rows};
+use agaa_bench::cases::{DEFAULT_CASES, DEFAULT_SEED, hard_rows, random_rows};
 use agaa_bench::compare::compare;
+use agaa_bench::expect::{Agreement, expected, is_mesa_cpu};
 use agaa_math::registry::{Entry, registry};
 use agaa_math::strategies::registry_row;
 use agaa_tests::gpu_harnesses;
@@ -28,17 +29,38 @@ fn every_function_is_within_its_bound_on_every_gpu_target() {
         let reference: Vec<Vec<f64>> = rows.iter().map(|r| (e.reference)(r)).collect();
         let cpu: Vec<Vec<f64>> = rows.iter().map(|r| (e.cpu)(r)).collect();
         for h in &harnesses {
+            let target = h.gpu().target;
+            let expectation = expected(e.name, target, &h.gpu().info.name);
+            if is_mesa_cpu(&h.gpu().info.name) && expectation.is_none() {
+                failures.push(format!("{}: no row in agaa_bench::expect::MESA", e.name));
+            }
             let got = h.run(&library, &e.wgsl_name(), &rows).unwrap_or_else(|err| panic!("{}: {err}", e.name));
-            let s = compare(e, h.gpu().target, &rows, &got, &reference, Some(&cpu));
+            let s = compare(e, target, &rows, &got, &reference, Some(&cpu), expectation);
+            let vs_cpu = s.max_ulp_vs_cpu.unwrap_or(0.0);
+            let share = s.max_share_vs_cpu.unwrap_or(0.0);
             eprintln!(
-                "{:24} {:6} max {:10.2} ULP  p99 {:8.2}  bound {}",
+                "{:24} {:6} max {:10.2} ULP  p99 {:8.2}  bound {}  used {:5.1}%  vs cpu {vs_cpu} ULP, {share:.3} of its bound (expected {expectation:?})",
                 e.name,
-                h.gpu().target,
+                target,
                 s.max_ulp,
                 s.p99_ulp,
-                s.bound_ulp
+                s.bound,
+                100.0 * s.bound_used
             );
             failures.extend(s.examples);
+            // An expectation twice looser than measured hides a drift of that size.
+            let stale = match expectation {
+                Some(Agreement::Ulp(limit)) if limit > 2.0 * vs_cpu => Some(format!("{limit} ULP, measured {vs_cpu}")),
+                Some(Agreement::Share(limit)) if limit > 2.0 * share => {
+                    Some(format!("{limit} of the bound, measured {share}"))
+                }
+                _ => None,
+            };
+            if let Some(stale) = stale
+                && seed == DEFAULT_SEED
+            {
+                failures.push(format!("{} on {target}: expectation {stale} is stale: tighten it", e.name));
+            }
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
@@ -48,7 +70,8 @@ fn check_batch(e: &'static Entry, h: &agaa_bench::Harness, rows: &[Vec<f64>]) ->
     let got = h.run(&agaa_wgsl::library(), &e.wgsl_name(), rows).map_err(|err| TestCaseError::fail(err.to_string()))?;
     let reference: Vec<Vec<f64>> = rows.iter().map(|r| (e.reference)(r)).collect();
     let cpu: Vec<Vec<f64>> = rows.iter().map(|r| (e.cpu)(r)).collect();
-    let s = compare(e, h.gpu().target, rows, &got, &reference, Some(&cpu));
+    let vs_cpu = expected(e.name, h.gpu().target, &h.gpu().info.name);
+    let s = compare(e, h.gpu().target, rows, &got, &reference, Some(&cpu), vs_cpu);
     prop_assert!(s.pass(), "{}", s.examples.join("\n"));
     Ok(())
 }

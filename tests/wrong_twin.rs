@@ -10,7 +10,7 @@
 //! with the Rust f32 result. The second check exists because the f64 bound
 //! of a function allows for every rounding WGSL permits, while Mesa's
 //! lavapipe and llvmpipe, the CI targets, return the Rust result bit for bit
-//! on most functions (`AGREEMENT`): a drift to an equivalent-looking formula
+//! on most functions (`agaa_bench::expect`): a drift to an equivalent-looking formula
 //! that rounds differently, or that departs only a few ULP, passes the first
 //! check and fails the second. Where a mutant hides where no random case
 //! goes, the registry carries a hard case that reaches it (the rows
@@ -19,6 +19,7 @@
 use agaa_bench::Harness;
 use agaa_bench::cases::{hard_rows, random_rows};
 use agaa_bench::compare::compare;
+use agaa_bench::expect::expected;
 use agaa_math::registry::{Entry, find, ulp_distance};
 use agaa_tests::gpu_harnesses;
 use agaa_wgsl::{Composed, Module, compose};
@@ -203,8 +204,8 @@ const MUTANTS: &[HandMutant] = &[
     m(
         Aggregate,
         "aggregate_lobe_sggx",
-        "max(2.0 * lobe.a2_iso - mean, mean)",
-        "max(lobe.a2_iso, mean)",
+        "max((trace - q) / q - mean, mean)",
+        "max(0.5 * (trace - q) / q, mean)",
         "Heitz's ratio alone (the spread counted once)",
     ),
     m(
@@ -244,46 +245,6 @@ const MUTANTS: &[HandMutant] = &[
     ),
 ];
 
-/// Agreement of the real twins with the Rust f32 result on Mesa's
-/// llvmpipe (lavapipe for `vulkan`, llvmpipe GL for `gl`; Mesa 22.3.6),
-/// measured on this test's rows: `(function, vulkan ULP, gl ULP)`, the
-/// largest ULP distance of any slot from the CPU result, 0 for bit-identical
-/// (small ones as measured, large ones to the next power of two). The
-/// test fails when a real twin leaves its agreement, and when the agreement
-/// is more than twice what is measured (a stale expectation hides drift).
-/// Where they differ: llvmpipe's GLSL path rounds `length`/`normalize` and
-/// some sums in another order (a few ULP, more on components near 0), and
-/// the SGGX eigen-axis goes through each driver's `acos`/`cos`, whose
-/// ε-level difference moves the frame (components near 0 again).
-const AGREEMENT: &[(&str, f64, f64)] = &[
-    ("d_ggx", 0.0, 0.0),
-    ("f_schlick", 0.0, 0.0),
-    ("standard_shading", 0.0, 256.0),
-    ("half_vector", 0.0, 3.0),
-    ("d_ggx_vec", 0.0, 7.0),
-    ("pow5", 0.0, 0.0),
-    ("orthonormal_tangent", 0.0, 128.0),
-    ("normalize_or", 0.0, 2.0),
-    ("toksvig_a2", 0.0, 0.0),
-    ("sggx_d", 8192.0, 8192.0),
-    ("sggx_d_adjugate", 0.0, 0.0),
-    ("sggx_to_ggx_aniso", 65536.0, 65536.0),
-    ("sggx_quad", 0.0, 0.0),
-    ("sggx_from_normal", 0.0, 0.0),
-    ("sggx_specular", 16384.0, 16384.0),
-    ("kaplanyan_hpp", 0.0, 2048.0),
-    ("kaplanyan_rect", 0.0, 0.0),
-    ("quad_mean_step", 0.0, 0.0),
-    ("kaplanyan_a2", 0.0, 0.0),
-    ("cluster_distance", 0.0, 2.0),
-    ("meta_pack", 0.0, 0.0),
-    ("aggregate_lobe_sggx", 4096.0, 4096.0),
-    ("aggregate_lobe_toksvig", 0.0, 16.0),
-    ("tonemap_karis", 0.0, 0.0),
-    ("tonemap_karis_inv", 0.0, 0.0),
-    ("view_position", 0.0, 0.0),
-];
-
 /// The library with `anchor` replaced by `mutant` in `module`.
 fn mutated_library(module: Module, anchor: &str, mutant: &str) -> Composed {
     let src = module.source();
@@ -310,15 +271,9 @@ fn disagreement(got: &[Vec<f64>], cpu: &[Vec<f64>]) -> f64 {
     got.iter().zip(cpu).flat_map(|(g, c)| g.iter().zip(c).map(|(&g, &c)| ulp_distance(g, c))).fold(0.0, f64::max)
 }
 
-fn agreement(function: &str, h: &Harness) -> Option<f64> {
-    let (_, vk, gl) = AGREEMENT.iter().find(|(f, _, _)| *f == function)?;
-    if !h.gpu().info.name.contains("llvmpipe") {
-        return None; // measured on Mesa only; another adapter has only the f64 bound
-    }
-    Some(match h.gpu().target {
-        agaa_bench::Target::Vulkan => *vk,
-        _ => *gl,
-    })
+/// The agreement with the CPU the target is expected to keep (`agaa_bench::expect`).
+fn agreement(function: &str, h: &Harness) -> Option<agaa_bench::expect::Agreement> {
+    expected(function, h.gpu().target, &h.gpu().info.name)
 }
 
 /// How `library` fares on `e` and `h`: `(within the f64 bound, disagreement
@@ -327,7 +282,7 @@ fn diff(e: &'static Entry, h: &Harness, library: &Composed, rows: &[Vec<f64>]) -
     let reference: Vec<Vec<f64>> = rows.iter().map(|r| (e.reference)(r)).collect();
     let cpu: Vec<Vec<f64>> = rows.iter().map(|r| (e.cpu)(r)).collect();
     let got = h.run(library, &e.wgsl_name(), rows).unwrap_or_else(|err| panic!("{}: {err}", e.name));
-    let s = compare(e, h.gpu().target, rows, &got, &reference, Some(&cpu));
+    let s = compare(e, h.gpu().target, rows, &got, &reference, Some(&cpu), agreement(e.name, h));
     (s.pass(), disagreement(&got, &cpu), s.examples.first().cloned())
 }
 
@@ -335,43 +290,32 @@ fn diff(e: &'static Entry, h: &Harness, library: &Composed, rows: &[Vec<f64>]) -
 fn every_hand_mutant_is_caught_on_every_target() {
     let harnesses = gpu_harnesses();
     let mut escaped = Vec::new();
-    for e in MUTANTS.iter().map(|mu| mu.function) {
-        assert!(AGREEMENT.iter().any(|(f, _, _)| *f == e), "{e}: no AGREEMENT row");
-    }
     for h in &harnesses {
         let target = h.gpu().target;
         // The real twins pass both checks: otherwise catching means nothing.
-        for (f, _, _) in AGREEMENT {
+        let mut functions: Vec<&str> = MUTANTS.iter().map(|mu| mu.function).collect();
+        functions.dedup();
+        for f in functions {
             let e = find(f).unwrap();
             let rows = rows(e);
             let (pass, worst, first) = diff(e, h, &agaa_wgsl::library(), &rows);
-            assert!(pass, "{f} on {target}: the real twin fails its bound: {first:?}");
+            assert!(pass, "{f} on {target}: the real twin fails its bound or its expectation: {first:?}");
             eprintln!("{f} on {target}: the real twin is {worst} ULP from the CPU");
-            if let Some(limit) = agreement(f, h) {
-                assert!(
-                    worst <= limit,
-                    "{f} on {target}: the real twin is {worst} ULP from the CPU, agreement allows {limit}"
-                );
-                assert!(
-                    limit <= 2.0 * worst,
-                    "{f} on {target}: agreement {limit} ULP is stale, measured {worst}: tighten it"
-                );
-            }
         }
         for mu in MUTANTS {
             let e = find(mu.function).unwrap();
             let lib = mutated_library(mu.module, mu.anchor, mu.mutant);
             let rows = rows(e);
             let (pass, worst, first) = diff(e, h, &lib, &rows);
-            let limit = agreement(mu.function, h);
-            let by = match (pass, limit) {
-                (false, _) => format!("the f64 bound ({})", first.unwrap_or_default()),
-                (true, Some(l)) if worst > l => format!("agreement with the CPU ({worst} ULP > {l})"),
-                _ => {
-                    escaped.push(format!("{} on {target}: `{}` ({}) escaped", mu.function, mu.mutant, mu.what));
-                    continue;
-                }
-            };
+            // `compare` holds the GPU to the f64 bound and to its expectation.
+            if pass {
+                escaped.push(format!(
+                    "{} on {target}: `{}` ({}) escaped, {worst} ULP from the CPU",
+                    mu.function, mu.mutant, mu.what
+                ));
+                continue;
+            }
+            let by = format!("the f64 bound or the expectation ({})", first.unwrap_or_default());
             eprintln!("caught on {target}: {} / {}: {by}", mu.function, mu.what);
         }
     }

@@ -127,6 +127,21 @@ fn shader(dialect: Dialect) -> Result<wgpu::ShaderSource<'static>, String> {
 /// Deterministic samples over the registry's domains: unit normals near +Z,
 /// α² log-spread over [10⁻², 1] (where standard_shading's bound holds),
 /// metals and dielectrics.
+/// What the registry allows between a GPU result and Rust's f32 one for
+/// the function `name` at the flat input `row`, per output slot: both
+/// sides' bounds against f64 at this case (the triangle through the
+/// reference), condition term included.
+fn allowed(name: &str, row: &[f64]) -> Vec<f64> {
+    let e = find(name).expect("registered");
+    let reference = (e.reference)(row);
+    let sensitivity = e.sensitivity(row);
+    reference
+        .iter()
+        .zip(&sensitivity)
+        .map(|(&r, &s)| e.bound.allowed(true, r, s) + e.bound.allowed(false, r, s))
+        .collect()
+}
+
 fn samples(count: usize) -> Vec<GSample> {
     let mut state = 0x9e37_79b9_7f4a_7c15u64;
     let mut u = move || {
@@ -275,11 +290,6 @@ fn main() {
     let (view, light) = (Vec3::new(0.3, -0.2, 1.0).normalize(), Vec3::new(-0.4, 0.5, 1.0).normalize());
     let frame =
         Frame { view: view.extend(0.0).into(), light: light.extend(0.0).into(), count: [input.len() as u32, 0, 0, 0] };
-    // Allowed distance from Rust's f32 result: both sides' bounds against f64.
-    let allowed =
-        |name: &str| find(name).map(|e| (e.bound.cpu_ulp + e.bound.gpu_ulp, e.bound.abs)).expect("registered");
-    let (shade_ulp, shade_abs) = allowed("standard_shading");
-    let (lobe_ulp, lobe_abs) = allowed("aggregate_lobe_toksvig");
     let mut failed = false;
     for dialect in Dialect::ALL {
         let source = shader(dialect).unwrap_or_else(|e| {
@@ -296,24 +306,36 @@ fn main() {
             let sc = specular_color(s.base_color, s.metallic, s.specular);
             let want = standard_shading(dc, sc, s.a2_widened, s.normal, view, light);
             let lobe = agaa_math::aggregate::aggregate_lobe_toksvig(s.normal * 0.75, s.a2_widened);
+            let flat = |v: Vec3| v.to_array().map(f64::from);
+            let shade_row: Vec<f64> = [flat(dc), flat(sc)]
+                .concat()
+                .into_iter()
+                .chain([s.a2_widened as f64])
+                .chain([flat(s.normal), flat(view), flat(light)].concat())
+                .collect();
+            let lobe_row: Vec<f64> = flat(s.normal * 0.75).into_iter().chain([s.a2_widened as f64]).collect();
+            let (shade_ok, lobe_ok) =
+                (allowed("standard_shading", &shade_row), allowed("aggregate_lobe_toksvig", &lobe_row));
             let pairs = [
-                (radiance[i][0], want.x, shade_ulp, shade_abs),
-                (radiance[i][1], want.y, shade_ulp, shade_abs),
-                (radiance[i][2], want.z, shade_ulp, shade_abs),
-                (lobes[i].normal.x, lobe.normal.x, lobe_ulp, lobe_abs),
-                (lobes[i].normal.y, lobe.normal.y, lobe_ulp, lobe_abs),
-                (lobes[i].normal.z, lobe.normal.z, lobe_ulp, lobe_abs),
-                (lobes[i].a2_iso, lobe.a2_iso, lobe_ulp, lobe_abs),
+                (radiance[i][0], want.x, shade_ok[0]),
+                (radiance[i][1], want.y, shade_ok[1]),
+                (radiance[i][2], want.z, shade_ok[2]),
+                (lobes[i].normal.x, lobe.normal.x, lobe_ok[0]),
+                (lobes[i].normal.y, lobe.normal.y, lobe_ok[1]),
+                (lobes[i].normal.z, lobe.normal.z, lobe_ok[2]),
+                (lobes[i].a2_iso, lobe.a2_iso, lobe_ok[3]),
             ];
             let mut all_exact = true;
-            for (got, want, ulp, abs) in pairs {
+            for (got, want, allowed) in pairs {
                 let d = ulp_distance(got as f64, want as f64);
                 worst = worst.max(d);
                 all_exact &= got.to_bits() == want.to_bits();
-                if d > ulp && (got as f64 - want as f64).abs() > abs {
+                if (got as f64 - want as f64).abs() > allowed {
                     bad += 1;
                     if bad <= 3 {
-                        eprintln!("{dialect}: sample {i}: GPU {got:e}, Rust {want:e} ({d:.1} ULP)");
+                        eprintln!(
+                            "{dialect}: sample {i}: GPU {got:e}, Rust {want:e} ({d:.1} ULP, allowed {allowed:e})"
+                        );
                     }
                 }
             }

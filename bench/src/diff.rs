@@ -3,6 +3,7 @@
 
 use crate::cases::{hard_rows, random_rows};
 use crate::compare::{Stats, compare, evaluate};
+use crate::expect::expected;
 use crate::failures::FailureRow;
 use crate::harness::Harness;
 use crate::target::Target;
@@ -52,10 +53,12 @@ pub fn run_diff(
         let cpu: Vec<Vec<f64>> = rows.iter().map(|r| (e.cpu)(r)).collect();
         for &t in opts.targets.iter().filter(|t| **t != Target::Ref) {
             let s = if t == Target::Cpu {
-                compare(e, t, &rows, &cpu, &reference, None)
+                compare(e, t, &rows, &cpu, &reference, None, None)
             } else {
-                let got = evaluate(e, t, &rows, devices.get(&t), library).map_err(|err| err.to_string())?;
-                compare(e, t, &rows, &got, &reference, t.is_gpu().then_some(&cpu[..]))
+                let h = devices.get(&t);
+                let got = evaluate(e, t, &rows, h, library).map_err(|err| err.to_string())?;
+                let vs_cpu = h.and_then(|h| expected(e.name, t, &h.gpu().info.name));
+                compare(e, t, &rows, &got, &reference, t.is_gpu().then_some(&cpu[..]), vs_cpu)
             };
             for ex in &s.examples {
                 let _ = writeln!(log, "FAIL {ex}");
@@ -76,7 +79,7 @@ fn cells(s: &Stats) -> [String; COLUMNS] {
         format!("{:.2e}", s.max_abs),
         format!("{:.2e}", s.max_rel),
         s.max_ulp_vs_cpu.map_or("-".into(), |u| format!("{u:.2}")),
-        if s.bound_abs > 0.0 { format!("{} / {:.1e}", s.bound_ulp, s.bound_abs) } else { format!("{}", s.bound_ulp) },
+        s.bound.clone(),
         format!("{:.0}%", 100.0 * s.bound_used),
         s.cases.to_string(),
         if s.pass() { "pass".into() } else { format!("FAIL ({})", s.failures) },
@@ -92,7 +95,7 @@ const HEADER: [&str; COLUMNS] = [
     "max abs err",
     "max rel err",
     "max ULP vs cpu",
-    "bound ULP / abs",
+    "bound",
     "bound used",
     "cases",
     "result",
@@ -132,7 +135,7 @@ pub fn markdown(stats: &[Stats]) -> String {
 /// The same table as CSV (numbers unformatted).
 pub fn csv(stats: &[Stats]) -> String {
     let mut out = String::from(
-        "function,target,max_ulp,p99_ulp,max_abs,max_rel,max_ulp_vs_cpu,bound_ulp,bound_abs,bound_used,cases,failures\n",
+        "function,target,max_ulp,p99_ulp,max_abs,max_rel,max_ulp_vs_cpu,max_share_vs_cpu,bound,bound_used,cases,failures\n",
     );
     for s in stats {
         out.push_str(&format!(
@@ -144,8 +147,8 @@ pub fn csv(stats: &[Stats]) -> String {
             s.max_abs,
             s.max_rel,
             s.max_ulp_vs_cpu.map_or(String::new(), |u| u.to_string()),
-            s.bound_ulp,
-            s.bound_abs,
+            s.max_share_vs_cpu.map_or(String::new(), |u| u.to_string()),
+            s.bound,
             s.bound_used,
             s.cases,
             s.failures

@@ -13,6 +13,7 @@
 //! | [`cases`] | random and hard input rows from the registry's domains |
 //! | [`compare`] | evaluation on a target and the distance to the f64 reference |
 //! | [`diff`] | every function on every target, as a table |
+//! | [`expect`] | per function and GPU target: bit-identical to the Rust result, or within N ULP of it |
 //! | [`csvio`] | the CSV input and output of `eval` |
 //! | [`failures`] | failing cases as replayable rows (`target/agaa/failures.csv`) |
 //! | [`fuzz`] | hostile inputs for every function on the CPU: the robustness contract |
@@ -27,6 +28,7 @@ pub mod cli;
 pub mod compare;
 pub mod csvio;
 pub mod diff;
+pub mod expect;
 pub mod failures;
 pub mod fuzz;
 pub mod gpu;

@@ -100,16 +100,15 @@ fn eval_round_trips_every_function_on_every_target() {
                 // Bit for bit: the CSV carries the shortest round-trip form.
                 assert_eq!(got, cpu_expected, "{}: eval cpu equals the Rust function", e.name);
             } else {
+                // Within the target's bound of the f64 reference plus the
+                // CPU's (the triangle through it), at each case.
                 let gpu = target != "ref";
-                for (g, w) in got.iter().zip(&cpu_expected) {
-                    for (a, b) in g.iter().zip(w) {
-                        let bound = if gpu { e.bound.gpu_ulp + e.bound.cpu_ulp } else { e.bound.cpu_ulp };
-                        let ulps = agaa_math::registry::ulp_distance(*a, *b);
-                        assert!(
-                            ulps <= bound || (a - b).abs() <= 2.0 * e.bound.abs,
-                            "{} on {target}: {a} vs cpu {b}",
-                            e.name
-                        );
+                for ((g, w), row) in got.iter().zip(&cpu_expected).zip(&rows) {
+                    let (reference, sens) = ((e.reference)(row), e.sensitivity(row));
+                    for (k, (a, b)) in g.iter().zip(w).enumerate() {
+                        let allowed = e.bound.allowed(gpu, reference[k], sens[k])
+                            + if gpu { e.bound.allowed(false, reference[k], sens[k]) } else { 0.0 };
+                        assert!(a == b || (a - b).abs() <= allowed, "{} on {target}: {a} vs cpu {b}", e.name);
                     }
                 }
             }
@@ -521,7 +520,13 @@ fn list_json_names_every_function_once() {
     assert_eq!(objects.len(), registry().len());
     for (line, e) in objects.iter().zip(registry()) {
         assert!(line.starts_with(&format!("{{\"name\":\"{}\",\"module\":\"{}\"", e.name, e.module)), "{line}");
-        assert!(line.contains(&format!("\"cpu_ulp\":{}", e.bound.cpu_ulp)), "{line}");
+        assert!(
+            line.contains(&format!(
+                "\"cpu_ulp\":{},\"gpu_ulp\":{},\"cond\":{}",
+                e.bound.cpu_ulp, e.bound.gpu_ulp, e.bound.cond
+            )),
+            "{line}"
+        );
     }
 }
 

@@ -149,7 +149,7 @@ fn list_text(e: &Entry) -> String {
     let params: Vec<String> = e.params.iter().map(|p| format!("{}: {}", p.name, p.ty.wgsl())).collect();
     let b = &e.bound;
     format!(
-        "{:28} {}::{}({}) -> {} [{} outputs]\n    domain: {}\n    bound: cpu {} ULP, gpu {} ULP{}: {}\n",
+        "{:28} {}::{}({}) -> {} [{} outputs]\n    domain: {}\n    bound: cpu {}, gpu {}: {}\n",
         e.name,
         e.module,
         e.name,
@@ -157,9 +157,8 @@ fn list_text(e: &Entry) -> String {
         e.output.wgsl(),
         e.output_width(),
         e.params.iter().map(|p| p.domain.describe(p.name)).collect::<Vec<_>>().join(", "),
-        b.cpu_ulp,
-        b.gpu_ulp,
-        if b.abs > 0.0 { format!(", or {:e} absolute", b.abs) } else { String::new() },
+        b.describe(false),
+        b.describe(true),
         b.reason
     )
 }
@@ -195,7 +194,7 @@ fn list_json(e: &Entry) -> String {
         .collect();
     let b = &e.bound;
     format!(
-        "{{\"name\":{},\"module\":{},\"wgsl\":{},\"params\":[{}],\"output\":{},\"outputs\":{},\"bound\":{{\"cpu_ulp\":{},\"gpu_ulp\":{},\"abs\":{},\"reason\":{}}}}}",
+        "{{\"name\":{},\"module\":{},\"wgsl\":{},\"params\":[{}],\"output\":{},\"outputs\":{},\"bound\":{{\"cpu_ulp\":{},\"gpu_ulp\":{},\"cond\":{},\"abs\":{},\"gpu_abs\":{},\"reason\":{},\"slack\":{}}}}}",
         json_str(e.name),
         json_str(e.module),
         json_str(&e.wgsl_name()),
@@ -204,7 +203,10 @@ fn list_json(e: &Entry) -> String {
         e.output_width(),
         b.cpu_ulp,
         b.gpu_ulp,
+        b.cond,
         b.abs,
-        json_str(b.reason)
+        b.gpu_abs,
+        json_str(b.reason),
+        json_str(b.slack)
     )
 }

@@ -11,8 +11,7 @@ use super::precision::*;
 /// A zero mean normal (opposite samples) gives +Z. The baseline the NDF
 /// filters are measured against. WGSL twin: `wgsl/aggregate.wgsl`.
 ///
-/// The registry's error bound holds for `mean_normal` in [-0.6, 0.6], `mean_a2` in [1e-4, 1]
-/// (log-uniform).
+/// The registry's error bound holds for `mean_normal` of length 1 − δ, δ in [1e-9, 1] (log-uniform), `mean_a2` in [1.0842021724855044e-19, 1] (log-uniform).
 #[inline]
 pub fn aggregate_lobe_mean(mean_normal: V3, mean_a2: F) -> GgxLobe {
     GgxLobe { normal: normalize_or(mean_normal, V3::new(0.0, 0.0, 1.0)), a2_iso: clamp_a2(mean_a2) }
@@ -27,8 +26,7 @@ pub fn aggregate_lobe_mean(mean_normal: V3, mean_a2: F) -> GgxLobe {
 /// (opposite samples) gives +Z and α² = 1. WGSL twin:
 /// `wgsl/aggregate.wgsl`.
 ///
-/// The registry's error bound holds for `mean_normal` in [-0.6, 0.6], `mean_a2` in [1e-4, 1]
-/// (log-uniform).
+/// The registry's error bound holds for `mean_normal` of length 1 − δ, δ in [1e-9, 1] (log-uniform), `mean_a2` in [1.0842021724855044e-19, 1] (log-uniform).
 #[inline]
 pub fn aggregate_lobe_toksvig(mean_normal: V3, mean_a2: F) -> GgxLobe {
     GgxLobe {
@@ -69,8 +67,7 @@ pub fn aggregate_lobe_toksvig(mean_normal: V3, mean_a2: F) -> GgxLobe {
 /// and a zero mean normal gives +Z. Source: Heitz et al. 2015, §5;
 /// Crassin et al. 2016, §5.2. WGSL twin: `wgsl/aggregate.wgsl`.
 ///
-/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in
-/// [0.0625, 0.25]), `mean_normal` unit with z ≥ 0.9, `mean_a2` in [0.0625, 0.25] (log-uniform).
+/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in [1e-8, 1]), `mean_normal` unit with z ≥ 0.9, `mean_a2` in [1e-8, 1] (log-uniform).
 #[inline]
 pub fn aggregate_lobe_sggx(s: Sggx, mean_normal: V3, mean_a2: F) -> GgxLobe {
     let n = normalize_or(mean_normal, V3::new(0.0, 0.0, 1.0));

@@ -67,7 +67,7 @@ pub fn fd_lambert(diffuse_color: V3) -> V3 {
 /// `n_dot_h` saturated to `[0, 1]`; the result is finite and ≤ 1/(π·MIN_A2).
 /// WGSL twin: `wgsl/brdf.wgsl`.
 ///
-/// The registry's error bound holds for `a2` in [1e-4, 1] (log-uniform), `n_dot_h` in [-0.05, 1].
+/// The registry's error bound holds for `a2` in [1.0842021724855044e-19, 1] (log-uniform), `n_dot_h` = 1 − δ, δ in [6e-8, 1.05] (log-uniform).
 #[inline]
 pub fn d_ggx(a2: F, n_dot_h: F) -> F {
     let a2 = clamp_a2(a2);
@@ -96,7 +96,7 @@ pub fn d_ggx(a2: F, n_dot_h: F) -> F {
 /// tiny or zero `n` or `h`, where both terms underflow). WGSL twin:
 /// `wgsl/brdf.wgsl`.
 ///
-/// The registry's error bound holds for `a2` in [1e-4, 1] (log-uniform), `n` unit, `h` unit.
+/// The registry's error bound holds for `a2` in [1.0842021724855044e-19, 1] (log-uniform), `n` unit, `h` unit, half uniform and half at 1 − cos θ in [1e-14, 2] (log-uniform) from `n`.
 #[inline]
 pub fn d_ggx_vec(a2: F, n: V3, h: V3) -> F {
     let a2 = clamp_a2(a2);
@@ -116,8 +116,7 @@ pub fn d_ggx_vec(a2: F, n: V3, h: V3) -> F {
 /// `[MIN_A2, 1]`, dot products saturated; at n·v = n·l = 0 the value is
 /// 1/α², finite. WGSL twin: `wgsl/brdf.wgsl`.
 ///
-/// The registry's error bound holds for `a2` in [1e-4, 1] (log-uniform), `n_dot_v` in [-0.05, 1],
-/// `n_dot_l` in [-0.05, 1].
+/// The registry's error bound holds for `a2` in [1.0842021724855044e-19, 1] (log-uniform), `n_dot_v` in [1e-8, 1] (log-uniform), `n_dot_l` in [1e-8, 1] (log-uniform).
 #[inline]
 pub fn vis_smith(a2: F, n_dot_v: F, n_dot_l: F) -> F {
     let a2 = clamp_a2(a2);
@@ -143,8 +142,7 @@ pub fn vis_smith(a2: F, n_dot_v: F, n_dot_l: F) -> F {
 /// the denominator is floored at [`MIN_VIS_DENOM`]. WGSL twin:
 /// `wgsl/brdf.wgsl`.
 ///
-/// The registry's error bound holds for `a2` in [1e-4, 1] (log-uniform), `n_dot_v` in [-0.05, 1],
-/// `n_dot_l` in [-0.05, 1].
+/// The registry's error bound holds for `a2` in [1.0842021724855044e-19, 1] (log-uniform), `n_dot_v` in [1e-8, 1] (log-uniform), `n_dot_l` in [1e-8, 1] (log-uniform).
 #[inline]
 pub fn vis_smith_joint_approx(a2: F, n_dot_v: F, n_dot_l: F) -> F {
     let a = clamp_a2(a2).sqrt();
@@ -230,8 +228,7 @@ pub fn half_vector(v: V3, l: V3) -> V3 {
 /// D·Vis ≤ 2.7e37 (see [`MIN_A2`]) and it is exactly 0 when n·l ≤ 0.
 /// WGSL twin: `wgsl/brdf.wgsl`.
 ///
-/// The registry's error bound holds for `diffuse_color` in [0, 1], `specular_color` in [0, 1], `a2`
-/// in [0.01, 1] (log-uniform), `n` unit, `v` unit, `l` unit.
+/// The registry's error bound holds for `diffuse_color` in [0, 1], `specular_color` in [0, 1], `a2` in [1.0842021724855044e-19, 1] (log-uniform), `n` unit, `v` unit, `l` unit, half uniform and half the mirror of `v` about a half vector at 1 − cos θ in [1e-14, 2] (log-uniform) from `n`.
 #[inline]
 pub fn standard_shading(diffuse_color: V3, specular_color: V3, a2: F, n: V3, v: V3, l: V3) -> V3 {
     let h = half_vector(v, l);

@@ -30,9 +30,7 @@ pub const MIN_CLUSTER_DEPTH: F = 1.0 / 85070591730234615865843651857942052864.0;
 /// Non-finite depths saturate the depth term (NaN maps to 0). WGSL twin:
 /// `wgsl/cluster.wgsl`.
 ///
-/// The registry's error bound holds for `model_a` an integer in [0, 1], `depth_a` in [0.1, 1000]
-/// (log-uniform), `normal_a` unit, `model_b` an integer in [0, 1], `depth_b` in [0.1, 1000]
-/// (log-uniform), `normal_b` unit.
+/// The registry's error bound holds for `model_a` an integer in [0, 1], `depth_a` in ±[0.1, 1000] (log-uniform, either sign), `normal_a` unit, `model_b` an integer in [0, 1], `depth_b` in ±[0.1, 1000] (log-uniform, either sign), `normal_b` unit, half uniform and half at 1 − cos θ in [1e-14, 2] (log-uniform) from `normal_a`.
 #[inline]
 pub fn cluster_distance(model_a: u32, depth_a: F, normal_a: V3, model_b: u32, depth_b: F, normal_b: V3) -> F {
     if model_a != model_b {

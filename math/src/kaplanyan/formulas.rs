@@ -52,8 +52,7 @@ pub fn quad_mean_step(v: V3, dv: V3, pixel: u32) -> V3 {
 /// parallel to the normal is replaced by Duff et al.'s tangent; `N·q` is
 /// floored at [`MIN_HPP_DOT`]. WGSL twin: `wgsl/kaplanyan.wgsl`.
 ///
-/// The registry's error bound holds for `normal` unit with z ≥ 0.8, `tangent` unit with |z| ≤ 0.2,
-/// `quad_normal` unit with z ≥ 0.8.
+/// The registry's error bound holds for `normal` of length 1 − δ, δ in [1e-9, 0.5] (log-uniform), `tangent` unit with |z| ≤ 0.2, `quad_normal` unit with z ≥ 0.8.
 #[inline]
 pub fn kaplanyan_hpp(normal: V3, tangent: V3, quad_normal: V3) -> V2 {
     let frame_n = normalize_or(normal, V3::new(0.0, 0.0, 1.0));
@@ -91,8 +90,7 @@ pub fn kaplanyan_rect(dhpp_dx: V2, dhpp_dy: V2, max_footprint: F) -> V2 {
 /// `boost` floored at 0; the result is clamped to `[MIN_A2, 1]`; a zero
 /// rectangle returns `a2`. WGSL twin: `wgsl/kaplanyan.wgsl`.
 ///
-/// The registry's error bound holds for `a2` in [1e-4, 1] (log-uniform), `rect` in [0, 0.3],
-/// `boost` in [0, 4].
+/// The registry's error bound holds for `a2` in [1.0842021724855044e-19, 1] (log-uniform), `rect` in [0, 0.3], `boost` in [0, 4].
 #[inline]
 pub fn kaplanyan_a2(a2: F, rect: V2, boost: F) -> F {
     let cov = rect * rect * (2.0 * boost.max(0.0));

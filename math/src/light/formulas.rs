@@ -25,7 +25,7 @@ pub const LIGHT_MIN_DIST2: F = 1.0e-4;
 /// NaN `dist2` is taken as 0); the result is in `[0, 10⁴]`. WGSL twin:
 /// `wgsl/light.wgsl`.
 ///
-/// The registry's error bound holds for `dist2` in [0.001, 100] (log-uniform), `inv_radius` in [0, 0.09].
+/// The registry's error bound holds for `dist2` in [1e-6, 10000] (log-uniform), `inv_radius` in [0.001, 10] (log-uniform).
 #[inline]
 pub fn light_falloff(dist2: F, inv_radius: F) -> F {
     let d2 = dist2.max(0.0);

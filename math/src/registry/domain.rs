@@ -20,6 +20,47 @@ pub enum Domain {
     UnitBand(f64),
     /// Integers uniform in `[lo, hi]` (a `u32`).
     Integer(u32, u32),
+    /// `1 − t`, `t` log-uniform in `[lo, hi]` (each component): cosines and
+    /// lengths that crowd toward 1, where `1 − x` cancels.
+    OneMinus(f64, f64),
+    /// `±x`, `x` log-uniform in `[lo, hi]`, either sign with equal odds.
+    SignedLog(f64, f64),
+    /// A `vec3` of uniform direction and length `1 − t`, `t` log-uniform in
+    /// `[lo, hi]` (`hi ≤ 1`): the non-unit vectors a function normalizes,
+    /// from nearly unit (the mean of agreeing normals) to short.
+    Ball(f64, f64),
+    /// A unit `vec3`: half the cases uniform on the sphere, half at an
+    /// angle θ from the unit parameter `axis` (at flat offset `at` of the
+    /// row) with `1 − cos θ` log-uniform in `[lo, hi]`: the GGX peak, which
+    /// uniform directions reach with probability ~α².
+    Lobe {
+        /// The parameter it is drawn about.
+        axis: &'static str,
+        /// Its flat offset in the row.
+        at: usize,
+        /// Smallest `1 − cos θ`.
+        lo: f64,
+        /// Largest `1 − cos θ`.
+        hi: f64,
+    },
+    /// A unit `vec3` (a light direction): half the cases uniform, half the
+    /// mirror of the unit parameter `view` (offset `at_view`) about a half
+    /// vector drawn as [`Domain::Lobe`] about `axis` (offset `at`), so that
+    /// `h = normalize(v + l)` lands in the lobe.
+    Mirror {
+        /// The normal the half vector is drawn about.
+        axis: &'static str,
+        /// Its flat offset.
+        at: usize,
+        /// The view direction mirrored.
+        view: &'static str,
+        /// Its flat offset.
+        at_view: usize,
+        /// Smallest `1 − n·h`.
+        lo: f64,
+        /// Largest `1 − n·h`.
+        hi: f64,
+    },
     /// A surface-like SGGX matrix from a normal uniform on the cap
     /// `z ≥ SGGX_AXIS_MIN_Z` and α² log-uniform in `[lo, hi]`. (SGGX is
     /// symmetric under n → −n; the cap keeps the principal axis where a
@@ -76,6 +117,19 @@ impl Domain {
             Domain::UnitCap(z) => format!("`{param}` unit with z ≥ {}", num(z)),
             Domain::UnitBand(z) => format!("`{param}` unit with |z| ≤ {}", num(z)),
             Domain::Integer(lo, hi) => format!("`{param}` an integer in [{lo}, {hi}]"),
+            Domain::OneMinus(lo, hi) => format!("`{param}` = 1 − δ, δ in [{}, {}] (log-uniform)", num(lo), num(hi)),
+            Domain::SignedLog(lo, hi) => format!("`{param}` in ±[{}, {}] (log-uniform, either sign)", num(lo), num(hi)),
+            Domain::Ball(lo, hi) => format!("`{param}` of length 1 − δ, δ in [{}, {}] (log-uniform)", num(lo), num(hi)),
+            Domain::Lobe { axis, lo, hi, .. } => format!(
+                "`{param}` unit, half uniform and half at 1 − cos θ in [{}, {}] (log-uniform) from `{axis}`",
+                num(lo),
+                num(hi)
+            ),
+            Domain::Mirror { axis, view, lo, hi, .. } => format!(
+                "`{param}` unit, half uniform and half the mirror of `{view}` about a half vector at 1 − cos θ in [{}, {}] (log-uniform) from `{axis}`",
+                num(lo),
+                num(hi)
+            ),
             Domain::SggxSurface(lo, hi) => {
                 format!("`{param}` surface-like (axis z ≥ {}, α² in [{}, {}])", num(SGGX_AXIS_MIN_Z), num(lo), num(hi))
             }
@@ -91,14 +145,39 @@ impl Domain {
         }
     }
 
-    /// Appends one random value of type `ty` to `out`, drawing uniforms in
-    /// `[0, 1)` from `u`. Every value is an f32 (or u32), finite and normal.
+    /// Appends one random value of type `ty` to `out`, the row so far
+    /// (from its first slot: [`Domain::Lobe`] and [`Domain::Mirror`] read
+    /// earlier parameters from it), drawing uniforms in `[0, 1)` from `u`.
+    /// Every value is an f32 (or u32), finite and normal.
     pub fn sample(&self, ty: Ty, u: &mut dyn FnMut() -> f64, out: &mut Vec<f64>) {
         let start = out.len();
         match *self {
             Domain::Uniform(lo, hi) => (0..ty.width()).for_each(|_| out.push(lo + (hi - lo) * u())),
             Domain::LogUniform(lo, hi) => {
                 (0..ty.width()).for_each(|_| out.push((lo.ln() + (hi.ln() - lo.ln()) * u()).exp()))
+            }
+            Domain::OneMinus(lo, hi) => (0..ty.width()).for_each(|_| out.push(1.0 - log_uniform(lo, hi, u))),
+            Domain::SignedLog(lo, hi) => (0..ty.width()).for_each(|_| {
+                let sign = if u() < 0.5 { -1.0 } else { 1.0 };
+                out.push(sign * log_uniform(lo, hi, u))
+            }),
+            Domain::Ball(lo, hi) => {
+                let v = unit_sphere(u) * (1.0 - log_uniform(lo, hi, u));
+                out.extend(v.to_array())
+            }
+            Domain::Lobe { at, lo, hi, .. } => {
+                let v = if u() < 0.5 { unit_sphere(u) } else { near(vec3_at(out, at), lo, hi, u) };
+                out.extend(v.to_array())
+            }
+            Domain::Mirror { at, at_view, lo, hi, .. } => {
+                let v = vec3_at(out, at_view);
+                let l = if u() < 0.5 {
+                    unit_sphere(u)
+                } else {
+                    let h = near(vec3_at(out, at), lo, hi, u);
+                    (h * (2.0 * v.dot(h)) - v).normalize_or(h)
+                };
+                out.extend(l.to_array())
             }
             Domain::UnitSphere => out.extend(unit_sphere(u).to_array()),
             Domain::UnitCap(min_z) => out.extend(unit_zone(min_z, 1.0, u).to_array()),
@@ -207,9 +286,15 @@ impl Domain {
     /// subnormal ones; for integers the field edges. Each is one flat value.
     pub fn hostile(&self, ty: Ty) -> Vec<Vec<f64>> {
         match (*self, ty) {
-            (Domain::UnitSphere | Domain::UnitCap(_) | Domain::UnitBand(_), _) => {
-                HOSTILE_UNIT.iter().map(|v| v.to_vec()).collect()
-            }
+            (
+                Domain::UnitSphere
+                | Domain::UnitCap(_)
+                | Domain::UnitBand(_)
+                | Domain::Ball(..)
+                | Domain::Lobe { .. }
+                | Domain::Mirror { .. },
+                _,
+            ) => HOSTILE_UNIT.iter().map(|v| v.to_vec()).collect(),
             (Domain::SggxSurface(..) | Domain::SggxPair(..) | Domain::SggxAniso(..), _) => {
                 HOSTILE_SGGX.iter().map(|v| v.to_vec()).collect()
             }
@@ -234,6 +319,8 @@ impl Domain {
             (Domain::Integer(lo, hi), _) => {
                 [lo, hi, 0, 1, 7, 8, 9, 15, 16, 17, 31, 32, 255, u32::MAX].iter().map(|&v| vec![v as f64]).collect()
             }
+            (Domain::OneMinus(lo, hi), ty) => Domain::Uniform(1.0 - hi, 1.0 - lo).hostile(ty),
+            (Domain::SignedLog(_, hi), ty) => Domain::Uniform(-hi, hi).hostile(ty),
             (Domain::Uniform(lo, hi) | Domain::LogUniform(lo, hi), ty) => {
                 let span = hi - lo;
                 let scalars = [
@@ -262,6 +349,22 @@ impl Domain {
             }
         }
     }
+}
+
+/// The unit vector at flat offset `at` of `row` (+Z if it is not one).
+fn vec3_at(row: &[f64], at: usize) -> DVec3 {
+    DVec3::new(row[at], row[at + 1], row[at + 2]).normalize_or(DVec3::Z)
+}
+
+/// A unit vector at angle θ from the unit `axis`, `1 − cos θ` log-uniform
+/// in `[lo, hi]` (capped at 2), uniform in azimuth.
+fn near(axis: DVec3, lo: f64, hi: f64, u: &mut dyn FnMut() -> f64) -> DVec3 {
+    let w = log_uniform(lo, hi, u).min(2.0);
+    let (cos, sin) = (1.0 - w, (w * (2.0 - w)).max(0.0).sqrt());
+    let phi = 2.0 * core::f64::consts::PI * u();
+    let t = axis.any_orthonormal_vector();
+    let b = axis.cross(t);
+    axis * cos + (t * phi.cos() + b * phi.sin()) * sin
 }
 
 fn log_uniform(lo: f64, hi: f64, u: &mut dyn FnMut() -> f64) -> f64 {

@@ -90,7 +90,7 @@ pub const EIGEN_DEGENERATE: F = 1.0 / 1024.0;
 /// Source: Heitz et al. 2015, §4 (surface-like microflakes). Domain: unit
 /// `n`; `a2` clamped to `[MIN_A2, 1]`. WGSL twin: `wgsl/sggx.wgsl`.
 ///
-/// The registry's error bound holds for `n` unit, `a2` in [1e-4, 1] (log-uniform).
+/// The registry's error bound holds for `n` unit, `a2` in [1.0842021724855044e-19, 1] (log-uniform).
 #[inline]
 pub fn sggx_from_normal(n: V3, a2: F) -> Sggx {
     let a2 = clamp_a2(a2);
@@ -112,8 +112,7 @@ pub fn sggx_add(acc: Sggx, s: Sggx, weight: F) -> Sggx {
 
 /// `ωᵀ S ω`, the squared projected area. Private helper of the twins.
 ///
-/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in
-/// [0.001, 1]), `w` unit.
+/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in [1e-8, 1]), `w` unit.
 #[inline]
 pub fn sggx_quad(s: Sggx, w: V3) -> F {
     let d = s.diag * w * w;
@@ -136,8 +135,7 @@ pub fn sggx_mul(s: Sggx, w: V3) -> V3 {
 /// form (rounding on a singular S) is clamped to 0. WGSL twin:
 /// `wgsl/sggx.wgsl`.
 ///
-/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in
-/// [0.001, 1]), `w` unit.
+/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in [1e-8, 1]), `w` unit.
 #[inline]
 pub fn sggx_sigma(s: Sggx, w: V3) -> F {
     sggx_quad(s, w).max(0.0).sqrt()
@@ -173,7 +171,7 @@ pub fn sggx_sigma(s: Sggx, w: V3) -> F {
 /// [`sggx_d_adjugate`]: a singular S or `m = 0` gives a finite value.
 /// WGSL twin: `wgsl/sggx.wgsl`.
 ///
-/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in [1e-4, 1]), `m` unit.
+/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in [1e-8, 1]), `m` unit.
 #[inline]
 pub fn sggx_d(s: Sggx, m: V3) -> F {
     let n = sggx_principal(s, V3::new(0.0, 0.0, 1.0));
@@ -314,8 +312,7 @@ pub fn sggx_axis(s: Sggx, lambda: F, hint: V3) -> V3 {
 /// first order. Degenerate cases as [`sggx_axis`]. Domain: PSD S.
 /// WGSL twin: `wgsl/sggx.wgsl`.
 ///
-/// The registry's error bound holds for `s` anisotropic (α_t² in [0.0625, 0.125], α_b² = 4 α_t²,
-/// α_n² = 1), `hint` unit with z ≥ 0.9.
+/// The registry's error bound holds for `s` anisotropic (α_t² in [1e-8, 0.2], α_b² = 4 α_t², α_n² = 1), `hint` unit with z ≥ 0.9.
 #[inline]
 pub fn sggx_principal(s: Sggx, hint: V3) -> V3 {
     let v0 = sggx_axis(s, sggx_max_eigenvalue(s), hint);
@@ -336,8 +333,7 @@ pub fn sggx_principal(s: Sggx, hint: V3) -> V3 {
 /// stays ascending. Domain: PSD S; λ₁ is floored at 0. WGSL twin:
 /// `wgsl/sggx.wgsl`.
 ///
-/// The registry's error bound holds for `s` anisotropic (α_t² in [0.0625, 0.125], α_b² = 4 α_t²,
-/// α_n² = 1).
+/// The registry's error bound holds for `s` anisotropic (α_t² in [1e-8, 0.2], α_b² = 4 α_t², α_n² = 1).
 #[inline]
 pub fn sggx_eigenvalues(s: Sggx) -> V3 {
     let n = sggx_principal(s, V3::new(0.0, 0.0, 1.0));
@@ -381,8 +377,7 @@ pub fn sggx_tangent_block(s: Sggx, t: V3, b: V3) -> (F, F, F) {
 /// projection back to GGX. Domain: PSD S; the result has a unit normal
 /// and α² in `[MIN_A2, 1]`. WGSL twin: `wgsl/sggx.wgsl`.
 ///
-/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in
-/// [0.0625, 0.25]), `hint` unit with z ≥ 0.9.
+/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in [1e-8, 1]), `hint` unit with z ≥ 0.9.
 #[inline]
 pub fn sggx_to_ggx(s: Sggx, hint: V3) -> GgxLobe {
     let n = sggx_principal(s, hint);
@@ -399,8 +394,7 @@ pub fn sggx_to_ggx(s: Sggx, hint: V3) -> GgxLobe {
 /// Source: Heitz et al. 2015, §4. Both α² are in `[MIN_A2, 1]`.
 /// WGSL twin: `wgsl/sggx.wgsl`.
 ///
-/// The registry's error bound holds for `s` anisotropic (α_t² in [0.0625, 0.125], α_b² = 4 α_t²,
-/// α_n² = 1), `hint` unit with z ≥ 0.9.
+/// The registry's error bound holds for `s` anisotropic (α_t² in [1e-8, 0.2], α_b² = 4 α_t², α_n² = 1), `hint` unit with z ≥ 0.9.
 #[inline]
 pub fn sggx_to_ggx_aniso(s: Sggx, hint: V3) -> GgxAniso {
     let n = sggx_principal(s, hint);
@@ -429,7 +423,7 @@ pub fn sggx_to_ggx_aniso(s: Sggx, hint: V3) -> GgxAniso {
 /// surface-like minimum α² takes at the smallest α². Multiply by n·l for
 /// radiance, as [`standard_shading`] does. WGSL twin: `wgsl/sggx.wgsl`.
 ///
-/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in [1e-4, 1]), `n` unit, `v` unit, `l` unit, `specular_color` in [0, 1].
+/// The registry's error bound holds for `s` the mean of two surface-like lobes ≤ 30° apart (α² in [1e-8, 1]), `n` unit, `v` unit, `l` unit, half uniform and half the mirror of `v` about a half vector at 1 − cos θ in [1e-14, 2] (log-uniform) from `n`, `specular_color` in [0, 1].
 #[inline]
 pub fn sggx_specular(s: Sggx, n: V3, v: V3, l: V3, specular_color: V3) -> V3 {
     let h = half_vector(v, l);

@@ -28,7 +28,7 @@ pub const TOKSVIG_LENGTH_SLACK: F = 1.0 / 1048576.0;
 /// clamped to `[MIN_A2, 1]`, `normal_length` saturated to `[0, 1]` (NaN
 /// maps to 0, the widest lobe). WGSL twin: `wgsl/toksvig.wgsl`.
 ///
-/// The registry's error bound holds for `a2` in [1e-4, 1] (log-uniform), `normal_length` in [0, 1].
+/// The registry's error bound holds for `a2` in [1.0842021724855044e-19, 1] (log-uniform), `normal_length` = 1 − δ, δ in [1e-9, 1] (log-uniform).
 #[inline]
 pub fn toksvig_a2(a2: F, normal_length: F) -> F {
     let a2 = clamp_a2(a2);

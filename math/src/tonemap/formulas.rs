@@ -12,6 +12,13 @@ use super::precision::*;
 /// `[0, HDR_MAX]`, so `T(c) ≤ 65024/65025` and the inverse stays finite.
 pub const HDR_MAX: F = 65024.0;
 
+/// Largest tone-mapped value [`tonemap_karis_inv`] accepts: `T(HDR_MAX) =
+/// 65024/65025` rounded to f32, 0.99998462200164794921875, written as that
+/// f32 so that both twins clamp at the same value (computed in each
+/// precision, the f64 edge sat 3·10⁻⁸ away, and `1 − T` there is 1.5·10⁻⁵:
+/// 766 ULP between the twins of one function at its own clamp).
+pub const TONEMAP_T_MAX: F = 0.99998462200164794921875;
+
 /// Karis' tone map `T(c) = c / (1 + max(c.r, c.g, c.b))`.
 ///
 /// Source: Karis 2014, slide "Resolve". Components are clamped to
@@ -27,16 +34,16 @@ pub fn tonemap_karis(c: V3) -> V3 {
 
 /// Inverse of [`tonemap_karis`]: `c = T / (1 − max(T))`.
 ///
-/// Components are clamped to `[0, T(HDR_MAX)]` (NaN maps to 0) and the
+/// Components are clamped to `[0, TONEMAP_T_MAX]` (NaN maps to 0) and the
 /// result to `HDR_MAX` (the f32 rounding of `T(HDR_MAX)` is not exactly
 /// invertible and can land above it), so it is in `[0, HDR_MAX]`. The inverse is ill-conditioned near 1
 /// (κ = 1/(1 − T)). WGSL twin:
 /// `wgsl/tonemap.wgsl`.
 ///
-/// The registry's error bound holds for `t` in [0, 0.999].
+/// The registry's error bound holds for `t` = 1 − δ, δ in [6e-8, 1] (log-uniform).
 #[inline]
 pub fn tonemap_karis_inv(t: V3) -> V3 {
-    let hi = HDR_MAX / (1.0 + HDR_MAX);
+    let hi = TONEMAP_T_MAX;
     let t = V3::new(clamp_nan_lo(t.x, 0.0, hi), clamp_nan_lo(t.y, 0.0, hi), clamp_nan_lo(t.z, 0.0, hi));
     (t / (1.0 - t.max_element())).min(V3::splat(HDR_MAX))
 }

@@ -1,7 +1,7 @@
 //! Every registry function in f32 against its f64 reference, in ULPs, over
 //! its declared domain and its hard cases, checked against the registry bound.
 
-use agaa_math::registry::{Entry, registry, ulp_distance, within};
+use agaa_math::registry::{Entry, STALE_SHARE, registry, ulp_distance, within};
 
 /// SplitMix64: a tiny fixed-seed generator so the test needs no RNG crate.
 struct SplitMix(u64);
@@ -18,26 +18,29 @@ impl SplitMix {
 
 const CASES: usize = 20_000;
 
-/// Largest ULP distance over the rows (counting only slots outside `abs`),
-/// and the first row that breaks the bound.
+/// Largest share of the bound used over the rows (error over what the
+/// bound allows at each case), and the first row that breaks the bound.
 fn measure(e: &Entry, rows: &[Vec<f64>]) -> (f64, Option<String>) {
     let mut worst = 0.0f64;
     for row in rows {
         let got = (e.cpu)(row);
         let want = (e.reference)(row);
+        let sens = e.sensitivity(row);
         assert_eq!(got.len(), e.output_width(), "{}: output width", e.name);
         for (k, (&g, &r)) in got.iter().zip(&want).enumerate() {
-            if (g - r).abs() > e.bound.abs {
-                worst = worst.max(ulp_distance(g, r));
+            let allowed = e.bound.allowed(false, r, sens[k]);
+            if g != r {
+                worst = worst.max((g - r).abs() / allowed);
             }
-            if !within(&e.bound, false, g, r) {
+            if !within(&e.bound, false, g, r, sens[k]) {
                 return (
                     worst,
                     Some(format!(
-                        "{}: input {row:?} slot {k}: cpu {g:e} ref {r:e} ({} ULP, bound {})",
+                        "{}: input {row:?} slot {k}: cpu {g:e} ref {r:e} ({} ULP; allowed {allowed:e} = {} at S = {:e})",
                         e.name,
                         ulp_distance(g, r),
-                        e.bound.cpu_ulp
+                        e.bound.describe(false),
+                        sens[k]
                     )),
                 );
             }
@@ -46,20 +49,25 @@ fn measure(e: &Entry, rows: &[Vec<f64>]) -> (f64, Option<String>) {
     (worst, None)
 }
 
+/// `CASES` random rows of each function's domain, from one fixed seed.
+fn random_rows(e: &Entry, rng: &mut SplitMix) -> Vec<Vec<f64>> {
+    (0..CASES)
+        .map(|_| {
+            let mut row = Vec::new();
+            e.sample(&mut || rng.uniform(), &mut row);
+            row
+        })
+        .collect()
+}
+
 #[test]
 fn every_function_is_within_its_cpu_bound_over_its_domain() {
     let mut rng = SplitMix(0x5EED_A6AA);
     let mut failures = Vec::new();
     for e in registry() {
-        let rows: Vec<Vec<f64>> = (0..CASES)
-            .map(|_| {
-                let mut row = Vec::new();
-                e.sample(&mut || rng.uniform(), &mut row);
-                row
-            })
-            .collect();
+        let rows = random_rows(e, &mut rng);
         let (worst, fail) = measure(e, &rows);
-        println!("{:28} max {:10.2} ULP  (bound {})", e.name, worst, e.bound.cpu_ulp);
+        println!("{:28} uses {:6.1}% of {}", e.name, 100.0 * worst, e.bound.describe(false));
         failures.extend(fail);
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
@@ -77,4 +85,37 @@ fn every_function_is_within_its_cpu_bound_on_its_hard_cases() {
         failures.extend(measure(e, &rows).1);
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// libm's xfail idea: a bound the fixed-seed cases (random and hard) use
+/// less than [`STALE_SHARE`] of is stale unless the entry says why in
+/// `slack`, and a `slack` whose bound is used more than that is stale too.
+/// Exact bounds (0 ULP, no condition term, no floor) are not shares of
+/// anything and are skipped.
+#[test]
+fn no_bound_is_stale() {
+    let mut rng = SplitMix(0x5EED_A6AA);
+    let mut stale = Vec::new();
+    for e in registry() {
+        let b = &e.bound;
+        let exact = b.cpu_ulp == 0.0 && b.cond == 0.0 && b.abs == 0.0;
+        let mut rows = random_rows(e, &mut rng);
+        if exact {
+            continue;
+        }
+        rows.extend(e.hard_cases.iter().map(|r| r.to_vec()));
+        let worst = measure(e, &rows).0;
+        if worst < STALE_SHARE && b.slack.is_empty() {
+            stale.push(format!(
+                "{}: uses {:.1}% of {}: tighten it or say why in `slack`",
+                e.name,
+                100.0 * worst,
+                b.describe(false)
+            ));
+        }
+        if worst >= STALE_SHARE && !b.slack.is_empty() {
+            stale.push(format!("{}: uses {:.1}% of its bound; its `slack` is no longer needed", e.name, 100.0 * worst));
+        }
+    }
+    assert!(stale.is_empty(), "{}", stale.join("\n"));
 }
