@@ -40,7 +40,7 @@ pub fn tonemap_karis(c: V3) -> V3 {
 /// (κ = 1/(1 − T)). WGSL twin:
 /// `wgsl/tonemap.wgsl`.
 ///
-/// The registry's error bound holds for `t` = 1 − δ, δ in [6e-8, 1] (log-uniform).
+/// The registry's error bound holds for `t` = 1 − δ, δ in [1.6e-5, 1] (log-uniform).
 #[inline]
 pub fn tonemap_karis_inv(t: V3) -> V3 {
     let hi = TONEMAP_T_MAX;
