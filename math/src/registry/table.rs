@@ -312,7 +312,7 @@ pub(super) static REGISTRY: &[Entry] = &[
         cpu: gbuffer_decode_flat::<false>,
         reference: gbuffer_decode_flat::<true>,
         reference_exact: gbuffer_decode_flat::<true>,
-        bound: Bound::ulp(5.0, 10.0, "depth, α² and the f16 emissive are exact; v/255 and v/65535 one correctly rounded division (GPU 2.5 ULP); the normal is oct_decode's (5 ULP, GPU 10)").abs(2.4e-7),
+        bound: Bound::ulp(5.0, 10.0, "depth, α² and the f16 emissive are exact; v/255 and v/65535 one correctly rounded division (GPU 2.5 ULP); the normal is oct_decode's (5 ULP, GPU 10). The floor is oct_decode's condition term: its fold 1 − |x| − |y| cancels near the equator, a 2ε absolute error in components near 0 (oct_decode's 2u·S there); the texels are u32, exact inputs with no perturbation for S to measure, so that term is written as its absolute value, 2ε = 2.4e-7, and only the normal's slots can use it (every other slot is exact)").abs(2.4e-7),
         hard_cases: &[
             &[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
             &[1065353216.0, 1065353216.0, 0.0, 1065353216.0, 4294967295.0, 4294967295.0, 2080340991.0, 4278418431.0],
