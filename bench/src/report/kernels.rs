@@ -117,9 +117,14 @@ pub fn measure(
     }
     let ns = |name: &str, out: &Kernels| out.functions.iter().find(|k| k.name == name).map_or(0.0, |k| k.ns_per_case());
     // Vis_Smith against UE4's joint approximation, on the same inputs.
+    const GRAZING: f64 = 0.01;
     let exact = find("vis_smith").ok_or("no vis_smith")?;
     let approx = find("vis_smith_joint_approx").ok_or("no vis_smith_joint_approx")?;
-    let rows = random_rows(exact, cases, seed);
+    // Away from grazing: as n·v, n·l → 0 the joint form grows as
+    // 1/(n·v·α + n·l·α) while the separable one stays below 1/α², so their
+    // ratio is unbounded there, and the comparison says nothing.
+    let rows: Vec<Vec<f64>> =
+        random_rows(exact, cases, seed).into_iter().filter(|r| r[1] >= GRAZING && r[2] >= GRAZING).collect();
     let want: Vec<Vec<f64>> = rows.iter().map(|r| (exact.reference)(r)).collect();
     let (_, got) = timed(harness, approx, &rows, 1)?;
     let (worst, mean) = relative(&got, &want);
@@ -127,7 +132,7 @@ pub fn measure(
         what: "Smith visibility".into(),
         exact: ("vis_smith".into(), ns("vis_smith", &out)),
         fast: ("vis_smith_joint_approx".into(), ns("vis_smith_joint_approx", &out)),
-        error: format!("relative to vis_smith: max {worst:.3}, mean {mean:.4}"),
+        error: format!("relative to vis_smith at n·v, n·l ≥ {GRAZING}: max {worst:.3}, mean {mean:.4}"),
     });
     // pow(x, 5) against pow5, against x⁵ in f64.
     let pow5 = find("pow5").ok_or("no pow5")?;
