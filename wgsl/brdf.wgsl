@@ -75,8 +75,12 @@ fn agaa_vis_smith_joint_approx(a2: f32, n_dot_v: f32, n_dot_l: f32) -> f32 {
 // F = sat(50 F0.g) Fc + (1 − Fc) F0, Fc = (1 − v·h)⁵ (Schlick 1994, UE4).
 // Mirror: math/src/brdf.rs f_schlick
 fn agaa_f_schlick(specular_color: vec3<f32>, v_dot_h: f32) -> vec3<f32> {
-    let fc = agaa_pow5(1.0 - saturate(v_dot_h));
-    return vec3<f32>(saturate(50.0 * specular_color.y) * fc) + specular_color * (1.0 - fc);
+    let x = saturate(v_dot_h);
+    let m = 1.0 - x;
+    let fc = agaa_pow5(m);
+    // 1 − Fc without cancellation: x(1 + m + m² + m³ + m⁴).
+    let one_minus_fc = x * (1.0 + m * (1.0 + m * (1.0 + m * (1.0 + m))));
+    return vec3<f32>(saturate(50.0 * specular_color.y) * fc) + specular_color * one_minus_fc;
 }
 
 // c_diff = base (1 − metallic). Mirror: math/src/brdf.rs diffuse_color

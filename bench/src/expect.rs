@@ -19,7 +19,10 @@
 //! (the mirror test fails on a stale one). lavapipe is bit-identical to
 //! the Rust function everywhere except where the SGGX eigen axis goes
 //! through the driver's `acos`/`cos` (and the tangent through `atan2`),
-//! whose ε-level difference from libm rotates the frame. llvmpipe's GLSL
+//! whose ε-level difference from libm rotates the frame, and in
+//! `f_schlick`'s `1 − Fc` polynomial (and `standard_shading` through it):
+//! 2 ULP, nearer f64 than the CPU, as from nested mul-adds evaluated with
+//! fewer roundings, which WGSL allows. llvmpipe's GLSL
 //! path rounds `length`/`normalize` and some sums in another order: a few
 //! ULP, and a share of the per-case bound where results come near 0 (a
 //! ULP of a tiny reference magnifies any absolute difference). On any
@@ -90,11 +93,11 @@ pub const MESA: &[Expectation] = &[
     e("d_ggx_vec", Exact, Ulp(8.0)),
     e("vis_smith", Exact, Exact),
     e("vis_smith_joint_approx", Exact, Exact),
-    e("f_schlick", Exact, Exact),
+    e("f_schlick", Ulp(2.0), Ulp(2.0)),
     e("diffuse_color", Exact, Exact),
     e("specular_color", Exact, Exact),
     e("half_vector", Exact, Ulp(3.0)),
-    e("standard_shading", Exact, Share(1.0)),
+    e("standard_shading", Ulp(2.0), Share(1.0)),
     e("wrap_shading", Exact, Share(0.5)),
     e("pow5", Exact, Exact),
     e("normalize_or", Exact, Ulp(2.0)),

@@ -159,14 +159,20 @@ pub fn vis_smith_joint_approx(a2: F, n_dot_v: F, n_dot_l: F) -> F {
 ///
 /// Source: Schlick 1994, eq. 15; UE4 `F_Schlick` (anything below 2% F0 is
 /// treated as pre-baked occlusion and darkens the grazing term). Domain:
-/// `v_dot_h` saturated; F(1) = F0, F(0) = sat(50 F0.g). WGSL twin:
+/// `v_dot_h` saturated; F(1) = F0, F(0) = sat(50 F0.g). `1 − Fc` is
+/// computed as `x(1 + m + m² + m³ + m⁴)`, `x = v·h`, `m = 1 − x`, a sum of
+/// non-negative terms: `1 − pow5(m)` cancels as `v·h → 0` and turned pow5's
+/// 4 ULP of `Fc` into 30 ULP of an F0-dominated result. WGSL twin:
 /// `wgsl/brdf.wgsl`.
 ///
 /// The registry's error bound holds for `specular_color` in [0, 1], `v_dot_h` in [-0.05, 1].
 #[inline]
 pub fn f_schlick(specular_color: V3, v_dot_h: F) -> V3 {
-    let fc = pow5(1.0 - saturate(v_dot_h));
-    V3::splat(saturate(50.0 * specular_color.y) * fc) + specular_color * (1.0 - fc)
+    let x = saturate(v_dot_h);
+    let m = 1.0 - x;
+    let fc = pow5(m);
+    let one_minus_fc = x * (1.0 + m * (1.0 + m * (1.0 + m * (1.0 + m))));
+    V3::splat(saturate(50.0 * specular_color.y) * fc) + specular_color * one_minus_fc
 }
 
 /// Diffuse color of the metallic workflow: `c_diff = base (1 − metallic)`.
