@@ -2,8 +2,8 @@
 //! does not depend on sample order, metadata round-trips, bad input errors.
 
 use agaa_math::cluster::{
-    CLUSTER_INCOMPATIBLE, ClusterError, ClusterParams, SAMPLE_COUNTS, assign_clusters, cluster_distance,
-    meta_aggregate, meta_model, meta_pack,
+    CLUSTER_INCOMPATIBLE, ClusterError, ClusterParams, SAMPLE_COUNTS, assign_clusters, assign_clusters_with_margin,
+    cluster_distance, meta_aggregate, meta_model, meta_pack,
 };
 use agaa_math::gbuffer::GSample;
 use agaa_math::strategies::{gsample, pixel};
@@ -394,4 +394,66 @@ fn eight_samples_use_the_16_bit_metadata_and_its_4_bit_models() {
         ClusterError::ShadingModel { model: 16, limit: 16 }.to_string(),
         "shading model 16 does not fit the metadata (ids below 16)"
     );
+}
+
+/// The decision margin from its definition (`assign_clusters_with_margin`'s
+/// docs), by brute force: one model: the farthest pair's distance against
+/// the threshold and, if it splits, against the next pair and each other
+/// sample's two seed distances against each other; several models: each
+/// demoted sample's two nearest-model distances against each other.
+fn margin_by_definition(px: &[GSample], t: f32) -> f32 {
+    let d = |a: &GSample, b: &GSample| cluster_distance(0, a.depth, a.normal, 0, b.depth, b.normal);
+    let mut models: Vec<u32> = px.iter().map(|s| s.shading_model).collect();
+    models.sort();
+    models.dedup();
+    let mut margin = f32::INFINITY;
+    if models.len() == 1 {
+        let mut pairs: Vec<(f32, usize, usize)> = (0..px.len())
+            .flat_map(|i| (i + 1..px.len()).map(move |j| (i, j)))
+            .map(|(i, j)| (d(&px[i], &px[j]), i, j))
+            .collect();
+        if pairs.is_empty() {
+            return margin;
+        }
+        pairs.sort_by(|x, y| y.0.total_cmp(&x.0));
+        let (top, a, b) = pairs[0];
+        margin = (top - t).abs();
+        if top > t {
+            if let Some(next) = pairs.get(1) {
+                margin = margin.min(top - next.0);
+            }
+            for s in px.iter().enumerate().filter(|&(i, _)| i != a && i != b).map(|(_, s)| s) {
+                margin = margin.min((d(s, &px[b]) - d(s, &px[a])).abs());
+            }
+        }
+    } else {
+        let mut counts: Vec<(u32, usize)> =
+            models.iter().map(|&m| (m, px.iter().filter(|s| s.shading_model == m).count())).collect();
+        counts.sort_by(|x, y| y.1.cmp(&x.1).then(x.0.cmp(&y.0)));
+        let kept = [counts[0].0, counts[1].0];
+        for s in px.iter().filter(|s| !kept.contains(&s.shading_model)) {
+            let nearest =
+                |m: u32| px.iter().filter(|o| o.shading_model == m).map(|o| d(s, o)).fold(f32::INFINITY, f32::min);
+            margin = margin.min((nearest(kept[0]) - nearest(kept[1])).abs());
+        }
+    }
+    margin
+}
+
+proptest! {
+    #[test]
+    fn the_decision_margin_is_its_definition(
+        px in counts().prop_flat_map(|n| pixel(n, 1)),
+        mixed in counts().prop_flat_map(|n| pixel(n, 4)),
+        t in -2.0f32..3.0,
+    ) {
+        for p in [&px, &mixed] {
+            let (c, margin) = assign_clusters_with_margin(p, ClusterParams { split_threshold: t }).unwrap();
+            prop_assert_eq!(c, assign_clusters(p, ClusterParams { split_threshold: t }).unwrap());
+            // The seeds' pair is the farthest one, so the brute force's
+            // ordering of pairs agrees with the function's (random floats
+            // do not tie).
+            prop_assert_eq!(margin, margin_by_definition(p, t), "{} samples", p.len());
+        }
+    }
 }

@@ -34,6 +34,7 @@ mod registry;
 mod sggx;
 mod sggx_closed_form;
 mod sggx_eigen;
+mod stages;
 mod support;
 mod toksvig;
 mod tonemap;
