@@ -6,8 +6,10 @@ use agaa_math::aggregate::{NdfMode, PixelCentre, aggregate, aggregate_lobe_sggx,
 use agaa_math::brdf::{diffuse_color, specular_color};
 use agaa_math::cluster::{ClusterParams, Clusters, assign_clusters};
 use agaa_math::gbuffer::GSample;
+use agaa_math::registry::find;
 use agaa_math::sggx::{Sggx, sggx_add, sggx_from_normal, sggx_to_ggx};
 use agaa_math::strategies::{gsample, unit_vec3};
+use agaa_math::toksvig::TOKSVIG_LENGTH_SLACK;
 use glam::{DVec3, Vec2, Vec3};
 use proptest::prelude::*;
 
@@ -232,6 +234,39 @@ fn toksvig_lobe_at_a_length_is_the_tan2_of_its_mean_angle() {
             lobe.a2_iso
         );
         assert!((lobe.normal.as_dvec3() - dir).abs().max_element() <= 8.0 * f32::EPSILON as f64);
+    }
+}
+
+/// A mean normal whose f32 length rounds onto Toksvig's snap (1 − 2⁻²⁰, the
+/// length slack) while its exact length lies 1.8e-8 below it: the f32 lobe
+/// keeps the mean α², the exact one is widened by `(1 − α²) tan² θ̄`. The
+/// registry's bound must cover that jump through its sensitivity, whose
+/// one-sided secant reaches the snap, and not through a floor or a wider
+/// constant: such a case uses nearly all of its bound, whatever the entry's
+/// `cond` as long as the secant's step reaches the snap (the jump over the
+/// step, times the step, is the jump). A floor, or a step too short to
+/// reach the snap, fails here (the reason written in the registry entry,
+/// and its hard row).
+#[test]
+fn a_length_rounding_onto_the_snap_uses_the_bound_its_jump_needs() {
+    let mean = Vec3::new(0.0021837219, 0.019981852, 0.999797);
+    let snap = 1.0 - TOKSVIG_LENGTH_SLACK;
+    let exact = mean.as_dvec3().length();
+    assert!(mean.length() >= snap && exact < snap as f64, "f32 |N̄| {} exact {exact}", mean.length());
+    let entry = find("aggregate_lobe_toksvig").unwrap();
+    for a2 in [1.0e-8f32, 1.0e-6, 1.0e-4] {
+        let lobe = aggregate_lobe_toksvig(mean, a2);
+        assert_eq!(lobe.a2_iso, a2, "snapped: no widening");
+        // The definition at the exact length, by acos and tan in f64. 1 − L
+        // carries f64's rounding of L, 1.1e-16 of 9.7e-7: 1.2e-10 relative.
+        let a = a2 as f64;
+        let want = a + (1.0 - a) * exact.acos().tan().powi(2);
+        let row = [mean.x as f64, mean.y as f64, mean.z as f64, a];
+        let reference = (entry.reference)(&row)[3];
+        assert!((reference / want - 1.0).abs() <= 1.0e-9, "α² {a}: reference {reference} vs {want}");
+        let allowed = entry.bound.allowed(false, reference, entry.sensitivity(&row)[3]);
+        let share = (lobe.a2_iso as f64 - reference).abs() / allowed;
+        assert!(share > 0.9 && share <= 1.0, "α² {a}: {share} of the bound");
     }
 }
 
