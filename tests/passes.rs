@@ -5,7 +5,8 @@
 //! identical samples is SSAA; shading models never mix.
 
 use agaa_bench::pipeline::check::{TwinInputs, check_frame, twin_frame};
-use agaa_bench::pipeline::frame::{Mode, Pipeline};
+use agaa_bench::pipeline::frame::Pipeline;
+use agaa_bench::pipeline::mode::{Mode, Output};
 use agaa_bench::scene::Scene;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
@@ -28,7 +29,9 @@ fn every_pass_matches_its_twin() {
         Mode::ssaa(4),
         Mode::agaa(4, NdfMode::Sggx, false),
         Mode::agaa(4, NdfMode::Toksvig, true),
-        Mode { fused: true, ..Mode::agaa(8, NdfMode::Sggx, false) },
+        Mode::agaa(8, NdfMode::Sggx, false).with_output(Output::Resolved),
+        Mode::agaa(4, NdfMode::Sggx, false).with_output(Output::Aggregates),
+        Mode::ssaa(4).with_output(Output::Resolved),
         Mode::agaa(8, NdfMode::None, false),
         Mode::ssaa(8),
     ];
@@ -41,7 +44,14 @@ fn every_pass_matches_its_twin() {
             let check = check_frame(mode, &frame, &buffers, &inputs);
             eprintln!("{} {}: {}", gpu.target, mode.name(), check.summary());
             assert!(check.pass(), "{} {}: {}", gpu.target, mode.name(), check.failures.join("\n"));
-            assert!(check.lit_compared > 0 && check.lit_exact * 10 >= check.lit_compared * 9, "{}", check.summary());
+            // Every per-sample or per-aggregate color is compared, unless the
+            // lighting pass resolved (then the resolve is what is compared).
+            let written = if mode.output == Output::Resolved { 0 } else { (W * H) as usize };
+            assert!(
+                check.lit_compared >= written && check.lit_exact * 10 >= check.lit_compared * 9,
+                "{}",
+                check.summary()
+            );
             let twin = twin_frame(mode, &buffers, &inputs);
             let worst =
                 twin.iter().zip(&frame.image).map(|(a, b)| (*a - *b).abs().max_element()).fold(0.0f32, f32::max);

@@ -25,16 +25,25 @@
 //! The squared chord `(1 − cos θ)/2` used before is not (0°, 45°, 90°:
 //! 0.146 + 0.146 < 0.5).
 //!
-//! [`assign_clusters`] seeds the two aggregates with the farthest pair of
-//! samples and gives each sample to its nearer seed. The second seed is the
+//! [`assign_clusters`] seeds the two aggregates in O(N) with two
+//! farthest-point sweeps (`a` farthest from sample 0, `b` farthest from
+//! `a`) and gives each sample to its nearer seed. The second seed is the
 //! sample farthest from the first, so this is Gonzalez's farthest-point
-//! heuristic for the 2-centre problem and, because `d` is a metric, a
-//! 2-approximation of the smallest possible largest in-aggregate distance
-//! (the third point farthest from both seeds is at least that far from
-//! each, two of the three share an optimal aggregate; checked by brute
-//! force in `math/tests/all/cluster.rs`). When all pairs are within
-//! `split_threshold` (default 0: only when the samples are identical) the
-//! pixel gets a single aggregate and is lit once.
+//! heuristic for the 2-centre problem (started from `a`) and, because `d`
+//! is a metric, a 2-approximation of the smallest possible largest
+//! in-aggregate distance (the sample `p` farthest from both seeds is at
+//! least its distance `r` from each, and `d(a, b) ≥ d(a, p) ≥ r`; two of
+//! the three share an optimal aggregate, so `r` is at most the optimal
+//! diameter and every aggregate's diameter at most `2r`; checked by brute
+//! force in `math/tests/all/cluster.rs`). It replaced the farthest pair
+//! over all N(N − 1)/2 pairs, which gives the same guarantee at O(N²):
+//! the clustering is now a phase of the lighting pass, and as its own pass
+//! the quadratic search cost 136 ms against the lighting's 71 at 8× on
+//! lavapipe.
+//! When the seeds are within `split_threshold` of each other (`d(a, b)`
+//! lies between half the pixel's diameter and the diameter; default 0:
+//! only when the samples are identical) the pixel gets a single aggregate
+//! and is lit once.
 //!
 //! What it optimizes, measured (`math/tests/all/cluster_study.rs`, which
 //! prints this table): the shading error of lighting aggregates instead of
@@ -44,12 +53,12 @@
 //! creases, shading-model boundaries) under a directional and three point
 //! lights, SGGX lobes. Mean / p99 over 600 pixels × 4 lights per N:
 //!
-//! | N | previous: (1 − cos)/2, threshold 1 | `assign_clusters`: chord, threshold 0 | best partition per pixel | best per pixel and light |
-//! |---|---|---|---|---|
-//! | 2 | 0.00141 / 0.0278 | 0.00024 / 0.0023 | 0.00024 / 0.0022 | 0.00024 / 0.0022 |
-//! | 4 | 0.00336 / 0.0623 | 0.00200 / 0.0365 | 0.00155 / 0.0258 | 0.00122 / 0.0193 |
-//! | 8 | 0.00418 / 0.0716 | 0.00337 / 0.0661 | 0.00230 / 0.0452 | 0.00182 / 0.0325 |
-//! | 16 | 0.00378 / 0.0642 | 0.00290 / 0.0547 | – (2¹⁵ partitions) | – |
+//! | N | previous: (1 − cos)/2, threshold 1 | farthest pair (O(N²)), chord, threshold 0 | `assign_clusters`: two sweeps (O(N)), chord, threshold 0 | + 1 Lloyd step | best partition per pixel | best per pixel and light |
+//! |---|---|---|---|---|---|---|
+//! | 2 | 0.00141 / 0.0282 | 0.00024 / 0.0023 | 0.00024 / 0.0023 | 0.00024 / 0.0023 | 0.00024 / 0.0022 | 0.00024 / 0.0022 |
+//! | 4 | 0.00328 / 0.0594 | 0.00200 / 0.0362 | 0.00197 / 0.0362 | 0.00197 / 0.0362 | 0.00155 / 0.0273 | 0.00122 / 0.0212 |
+//! | 8 | 0.00414 / 0.0715 | 0.00339 / 0.0678 | 0.00326 / 0.0638 | 0.00322 / 0.0638 | 0.00232 / 0.0458 | 0.00185 / 0.0321 |
+//! | 16 | 0.00376 / 0.0627 | 0.00292 / 0.0543 | 0.00275 / 0.0440 | 0.00269 / 0.0425 | – (2¹⁵ partitions) | – |
 //!
 //! ("Best" is brute force over all 2^(N−1) partitions, knowing the lights:
 //! a floor, not a heuristic.) What the columns say: the threshold, not the
@@ -58,19 +67,23 @@
 //! cost 10× the error on creases; with threshold 0 the squared chord and
 //! the chord are within 3% of each other at every N (the chord is kept for
 //! the guarantee above), and edges, creases and model boundaries are at the
-//! floor. What remains, 1.0×, 1.3× and 1.5× the best per-pixel partition
+//! floor. What remains, 1.0×, 1.3× and 1.4× the best per-pixel partition
 //! at N = 2, 4, 8, is normal-mapped bumps: two lobes cannot hold a pixel's
 //! whole NDF, and the best split depends on the lights. A roughness-scaled
-//! normal term (not a metric) changed the mean by under 2%. Three Lloyd
-//! (k-means) steps after the seeding lower the mean by 5% and the p99 by
-//! 10 to 15% at N = 8 and 16 (nothing at N ≤ 4); not adopted, for three
-//! more passes over the samples and the loss of the factor-2 guarantee.
+//! normal term (not a metric) changed the mean by under 2%. The two sweeps
+//! are no worse than the farthest pair at any N (the study asserts it) and
+//! 4–6% better on bumps at N ≥ 8, the only kind where the two differ.
+//! One Lloyd (k-means) step after the seeding lowers the mean by 1–2% at
+//! N = 8 and 16 (nothing at N ≤ 4); not adopted, for another pass over the
+//! samples and the loss of the factor-2 guarantee.
 //!
 //! Metadata, as the seed's `R16_UINT` for N ≤ 8: bits 0..8 one bit per
 //! sample (its aggregate), bits 8..12 and 12..16 the two aggregates' shading
 //! models. For N = 16 a `u32`: bits 0..16, 16..24, 24..32.
 //!
-//! WGSL twin: `wgsl/cluster.wgsl`.
+//! WGSL twin: `wgsl/cluster.wgsl` (the metric and the metadata); the
+//! assignment is the first phase of the lighting pass,
+//! `wgsl/passes/light.wgsl`.
 
 use crate::gbuffer::GSample;
 
@@ -170,36 +183,44 @@ impl core::fmt::Display for ClusterError {
 
 impl std::error::Error for ClusterError {}
 
-/// Total order on samples used only to break ties, so that the result does
-/// not depend on the order the samples come in.
-fn tie_key(s: &GSample) -> [u32; 5] {
-    let ord = |x: f32| {
-        let b = x.to_bits();
-        if b >> 31 == 1 { !b } else { b | 0x8000_0000 }
-    };
-    [s.shading_model, ord(s.depth), ord(s.normal.x), ord(s.normal.y), ord(s.normal.z)]
-}
-
 fn distance(a: &GSample, b: &GSample) -> f32 {
     cluster_distance(a.shading_model, a.depth, a.normal, b.shading_model, b.depth, b.normal)
+}
+
+/// The sample farthest from `samples[from]` (ties: the smaller index), its
+/// distance, and how far the runner-up is below it (0 at a tie; the gap is
+/// `f32::INFINITY` when every sample but the winner is at distance exactly 0
+/// from `from`, a tie every target computes exactly).
+fn farthest_from(samples: &[GSample], from: usize) -> (usize, f32, f32) {
+    let (mut best, mut best_d, mut runner_up) = (from, f32::NEG_INFINITY, f32::NEG_INFINITY);
+    for (j, s) in samples.iter().enumerate().filter(|&(j, _)| j != from) {
+        let d = distance(&samples[from], s);
+        if d > best_d {
+            runner_up = runner_up.max(best_d);
+            (best, best_d) = (j, d);
+        } else {
+            runner_up = runner_up.max(d);
+        }
+    }
+    let gap = if best_d <= 0.0 || runner_up == f32::NEG_INFINITY { f32::INFINITY } else { best_d - runner_up };
+    (best, best_d.max(0.0), gap)
 }
 
 /// Assigns `samples` (one pixel) to at most two aggregates.
 ///
 /// Rules, in order: (1) different shading models never share an aggregate
 /// while a pixel has at most two; aggregate 0 takes the smaller id. (2) With
-/// one model, if every pair is within `params.split_threshold` all samples
-/// form aggregate 0; otherwise the farthest pair seeds the two aggregates and
-/// each sample joins its nearer seed (module docs): aggregate 0 holds the
-/// seed that comes first in the samples' value order (shading model, depth,
-/// normal x, y, z, numerically) and the samples as near to it as to the other
-/// seed; among equally far pairs the one whose samples come first in that
-/// order seeds. (3) With more than two models the two most frequent (ties:
-/// smaller id) get the aggregates and the rest join the aggregate holding
-/// their nearest sample by the depth-normal metric (ties: aggregate 0); they
-/// are counted in `demoted`. Ties are broken by the samples' values, never
-/// their order, so permuting the input permutes the mask bits and nothing
-/// else.
+/// one model the aggregates are seeded in O(N) by two farthest-point
+/// sweeps: `a` is the sample farthest from sample 0 and `b` the sample
+/// farthest from `a` (ties: the smaller index). If `d(a, b) ≤
+/// params.split_threshold`, or the samples are identical, all of them form
+/// aggregate 0; otherwise each sample joins its nearer seed (a sample as
+/// near to both joins `a`), and aggregate 0 is the one holding sample 0.
+/// (3) With more
+/// than two models the two most frequent (ties: smaller id) get the
+/// aggregates and the rest join the aggregate holding their nearest sample
+/// by the depth-normal metric (ties: aggregate 0); they are counted in
+/// `demoted`. Ties are broken by sample index, as the pass breaks them.
 pub fn assign_clusters(samples: &[GSample], params: ClusterParams) -> Result<Clusters, ClusterError> {
     assign_clusters_with_margin(samples, params).map(|(c, _)| c)
 }
@@ -207,15 +228,16 @@ pub fn assign_clusters(samples: &[GSample], params: ClusterParams) -> Result<Clu
 /// [`assign_clusters`], and the decision margin: how far the closest of its
 /// decisions was from a tie, in units of [`cluster_distance`].
 ///
-/// The decisions are the split (the largest pair distance against
-/// `split_threshold`), the choice of the farthest pair (its distance against
-/// the next pair's), each sample's nearer seed, and, with more than two
-/// models, each demoted sample's nearer aggregate. Where another
+/// The decisions are each sweep's farthest sample (its distance against the
+/// runner-up's), the split (`d(a, b)` against `split_threshold`), each
+/// sample's nearer seed, and, with more than two models, each demoted
+/// sample's nearer aggregate. Distances that are exactly 0 (identical
+/// samples) are exact on every target and decide nothing. Where another
 /// implementation (the GPU pass) rounds the distances differently, it can
 /// only decide otherwise where the margin is below twice its distances'
 /// error: the pass harness accepts a disagreement there and nowhere else.
 /// `f32::INFINITY` when no decision was taken (one sample, identical
-/// samples under an infinite threshold).
+/// samples).
 pub fn assign_clusters_with_margin(
     samples: &[GSample],
     params: ClusterParams,
@@ -242,33 +264,11 @@ pub fn assign_clusters_with_margin(
     if models.len() == 1 {
         let model = models[0].0;
         pair = [model, model];
-        let keys: Vec<[u32; 5]> = samples.iter().map(tie_key).collect();
-        let mut seeds: Option<(usize, usize, f32)> = None;
-        let mut runner_up = f32::NEG_INFINITY;
-        for i in 0..n {
-            for j in i + 1..n {
-                let d = distance(&samples[i], &samples[j]);
-                let (a, b) = if keys[i] <= keys[j] { (i, j) } else { (j, i) };
-                let better = match seeds {
-                    None => true,
-                    Some((sa, sb, sd)) => d > sd || (d == sd && (keys[a], keys[b]) < (keys[sa], keys[sb])),
-                };
-                if better {
-                    if let Some((_, _, sd)) = seeds {
-                        runner_up = runner_up.max(sd);
-                    }
-                    seeds = Some((a, b, d));
-                } else {
-                    runner_up = runner_up.max(d);
-                }
-            }
-        }
-        if let Some((a, b, d)) = seeds {
-            margin = margin.min((d - params.split_threshold).abs());
+        let (a, _, gap_a) = farthest_from(samples, 0);
+        let (b, d, gap_b) = farthest_from(samples, a);
+        if d > 0.0 {
+            margin = margin.min(gap_a).min(gap_b).min((d - params.split_threshold).abs());
             if d > params.split_threshold {
-                // A runner-up pair at the same distance is a tie the keys
-                // break alike everywhere only if both sides see it exactly.
-                margin = margin.min(d - runner_up);
                 for (i, s) in samples.iter().enumerate() {
                     let (to_b, to_a) = (distance(s, &samples[b]), distance(s, &samples[a]));
                     if i != a && i != b {
@@ -277,6 +277,10 @@ pub fn assign_clusters_with_margin(
                     if to_b < to_a {
                         mask |= 1 << i;
                     }
+                }
+                // Labels: aggregate 0 is the one holding sample 0.
+                if mask & 1 == 1 {
+                    mask ^= (1 << n) - 1;
                 }
             }
         }

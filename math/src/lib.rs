@@ -15,7 +15,7 @@
 //! | [`toksvig`] | Toksvig's α² from averaged normals; normal mip chains | `toksvig.wgsl` |
 //! | [`sggx`] | SGGX matrices, D and σ, accumulation, back to GGX | `sggx.wgsl` |
 //! | [`kaplanyan`] | curvature filtering from fine derivatives | `kaplanyan.wgsl` |
-//! | [`cluster`] | the sample metric, the 2-aggregate assignment, the metadata | `cluster.wgsl` |
+//! | [`cluster`] | the sample metric, the 2-aggregate assignment, the metadata | `cluster.wgsl` (the assignment: `passes/light.wgsl`) |
 //! | [`aggregate`] | per-aggregate averages and NDF | `aggregate.wgsl` |
 //! | [`view`] | position rebuilt at the pixel centre | `view.wgsl` |
 //! | [`tonemap`] | Karis' tone map and the tone-mapped resolve | `tonemap.wgsl` |

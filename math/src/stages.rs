@@ -5,11 +5,11 @@
 //!
 //! | pass | twin |
 //! |---|---|
-//! | clustering (`wgsl/passes/cluster.wgsl`) | [`crate::cluster::assign_clusters_with_margin`] |
-//! | aggregation + lighting, AGAA (`wgsl/passes/light.wgsl`) | [`aggregate_samples`] then [`shade`] per aggregate |
-//! | lighting, SSAA (the same pass) | [`sample_point`] then [`shade`] per sample |
-//! | merge (`wgsl/passes/merge.wgsl`) | [`crate::packing::unpack_r11g11b10`] of the aggregate's color + the sample's emissive |
-//! | resolve (`wgsl/passes/resolve.wgsl`) | [`resolve_colors`] |
+//! | clustering, AGAA (the start of `wgsl/passes/light.wgsl`) | [`crate::cluster::assign_clusters_with_margin`] |
+//! | aggregation + lighting, AGAA (the same pass) | [`aggregate_samples`] then [`shade`] per aggregate |
+//! | lighting, SSAA (the same pass) | [`sample_point`] then [`shade`] per sample, plus its emissive |
+//! | merge, AGAA (`wgsl/passes/resolve.wgsl`) | [`crate::packing::unpack_r11g11b10`] of the aggregate's color + the sample's emissive |
+//! | resolve (the same file) | [`resolve_colors`] |
 //!
 //! Lighting is in view space (the camera at the origin looking down −Z):
 //! the host transforms the lights once, and both sides read the same f32

@@ -2,8 +2,6 @@
 // the G-buffer sample loads. Bound by each pass at @group(0).
 // Rust twin: bench/src/pipeline/frame.rs (GpuFrame, GpuLight).
 
-// Capacity of the per-pixel sample arrays of the passes (N ≤ 16).
-const FRAME_MAX_SAMPLES: u32 = 16u;
 // Capacity of the light uniform (and the tile's light bitmask: 8 × 32 bits).
 const FRAME_MAX_LIGHTS: u32 = 256u;
 
@@ -20,9 +18,9 @@ struct Frame {
     // Unit direction toward the sun, view space; the clustering's split threshold.
     sun_direction: vec3<f32>,
     split_threshold: f32,
-    // Sun illuminance; flags: bits 0..2 NDF (0 none, 1 Toksvig, 2 SGGX),
-    // bit 2 fixed (always two aggregates), bit 3 SSAA (light every sample),
-    // bit 4 accumulate the resolve into the output.
+    // Sun illuminance; flags: bit 4 accumulate the resolve into the output
+    // (a reference's batches). The method and sample count are the passes'
+    // pipeline constants.
     sun_illuminance: vec3<f32>,
     flags: u32,
     // The resolve's scale (1/N, or 1/total over a reference's batches).
@@ -33,6 +31,10 @@ struct Frame {
     // Sub-pixel offset of each layer in pixels, +Y down (xy of each).
     offsets: array<vec4<f32>, 16>,
 }
+
+// Bit of Frame.flags: the resolve adds to the resolved image (a
+// reference's batches after the first). Rust twin: FLAG_ACCUMULATE
+const FRAME_ACCUMULATE: u32 = 16u;
 
 struct PassLight {
     // View-space position; 1/radius.
@@ -54,9 +56,12 @@ const MODEL_WRAPPED: u32 = 1u;
 const MODEL_UNLIT: u32 = 2u;
 const WRAP: f32 = 0.5;
 
-// Decoded sample `layer` of pixel `xy`.
-fn frame_sample(g0: texture_2d_array<u32>, g1: texture_2d_array<u32>, xy: vec2<u32>, layer: u32) -> AgaaGSample {
-    return agaa_gbuffer_decode(textureLoad(g0, xy, layer, 0), textureLoad(g1, xy, layer, 0));
+// The metadata word of pixel `xy` for N ≤ 8: two pixels of a row per u32
+// (rows padded to an even width; GL cannot store to R16Uint textures, and
+// one layout serves both targets), the even pixel in the low half.
+// Rust twin: bench/src/pipeline/frame.rs meta_word
+fn frame_meta_word(frame: Frame, xy: vec2<u32>) -> u32 {
+    return xy.y * ((frame.size.x + 1u) / 2u) + xy.x / 2u;
 }
 
 // NDC of a point `offset` pixels from the centre of pixel `xy` (+Y up).

@@ -1,23 +1,76 @@
-// Aggregation and lighting in one tiled pass (the seed's tiled deferred
-// shader): per 8×8 tile, the point lights are culled against the tile's
-// view-space box (its pixels' frustum between the tile's depth bounds);
-// per pixel the aggregates' attributes are averaged once (AGAA) and reused
-// for every light of the tile; each aggregate, or in SSAA each sample, is
-// lit by the sun and the tile's lights and stored as R11G11B10F.
-// Rust twin: math/src/stages/formulas.rs aggregate_samples, sample_point, shade.
+// Clustering, aggregation and lighting in one tiled pass: the seed's tiled
+// deferred shader, with AGAA's clustering and aggregation at the start of
+// its shading phase. Per 8×8 tile the point lights are culled against the
+// tile's view-space box (its pixels' frustum between the tile's depth
+// bounds). AGAA: each pixel's samples are loaded, clustered into at
+// most two aggregates (the metadata is written), each aggregate's
+// attributes are averaged once, before the tile's barriers, and the
+// aggregates are lit by the sun and the tile's lights; then merged: each
+// sample's color is its aggregate's plus its own emissive. SSAA: every
+// sample is lit at its own sub-pixel position and its emissive added. Both
+// write the per-sample colors, or resolve them here (OUTPUT); AGAA can
+// also write its two lit colors for the seed's separate merge pass.
+// Rust twins: math/src/cluster.rs assign_clusters_with_margin,
+// math/src/stages/formulas.rs aggregate_samples, sample_point, shade,
+// resolve_colors.
+
+// Set per pipeline (one pipeline per sample count and method): every loop
+// over the samples has a constant trip count, so the driver unrolls it and
+// the per-sample arrays below are registers, not memory indexed at run
+// time; the other methods' branches fold away.
+// Samples per pixel, the G-buffer's layers (1, 2, 4, 8, 16).
+override SAMPLES: u32 = 4u;
+// AGAA (at most two aggregates lit per pixel) or SSAA (every sample lit).
+override AGAA: bool = true;
+// An aggregate's NDF: 0 none (mean normal and α²), 1 Toksvig, 2 SGGX.
+override NDF: u32 = 2u;
+// Always two aggregates, lit even when one is empty (the I3D paper's), not adaptive.
+override FIXED: bool = false;
+// Shade (the default), or write (next to) black: the pass's cost without
+// its lighting, i.e. of loading, clustering and aggregating the samples,
+// which the report measures to say how much of a mode's time lighting is.
+override SHADE: bool = true;
+// What the pass writes: 0 the per-sample colors (each sample's lit color
+// plus its own emissive: the sample-rate color buffer), 1 AGAA's two lit
+// colors per pixel (the seed's layout, merged by the merge pass), 2 the
+// resolved pixel (the mean of the tone-mapped per-sample colors).
+override OUTPUT: u32 = 0u;
+// The unlit color's scale: 2⁻¹⁰⁰, so every attribute of a point reaches
+// the output (the compiler cannot drop the work that built it, as it could
+// for a constant black) and the color rounds to black.
+const LIGHT_UNLIT_SCALE: f32 = 7.888609052210118e-31;
 
 @group(0) @binding(0) var<uniform> frame: Frame;
 @group(0) @binding(1) var<uniform> lights: Lights;
 @group(0) @binding(2) var g0: texture_2d_array<u32>;
 @group(0) @binding(3) var g1: texture_2d_array<u32>;
-@group(0) @binding(4) var<storage, read> meta_words: array<u32>;
+@group(0) @binding(4) var<storage, read_write> meta_words: array<u32>;
+// Per-sample colors (OUTPUT 0) or AGAA's per-aggregate colors (OUTPUT 1).
 @group(0) @binding(5) var<storage, read_write> lit: array<u32>;
+@group(0) @binding(6) var<storage, read_write> resolved: array<vec4<f32>>;
 
-var<workgroup> tile_near: atomic<u32>;
+// The tile's depth bounds over its lit samples. Workgroup memory starts at
+// zero, so the nearest is kept as the complement of its bits (positive
+// floats order like their bits): atomicMax of ~bits finds the nearest, and
+// zero means no sample.
+var<workgroup> tile_near_inv: atomic<u32>;
 var<workgroup> tile_far: atomic<u32>;
+// One bit per point light that touches the tile.
 var<workgroup> tile_lights: array<atomic<u32>, 8>;
+// Each pixel's 16-bit metadata (N ≤ 8), paired into words after a barrier.
+var<workgroup> tile_meta: array<u32, 64>;
 
 const TILE: u32 = 8u;
+
+// What is shaded: an aggregate or a sample. Rust twin: stages ShadePoint
+struct LightPoint {
+    lobe: AgaaGgxLobe,
+    diffuse_color: vec3<f32>,
+    specular_color: vec3<f32>,
+    position: vec3<f32>,
+    shadow: f32,
+    model: u32,
+}
 
 // Radiance toward the camera of a point lit by unit illuminance from l.
 // Rust twin: math/src/stages/formulas.rs shade_model
@@ -31,18 +84,12 @@ fn light_model(p: LightPoint, v: vec3<f32>, l: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(0.0);
 }
 
-// What is shaded: an aggregate or a sample. Rust twin: stages ShadePoint
-struct LightPoint {
-    lobe: AgaaGgxLobe,
-    diffuse_color: vec3<f32>,
-    specular_color: vec3<f32>,
-    position: vec3<f32>,
-    shadow: f32,
-    model: u32,
-}
-
 // The sun, then the tile's lights in index order. Rust twin: stages shade
 fn light_shade(p: LightPoint) -> vec3<f32> {
+    if !SHADE {
+        let sum = p.lobe.normal + p.diffuse_color + p.specular_color + p.position + vec3<f32>(p.lobe.a2_iso + p.shadow + f32(p.model));
+        return sum * LIGHT_UNLIT_SCALE;
+    }
     let v = agaa_normalize_or(-p.position, vec3<f32>(0.0, 0.0, 1.0));
     var c = light_model(p, v, frame.sun_direction) * (frame.sun_illuminance * p.shadow);
     for (var word = 0u; word < 8u; word++) {
@@ -65,107 +112,306 @@ fn light_touches(light: PassLight, lo: vec3<f32>, hi: vec3<f32>) -> bool {
     return dot(q, q) <= light.radius * light.radius;
 }
 
+// One sample shaded on its own. Rust twin: stages sample_point
+fn light_sample_point(s: AgaaGSample, ndc: vec2<f32>) -> LightPoint {
+    return LightPoint(AgaaGgxLobe(s.normal, agaa_clamp_a2(s.a2_widened)), agaa_diffuse_color(s.base_color, s.metallic),
+        agaa_specular_color(s.base_color, s.metallic, s.specular), agaa_view_position(ndc, s.depth, frame.tan_half_fov),
+        s.shadow, s.shading_model);
+}
+
+// An aggregate from its members' means (the NDF of NDF). Rust twin: stages aggregate_samples
+fn light_aggregate(normal: vec3<f32>, a2: f32, sg: AgaaSggx, diffuse: vec3<f32>, f0: vec3<f32>, depth: f32, shadow: f32, model: u32, ndc: vec2<f32>) -> LightPoint {
+    var lobe = agaa_aggregate_lobe_mean(normal, a2);
+    if NDF == 1u {
+        lobe = agaa_aggregate_lobe_toksvig(normal, a2);
+    } else if NDF == 2u {
+        lobe = agaa_aggregate_lobe_sggx(sg, normal, a2);
+    }
+    return LightPoint(lobe, diffuse, f0, agaa_view_position(ndc, depth, frame.tan_half_fov), shadow, model);
+}
+
+// Whether (count, id) ranks before (other_count, other_id): more samples first, then the smaller id.
+fn light_ranks_before(count: u32, id: u32, other_count: u32, other_id: u32) -> bool {
+    return count > other_count || (count == other_count && id < other_id);
+}
+
 @compute @workgroup_size(8, 8)
 fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invocation_index) lid: u32, @builtin(workgroup_id) wg: vec3<u32>) {
-    if lid == 0u {
-        atomicStore(&tile_near, 0x7f7fffffu);
-        atomicStore(&tile_far, 0u);
-    }
-    if lid < 8u {
-        atomicStore(&tile_lights[lid], 0u);
-    }
-    workgroupBarrier();
     let inside = gid.x < frame.size.x && gid.y < frame.size.y;
-    let n = frame.samples;
-    var samples: array<AgaaGSample, 16>;
-    if inside {
-        for (var i = 0u; i < n; i++) {
-            samples[i] = frame_sample(g0, g1, gid.xy, i);
-            if samples[i].shading_model != MODEL_UNLIT {
-                // Positive floats order like their bits.
-                atomicMin(&tile_near, bitcast<u32>(samples[i].depth));
-                atomicMax(&tile_far, bitcast<u32>(samples[i].depth));
+    let xy = gid.xy;
+    // This pixel's depth bounds, then the tile's.
+    var near = 3.4e38;
+    var far = 0.0;
+    // AGAA: the pixel's aggregates, built before the barriers (lit after them).
+    var points: array<LightPoint, 2>;
+    var second = FIXED;
+    var packed = 0u;
+    // Whether any sample has emissive (its bits are not all zero): the
+    // merge reloads the samples' emissive only then.
+    var emissive_bits = 0u;
+    if inside && AGAA {
+        // The samples' clustering inputs: decoded normal, depth, model.
+        var normal: array<vec3<f32>, 16>;
+        var depth: array<f32, 16>;
+        var model: array<u32, 16>;
+        var one_model = true;
+        for (var i = 0u; i < SAMPLES; i++) {
+            let surface = textureLoad(g0, xy, i, 0);
+            let material = textureLoad(g1, xy, i, 0);
+            normal[i] = agaa_oct_decode(vec2<f32>(bitcast<f32>(surface.y), bitcast<f32>(surface.z)));
+            depth[i] = bitcast<f32>(surface.x);
+            model[i] = (material.w >> 16u) & 0xffu;
+            emissive_bits |= material.z | (material.w & 0xffffu);
+            one_model = one_model && model[i] == model[0];
+            if model[i] != MODEL_UNLIT {
+                near = min(near, depth[i]);
+                far = max(far, depth[i]);
+            }
+        }
+        // Clustering (twin: agaa_math::cluster::assign_clusters).
+        var mask = 0u;
+        var pair = vec2<u32>(model[0], model[0]);
+        if one_model {
+            // Two farthest-point sweeps: a farthest from sample 0, b farthest
+            // from a (ties: the smaller index), each seed's depth and normal
+            // kept as it is found.
+            var best = -1.0;
+            var a = 0u;
+            var depth_a = depth[0];
+            var normal_a = normal[0];
+            for (var j = 1u; j < SAMPLES; j++) {
+                let d = agaa_cluster_distance(model[0], depth[0], normal[0], model[0], depth[j], normal[j]);
+                if d > best {
+                    best = d;
+                    a = j;
+                    depth_a = depth[j];
+                    normal_a = normal[j];
+                }
+            }
+            best = -1.0;
+            var depth_b = depth_a;
+            var normal_b = normal_a;
+            for (var j = 0u; j < SAMPLES; j++) {
+                let d = agaa_cluster_distance(model[0], depth_a, normal_a, model[0], depth[j], normal[j]);
+                if j != a && d > best {
+                    best = d;
+                    depth_b = depth[j];
+                    normal_b = normal[j];
+                }
+            }
+            if SAMPLES > 1u && best > frame.split_threshold {
+                for (var i = 0u; i < SAMPLES; i++) {
+                    let to_b = agaa_cluster_distance(model[0], depth[i], normal[i], model[0], depth_b, normal_b);
+                    let to_a = agaa_cluster_distance(model[0], depth[i], normal[i], model[0], depth_a, normal_a);
+                    if to_b < to_a {
+                        mask |= 1u << i;
+                    }
+                }
+                // Labels: aggregate 0 is the one holding sample 0.
+                if (mask & 1u) == 1u {
+                    mask ^= (1u << SAMPLES) - 1u;
+                }
+            }
+        } else {
+            // The two most frequent models get the aggregates, the smaller id
+            // aggregate 0; each distinct model is ranked at its first sample.
+            var first_id = 0u;
+            var first_count = 0u;
+            var second_id = 0u;
+            var second_count = 0u;
+            for (var i = 0u; i < SAMPLES; i++) {
+                var count = 0u;
+                var seen = false;
+                for (var j = 0u; j < SAMPLES; j++) {
+                    count += select(0u, 1u, model[j] == model[i]);
+                    seen = seen || (j < i && model[j] == model[i]);
+                }
+                if !seen {
+                    if light_ranks_before(count, model[i], first_count, first_id) {
+                        second_id = first_id;
+                        second_count = first_count;
+                        first_id = model[i];
+                        first_count = count;
+                    } else if second_count == 0u || light_ranks_before(count, model[i], second_count, second_id) {
+                        second_id = model[i];
+                        second_count = count;
+                    }
+                }
+            }
+            pair = vec2<u32>(min(first_id, second_id), max(first_id, second_id));
+            for (var i = 0u; i < SAMPLES; i++) {
+                if model[i] == pair.y {
+                    mask |= 1u << i;
+                } else if model[i] != pair.x {
+                    // A third model joins the aggregate holding its nearest sample.
+                    var near0 = 3.4e38;
+                    var near1 = 3.4e38;
+                    for (var j = 0u; j < SAMPLES; j++) {
+                        let d = agaa_cluster_distance(0u, depth[i], normal[i], 0u, depth[j], normal[j]);
+                        if model[j] == pair.x {
+                            near0 = min(near0, d);
+                        }
+                        if model[j] == pair.y {
+                            near1 = min(near1, d);
+                        }
+                    }
+                    if near1 < near0 {
+                        mask |= 1u << i;
+                    }
+                }
+            }
+        }
+        packed = agaa_meta_pack(SAMPLES, mask, pair.x, pair.y);
+        // Aggregation: every member's attributes in the format used for
+        // shading, summed per aggregate in sample order (the twin's order;
+        // a non-member adds an exact zero). The samples are loaded again
+        // rather than kept from the first loop: measured no slower, and the
+        // first loop keeps 5 words per sample instead of 13.
+        let count1 = countOneBits(mask);
+        let w0 = 1.0 / f32(max(SAMPLES - count1, 1u));
+        let w1 = 1.0 / f32(max(count1, 1u));
+        var normal_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
+        var a2_sum = array<f32, 2>(0.0, 0.0);
+        var diffuse_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
+        var f0_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
+        var depth_sum = array<f32, 2>(0.0, 0.0);
+        var shadow_sum = array<f32, 2>(0.0, 0.0);
+        var sg = array<AgaaSggx, 2>(AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)), AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)));
+        for (var i = 0u; i < SAMPLES; i++) {
+            let s = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
+            let dc = agaa_diffuse_color(s.base_color, s.metallic);
+            let f0 = agaa_specular_color(s.base_color, s.metallic, s.specular);
+            let in1 = ((mask >> i) & 1u) == 1u;
+            normal_sum[0] += select(normal[i], vec3<f32>(0.0), in1);
+            normal_sum[1] += select(vec3<f32>(0.0), normal[i], in1);
+            a2_sum[0] += select(s.a2_widened, 0.0, in1);
+            a2_sum[1] += select(0.0, s.a2_widened, in1);
+            diffuse_sum[0] += select(dc, vec3<f32>(0.0), in1);
+            diffuse_sum[1] += select(vec3<f32>(0.0), dc, in1);
+            f0_sum[0] += select(f0, vec3<f32>(0.0), in1);
+            f0_sum[1] += select(vec3<f32>(0.0), f0, in1);
+            depth_sum[0] += select(depth[i], 0.0, in1);
+            depth_sum[1] += select(0.0, depth[i], in1);
+            shadow_sum[0] += select(s.shadow, 0.0, in1);
+            shadow_sum[1] += select(0.0, s.shadow, in1);
+            if NDF == 2u {
+                let t = agaa_sggx_from_normal(normal[i], s.a2_widened);
+                sg[0] = agaa_sggx_add(sg[0], t, select(w0, 0.0, in1));
+                sg[1] = agaa_sggx_add(sg[1], t, select(0.0, w1, in1));
+            }
+        }
+        let ndc = frame_ndc(frame, xy, vec2<f32>(0.0));
+        points[0] = light_aggregate(normal_sum[0] * w0, a2_sum[0] * w0, sg[0], diffuse_sum[0] * w0, f0_sum[0] * w0,
+            depth_sum[0] * w0, shadow_sum[0] * w0, pair.x, ndc);
+        points[1] = light_aggregate(normal_sum[1] * w1, a2_sum[1] * w1, sg[1], diffuse_sum[1] * w1, f0_sum[1] * w1,
+            depth_sum[1] * w1, shadow_sum[1] * w1, pair.y, ndc);
+        second = FIXED || count1 > 0u;
+    } else if inside {
+        // SSAA: only the depth bounds now; the samples are loaded where they are lit.
+        for (var i = 0u; i < SAMPLES; i++) {
+            let d = bitcast<f32>(textureLoad(g0, xy, i, 0).x);
+            if ((textureLoad(g1, xy, i, 0).w >> 16u) & 0xffu) != MODEL_UNLIT {
+                near = min(near, d);
+                far = max(far, d);
             }
         }
     }
-    workgroupBarrier();
-    let near = bitcast<f32>(atomicLoad(&tile_near));
-    let far = bitcast<f32>(atomicLoad(&tile_far));
     if near <= far {
+        atomicMax(&tile_near_inv, ~bitcast<u32>(near));
+        atomicMax(&tile_far, bitcast<u32>(far));
+    }
+    if SAMPLES <= 8u {
+        tile_meta[lid] = packed;
+    }
+    workgroupBarrier();
+    let tile_near = bitcast<f32>(~atomicLoad(&tile_near_inv));
+    let tile_far_depth = bitcast<f32>(atomicLoad(&tile_far));
+    if tile_near <= tile_far_depth {
         // The tile's box: its pixel rectangle's corner rays at both depths.
         let a = frame_ndc(frame, wg.xy * TILE, vec2<f32>(-0.5));
         let b = frame_ndc(frame, wg.xy * TILE + vec2<u32>(TILE - 1u), vec2<f32>(0.5));
         let lo_ndc = min(a, b);
         let hi_ndc = max(a, b);
-        let lo = vec3<f32>(min(lo_ndc * frame.tan_half_fov * near, lo_ndc * frame.tan_half_fov * far), -far);
-        let hi = vec3<f32>(max(hi_ndc * frame.tan_half_fov * near, hi_ndc * frame.tan_half_fov * far), -near);
+        let tan = frame.tan_half_fov;
+        let lo = vec3<f32>(min(lo_ndc * tan * tile_near, lo_ndc * tan * tile_far_depth), -tile_far_depth);
+        let hi = vec3<f32>(max(hi_ndc * tan * tile_near, hi_ndc * tan * tile_far_depth), -tile_near);
         for (var k = lid; k < frame.light_count; k += TILE * TILE) {
             if light_touches(lights.items[k], lo, hi) {
                 atomicOr(&tile_lights[k >> 5u], 1u << (k & 31u));
             }
         }
     }
+    if AGAA && inside {
+        // The metadata: a word per pixel for N = 16; for N ≤ 8 two pixels
+        // of a row per word (rows padded to an even width), written by the
+        // even one.
+        if SAMPLES > 8u {
+            meta_words[xy.y * frame.size.x + xy.x] = packed;
+        } else if (xy.x & 1u) == 0u {
+            let right = select(0u, tile_meta[lid + 1u], xy.x + 1u < frame.size.x);
+            meta_words[frame_meta_word(frame, xy)] = tile_meta[lid] | (right << 16u);
+        }
+    }
     workgroupBarrier();
     if !inside {
         return;
     }
-    let pixel = gid.y * frame.size.x + gid.x;
-    if (frame.flags & 8u) != 0u {
-        // SSAA: every sample at its own sub-pixel position.
-        for (var i = 0u; i < n; i++) {
-            let s = samples[i];
-            let ndc = frame_ndc(frame, gid.xy, frame.offsets[i].xy);
-            let p = LightPoint(AgaaGgxLobe(s.normal, agaa_clamp_a2(s.a2_widened)), agaa_diffuse_color(s.base_color, s.metallic),
-                agaa_specular_color(s.base_color, s.metallic, s.specular), agaa_view_position(ndc, s.depth, frame.tan_half_fov), s.shadow, s.shading_model);
-            lit[pixel * n + i] = agaa_pack_r11g11b10(light_shade(p));
+    let pixel = xy.y * frame.size.x + xy.x;
+    var sum = vec3<f32>(0.0);
+    if AGAA {
+        let c0 = light_shade(points[0]);
+        var c1 = vec3<f32>(0.0);
+        if second {
+            c1 = light_shade(points[1]);
         }
-        return;
-    }
-    let meta_word = select(meta_words[pixel >> 1u] >> (16u * (pixel & 1u)), meta_words[pixel], n > 8u);
-    let packed = select(meta_word & 0xffffu, meta_word, n > 8u);
-    let ndc = frame_ndc(frame, gid.xy, vec2<f32>(0.0));
-    let fixed = (frame.flags & 4u) != 0u;
-    for (var which = 0u; which < 2u; which++) {
-        var count = 0u;
-        for (var i = 0u; i < n; i++) {
-            count += select(0u, 1u, agaa_meta_aggregate(packed, i) == which);
-        }
-        if count == 0u && !fixed {
-            continue;
-        }
-        // Aggregation: the same sums in the same order as the twin.
-        let w = 1.0 / f32(max(count, 1u));
-        var normal = vec3<f32>(0.0);
-        var a2 = 0.0;
-        var diffuse = vec3<f32>(0.0);
-        var f0 = vec3<f32>(0.0);
-        var depth = 0.0;
-        var shadow = 0.0;
-        var sg = AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0));
-        for (var i = 0u; i < n; i++) {
-            if agaa_meta_aggregate(packed, i) != which {
-                continue;
+        if OUTPUT == 1u {
+            lit[pixel * 2u] = agaa_pack_r11g11b10(c0);
+            if second {
+                lit[pixel * 2u + 1u] = agaa_pack_r11g11b10(c1);
             }
-            let m = samples[i];
-            normal += m.normal;
-            a2 += m.a2_widened;
-            diffuse += agaa_diffuse_color(m.base_color, m.metallic);
-            f0 += agaa_specular_color(m.base_color, m.metallic, m.specular);
-            depth += m.depth;
-            shadow += m.shadow;
-            sg = agaa_sggx_add(sg, agaa_sggx_from_normal(m.normal, m.a2_widened), w);
+            return;
         }
-        normal *= w;
-        a2 *= w;
-        let ndf = frame.flags & 3u;
-        var lobe = agaa_aggregate_lobe_mean(normal, a2);
-        if ndf == 1u {
-            lobe = agaa_aggregate_lobe_toksvig(normal, a2);
-        } else if ndf == 2u {
-            lobe = agaa_aggregate_lobe_sggx(sg, normal, a2);
+        // The merge: each sample's color is its aggregate's plus its own
+        // emissive; without emissive it takes one of the aggregates' two
+        // packed or tone-mapped values.
+        let packed0 = agaa_pack_r11g11b10(c0);
+        let packed1 = agaa_pack_r11g11b10(c1);
+        let t0 = agaa_tonemap_karis(c0);
+        let t1 = agaa_tonemap_karis(c1);
+        for (var i = 0u; i < SAMPLES; i++) {
+            let in1 = ((packed >> i) & 1u) == 1u;
+            if emissive_bits != 0u {
+                let t = textureLoad(g1, xy, i, 0);
+                let e = vec3<f32>(agaa_f16_value(t.z & 0xffffu), agaa_f16_value(t.z >> 16u), agaa_f16_value(t.w & 0xffffu));
+                let c = select(c0, c1, in1) + e;
+                if OUTPUT == 2u {
+                    sum += agaa_tonemap_karis(c);
+                } else {
+                    lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
+                }
+            } else if OUTPUT == 2u {
+                sum += select(t0, t1, in1);
+            } else {
+                lit[pixel * SAMPLES + i] = select(packed0, packed1, in1);
+            }
         }
-        let p = LightPoint(lobe, diffuse * w, f0 * w, agaa_view_position(ndc, depth * w, frame.tan_half_fov), shadow * w,
-            agaa_meta_model(packed, n, which));
-        lit[pixel * 2u + which] = agaa_pack_r11g11b10(light_shade(p));
+    } else {
+        // SSAA: every sample at its own sub-pixel position, plus its emissive.
+        for (var i = 0u; i < SAMPLES; i++) {
+            let s = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
+            let c = light_shade(light_sample_point(s, frame_ndc(frame, xy, frame.offsets[i].xy))) + s.emissive;
+            if OUTPUT == 2u {
+                sum += agaa_tonemap_karis(c);
+            } else {
+                lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
+            }
+        }
+    }
+    if OUTPUT == 2u {
+        var out = sum * frame.resolve_scale;
+        if (frame.flags & FRAME_ACCUMULATE) != 0u {
+            out += resolved[pixel].xyz;
+        }
+        resolved[pixel] = vec4<f32>(out, 1.0);
     }
 }

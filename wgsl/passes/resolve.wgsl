@@ -1,10 +1,13 @@
-// Merge and resolve. merge_main: per sample, its aggregate's lit color (or,
-// in SSAA, its own) plus its own emissive, stored per sample as R11G11B10F
-// for post-processing at sample rate (the seed's layout). resolve_main: the
-// mean of the tone-mapped per-sample colors (Karis), last. merge_resolve_main:
-// both in one pass when no sample-rate post-processing follows.
+// Merge and resolve. merge_main (AGAA, the seed's separate pass): per
+// sample, its aggregate's lit color plus its own emissive, stored per sample
+// as R11G11B10F for post-processing at sample rate (by default the lighting
+// pass merges itself). resolve_main: the mean of the tone-mapped per-sample
+// colors (Karis), last.
 // Rust twin: math/src/stages/formulas.rs resolve_colors; the merge is
 // unpack_r11g11b10 of the lit color + the sample's emissive.
+
+// Samples per pixel (a pipeline constant, as in the lighting pass).
+override SAMPLES: u32 = 4u;
 
 @group(0) @binding(0) var<uniform> frame: Frame;
 @group(0) @binding(1) var g1: texture_2d_array<u32>;
@@ -13,22 +16,27 @@
 @group(0) @binding(4) var<storage, read_write> merged: array<u32>;
 @group(0) @binding(5) var<storage, read_write> resolved: array<vec4<f32>>;
 
-// The lit color of sample i of pixel `pixel`, plus its emissive.
-fn resolve_sample_color(xy: vec2<u32>, pixel: u32, i: u32) -> vec3<f32> {
-    let n = frame.samples;
+// Sample i's color of pixel `xy`: its aggregate's lit color plus
+// its own emissive (the two aggregates' colors unpacked once).
+fn resolve_merge(xy: vec2<u32>, i: u32, colors: array<vec3<f32>, 2>, packed: u32) -> vec3<f32> {
     let t1 = textureLoad(g1, xy, i, 0);
     let emissive = vec3<f32>(agaa_f16_value(t1.z & 0xffffu), agaa_f16_value(t1.z >> 16u), agaa_f16_value(t1.w & 0xffffu));
-    var slot = pixel * n + i;
-    if (frame.flags & 8u) == 0u {
-        let meta_word = select(meta_words[pixel >> 1u] >> (16u * (pixel & 1u)), meta_words[pixel], n > 8u);
-        slot = pixel * 2u + agaa_meta_aggregate(meta_word, i);
+    return select(colors[0], colors[1], agaa_meta_aggregate(packed, i) == 1u) + emissive;
+}
+
+// The pixel's metadata and its aggregates' lit colors.
+fn resolve_aggregates(xy: vec2<u32>, pixel: u32, colors: ptr<function, array<vec3<f32>, 2>>) -> u32 {
+    (*colors)[0] = agaa_unpack_r11g11b10(lit[pixel * 2u]);
+    (*colors)[1] = agaa_unpack_r11g11b10(lit[pixel * 2u + 1u]);
+    if SAMPLES > 8u {
+        return meta_words[pixel];
     }
-    return agaa_unpack_r11g11b10(lit[slot]) + emissive;
+    return (meta_words[frame_meta_word(frame, xy)] >> (16u * (xy.x & 1u))) & 0xffffu;
 }
 
 fn resolve_store(pixel: u32, sum: vec3<f32>) {
     var out = sum * frame.resolve_scale;
-    if (frame.flags & 16u) != 0u {
+    if (frame.flags & FRAME_ACCUMULATE) != 0u {
         out += resolved[pixel].xyz;
     }
     resolved[pixel] = vec4<f32>(out, 1.0);
@@ -40,8 +48,10 @@ fn merge_main(@builtin(global_invocation_id) gid: vec3<u32>) {
         return;
     }
     let pixel = gid.y * frame.size.x + gid.x;
-    for (var i = 0u; i < frame.samples; i++) {
-        merged[pixel * frame.samples + i] = agaa_pack_r11g11b10(resolve_sample_color(gid.xy, pixel, i));
+    var colors: array<vec3<f32>, 2>;
+    let packed = resolve_aggregates(gid.xy, pixel, &colors);
+    for (var i = 0u; i < SAMPLES; i++) {
+        merged[pixel * SAMPLES + i] = agaa_pack_r11g11b10(resolve_merge(gid.xy, i, colors, packed));
     }
 }
 
@@ -52,21 +62,8 @@ fn resolve_main(@builtin(global_invocation_id) gid: vec3<u32>) {
     }
     let pixel = gid.y * frame.size.x + gid.x;
     var sum = vec3<f32>(0.0);
-    for (var i = 0u; i < frame.samples; i++) {
-        sum += agaa_tonemap_karis(agaa_unpack_r11g11b10(merged[pixel * frame.samples + i]));
-    }
-    resolve_store(pixel, sum);
-}
-
-@compute @workgroup_size(8, 8)
-fn merge_resolve_main(@builtin(global_invocation_id) gid: vec3<u32>) {
-    if gid.x >= frame.size.x || gid.y >= frame.size.y {
-        return;
-    }
-    let pixel = gid.y * frame.size.x + gid.x;
-    var sum = vec3<f32>(0.0);
-    for (var i = 0u; i < frame.samples; i++) {
-        sum += agaa_tonemap_karis(resolve_sample_color(gid.xy, pixel, i));
+    for (var i = 0u; i < SAMPLES; i++) {
+        sum += agaa_tonemap_karis(agaa_unpack_r11g11b10(merged[pixel * SAMPLES + i]));
     }
     resolve_store(pixel, sum);
 }

@@ -15,10 +15,8 @@ pub enum Pass {
     ShadowDepth,
     /// `wgsl/passes/gbuffer_fill.wgsl`: one jittered G-buffer layer.
     GbufferFill,
-    /// `wgsl/passes/cluster.wgsl`: samples into at most two aggregates.
-    Cluster,
-    /// `wgsl/passes/light.wgsl`: tiled aggregation and lighting (AGAA), or
-    /// per-sample lighting (SSAA).
+    /// `wgsl/passes/light.wgsl`: tiled clustering, aggregation and lighting
+    /// (AGAA), or per-sample lighting (SSAA).
     Light,
     /// `wgsl/passes/resolve.wgsl`: merge, resolve, and both fused.
     Resolve,
@@ -26,14 +24,13 @@ pub enum Pass {
 
 impl Pass {
     /// Every pass.
-    pub const ALL: [Pass; 5] = [Pass::ShadowDepth, Pass::GbufferFill, Pass::Cluster, Pass::Light, Pass::Resolve];
+    pub const ALL: [Pass; 4] = [Pass::ShadowDepth, Pass::GbufferFill, Pass::Light, Pass::Resolve];
 
     /// Path of the source relative to the repository root.
     pub fn path(self) -> &'static str {
         match self {
             Pass::ShadowDepth => "wgsl/passes/shadow_depth.wgsl",
             Pass::GbufferFill => "wgsl/passes/gbuffer_fill.wgsl",
-            Pass::Cluster => "wgsl/passes/cluster.wgsl",
             Pass::Light => "wgsl/passes/light.wgsl",
             Pass::Resolve => "wgsl/passes/resolve.wgsl",
         }
@@ -44,7 +41,6 @@ impl Pass {
         match self {
             Pass::ShadowDepth => include_str!("../passes/shadow_depth.wgsl"),
             Pass::GbufferFill => include_str!("../passes/gbuffer_fill.wgsl"),
-            Pass::Cluster => include_str!("../passes/cluster.wgsl"),
             Pass::Light => include_str!("../passes/light.wgsl"),
             Pass::Resolve => include_str!("../passes/resolve.wgsl"),
         }
@@ -56,8 +52,9 @@ impl Pass {
         match self {
             Pass::ShadowDepth => &[],
             Pass::GbufferFill => &[Module::Kaplanyan, Module::Toksvig, Module::Gbuffer],
-            Pass::Cluster => &[Module::Cluster, Module::Gbuffer],
-            Pass::Light => &[Module::Aggregate, Module::Light, Module::View, Module::Cluster, Module::Gbuffer],
+            Pass::Light => {
+                &[Module::Aggregate, Module::Light, Module::View, Module::Cluster, Module::Tonemap, Module::Gbuffer]
+            }
             Pass::Resolve => &[Module::Cluster, Module::Packing, Module::Tonemap, Module::Gbuffer],
         }
     }
@@ -65,7 +62,7 @@ impl Pass {
     /// Whether the pass reads the frame's shared declarations
     /// (`wgsl/passes/frame.wgsl`).
     pub fn uses_frame(self) -> bool {
-        matches!(self, Pass::Cluster | Pass::Light | Pass::Resolve)
+        matches!(self, Pass::Light | Pass::Resolve)
     }
 
     /// The library it needs, the frame's declarations if it uses them, then

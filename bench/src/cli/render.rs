@@ -8,7 +8,8 @@ use crate::gpu::Gpu;
 use crate::measure::{display, flip, psnr, temporal_std};
 use crate::output::font::{HEIGHT, text_width};
 use crate::output::{Image, OutputDir};
-use crate::pipeline::frame::{Frame, Method, Mode, Pipeline};
+use crate::pipeline::frame::{Frame, Pipeline};
+use crate::pipeline::mode::{Method, Mode, Output};
 use crate::scene::camera::subpixel_path;
 use crate::scene::raycast::Prefilter;
 use crate::scene::{DEFAULT_LIGHTS, DEFAULT_SEED, Scene};
@@ -67,9 +68,12 @@ pub struct RenderArgs {
     /// AGAA with always two aggregates per pixel (the I3D paper's), not adaptive.
     #[arg(long)]
     fixed: bool,
-    /// Merge and resolve in one pass (no per-sample color buffer).
-    #[arg(long)]
+    /// Resolve in the lighting pass (no per-sample color buffer, for pipelines with no sample-rate post-processing).
+    #[arg(long, conflicts_with = "merge_pass")]
     fused: bool,
+    /// AGAA writes its two lit colors per pixel and a separate merge pass the per-sample colors (the seed's layout).
+    #[arg(long)]
+    merge_pass: bool,
     /// Point lights (at most 256).
     #[arg(long, default_value_t = DEFAULT_LIGHTS)]
     lights: usize,
@@ -79,7 +83,7 @@ pub struct RenderArgs {
     /// Frames along the sub-pixel camera path (0: a still frame only); writes them and a temporal-instability figure.
     #[arg(long, default_value_t = 0)]
     frames: u32,
-    /// Timed runs per mode; the table gives the median lighting time.
+    /// Timed runs per mode, after one warm-up run each; the table gives the median times.
     #[arg(long, default_value_t = 3)]
     runs: u32,
     /// Output folder (must not exist or be empty, unless --force).
@@ -102,6 +106,9 @@ struct Rendered {
     mode: Option<Mode>,
     frame: Frame,
     display: Vec<Vec3>,
+    /// Median shading ms (every pass after the fill).
+    shading_ms: f64,
+    /// Median lighting-pass ms.
     light_ms: f64,
     flip: f64,
     psnr: f64,
@@ -146,12 +153,20 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     for &n in &args.samples {
         for &m in &args.modes {
             modes.push(match m {
-                MethodArg::Ssaa => Mode { fused: args.fused, ..Mode::ssaa(n) },
-                MethodArg::Agaa => Mode { fused: args.fused, ..Mode::agaa(n, args.ndf.mode(), args.fixed) },
+                MethodArg::Ssaa => {
+                    Mode::ssaa(n).with_output(if args.fused { Output::Resolved } else { Output::Samples })
+                }
+                MethodArg::Agaa => Mode::agaa(n, args.ndf.mode(), args.fixed).with_output(if args.fused {
+                    Output::Resolved
+                } else if args.merge_pass {
+                    Output::Aggregates
+                } else {
+                    Output::Samples
+                }),
             });
         }
     }
-    let steps = (1 + modes.len() as u64 * args.runs as u64) + args.frames as u64 * (1 + modes.len() as u64);
+    let steps = (1 + modes.len() as u64 * (1 + args.runs as u64)) + args.frames as u64 * (1 + modes.len() as u64);
     let bar = if std::io::stderr().is_terminal() {
         indicatif::ProgressBar::new(steps)
     } else {
@@ -165,6 +180,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     let mut rendered = vec![Rendered {
         name: "reference".into(),
         mode: None,
+        shading_ms: reference.shading_ms(),
         light_ms: reference.ms("light"),
         display: reference_display.clone(),
         frame: reference,
@@ -172,20 +188,26 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
         psnr: f64::INFINITY,
         temporal: None,
     }];
-    // Runs interleaved across modes (ABAB…), so the machine's drift spreads evenly.
-    let mut times: Vec<Vec<f64>> = vec![Vec::new(); modes.len()];
-    let mut frames: Vec<Option<Frame>> = vec![None; modes.len()];
+    // A warm-up run per mode (its pipelines are built on first use), then
+    // the timed runs interleaved across modes (ABAB…), so the machine's
+    // drift spreads evenly.
+    let mut frames = Vec::with_capacity(modes.len());
+    for &mode in &modes {
+        bar.set_message(format!("warm-up {}", mode.name()));
+        frames.push(pipeline.render(&gpu, mode, prefilter, Vec2::ZERO).map_err(gpu_err)?);
+        bar.inc(1);
+    }
+    let mut times: Vec<(Vec<f64>, Vec<f64>)> = vec![(Vec::new(), Vec::new()); modes.len()];
     for _ in 0..args.runs {
         for (k, &mode) in modes.iter().enumerate() {
             bar.set_message(mode.name());
             let f = pipeline.render(&gpu, mode, prefilter, Vec2::ZERO).map_err(gpu_err)?;
-            times[k].push(f.ms("light"));
-            frames[k].get_or_insert(f);
+            times[k].0.push(f.shading_ms());
+            times[k].1.push(f.ms("light"));
             bar.inc(1);
         }
     }
-    for ((mode, f), t) in modes.iter().zip(frames).zip(times) {
-        let f = f.expect("at least one run");
+    for ((mode, f), (shading, light)) in modes.iter().zip(frames).zip(times) {
         let d = display(&f.image);
         let (fl, map) = flip(&reference_display, &d, w, h);
         map.write_png(&dir.path(&format!("{}_flip.png", mode.name()))).map_err(environment)?;
@@ -195,7 +217,8 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
             psnr: psnr(&reference_display, &d),
             display: d,
             frame: f,
-            light_ms: median(t),
+            shading_ms: median(shading),
+            light_ms: median(light),
             flip: fl,
             temporal: None,
         });
@@ -327,40 +350,47 @@ fn contact_sheet(scene: &Scene, w: u32, h: u32, rendered: &[Rendered]) -> Image 
     sheet
 }
 
-/// The printed table (Markdown).
+/// The printed table (Markdown). *Shading ms* is every pass after the
+/// G-buffer fill (AGAA's clustering is inside its lighting pass), the
+/// speed-up is SSAA's shading time at the same N over the mode's; *extra
+/// B/px* is what the mode allocates beyond SSAA at the same N, *seed B/px*
+/// the seed's accounting of AGAA's overhead (26 at 4×).
 fn table(rendered: &[Rendered]) -> String {
     let ssaa_ms = |n: u32| {
         rendered
             .iter()
             .find(|r| matches!(r.mode, Some(Mode { method: Method::Ssaa, samples, .. }) if samples == n))
-            .map(|r| r.light_ms)
+            .map(|r| r.shading_ms)
     };
     let temporal = rendered.iter().any(|r| r.temporal.is_some());
-    let mut s = String::from("| mode | lighting ms | vs SSAA same N | lit once | FLIP | PSNR dB | extra B/px |");
+    let mut s = String::from(
+        "| mode | shading ms | light pass ms | vs SSAA same N | lit once | FLIP | PSNR dB | extra B/px | seed B/px |",
+    );
     if temporal {
         s.push_str(" temporal σ − ref |");
     }
-    s.push_str("\n|---|---:|---:|---:|---:|---:|---:|");
+    s.push_str("\n|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     if temporal {
         s.push_str("---:|");
     }
     s.push('\n');
     for r in rendered {
         let pixels = (r.frame.width * r.frame.height) as f64;
-        let (ratio, bytes, once) = match r.mode {
+        let (ratio, extra, seed, once) = match r.mode {
             Some(m) => (
                 ssaa_ms(m.samples)
-                    .filter(|&t| r.light_ms > 0.0 && t > 0.0)
-                    .map_or("-".into(), |t| format!("{:.2}x", t / r.light_ms)),
-                m.bytes_per_pixel().iter().map(|(_, b)| b).sum::<u32>().to_string(),
+                    .filter(|&t| r.shading_ms > 0.0 && t > 0.0)
+                    .map_or("-".into(), |t| format!("{:.2}x", t / r.shading_ms)),
+                m.extra_bytes().to_string(),
+                m.seed_bytes().map_or("-".into(), |b| b.to_string()),
                 format!("{:.1}%", 100.0 * r.frame.pixels_lit_once as f64 / pixels),
             ),
-            None => ("-".into(), "-".into(), "-".into()),
+            None => ("-".into(), "-".into(), "-".into(), "-".into()),
         };
         let psnr = if r.psnr.is_finite() { format!("{:.2}", r.psnr) } else { "inf".into() };
         s.push_str(&format!(
-            "| {} | {:.1} | {ratio} | {once} | {:.4} | {psnr} | {bytes} |",
-            r.name, r.light_ms, r.flip
+            "| {} | {:.1} | {:.1} | {ratio} | {once} | {:.4} | {psnr} | {extra} | {seed} |",
+            r.name, r.shading_ms, r.light_ms, r.flip
         ));
         if temporal {
             s.push_str(&r.temporal.map_or(" - |".into(), |t| format!(" {t:.5} |")));

@@ -11,8 +11,8 @@
 //! difference is a failure, printed as a replayable case (the pixel's
 //! texels in hex, the twin's and the GPU's results).
 
-use super::frame::ADAPTIVE_SPLIT_THRESHOLD;
-use super::frame::{FrameBuffers, Method, Mode, ViewLights};
+use super::frame::{FrameBuffers, ViewLights};
+use super::mode::{ADAPTIVE_SPLIT_THRESHOLD, Method, Mode, Output};
 use crate::pipeline::frame::Frame;
 use agaa_math::cluster::{ClusterParams, assign_clusters_with_margin, meta_aggregate, meta_model};
 use agaa_math::gbuffer::{GSample, gbuffer_encode};
@@ -42,9 +42,18 @@ pub const CLUSTER_RANGE: f32 =
 pub const LIT_CODES: u32 = 1;
 
 /// Largest |Δ| per channel of a resolved pixel against the twin's resolve
-/// of the same merged colors: the tone map's division (2.5 ULP on a GPU)
+/// of the same per-sample colors: the tone map's division (2.5 ULP on a GPU)
 /// and the sum of ≤ 16 terms below 1: 2⁻¹⁸.
 pub const RESOLVE_TOL: f32 = 1.0 / 262_144.0;
+
+/// Largest |Δ| per channel of a pixel resolved in the lighting pass against
+/// the twin's resolve of its own lit colors. The lit colors differ by the
+/// functions' rounding, ≲ δ = 10⁻⁴ relative per channel ([`LIT_CODES`]);
+/// Karis' map `Tᵢ = cᵢ/(1 + m)`, `m = max c`, moves by at most
+/// `δ (cᵢ/(1 + m)) (1 + m/(1 + m)) ≤ δ m(1 + 2m)/(1 + m)² < 2δ` under such a
+/// perturbation, which the mean over samples keeps: 2·10⁻⁴, plus the
+/// resolve's own [`RESOLVE_TOL`].
+pub const RESOLVED_TOL: f32 = 2.0e-4 + RESOLVE_TOL;
 
 /// The tally of one frame's checks.
 #[derive(Debug, Clone, Default)]
@@ -140,126 +149,128 @@ fn code_diff(a: u32, b: u32) -> u32 {
     [(0, 11), (11, 11), (22, 10)].iter().map(|&(s, k)| channel(a, s, k).abs_diff(channel(b, s, k))).max().unwrap_or(0)
 }
 
+/// The lit color of each sample of one pixel, unrounded, as the twins
+/// compute it: SSAA shades the sample and adds its emissive; AGAA shades
+/// the aggregates of `mask` (the GPU's own clustering) and each sample
+/// takes its aggregate's color, plus its emissive unless `emissive` is
+/// false (the seed's merge adds it to the rounded color later). Also the
+/// AGAA aggregates' own colors (`None` when empty).
+fn pixel_colors(
+    mode: Mode,
+    px: &[GSample],
+    meta: u32,
+    at: (u32, u32, u32, u32),
+    buffers: &FrameBuffers,
+    inputs: &TwinInputs<'_>,
+) -> (Vec<Vec3>, [Option<Vec3>; 2]) {
+    let (w, h, x, y) = at;
+    let n = px.len() as u32;
+    let sun = StageSun { direction: inputs.lights.sun_direction, illuminance: inputs.lights.sun_illuminance };
+    let lights = &inputs.lights.points;
+    let stage: Vec<StageSample> = px.iter().map(StageSample::from).collect();
+    match mode.method {
+        Method::Ssaa => {
+            let colors = (0..n as usize)
+                .map(|i| {
+                    let point = sample_point(&stage[i], ndc(w, h, x, y, buffers.offsets[i]), inputs.tan_half_fov);
+                    shade(&point, sun, lights) + px[i].emissive
+                })
+                .collect();
+            (colors, [None, None])
+        }
+        Method::Agaa { ndf, .. } => {
+            let mask = meta & if n > 8 { 0xffff } else { 0xff };
+            let agg = [0u32, 1].map(|which| {
+                let model = meta_model(meta, n, which);
+                aggregate_samples(&stage, mask, which, model, ndf, ndc(w, h, x, y, Vec2::ZERO), inputs.tan_half_fov)
+                    .map(|point| shade(&point, sun, lights))
+            });
+            let emissive = mode.output != Output::Aggregates;
+            let colors = (0..n as usize)
+                .map(|i| {
+                    let c = agg[meta_aggregate(meta, i as u32) as usize].unwrap_or(Vec3::ZERO);
+                    if emissive { c + px[i].emissive } else { c }
+                })
+                .collect();
+            (colors, agg)
+        }
+    }
+}
+
 /// Checks every pass of a frame rendered in `mode` against the twins.
 pub fn check_frame(mode: Mode, frame: &Frame, buffers: &FrameBuffers, inputs: &TwinInputs<'_>) -> PassCheck {
     let g = &buffers.gbuffer;
     let (w, h, n) = (g.width, g.height, g.layers);
-    let sun = StageSun { direction: inputs.lights.sun_direction, illuminance: inputs.lights.sun_illuminance };
-    let lights = &inputs.lights.points;
     let mut out = PassCheck::default();
+    let compare_lit = |out: &mut PassCheck, slot: usize, twin: u32, gpu: u32, px: &[GSample], x: u32, y: u32| {
+        out.lit_compared += 1;
+        let d = code_diff(twin, gpu);
+        out.lit_worst_codes = out.lit_worst_codes.max(d);
+        if d == 0 {
+            out.lit_exact += 1;
+        } else if d > LIT_CODES {
+            out.fail(format!(
+                "lit slot {slot}: {} → twin {:?} ({twin:#010x}), GPU {:?} ({gpu:#010x})",
+                replay(px, x, y),
+                unpack_r11g11b10(twin),
+                unpack_r11g11b10(gpu)
+            ));
+        }
+    };
     for y in 0..h {
         for x in 0..w {
             let p = (y * w + x) as usize;
             let px = g.pixel(x, y);
-            let stage: Vec<StageSample> = px.iter().map(StageSample::from).collect();
-            // Lit colors, on the GPU's own clustering.
-            let slots: Vec<(usize, Vec3)> = match mode.method {
-                Method::Ssaa => (0..n as usize)
-                    .map(|i| {
-                        let point = sample_point(&stage[i], ndc(w, h, x, y, buffers.offsets[i]), inputs.tan_half_fov);
-                        (p * n as usize + i, shade(&point, sun, lights))
-                    })
-                    .collect(),
-                Method::Agaa { ndf, fixed } => {
+            let meta = if mode.is_agaa() { buffers.meta_of(x, y) } else { 0 };
+            if let Method::Agaa { fixed, .. } = mode.method {
+                out.pixels += 1;
+                check_clustering(&mut out, px, meta, fixed, x, y);
+            }
+            let (colors, agg) = pixel_colors(mode, px, meta, (w, h, x, y), buffers, inputs);
+            let resolved_twin = match mode.output {
+                Output::Resolved => resolve_colors(&colors),
+                Output::Samples => {
+                    for (i, c) in colors.iter().enumerate() {
+                        let slot = p * n as usize + i;
+                        compare_lit(&mut out, slot, pack_r11g11b10(*c), buffers.samples[slot], px, x, y);
+                    }
+                    let gpu: Vec<Vec3> =
+                        (0..n as usize).map(|i| unpack_r11g11b10(buffers.samples[p * n as usize + i])).collect();
+                    resolve_colors(&gpu)
+                }
+                Output::Aggregates => {
                     // An empty aggregate (fixed mode, identical samples) is lit
                     // by the GPU but read by no sample: not compared.
-                    let meta = buffers.meta_of(p);
-                    out.pixels += 1;
-                    let params = ClusterParams { split_threshold: if fixed { -1.0 } else { ADAPTIVE_SPLIT_THRESHOLD } };
-                    match assign_clusters_with_margin(px, params) {
-                        Ok((c, margin)) => {
-                            if c.meta() != meta {
-                                if margin <= TIE_MARGIN * CLUSTER_RANGE {
-                                    out.accepted_ties += 1;
-                                } else {
-                                    out.fail(format!(
-                                        "clustering: {} → twin {:#06x}, GPU {meta:#06x}, margin {margin:e}",
-                                        replay(px, x, y),
-                                        c.meta()
-                                    ));
-                                }
-                            }
-                            // Models never mix: each aggregate's samples share its model.
-                            for (i, s) in px.iter().enumerate() {
-                                let which = meta_aggregate(meta, i as u32);
-                                if c.demoted == 0 && meta_model(meta, n, which) != s.shading_model {
-                                    out.fail(format!(
-                                        "models mixed: {} sample {i} model {} in aggregate {which} of model {}",
-                                        replay(px, x, y),
-                                        s.shading_model,
-                                        meta_model(meta, n, which)
-                                    ));
-                                }
-                            }
+                    for (which, c) in agg.iter().enumerate() {
+                        if let Some(c) = c {
+                            let slot = p * 2 + which;
+                            compare_lit(&mut out, slot, pack_r11g11b10(*c), buffers.aggregates[slot], px, x, y);
                         }
-                        Err(e) => out.fail(format!("clustering refused {}: {e}", replay(px, x, y))),
                     }
-                    let mask = meta & if n > 8 { 0xffff } else { 0xff };
-                    (0..2u32)
-                        .filter_map(|which| {
-                            let model = meta_model(meta, n, which);
-                            aggregate_samples(
-                                &stage,
-                                mask,
-                                which,
-                                model,
-                                ndf,
-                                ndc(w, h, x, y, Vec2::ZERO),
-                                inputs.tan_half_fov,
-                            )
-                            .map(|point| (p * 2 + which as usize, shade(&point, sun, lights)))
-                        })
-                        .collect()
+                    // The merge on the GPU's lit colors, bit for bit.
+                    for i in 0..n as usize {
+                        let slot = p * 2 + meta_aggregate(meta, i as u32) as usize;
+                        let twin = pack_r11g11b10(unpack_r11g11b10(buffers.aggregates[slot]) + px[i].emissive);
+                        let gpu = buffers.samples[p * n as usize + i];
+                        out.merged_compared += 1;
+                        if twin == gpu {
+                            out.merged_exact += 1;
+                        } else {
+                            out.fail(format!(
+                                "merged sample {i}: {} → twin {twin:#010x}, GPU {gpu:#010x}",
+                                replay(px, x, y)
+                            ));
+                        }
+                    }
+                    let gpu: Vec<Vec3> =
+                        (0..n as usize).map(|i| unpack_r11g11b10(buffers.samples[p * n as usize + i])).collect();
+                    resolve_colors(&gpu)
                 }
             };
-            for (slot, color) in slots {
-                let (twin, gpu) = (pack_r11g11b10(color), buffers.lit[slot]);
-                out.lit_compared += 1;
-                let d = code_diff(twin, gpu);
-                out.lit_worst_codes = out.lit_worst_codes.max(d);
-                if d == 0 {
-                    out.lit_exact += 1;
-                } else if d > LIT_CODES {
-                    out.fail(format!(
-                        "lit slot {slot}: {} → twin {:?} ({twin:#010x}), GPU {:?} ({gpu:#010x})",
-                        replay(px, x, y),
-                        unpack_r11g11b10(twin),
-                        unpack_r11g11b10(gpu)
-                    ));
-                }
-            }
-            // Merge on the GPU's lit colors, then resolve.
-            let colors: Vec<Vec3> = (0..n as usize)
-                .map(|i| {
-                    let slot = match mode.method {
-                        Method::Ssaa => p * n as usize + i,
-                        Method::Agaa { .. } => p * 2 + meta_aggregate(buffers.meta_of(p), i as u32) as usize,
-                    };
-                    unpack_r11g11b10(buffers.lit[slot]) + px[i].emissive
-                })
-                .collect();
-            let resolved_twin = if mode.fused {
-                resolve_colors(&colors)
-            } else {
-                for (i, c) in colors.iter().enumerate() {
-                    let (twin, gpu) = (pack_r11g11b10(*c), buffers.merged[p * n as usize + i]);
-                    out.merged_compared += 1;
-                    if twin == gpu {
-                        out.merged_exact += 1;
-                    } else {
-                        out.fail(format!(
-                            "merged sample {i}: {} → twin {twin:#010x}, GPU {gpu:#010x}",
-                            replay(px, x, y)
-                        ));
-                    }
-                }
-                let merged: Vec<Vec3> =
-                    (0..n as usize).map(|i| unpack_r11g11b10(buffers.merged[p * n as usize + i])).collect();
-                resolve_colors(&merged)
-            };
+            let tol = if mode.output == Output::Resolved { RESOLVED_TOL } else { RESOLVE_TOL };
             let d = (resolved_twin - frame.image[p]).abs().max_element();
             out.resolve_worst = out.resolve_worst.max(d);
-            if d > RESOLVE_TOL {
+            if d > tol {
                 out.fail(format!("resolve: {} → twin {resolved_twin:?}, GPU {:?}", replay(px, x, y), frame.image[p]));
             }
         }
@@ -267,49 +278,69 @@ pub fn check_frame(mode: Mode, frame: &Frame, buffers: &FrameBuffers, inputs: &T
     out
 }
 
+/// The GPU's clustering of one pixel (`meta`) against the twin's: identical,
+/// or different only where the twin's margin allows it; models never mixed.
+fn check_clustering(out: &mut PassCheck, px: &[GSample], meta: u32, fixed: bool, x: u32, y: u32) {
+    let n = px.len() as u32;
+    let params = ClusterParams { split_threshold: if fixed { -1.0 } else { ADAPTIVE_SPLIT_THRESHOLD } };
+    match assign_clusters_with_margin(px, params) {
+        Ok((c, margin)) => {
+            if c.meta() != meta {
+                if margin <= TIE_MARGIN * CLUSTER_RANGE {
+                    out.accepted_ties += 1;
+                } else {
+                    out.fail(format!(
+                        "clustering: {} → twin {:#06x}, GPU {meta:#06x}, margin {margin:e}",
+                        replay(px, x, y),
+                        c.meta()
+                    ));
+                }
+            }
+            // Models never mix: each aggregate's samples share its model.
+            for (i, s) in px.iter().enumerate() {
+                let which = meta_aggregate(meta, i as u32);
+                if c.demoted == 0 && meta_model(meta, n, which) != s.shading_model {
+                    out.fail(format!(
+                        "models mixed: {} sample {i} model {} in aggregate {which} of model {}",
+                        replay(px, x, y),
+                        s.shading_model,
+                        meta_model(meta, n, which)
+                    ));
+                }
+            }
+        }
+        Err(e) => out.fail(format!("clustering refused {}: {e}", replay(px, x, y))),
+    }
+}
+
 /// The whole frame computed by the twins from the G-buffer alone (their own
 /// clustering, aggregation, lighting, merge, resolve): the Rust pipeline.
 pub fn twin_frame(mode: Mode, buffers: &FrameBuffers, inputs: &TwinInputs<'_>) -> Vec<Vec3> {
     let g = &buffers.gbuffer;
     let (w, h, n) = (g.width, g.height, g.layers);
-    let sun = StageSun { direction: inputs.lights.sun_direction, illuminance: inputs.lights.sun_illuminance };
+    let round = |c: Vec3| unpack_r11g11b10(pack_r11g11b10(c));
     let mut image = Vec::with_capacity((w * h) as usize);
     for y in 0..h {
         for x in 0..w {
             let px = g.pixel(x, y);
-            let stage: Vec<StageSample> = px.iter().map(StageSample::from).collect();
-            let lit: Vec<Vec3> = match mode.method {
-                Method::Ssaa => (0..n as usize)
-                    .map(|i| {
-                        let point = sample_point(&stage[i], ndc(w, h, x, y, buffers.offsets[i]), inputs.tan_half_fov);
-                        unpack_r11g11b10(pack_r11g11b10(shade(&point, sun, &inputs.lights.points)))
-                    })
-                    .collect(),
-                Method::Agaa { ndf, fixed } => {
+            let meta = match mode.method {
+                Method::Ssaa => 0,
+                Method::Agaa { fixed, .. } => {
                     let params = ClusterParams { split_threshold: if fixed { -1.0 } else { ADAPTIVE_SPLIT_THRESHOLD } };
-                    let c = assign_clusters_with_margin(px, params).map(|(c, _)| c).unwrap_or_else(|e| panic!("{e}"));
-                    let agg: Vec<Vec3> = (0..2u32)
-                        .map(|which| {
-                            aggregate_samples(
-                                &stage,
-                                c.mask,
-                                which,
-                                c.models[which as usize],
-                                ndf,
-                                ndc(w, h, x, y, Vec2::ZERO),
-                                inputs.tan_half_fov,
-                            )
-                            .map_or(Vec3::ZERO, |point| {
-                                unpack_r11g11b10(pack_r11g11b10(shade(&point, sun, &inputs.lights.points)))
-                            })
-                        })
-                        .collect();
-                    (0..n as usize).map(|i| agg[c.aggregate_of(i)]).collect()
+                    assign_clusters_with_margin(px, params).map(|(c, _)| c.meta()).unwrap_or_else(|e| panic!("{e}"))
                 }
             };
-            let colors: Vec<Vec3> = lit.iter().zip(px).map(|(c, s)| *c + s.emissive).collect();
-            let colors: Vec<Vec3> =
-                if mode.fused { colors } else { colors.iter().map(|c| unpack_r11g11b10(pack_r11g11b10(*c))).collect() };
+            let (colors, agg) = pixel_colors(mode, px, meta, (w, h, x, y), buffers, inputs);
+            let colors: Vec<Vec3> = match mode.output {
+                Output::Resolved => colors,
+                Output::Samples => colors.into_iter().map(round).collect(),
+                Output::Aggregates => (0..n as usize)
+                    .map(|i| {
+                        let c = agg[meta_aggregate(meta, i as u32) as usize].unwrap_or(Vec3::ZERO);
+                        round(round(c) + px[i].emissive)
+                    })
+                    .collect(),
+            };
             image.push(resolve_colors(&colors));
         }
     }

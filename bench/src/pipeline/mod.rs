@@ -3,6 +3,9 @@
 pub mod check;
 pub mod frame;
 pub mod gbuffer;
+pub mod mode;
+pub mod passes;
+pub mod reference;
 pub mod timer;
 
 use agaa_wgsl::{Composed, ShaderError};

@@ -7,7 +7,9 @@
 use crate::cases::random_rows;
 use crate::gpu::Gpu;
 use crate::harness::Harness;
-use crate::pipeline::frame::{LightBinding, Mode, Pipeline};
+use crate::pipeline::frame::Pipeline;
+use crate::pipeline::mode::Mode;
+use crate::pipeline::passes::LightBinding;
 use crate::scene::Scene;
 use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;

@@ -16,7 +16,8 @@ use crate::gpu::Gpu;
 use crate::measure::{display, flip, psnr, temporal_std};
 use crate::output::Image;
 use crate::pipeline::PipelineError;
-use crate::pipeline::frame::{Method, Mode, Pipeline};
+use crate::pipeline::frame::Pipeline;
+use crate::pipeline::mode::{Method, Mode, Output};
 use crate::scene::Scene;
 use crate::scene::camera::subpixel_path;
 use crate::scene::raycast::Prefilter;
@@ -102,7 +103,7 @@ pub struct ModeRow {
     /// Temporal instability minus the reference's, where measured.
     pub temporal: Option<f64>,
     /// Extra bytes per pixel after the G-buffer.
-    pub bytes: u32,
+    pub bytes: i64,
     /// The displayed image.
     pub display: Vec<Vec3>,
 }
@@ -185,7 +186,7 @@ pub fn mode_grid(samples: &[u32]) -> Vec<(Mode, bool)> {
 fn headline(mode: &Mode) -> bool {
     (mode.samples == 4 || mode.samples == 8)
         && matches!(mode.method, Method::Ssaa | Method::Agaa { ndf: NdfMode::Sggx, fixed: false })
-        && !mode.fused
+        && mode.output == Output::Samples
 }
 
 /// Runs every measurement. `progress` is told each step's name.
@@ -243,7 +244,7 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
             flip: fl,
             psnr: psnr(&reference_display, &d),
             temporal: None,
-            bytes: mode.bytes_per_pixel().iter().map(|(_, b)| b).sum(),
+            bytes: mode.extra_bytes(),
             display: d,
         });
     }

@@ -1,5 +1,6 @@
-//! Properties of `agaa_math::cluster`: shading models never mix, the result
-//! does not depend on sample order, metadata round-trips, bad input errors.
+//! Properties of `agaa_math::cluster`: shading models never mix, the
+//! partition depends on which sample is first (the sweeps start there) and
+//! on nothing else of the order, metadata round-trips, bad input errors.
 
 use agaa_math::cluster::{
     CLUSTER_INCOMPATIBLE, ClusterError, ClusterParams, SAMPLE_COUNTS, assign_clusters, assign_clusters_with_margin,
@@ -50,23 +51,29 @@ proptest! {
     }
 
     #[test]
-    fn permuting_samples_permutes_the_mask_only(
+    fn permuting_all_but_the_first_sample_permutes_the_mask_only(
         px in counts().prop_flat_map(|n| pixel(n, 3)),
         seed in any::<u64>(),
     ) {
+        // The sweeps start at sample 0; the rest of the order only breaks
+        // exact ties, which random samples do not have.
         let c = assign_clusters(&px, ClusterParams::default()).unwrap();
         let mut order: Vec<usize> = (0..px.len()).collect();
-        // Fisher-Yates from the seed.
+        // Fisher-Yates from the seed, over indices 1..n.
         let mut x = seed | 1;
-        for i in (1..order.len()).rev() {
+        for i in (2..order.len()).rev() {
             x ^= x << 13; x ^= x >> 7; x ^= x << 17;
-            order.swap(i, (x % (i as u64 + 1)) as usize);
+            order.swap(i, 1 + (x % i as u64) as usize);
         }
         let shuffled: Vec<GSample> = order.iter().map(|&i| px[i]).collect();
         let d = assign_clusters(&shuffled, ClusterParams::default()).unwrap();
         prop_assert_eq!(partition(&px, c.mask), partition(&shuffled, d.mask));
         prop_assert_eq!(c.models, d.models);
         prop_assert_eq!(c.demoted, d.demoted);
+        // One model: aggregate 0 is the one holding sample 0.
+        if px.iter().all(|s| s.shading_model == px[0].shading_model) {
+            prop_assert_eq!(c.mask & 1, 0);
+        }
     }
 
     #[test]
@@ -239,11 +246,11 @@ fn distance_is_a_metric() {
     assert!(sq(90.0) > sq(45.0) + sq(45.0));
 }
 
-/// With a metric, the farthest-pair seeding is Gonzalez's 2-centre
-/// heuristic: its largest in-aggregate distance is at most twice the
+/// With a metric, the farthest-point sweeps are Gonzalez's 2-centre
+/// heuristic: the largest in-aggregate distance is at most twice the
 /// smallest any 2-partition achieves (brute force over all of them).
 #[test]
-fn farthest_pair_split_is_within_twice_the_best_diameter() {
+fn the_split_is_within_twice_the_best_diameter() {
     let mut x = 0x2A99_0011u32;
     let mut u = move || {
         x ^= x << 13;
@@ -280,64 +287,29 @@ fn farthest_pair_split_is_within_twice_the_best_diameter() {
     }
 }
 
-/// All permutations of `px`, by Heap's algorithm.
-fn permutations(px: &[GSample]) -> Vec<Vec<GSample>> {
-    fn heap(k: usize, a: &mut Vec<GSample>, out: &mut Vec<Vec<GSample>>) {
-        if k <= 1 {
-            out.push(a.clone());
-            return;
-        }
-        for i in 0..k {
-            heap(k - 1, a, out);
-            let j = if k.is_multiple_of(2) { i } else { 0 };
-            a.swap(j, k - 1);
-        }
-    }
-    let mut out = Vec::new();
-    heap(px.len(), &mut px.to_vec(), &mut out);
-    out
-}
-
-/// Ties, where the documented order decides: four normals on the corners of
-/// a square about +Z have two equally far diagonal pairs. The pair whose
-/// samples come first numerically seeds, (−s, 0, c) with (s, 0, c) (x is
-/// compared before y); the other two are as near to either seed and stay
-/// with the first, (−s, 0, c). So (s, 0, c) is alone, in aggregate 1,
-/// whatever the order of the samples.
+/// Ties, where the sample index decides. Four normals on the corners of a
+/// square about +Z: from sample 0, (−s, 0, c), the farthest is (s, 0, c),
+/// sample 2, the first seed; from it the farthest is sample 0, the second.
+/// Samples 1 and 3 are as near to either and join the first seed's
+/// aggregate; sample 0 is alone, and its aggregate is 0. Then two samples
+/// equally far from sample 0: the smaller index seeds, whichever it is.
 #[test]
-fn ties_are_broken_by_the_samples_values_in_the_documented_order() {
+fn ties_are_broken_by_sample_index() {
     let (s, c) = (0.6f32, 0.8f32);
     let n = |x: f32, y: f32| GSample::new(Vec3::new(x, y, c), 2.0, 0.1, 0);
     let px = [n(-s, 0.0), n(0.0, -s), n(s, 0.0), n(0.0, s)];
-    let alone = px[2];
-    for p in permutations(&px) {
-        let cl = assign_clusters(&p, ClusterParams::default()).unwrap();
-        for (i, smp) in p.iter().enumerate() {
-            assert_eq!(cl.aggregate_of(i), (*smp == alone) as usize, "{p:?}: mask {:#b}", cl.mask);
-        }
-    }
-    // Depth is compared before the normal: with the diagonals tied, the pair
-    // holding the nearer sample seeds. Here the y pair is nearer.
-    let px = [
-        n(-s, 0.0),
-        GSample::new(Vec3::new(0.0, -s, c), 1.5, 0.1, 0),
-        n(s, 0.0),
-        GSample::new(Vec3::new(0.0, s, c), 1.5, 0.1, 0),
-    ];
-    let first = assign_clusters(&px, ClusterParams::default()).unwrap();
-    for p in permutations(&px) {
-        let cl = assign_clusters(&p, ClusterParams::default()).unwrap();
-        let groups = |q: &[GSample], m: u32| {
-            let mut g: Vec<Vec<u8>> = q
-                .iter()
-                .enumerate()
-                .filter(|(i, _)| (m >> i) & 1 == 1)
-                .map(|(_, x)| bytemuck::bytes_of(x).to_vec())
-                .collect();
-            g.sort();
-            g
-        };
-        assert_eq!(groups(&p, cl.mask), groups(&px, first.mask), "order-dependent result");
+    assert_eq!(assign_clusters(&px, ClusterParams::default()).unwrap().mask, 0b1110);
+    // Rotated by one: sample 0 is (0, −s), its farthest (0, s); again the
+    // first sample is alone.
+    let px = [n(0.0, -s), n(s, 0.0), n(0.0, s), n(-s, 0.0)];
+    assert_eq!(assign_clusters(&px, ClusterParams::default()).unwrap().mask, 0b1110);
+    // (s, 0, c) and (−s, 0, c) are as far from +Z: the one at index 1 seeds,
+    // the other is the farthest from it and alone; the two +Z samples are as
+    // near to both seeds and join the first.
+    let z = GSample::new(Vec3::Z, 2.0, 0.1, 0);
+    for (first, second) in [(n(s, 0.0), n(-s, 0.0)), (n(-s, 0.0), n(s, 0.0))] {
+        let cl = assign_clusters(&[z, first, second, z], ClusterParams::default()).unwrap();
+        assert_eq!(cl.mask, 0b0100, "{first:?} at index 1");
     }
     // Opposite signs of one component are distinct samples, not a tie.
     let px = [n(-s, 0.0), n(s, 0.0)];
@@ -397,10 +369,11 @@ fn eight_samples_use_the_16_bit_metadata_and_its_4_bit_models() {
 }
 
 /// The decision margin from its definition (`assign_clusters_with_margin`'s
-/// docs), by brute force: one model: the farthest pair's distance against
-/// the threshold and, if it splits, against the next pair and each other
-/// sample's two seed distances against each other; several models: each
-/// demoted sample's two nearest-model distances against each other.
+/// docs), by brute force: one model: each sweep's farthest sample (sorted,
+/// ties to the smaller index) against the runner-up, `d(a, b)` against the
+/// threshold and, if it splits, each other sample's two seed distances
+/// against each other, nothing where the samples are identical; several
+/// models: each demoted sample's two nearest-model distances.
 fn margin_by_definition(px: &[GSample], t: f32) -> f32 {
     let d = |a: &GSample, b: &GSample| cluster_distance(0, a.depth, a.normal, 0, b.depth, b.normal);
     let mut models: Vec<u32> = px.iter().map(|s| s.shading_model).collect();
@@ -408,22 +381,27 @@ fn margin_by_definition(px: &[GSample], t: f32) -> f32 {
     models.dedup();
     let mut margin = f32::INFINITY;
     if models.len() == 1 {
-        let mut pairs: Vec<(f32, usize, usize)> = (0..px.len())
-            .flat_map(|i| (i + 1..px.len()).map(move |j| (i, j)))
-            .map(|(i, j)| (d(&px[i], &px[j]), i, j))
-            .collect();
-        if pairs.is_empty() {
+        if px.len() == 1 {
             return margin;
         }
-        pairs.sort_by(|x, y| y.0.total_cmp(&x.0));
-        let (top, a, b) = pairs[0];
-        margin = (top - t).abs();
-        if top > t {
-            if let Some(next) = pairs.get(1) {
-                margin = margin.min(top - next.0);
-            }
-            for s in px.iter().enumerate().filter(|&(i, _)| i != a && i != b).map(|(_, s)| s) {
-                margin = margin.min((d(s, &px[b]) - d(s, &px[a])).abs());
+        let sweep = |from: usize| {
+            let mut cand: Vec<(f32, usize)> =
+                (0..px.len()).filter(|&j| j != from).map(|j| (d(&px[from], &px[j]), j)).collect();
+            cand.sort_by(|x, y| y.0.total_cmp(&x.0).then(x.1.cmp(&y.1)));
+            let gap = match cand.get(1) {
+                Some(next) if cand[0].0 > 0.0 => cand[0].0 - next.0,
+                _ => f32::INFINITY,
+            };
+            (cand[0].1, cand[0].0, gap)
+        };
+        let (a, _, gap_a) = sweep(0);
+        let (b, top, gap_b) = sweep(a);
+        if top > 0.0 {
+            margin = gap_a.min(gap_b).min((top - t).abs());
+            if top > t {
+                for s in px.iter().enumerate().filter(|&(i, _)| i != a && i != b).map(|(_, s)| s) {
+                    margin = margin.min((d(s, &px[b]) - d(s, &px[a])).abs());
+                }
             }
         }
     } else {
@@ -450,9 +428,6 @@ proptest! {
         for p in [&px, &mixed] {
             let (c, margin) = assign_clusters_with_margin(p, ClusterParams { split_threshold: t }).unwrap();
             prop_assert_eq!(c, assign_clusters(p, ClusterParams { split_threshold: t }).unwrap());
-            // The seeds' pair is the farthest one, so the brute force's
-            // ordering of pairs agrees with the function's (random floats
-            // do not tie).
             prop_assert_eq!(margin, margin_by_definition(p, t), "{} samples", p.len());
         }
     }

@@ -26,10 +26,11 @@
 //! dominated by the HDR peaks of glossy highlights that the tone map and the
 //! seed's resolve compress anyway.
 //!
-//! Partitions compared per pixel: the library's `assign_clusters`; the same
-//! farthest-pair assignment under alternative metrics; and, for N ≤ 8, the
-//! best of all 2^(N−1) partitions for that pixel and light (an oracle that
-//! knows the lights, the floor any metric can reach).
+//! Partitions compared per pixel: the library's `assign_clusters` (two
+//! farthest-point sweeps); the farthest of all pairs as seeds, under the
+//! library's metric and alternatives; Lloyd refinements; and, for N ≤ 8,
+//! the best of all 2^(N−1) partitions for that pixel and light (an oracle
+//! that knows the lights, the floor any metric can reach).
 
 use agaa_math::aggregate::{NdfMode, PixelCentre, aggregate};
 use agaa_math::brdf::standard_shading;
@@ -336,30 +337,35 @@ struct Row {
     /// The kind of each (pixel, light).
     kinds: Vec<&'static str>,
     /// Share of pixels each heuristic lights once (one aggregate).
-    lit_once: [f64; 6],
+    lit_once: [f64; 8],
 }
 
 /// The partitions compared, in table order.
-const METHODS: [&str; 8] = [
+const METHODS: [&str; 10] = [
     "previous",
     "sq. chord t=0",
     "chord t=1",
+    "farthest pair",
     "assign_clusters",
     "rough t=0",
+    "+1 Lloyd",
     "+3 Lloyd",
     "best per pixel",
     "best per light",
 ];
-/// Column of the library's `assign_clusters`, of the previous heuristic and of the floor.
-const CHOSEN: usize = 3;
+/// Column of the library's `assign_clusters`, of the previous heuristics
+/// (the squared chord at threshold 1; the farthest of all pairs, O(N²),
+/// that the two O(N) sweeps replaced) and of the floor.
+const CHOSEN: usize = 4;
 const PREVIOUS: usize = 0;
-const BEST_PER_PIXEL: usize = 6;
+const FARTHEST_PAIR: usize = 3;
+const BEST_PER_PIXEL: usize = 8;
 
 fn study(n: usize, pixels_per_kind: usize, seed: u64) -> Row {
     let mut rng = SplitMix(seed ^ n as u64);
     let mut errors = vec![Vec::new(); METHODS.len()];
     let mut kinds = Vec::new();
-    let (mut lit_once, mut pixels) = ([0usize; 6], 0usize);
+    let (mut lit_once, mut pixels) = ([0usize; 8], 0usize);
     for kind in ["edge", "bump", "crease", "models"] {
         for _ in 0..pixels_per_kind {
             let px = random_pixel(&mut rng, kind, n);
@@ -370,8 +376,10 @@ fn study(n: usize, pixels_per_kind: usize, seed: u64) -> Row {
                 farthest_pair(&px, &squared_chord_distance, 1.0),
                 farthest_pair(&px, &squared_chord_distance, 0.0),
                 farthest_pair(&px, &chord_distance, 1.0),
+                farthest_pair(&px, &chord_distance, 0.0),
                 assign_clusters(&px.samples, ClusterParams::default()).unwrap().mask,
                 farthest_pair(&px, &rough_distance, 0.0),
+                lloyd(&px, assign_clusters(&px.samples, ClusterParams::default()).unwrap().mask, 1),
                 lloyd(&px, assign_clusters(&px.samples, ClusterParams::default()).unwrap().mask, 3),
             ];
             for (k, &mask) in masks.iter().enumerate() {
@@ -409,8 +417,8 @@ fn study(n: usize, pixels_per_kind: usize, seed: u64) -> Row {
                         best_pixel = (total, e);
                     }
                 }
-                errors[6].extend(best_pixel.1);
-                errors[7].extend(best);
+                errors[BEST_PER_PIXEL].extend(best_pixel.1);
+                errors[BEST_PER_PIXEL + 1].extend(best);
             }
         }
     }
@@ -458,9 +466,14 @@ fn cluster_study_table() {
     for r in &rows {
         let chosen = &r.errors[CHOSEN];
         assert!(mean(chosen) <= mean(&r.errors[PREVIOUS]), "N {}: worse than the previous heuristic", r.n);
+        // The sweeps seed with a pair at least half the diameter apart, not
+        // the diameter itself; measured no worse at any N (mean 1.00, 0.99,
+        // 0.96, 0.94 of the farthest pair's at N = 2, 4, 8, 16).
+        let pair = &r.errors[FARTHEST_PAIR];
+        assert!(mean(chosen) <= mean(pair) && p99(chosen) <= p99(pair), "N {}: worse than the farthest pair", r.n);
         if r.n <= 8 {
             // Within 1.6× of the best partition a light-independent rule could
-            // pick (measured 1.00, 1.29, 1.47 on the mean at N = 2, 4, 8: the
+            // pick (measured 1.00, 1.27, 1.41 on the mean at N = 2, 4, 8: the
             // gap is normal-mapped bumps, where two lobes cannot hold the
             // pixel's NDF and the best split depends on the lights).
             let best = &r.errors[BEST_PER_PIXEL];

@@ -1,0 +1,237 @@
+//! The compute passes of a frame (`wgsl/passes/light.wgsl`,
+//! `wgsl/passes/resolve.wgsl`): shader modules and bind-group layouts built
+//! once per device, and a pipeline per entry point, sample count, method and
+//! output (the passes' pipeline-overridable constants `SAMPLES`, `AGAA`,
+//! `NDF`, `FIXED`, `OUTPUT`, `SHADE`), built on first use and kept.
+//!
+//! Why one pipeline per sample count: with `SAMPLES` a constant every loop
+//! over a pixel's samples has a constant trip count, the driver unrolls it
+//! and keeps the per-sample arrays in registers; with the count in a
+//! uniform, lavapipe kept them in memory indexed at run time.
+
+use super::mode::{Method, Mode, Output};
+use super::{PipelineError, checked, shader};
+use crate::gpu::Gpu;
+use agaa_math::aggregate::NdfMode;
+use agaa_wgsl::passes::Pass;
+use std::collections::HashMap;
+use std::sync::Mutex;
+
+/// Where the lighting pass reads the point lights from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LightBinding {
+    /// A uniform buffer (the default: ~20% faster on lavapipe).
+    Uniform,
+    /// A read-only storage buffer.
+    Storage,
+}
+
+/// A compute entry point of the frame's passes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Entry {
+    /// `light_main`: clustering, aggregation, lighting and merge (AGAA) or
+    /// per-sample lighting (SSAA), and the resolve when the output is resolved.
+    Light,
+    /// `merge_main`: AGAA's per-sample colors from its aggregates' (the seed's merge pass).
+    Merge,
+    /// `resolve_main`: the mean of tone-mapped per-sample colors.
+    Resolve,
+}
+
+impl Entry {
+    fn name(self) -> &'static str {
+        match self {
+            Entry::Light => "light_main",
+            Entry::Merge => "merge_main",
+            Entry::Resolve => "resolve_main",
+        }
+    }
+}
+
+/// A binding of a pass, in binding order (explicit layouts: an entry point
+/// may leave some of its pass's bindings unused).
+#[derive(Debug, Clone, Copy)]
+enum Slot {
+    Uniform,
+    Texels,
+    Read,
+    Write,
+}
+
+const LIGHT_SLOTS: [Slot; 7] =
+    [Slot::Uniform, Slot::Uniform, Slot::Texels, Slot::Texels, Slot::Write, Slot::Write, Slot::Write];
+const RESOLVE_SLOTS: [Slot; 6] = [Slot::Uniform, Slot::Texels, Slot::Read, Slot::Read, Slot::Write, Slot::Write];
+
+/// One pass's module and layouts.
+struct Module {
+    module: wgpu::ShaderModule,
+    bind_layout: wgpu::BindGroupLayout,
+    layout: wgpu::PipelineLayout,
+}
+
+/// The frame's compute passes on one device.
+pub struct Passes {
+    light: Module,
+    resolve: Module,
+    pipelines: Mutex<HashMap<(Entry, Mode, bool), wgpu::ComputePipeline>>,
+}
+
+fn module(gpu: &Gpu, label: &str, source: &agaa_wgsl::Composed, slots: &[Slot]) -> Result<Module, PipelineError> {
+    let device = &gpu.device;
+    let module = shader(device, label, source)?;
+    let entries: Vec<wgpu::BindGroupLayoutEntry> = slots
+        .iter()
+        .enumerate()
+        .map(|(i, slot)| wgpu::BindGroupLayoutEntry {
+            binding: i as u32,
+            visibility: wgpu::ShaderStages::COMPUTE,
+            ty: match slot {
+                Slot::Uniform => wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Uniform,
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                Slot::Texels => wgpu::BindingType::Texture {
+                    sample_type: wgpu::TextureSampleType::Uint,
+                    view_dimension: wgpu::TextureViewDimension::D2Array,
+                    multisampled: false,
+                },
+                Slot::Read | Slot::Write => wgpu::BindingType::Buffer {
+                    ty: wgpu::BufferBindingType::Storage { read_only: matches!(slot, Slot::Read) },
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+            },
+            count: None,
+        })
+        .collect();
+    let bind_layout =
+        device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some(label), entries: &entries });
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some(label),
+        bind_group_layouts: &[Some(&bind_layout)],
+        immediate_size: 0,
+    });
+    Ok(Module { module, bind_layout, layout })
+}
+
+impl Passes {
+    /// Validates and loads the passes, the point lights bound as `binding`.
+    pub fn new(gpu: &Gpu, binding: LightBinding) -> Result<Passes, PipelineError> {
+        let light = match binding {
+            LightBinding::Uniform => module(gpu, "light", &Pass::Light.composed(), &LIGHT_SLOTS)?,
+            LightBinding::Storage => {
+                let uniform = "@group(0) @binding(1) var<uniform> lights: Lights;";
+                let storage = "@group(0) @binding(1) var<storage, read> lights: Lights;";
+                if !Pass::Light.source().contains(uniform) {
+                    return Err(PipelineError::Limit(
+                        "the light pass no longer declares its lights as expected".into(),
+                    ));
+                }
+                let source = agaa_wgsl::compose(Pass::Light.modules())
+                    .with(agaa_wgsl::passes::FRAME_PATH, agaa_wgsl::passes::FRAME_SOURCE)
+                    .with(Pass::Light.path(), &Pass::Light.source().replace(uniform, storage));
+                let mut slots = LIGHT_SLOTS;
+                slots[1] = Slot::Read;
+                module(gpu, "light", &source, &slots)?
+            }
+        };
+        let resolve = module(gpu, "resolve", &Pass::Resolve.composed(), &RESOLVE_SLOTS)?;
+        Ok(Passes { light, resolve, pipelines: Mutex::new(HashMap::new()) })
+    }
+
+    /// The pipeline of `entry` for `mode` (the resolve pass's entries read
+    /// only its sample count); the lighting pass shades unless `shade` is
+    /// false (then it writes next to black: its cost without the lighting).
+    pub fn pipeline(&self, gpu: &Gpu, entry: Entry, mode: Mode, shade: bool) -> Result<Pipeline, PipelineError> {
+        let light = entry == Entry::Light;
+        if !mode.is_agaa() && mode.output == Output::Aggregates {
+            return Err(PipelineError::Limit(format!("{}: SSAA has no aggregates to write", mode.name())));
+        }
+        let key = if light { (entry, mode, shade) } else { (entry, Mode::ssaa(mode.samples), true) };
+        let module = if light { &self.light } else { &self.resolve };
+        let mut cache = self.pipelines.lock().map_err(|_| PipelineError::Gpu("pipeline cache poisoned".into()))?;
+        if let Some(p) = cache.get(&key) {
+            return Ok(Pipeline { pipeline: p.clone(), layout: module.bind_layout.clone() });
+        }
+        let mut constants = vec![("SAMPLES", mode.samples as f64)];
+        if light {
+            let (agaa, ndf, fixed) = match mode.method {
+                Method::Ssaa => (false, 0, false),
+                Method::Agaa { ndf, fixed } => {
+                    let ndf = match ndf {
+                        NdfMode::None => 0,
+                        NdfMode::Toksvig => 1,
+                        NdfMode::Sggx => 2,
+                    };
+                    (true, ndf, fixed)
+                }
+            };
+            let output = match mode.output {
+                Output::Samples => 0,
+                Output::Aggregates => 1,
+                Output::Resolved => 2,
+            };
+            constants.extend([
+                ("AGAA", agaa as u8 as f64),
+                ("NDF", ndf as f64),
+                ("FIXED", fixed as u8 as f64),
+                ("OUTPUT", output as f64),
+                ("SHADE", shade as u8 as f64),
+            ]);
+        }
+        let name = entry.name();
+        let pipeline = checked(&gpu.device, name, || {
+            gpu.device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                label: Some(name),
+                layout: Some(&module.layout),
+                module: &module.module,
+                entry_point: Some(name),
+                compilation_options: wgpu::PipelineCompilationOptions {
+                    constants: &constants,
+                    zero_initialize_workgroup_memory: true,
+                },
+                cache: None,
+            })
+        })?;
+        cache.insert(key, pipeline.clone());
+        Ok(Pipeline { pipeline, layout: module.bind_layout.clone() })
+    }
+}
+
+/// A compute pipeline and the layout of its one bind group.
+#[derive(Debug, Clone)]
+pub struct Pipeline {
+    /// The pipeline.
+    pub pipeline: wgpu::ComputePipeline,
+    /// Its bind group's layout (binding `i` is resource `i`).
+    pub layout: wgpu::BindGroupLayout,
+}
+
+impl Pipeline {
+    /// Binds `resources` in order and records one dispatch of `groups`
+    /// workgroups, timed by `timestamps` if given.
+    pub fn dispatch(
+        &self,
+        gpu: &Gpu,
+        enc: &mut wgpu::CommandEncoder,
+        resources: &[wgpu::BindingResource<'_>],
+        groups: (u32, u32),
+        timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
+    ) {
+        let entries: Vec<wgpu::BindGroupEntry<'_>> = resources
+            .iter()
+            .enumerate()
+            .map(|(i, r)| wgpu::BindGroupEntry { binding: i as u32, resource: r.clone() })
+            .collect();
+        let bind = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: None,
+            layout: &self.layout,
+            entries: &entries,
+        });
+        let mut c = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: None, timestamp_writes: timestamps });
+        c.set_pipeline(&self.pipeline);
+        c.set_bind_group(0, &bind, &[]);
+        c.dispatch_workgroups(groups.0, groups.1, 1);
+    }
+}
