@@ -316,16 +316,17 @@ impl Harness {
         let max = device.limits().max_compute_workgroups_per_dimension.max(1);
         let (gx, gy) = (groups.min(max), groups.div_ceil(max));
         let mut enc = device.create_command_encoder(&Default::default());
-        let mut timer = crate::pipeline::timer::Timer::new(&self.gpu, if timed { 1 } else { 0 });
+        let mut timer =
+            crate::pipeline::timer::Timer::new(&self.gpu, timed).map_err(|e| HarnessError::Gpu(e.to_string()))?;
+        let query = timer.begin("kernel", &mut enc);
         {
-            let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                label: None,
-                timestamp_writes: timer.compute("kernel"),
-            });
+            let timestamp_writes = query.compute_pass_timestamp_writes();
+            let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: None, timestamp_writes });
             pass.set_pipeline(&p.pipeline);
             pass.set_bind_group(0, &bind, &[]);
             pass.dispatch_workgroups(gx, gy, 1);
         }
+        timer.end(query);
         enc.copy_buffer_to_buffer(&out_buf, 0, &read, 0, (out_len.max(1) * 4) as u64);
         let ms = timer.submit(&self.gpu, enc).map_err(|e| HarnessError::Gpu(e.to_string()))?.get("kernel").copied();
         let slice = read.slice(..);

@@ -344,7 +344,7 @@ fn render_writes_pictures_and_a_table_that_parses() {
             |c: &str| c.trim_end_matches('x').trim_end_matches('%').parse::<f64>().is_ok() || c == "-" || c == "inf";
         assert!(cells[1..].iter().all(|c| number(c)), "{row}");
         if m != "reference" {
-            let flip: f64 = cells[4].parse().unwrap();
+            let flip: f64 = cells[5].parse().unwrap();
             assert!(flip > 0.0 && flip < 0.5, "{row}");
         }
     }
@@ -437,16 +437,24 @@ fn report_quick_writes_every_file_well_formed() {
         assert_eq!(row.len(), header.len(), "{row:?}");
         let name = if *on { mode.name() } else { format!("{}-noprefilter", mode.name()) };
         assert_eq!(row[0], name);
-        for (k, cell) in row.iter().enumerate().skip(6) {
+        for (k, cell) in row.iter().enumerate().skip(7) {
             assert!(cell.is_empty() || cell.parse::<f64>().is_ok(), "{}: {} = `{cell}`", row[0], header[k]);
         }
         let flip: f64 = row[header.iter().position(|h| *h == "flip").unwrap()].parse().unwrap();
         assert!(flip > 0.0 && flip < 0.5, "{}: FLIP {flip}", row[0]);
     }
     let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
-    for section in
-        ["## Headline", "## Every mode", "## Error decomposed", "## Scaling", "## Kernels", "commit:", "adapter:"]
-    {
+    for section in [
+        "## Headline",
+        "## Per stage",
+        "## Every mode",
+        "## Lights-heavy",
+        "## Error decomposed",
+        "## Scaling",
+        "## Kernels",
+        "commit:",
+        "adapter:",
+    ] {
         assert!(md.contains(section), "report.md lacks {section}");
     }
     for png in ["pareto.png", "scaling_samples.png", "scaling_lights.png", "scaling_resolution.png"] {

@@ -389,22 +389,22 @@ impl Pipeline {
         let (v0, v1) = (gb.array_view(0), gb.array_view(1));
         let light = self.passes.pipeline(gpu, Entry::Light, mode, shade)?;
         let resolve = self.passes.pipeline(gpu, Entry::Resolve, mode, true)?;
-        let mut timer = Timer::new(gpu, n + 3);
+        let mut timer = Timer::new(gpu, true)?;
         let mut enc = gpu.device.create_command_encoder(&Default::default());
         checked(&gpu.device, "frame", || -> Result<(), PipelineError> {
             self.fill.record(gpu, &mut enc, &gb, offsets, prefilter.for_samples(n), &mut timer)?;
             let groups = (w.div_ceil(TILE), h.div_ceil(TILE));
             let out = if aggregates { &lit } else { &samples };
             let l = [res(&uniform), res(&self.lights), tex(&v0), tex(&v1), res(&meta), res(out), res(&resolved)];
-            light.dispatch(gpu, &mut enc, &l, groups, timer.compute("light"));
+            light.dispatch(gpu, &mut enc, &l, groups, &mut timer, "light");
             if aggregates {
                 let m = [res(&uniform), tex(&v1), res(&meta), res(&lit), res(&samples), res(&unused)];
                 let merge = self.passes.pipeline(gpu, Entry::Merge, mode, true)?;
-                merge.dispatch(gpu, &mut enc, &m, groups, timer.compute("merge"));
+                merge.dispatch(gpu, &mut enc, &m, groups, &mut timer, "merge");
             }
             if mode.output != Output::Resolved {
                 let r = [res(&uniform), tex(&v1), res(&unused), res(&unused), res(&samples), res(&resolved)];
-                resolve.dispatch(gpu, &mut enc, &r, groups, timer.compute("resolve"));
+                resolve.dispatch(gpu, &mut enc, &r, groups, &mut timer, "resolve");
             }
             Ok(())
         })??;

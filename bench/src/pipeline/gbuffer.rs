@@ -506,6 +506,7 @@ impl GBufferFill {
                     ops: wgpu::Operations { load: wgpu::LoadOp::Clear(c), store: wgpu::StoreOp::Store },
                 })
             };
+            let query = timer.begin("fill", encoder);
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("gbuffer fill"),
                 color_attachments: &[attach(&v0, clear(sky.surface)), attach(&v1, clear(sky.material))],
@@ -514,7 +515,7 @@ impl GBufferFill {
                     depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
                     stencil_ops: None,
                 }),
-                timestamp_writes: timer.render("fill"),
+                timestamp_writes: query.render_pass_timestamp_writes(),
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
@@ -522,6 +523,8 @@ impl GBufferFill {
             pass.set_bind_group(0, &bind, &[(i as u64 * UNIFORM_STRIDE) as u32]);
             pass.set_vertex_buffer(0, self.vertices.slice(..));
             pass.draw(0..self.vertex_count, 0..1);
+            drop(pass);
+            timer.end(query);
         }
         Ok(())
     }
@@ -535,7 +538,7 @@ impl GBufferFill {
         prefilter: Prefilter,
     ) -> Result<(), PipelineError> {
         let mut enc = gpu.device.create_command_encoder(&Default::default());
-        let mut timer = Timer::new(gpu, 0);
+        let mut timer = Timer::new(gpu, false)?;
         checked(&gpu.device, "gbuffer fill", || self.record(gpu, &mut enc, target, offsets, prefilter, &mut timer))??;
         timer.submit(gpu, enc).map(|_| ())
     }

@@ -10,6 +10,7 @@
 //! uniform, lavapipe kept them in memory indexed at run time.
 
 use super::mode::{Method, Mode, Output};
+use super::timer::Timer;
 use super::{PipelineError, checked, shader};
 use crate::gpu::Gpu;
 use agaa_math::aggregate::NdfMode;
@@ -210,14 +211,15 @@ pub struct Pipeline {
 
 impl Pipeline {
     /// Binds `resources` in order and records one dispatch of `groups`
-    /// workgroups, timed by `timestamps` if given.
+    /// workgroups, timed by `timer` under `label`.
     pub fn dispatch(
         &self,
         gpu: &Gpu,
         enc: &mut wgpu::CommandEncoder,
         resources: &[wgpu::BindingResource<'_>],
         groups: (u32, u32),
-        timestamps: Option<wgpu::ComputePassTimestampWrites<'_>>,
+        timer: &mut Timer,
+        label: &'static str,
     ) {
         let entries: Vec<wgpu::BindGroupEntry<'_>> = resources
             .iter()
@@ -229,9 +231,14 @@ impl Pipeline {
             layout: &self.layout,
             entries: &entries,
         });
-        let mut c = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: None, timestamp_writes: timestamps });
-        c.set_pipeline(&self.pipeline);
-        c.set_bind_group(0, &bind, &[]);
-        c.dispatch_workgroups(groups.0, groups.1, 1);
+        let query = timer.begin(label, enc);
+        {
+            let timestamp_writes = query.compute_pass_timestamp_writes();
+            let mut c = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some(label), timestamp_writes });
+            c.set_pipeline(&self.pipeline);
+            c.set_bind_group(0, &bind, &[]);
+            c.dispatch_workgroups(groups.0, groups.1, 1);
+        }
+        timer.end(query);
     }
 }

@@ -44,14 +44,14 @@ impl Pipeline {
             }
             let flags = if b > 0 { FLAG_ACCUMULATE } else { 0 };
             let uniform = self.frame_uniform(gpu, batch, flags, 0.0, 1.0 / total as f32);
-            let mut timer = Timer::new(gpu, REFERENCE_BATCH + 1);
+            let mut timer = Timer::new(gpu, true)?;
             let mut enc = gpu.device.create_command_encoder(&Default::default());
             checked(&gpu.device, "reference batch", || -> Result<(), PipelineError> {
                 self.fill.record(gpu, &mut enc, &gb, batch, prefilter.for_samples(total), &mut timer)?;
                 let groups = (w.div_ceil(TILE), h.div_ceil(TILE));
                 let l =
                     [res(&uniform), res(&self.lights), tex(&v0), tex(&v1), res(&unused), res(&unused), res(&resolved)];
-                light.dispatch(gpu, &mut enc, &l, groups, timer.compute("light"));
+                light.dispatch(gpu, &mut enc, &l, groups, &mut timer, "light");
                 Ok(())
             })??;
             for (k, v) in timer.submit(gpu, enc)? {

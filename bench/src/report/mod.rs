@@ -1,29 +1,36 @@
 //! `agaa-bench report`: speed against error for every mode, measured side
-//! by side in one run, with the error split into what the sample count
-//! costs and what aggregation costs, and how time grows with samples,
-//! lights and resolution.
+//! by side in one run, counted whole: a mode's *shading* time is every pass
+//! after the G-buffer fill (AGAA's clustering and merge are in its lighting
+//! pass, or its merge is a pass of its own), per pass in a stage table.
 //!
 //! Timing: GPU timestamps per pass (on a CPU device they measure CPU time
 //! and carry the machine's noise), the median of `runs` runs after a
 //! warm-up, modes interleaved (ABAB…) so drift spreads evenly, the spread
-//! given as the interquartile range. Error: FLIP and PSNR of the displayed
-//! image against the 64-sample reference ([`crate::measure`]).
+//! given as the interquartile range. Each mode's lighting pass is also timed
+//! *unlit* (its lighting compiled out, everything it loads and builds kept):
+//! what the mode costs before any light, from which the *ideal* ratio is
+//! the best that lighting fewer points can give on this device. Error: FLIP
+//! and PSNR of the displayed image against the 64-sample reference
+//! ([`crate::measure`]); the error split, the scaling fits and a
+//! lights-heavy scene variant follow.
 
+pub mod figures;
 pub mod kernels;
+pub mod markdown;
 pub mod plot;
 
 use crate::gpu::Gpu;
 use crate::measure::{display, flip, psnr, temporal_std};
-use crate::output::Image;
 use crate::pipeline::PipelineError;
-use crate::pipeline::frame::Pipeline;
-use crate::pipeline::mode::{Method, Mode, Output};
+use crate::pipeline::check::{TwinInputs, tile_light_counts};
+use crate::pipeline::frame::{Frame, Pipeline};
+use crate::pipeline::mode::{Mode, Output};
 use crate::scene::Scene;
 use crate::scene::camera::subpixel_path;
 use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
 use glam::{Vec2, Vec3};
-use plot::{Marker, Plot, Series, fit_line};
+use plot::fit_line;
 use std::collections::BTreeMap;
 
 /// What to measure.
@@ -77,6 +84,46 @@ impl ReportOptions {
     }
 }
 
+/// Median, first and third quartile of `v` (zeros when empty).
+pub fn quartiles(mut v: Vec<f64>) -> [f64; 3] {
+    v.sort_by(f64::total_cmp);
+    let at = |q: f64| if v.is_empty() { 0.0 } else { v[((v.len() - 1) as f64 * q).round() as usize] };
+    [at(0.5), at(0.25), at(0.75)]
+}
+
+/// One mode's timings: per pass and whole, over the timed runs.
+#[derive(Debug, Clone, Default)]
+pub struct Timings {
+    /// Median ms per pass (`fill`, `light`, `merge`, `resolve`).
+    pub pass_ms: BTreeMap<&'static str, f64>,
+    /// Shading ms (every pass after the fill): median, first and third quartile.
+    pub shading_ms: [f64; 3],
+    /// The lighting pass alone: median, first and third quartile.
+    pub light_ms: [f64; 3],
+    /// The lighting pass unlit (its lighting compiled out), median ms.
+    pub unlit_ms: f64,
+    /// Every pass, fill included, median ms.
+    pub frame_ms: f64,
+}
+
+impl Timings {
+    fn of(frames: &[Frame], unlit: &[Frame]) -> Timings {
+        let mut per_pass: BTreeMap<&'static str, Vec<f64>> = BTreeMap::new();
+        for f in frames {
+            for (p, ms) in &f.pass_ms {
+                per_pass.entry(p).or_default().push(*ms);
+            }
+        }
+        Timings {
+            pass_ms: per_pass.into_iter().map(|(p, v)| (p, quartiles(v)[0])).collect(),
+            shading_ms: quartiles(frames.iter().map(Frame::shading_ms).collect()),
+            light_ms: quartiles(frames.iter().map(|f| f.ms("light")).collect()),
+            unlit_ms: quartiles(unlit.iter().map(|f| f.ms("light")).collect())[0],
+            frame_ms: quartiles(frames.iter().map(|f| f.pass_ms.values().sum()).collect())[0],
+        }
+    }
+}
+
 /// One mode's measurements.
 #[derive(Debug, Clone)]
 pub struct ModeRow {
@@ -84,14 +131,8 @@ pub struct ModeRow {
     pub mode: Mode,
     /// Whether sample-level pre-filtering was on.
     pub prefilter: bool,
-    /// Lighting pass (aggregation included) ms: median, first and third quartile.
-    pub light_ms: [f64; 3],
-    /// Clustering pass ms, median (0 for SSAA).
-    pub cluster_ms: f64,
-    /// The lighting pass with no point lights (aggregation and the sun only), median ms.
-    pub light_ms_no_points: f64,
-    /// Whole frame (every pass) ms, median.
-    pub frame_ms: f64,
+    /// Its timings.
+    pub time: Timings,
     /// Lighting evaluations per frame.
     pub points_lit: u64,
     /// Pixels lit once.
@@ -102,8 +143,6 @@ pub struct ModeRow {
     pub psnr: f64,
     /// Temporal instability minus the reference's, where measured.
     pub temporal: Option<f64>,
-    /// Extra bytes per pixel after the G-buffer.
-    pub bytes: i64,
     /// The displayed image.
     pub display: Vec<Vec3>,
 }
@@ -124,7 +163,7 @@ pub struct Decomposition {
     pub regions: Vec<(String, [f64; 3])>,
 }
 
-/// One method's scaling: name, points `(x, median light ms)`, fitted `(intercept, slope)`.
+/// One method's scaling: name, points `(x, median shading ms)`, fitted `(intercept, slope)`.
 pub type Fitted = (String, Vec<(f64, f64)>, (f64, f64));
 
 /// A fitted scaling measurement.
@@ -134,6 +173,18 @@ pub struct Scaling {
     pub variable: &'static str,
     /// Per method.
     pub series: Vec<Fitted>,
+}
+
+/// The lights-heavy scene variant ([`Scene::lights_heavy`]): its tiles'
+/// light counts and its modes' timings.
+#[derive(Debug, Clone)]
+pub struct Heavy {
+    /// Point lights.
+    pub lights: usize,
+    /// Lights per tile as the lighting pass culls them: min, median, max.
+    pub tile_lights: [u32; 3],
+    /// Mode, timings, points lit.
+    pub rows: Vec<(Mode, Timings, u64)>,
 }
 
 /// A crop region: name, and `(x, y, side)` in pixels (`None`: the whole image).
@@ -154,19 +205,26 @@ pub struct Report {
     pub decompositions: Vec<Decomposition>,
     /// Scaling fits.
     pub scaling: Vec<Scaling>,
+    /// The lights-heavy variant.
+    pub heavy: Heavy,
     /// The adapter, for the record.
     pub adapter: String,
 }
 
-fn quartiles(mut v: Vec<f64>) -> [f64; 3] {
-    v.sort_by(f64::total_cmp);
-    let at = |q: f64| if v.is_empty() { 0.0 } else { v[((v.len() - 1) as f64 * q).round() as usize] };
-    [at(0.5), at(0.25), at(0.75)]
+/// The sample counts of the headline, the stage table and the outputs
+/// compared: those of the seed (4, 8) and 16.
+pub const HEADLINE_SAMPLES: [u32; 3] = [4, 8, 16];
+
+/// The report's default AGAA mode at `n` samples: SGGX, adaptive, per-sample colors.
+pub fn default_agaa(n: u32) -> Mode {
+    Mode::agaa(n, NdfMode::Sggx, false)
 }
 
 /// The modes of the grid: SSAA at every count, AGAA at every count ≥ 2 with
-/// every NDF, fixed and adaptive; then the headline modes (4×, 8× SSAA and
-/// AGAA SGGX adaptive) without pre-filtering.
+/// every NDF, fixed and adaptive; at the headline counts, SSAA resolved in
+/// its lighting pass and the default AGAA with the seed's merge pass and
+/// resolved in its lighting pass; then the 4× and 8× SSAA and default AGAA
+/// without pre-filtering.
 pub fn mode_grid(samples: &[u32]) -> Vec<(Mode, bool)> {
     let mut out: Vec<(Mode, bool)> = samples.iter().map(|&n| (Mode::ssaa(n), true)).collect();
     for &n in samples.iter().filter(|&&n| n >= 2) {
@@ -176,17 +234,58 @@ pub fn mode_grid(samples: &[u32]) -> Vec<(Mode, bool)> {
             }
         }
     }
+    for n in HEADLINE_SAMPLES.into_iter().filter(|n| samples.contains(n)) {
+        out.push((Mode::ssaa(n).with_output(Output::Resolved), true));
+        out.push((default_agaa(n).with_output(Output::Aggregates), true));
+        out.push((default_agaa(n).with_output(Output::Resolved), true));
+    }
     for n in [4, 8].into_iter().filter(|n| samples.contains(n)) {
         out.push((Mode::ssaa(n), false));
-        out.push((Mode::agaa(n, NdfMode::Sggx, false), false));
+        out.push((default_agaa(n), false));
     }
     out
 }
 
-fn headline(mode: &Mode) -> bool {
-    (mode.samples == 4 || mode.samples == 8)
-        && matches!(mode.method, Method::Ssaa | Method::Agaa { ndf: NdfMode::Sggx, fixed: false })
-        && mode.output == Output::Samples
+/// Whether a mode is one of the headline's: SSAA or the default AGAA at a
+/// headline count, per-sample colors.
+pub fn headline(mode: &Mode) -> bool {
+    HEADLINE_SAMPLES.contains(&mode.samples)
+        && (*mode == Mode::ssaa(mode.samples) || *mode == default_agaa(mode.samples))
+}
+
+fn prefilter(on: bool) -> Prefilter {
+    if on { Prefilter::ON } else { Prefilter::OFF }
+}
+
+/// Renders each of `modes` once (warm-up: pipelines are built on first
+/// use), then `runs` times interleaved, then `runs / 2` (at least 1) unlit;
+/// returns the first frame and the timings of each.
+fn time_modes(
+    gpu: &Gpu,
+    pipeline: &Pipeline,
+    modes: &[(Mode, bool)],
+    runs: u32,
+    label: &str,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Vec<(Frame, Timings)>, PipelineError> {
+    let mut first = Vec::with_capacity(modes.len());
+    for &(mode, on) in modes {
+        progress(&format!("{label}warm-up {}", mode.name()));
+        first.push(pipeline.render(gpu, mode, prefilter(on), Vec2::ZERO)?);
+        pipeline.render_unlit(gpu, mode, prefilter(on))?;
+    }
+    let mut frames: Vec<Vec<Frame>> = vec![Vec::new(); modes.len()];
+    let mut unlit: Vec<Vec<Frame>> = vec![Vec::new(); modes.len()];
+    for run in 0..runs {
+        for (k, &(mode, on)) in modes.iter().enumerate() {
+            progress(&format!("{label}run {}/{runs} {}", run + 1, mode.name()));
+            frames[k].push(pipeline.render(gpu, mode, prefilter(on), Vec2::ZERO)?);
+            if run < runs.div_ceil(2) {
+                unlit[k].push(pipeline.render_unlit(gpu, mode, prefilter(on))?);
+            }
+        }
+    }
+    Ok(first.into_iter().zip(frames.iter().zip(&unlit)).map(|(f, (fs, us))| (f, Timings::of(fs, us))).collect())
 }
 
 /// Runs every measurement. `progress` is told each step's name.
@@ -198,53 +297,20 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
     let reference = pipeline.reference(gpu, Prefilter::ON, Vec2::ZERO)?;
     let reference_display = display(&reference.image);
     let grid = mode_grid(&options.samples);
-    let prefilter = |on: bool| if on { Prefilter::ON } else { Prefilter::OFF };
-    // Warm-up, then interleaved timed runs.
-    let mut times: Vec<BTreeMap<&'static str, Vec<f64>>> = vec![BTreeMap::new(); grid.len()];
-    let mut frames = Vec::with_capacity(grid.len());
-    for &(mode, on) in &grid {
-        progress(&format!("warm-up {}", mode.name()));
-        frames.push(pipeline.render(gpu, mode, prefilter(on), Vec2::ZERO)?);
-    }
-    for run in 0..options.runs {
-        for (k, &(mode, on)) in grid.iter().enumerate() {
-            progress(&format!("run {}/{} {}", run + 1, options.runs, mode.name()));
-            let f = pipeline.render(gpu, mode, prefilter(on), Vec2::ZERO)?;
-            for (pass, ms) in &f.pass_ms {
-                times[k].entry(pass).or_default().push(*ms);
-            }
-            times[k].entry("frame").or_default().push(f.pass_ms.values().sum());
-        }
-    }
-    // The lighting pass without point lights: aggregation and the sun alone.
-    let bare = pipeline_with_lights(gpu, &scene, w, h, 0)?;
-    let mut no_points = vec![0.0; grid.len()];
-    for (k, &(mode, on)) in grid.iter().enumerate() {
-        progress(&format!("no point lights {}", mode.name()));
-        let v: Vec<f64> = (0..options.runs.div_ceil(2))
-            .map(|_| bare.render(gpu, mode, prefilter(on), Vec2::ZERO).map(|f| f.ms("light")))
-            .collect::<Result<_, _>>()?;
-        no_points[k] = quartiles(v)[0];
-    }
+    let timed = time_modes(gpu, &pipeline, &grid, options.runs, "", progress)?;
     let mut rows = Vec::new();
-    for (k, (&(mode, on), f)) in grid.iter().zip(frames).enumerate() {
+    for (&(mode, on), (f, time)) in grid.iter().zip(timed) {
         let d = display(&f.image);
         let (fl, _) = flip(&reference_display, &d, w, h);
-        let t = &times[k];
-        let med = |p: &str| t.get(p).map_or(0.0, |v| quartiles(v.clone())[0]);
         rows.push(ModeRow {
             mode,
             prefilter: on,
-            light_ms: t.get("light").map_or([0.0; 3], |v| quartiles(v.clone())),
-            cluster_ms: med("cluster"),
-            light_ms_no_points: no_points[k],
-            frame_ms: med("frame"),
+            time,
             points_lit: f.points_lit,
             pixels_lit_once: f.pixels_lit_once,
             flip: fl,
             psnr: psnr(&reference_display, &d),
             temporal: None,
-            bytes: mode.extra_bytes(),
             display: d,
         });
     }
@@ -269,6 +335,7 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
     }
     let decompositions = decompose(&scene, w, h, &reference_display, &rows);
     let scaling = scale(gpu, options, &scene, &rows, progress)?;
+    let heavy = heavy(gpu, options, progress)?;
     Ok(Report {
         options: options.clone(),
         reference_ms: reference.ms("light"),
@@ -276,14 +343,29 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
         rows,
         decompositions,
         scaling,
+        heavy,
         adapter: gpu.describe(),
     })
 }
 
-fn pipeline_with_lights(gpu: &Gpu, scene: &Scene, w: u32, h: u32, lights: usize) -> Result<Pipeline, PipelineError> {
-    let mut p = Pipeline::new(gpu, scene, w, h)?;
-    p.use_lights(lights);
-    Ok(p)
+/// The lights-heavy scene: SSAA and the default AGAA at the headline counts.
+fn heavy(gpu: &Gpu, o: &ReportOptions, progress: &mut dyn FnMut(&str)) -> Result<Heavy, PipelineError> {
+    let scene = Scene::lights_heavy(o.seed);
+    let (w, h) = o.size;
+    let pipeline = Pipeline::new(gpu, &scene, w, h)?;
+    let (_, buffers) = pipeline.render_buffers(gpu, Mode::ssaa(1), Prefilter::ON, Vec2::ZERO)?;
+    let inputs = TwinInputs { lights: pipeline.view_lights(), tan_half_fov: pipeline.tan_half_fov() };
+    let mut counts = tile_light_counts(&buffers.gbuffer, &inputs);
+    counts.sort_unstable();
+    let tile_lights = [counts[0], counts[counts.len() / 2], counts[counts.len() - 1]];
+    let modes: Vec<(Mode, bool)> = HEADLINE_SAMPLES
+        .iter()
+        .filter(|n| o.samples.contains(n))
+        .flat_map(|&n| [(Mode::ssaa(n), true), (default_agaa(n), true)])
+        .collect();
+    let timed = time_modes(gpu, &pipeline, &modes, o.runs.div_ceil(2), "lights-heavy ", progress)?;
+    let rows = modes.iter().zip(timed).map(|(&(m, _), (f, t))| (m, t, f.points_lit)).collect();
+    Ok(Heavy { lights: scene.lights.len(), tile_lights, rows })
 }
 
 /// The crop rectangle of a region, as the render command's contact sheet
@@ -319,7 +401,7 @@ fn decompose(scene: &Scene, w: u32, h: u32, reference: &[Vec3], rows: &[ModeRow]
     let mut regions: Vec<Region> = vec![("all".into(), None)];
     regions.extend(scene.regions.iter().map(|r| (r.name.to_string(), Some(crop_rect(scene, w, h, r.at)))));
     let mut out = Vec::new();
-    for row in rows.iter().filter(|r| matches!(r.mode.method, Method::Agaa { .. }) && r.prefilter) {
+    for row in rows.iter().filter(|r| r.mode.is_agaa() && r.prefilter && r.mode.output == Output::Samples) {
         let Some(ssaa) = rows.iter().find(|r| r.mode == Mode::ssaa(row.mode.samples) && r.prefilter) else { continue };
         let total = flip_map(reference, &row.display);
         let sampling = flip_map(reference, &ssaa.display);
@@ -340,6 +422,8 @@ fn decompose(scene: &Scene, w: u32, h: u32, reference: &[Vec3], rows: &[ModeRow]
     out
 }
 
+/// Shading time against samples (from the grid), lights and resolution
+/// (8×, the default AGAA against SSAA), each with a fitted line.
 fn scale(
     gpu: &Gpu,
     o: &ReportOptions,
@@ -347,8 +431,7 @@ fn scale(
     rows: &[ModeRow],
     progress: &mut dyn FnMut(&str),
 ) -> Result<Vec<Scaling>, PipelineError> {
-    let agaa = |n| Mode::agaa(n, NdfMode::Sggx, false);
-    let ms_of = |mode: Mode| rows.iter().find(|r| r.mode == mode && r.prefilter).map(|r| r.light_ms[0]);
+    let ms_of = |mode: Mode| rows.iter().find(|r| r.mode == mode && r.prefilter).map(|r| r.time.shading_ms[0]);
     let fit = |name: &str, pts: Vec<(f64, f64)>| {
         let f = fit_line(&pts);
         (name.to_string(), pts, f)
@@ -356,44 +439,40 @@ fn scale(
     let ssaa_n: Vec<(f64, f64)> =
         o.samples.iter().filter_map(|&n| ms_of(Mode::ssaa(n)).map(|t| (n as f64, t))).collect();
     let agaa_n: Vec<(f64, f64)> =
-        o.samples.iter().filter(|&&n| n >= 2).filter_map(|&n| ms_of(agaa(n)).map(|t| (n as f64, t))).collect();
+        o.samples.iter().filter(|&&n| n >= 2).filter_map(|&n| ms_of(default_agaa(n)).map(|t| (n as f64, t))).collect();
     let by_samples = Scaling { variable: "samples", series: vec![fit("SSAA", ssaa_n), fit("AGAA sggx", agaa_n)] };
+    let n = if o.samples.contains(&8) { 8 } else { o.samples.iter().copied().max().unwrap_or(1) };
+    let modes = [(Mode::ssaa(n), true), (default_agaa(n), true)];
+    let runs = o.runs.div_ceil(2).max(1);
     // Lights: a scene with the most lights, lit by its first k.
     let most = o.light_counts.iter().copied().max().unwrap_or(1).min(crate::pipeline::frame::MAX_LIGHTS);
-    let many = Scene::default_scene(most, o.seed);
     let (w, h) = o.size;
-    let mut p = Pipeline::new(gpu, &many, w, h)?;
-    let runs = o.runs.div_ceil(2).max(1);
-    let mut time = |p: &Pipeline, mode: Mode, label: &str| -> Result<f64, PipelineError> {
-        progress(label);
-        let v: Vec<f64> = (0..runs)
-            .map(|_| p.render(gpu, mode, Prefilter::ON, Vec2::ZERO).map(|f| f.ms("light")))
-            .collect::<Result<_, _>>()?;
-        Ok(quartiles(v)[0])
-    };
+    let mut p = Pipeline::new(gpu, &Scene::default_scene(most, o.seed), w, h)?;
     let (mut sl, mut al) = (Vec::new(), Vec::new());
     for &k in &o.light_counts {
-        let k = p.use_lights(k) as f64;
-        sl.push((k, time(&p, Mode::ssaa(4), &format!("lights {k} ssaa4"))?));
-        al.push((k, time(&p, agaa(4), &format!("lights {k} agaa4"))?));
+        let k = p.use_lights(k);
+        let t = time_modes(gpu, &p, &modes, runs, &format!("{k} lights "), progress)?;
+        sl.push((k as f64, t[0].1.shading_ms[0]));
+        al.push((k as f64, t[1].1.shading_ms[0]));
     }
-    let by_lights = Scaling { variable: "lights", series: vec![fit("SSAA 4x", sl), fit("AGAA 4x sggx", al)] };
+    let by_lights = Scaling {
+        variable: "lights",
+        series: vec![fit(&format!("SSAA {n}x"), sl), fit(&format!("AGAA {n}x sggx"), al)],
+    };
     let (mut sr, mut ar) = (Vec::new(), Vec::new());
     for &(sw, sh) in &o.sizes {
         let p = Pipeline::new(gpu, scene, sw, sh)?;
         let mp = (sw * sh) as f64 / 1.0e6;
-        sr.push((mp, time(&p, Mode::ssaa(4), &format!("{sw}x{sh} ssaa4"))?));
-        ar.push((mp, time(&p, agaa(4), &format!("{sw}x{sh} agaa4"))?));
+        let t = time_modes(gpu, &p, &modes, runs, &format!("{sw}x{sh} "), progress)?;
+        sr.push((mp, t[0].1.shading_ms[0]));
+        ar.push((mp, t[1].1.shading_ms[0]));
     }
-    let by_size = Scaling { variable: "megapixels", series: vec![fit("SSAA 4x", sr), fit("AGAA 4x sggx", ar)] };
+    let by_size = Scaling {
+        variable: "megapixels",
+        series: vec![fit(&format!("SSAA {n}x"), sr), fit(&format!("AGAA {n}x sggx"), ar)],
+    };
     Ok(vec![by_samples, by_lights, by_size])
 }
-
-const RED: [u8; 3] = [200, 50, 40];
-const BLUE: [u8; 3] = [40, 90, 200];
-const GREEN: [u8; 3] = [30, 150, 60];
-const GREY: [u8; 3] = [120, 120, 120];
-const ORANGE: [u8; 3] = [220, 130, 20];
 
 impl Report {
     /// The row of `mode` with pre-filtering `on`.
@@ -401,237 +480,35 @@ impl Report {
         self.rows.iter().find(|r| r.mode == mode && r.prefilter == on)
     }
 
-    /// Lighting ms of SSAA at `n` (pre-filtered), for ratios.
-    fn ssaa_ms(&self, n: u32, on: bool) -> Option<f64> {
-        self.row(Mode::ssaa(n), on).map(|r| r.light_ms[0]).filter(|t| *t > 0.0)
+    /// The SSAA row a mode is compared with: the same N and pre-filtering,
+    /// resolved in the lighting pass if the mode is, else per-sample colors.
+    pub fn baseline(&self, row: &ModeRow) -> Option<&ModeRow> {
+        let output = if row.mode.output == Output::Resolved { Output::Resolved } else { Output::Samples };
+        self.row(Mode::ssaa(row.mode.samples).with_output(output), row.prefilter)
     }
 
-    /// The speed-up of a row over SSAA at its sample count (same pre-filtering).
+    /// The speed-up of a row's shading time over its SSAA baseline's.
     pub fn ratio(&self, row: &ModeRow) -> Option<f64> {
-        self.ssaa_ms(row.mode.samples, row.prefilter).map(|t| t / row.light_ms[0].max(1e-9))
+        self.baseline(row).map(|b| b.time.shading_ms[0] / row.time.shading_ms[0].max(1e-9))
     }
 
-    /// The ideal speed-up of a row: samples lit by SSAA over points lit.
-    pub fn ideal(&self, row: &ModeRow) -> f64 {
+    /// The ideal speed-up of a row: its baseline's shading time over what
+    /// that would be lighting only as many points as the row does,
+    /// `T / (T − (1 − P/P_SSAA)·(L − U))`, with `T` SSAA's shading time, `L`
+    /// and `U` its lighting pass lit and unlit, `P` points lit: the loading,
+    /// merging and resolving of every sample stay, so this is the most
+    /// lighting fewer points can buy on this device.
+    pub fn ideal(&self, row: &ModeRow) -> Option<f64> {
+        let b = self.baseline(row)?;
+        let lighting = (b.time.light_ms[0] - b.time.unlit_ms).max(0.0);
+        let saved = (1.0 - row.points_lit as f64 / b.points_lit.max(1) as f64) * lighting;
+        Some(b.time.shading_ms[0] / (b.time.shading_ms[0] - saved).max(1e-9))
+    }
+
+    /// Samples lit by SSAA over points lit by the row: the ratio were
+    /// lighting everything.
+    pub fn points_ratio(&self, row: &ModeRow) -> f64 {
         let pixels = (self.options.size.0 * self.options.size.1) as f64;
         pixels * row.mode.samples as f64 / row.points_lit.max(1) as f64
-    }
-
-    /// The table as CSV (one row per mode).
-    pub fn csv(&self) -> String {
-        let mut s = String::from(
-            "mode,samples,method,ndf,fixed,prefilter,light_ms,light_ms_q1,light_ms_q3,cluster_ms,light_ms_no_point_lights,frame_ms,ratio_vs_ssaa,ideal_ratio,lit_once,flip,psnr_db,temporal_minus_reference,extra_bytes_per_pixel\n",
-        );
-        let pixels = (self.options.size.0 * self.options.size.1) as f64;
-        for r in &self.rows {
-            let (method, ndf, fixed) = match r.mode.method {
-                Method::Ssaa => ("ssaa", "-".to_string(), "-".to_string()),
-                Method::Agaa { ndf, fixed } => ("agaa", format!("{ndf:?}").to_lowercase(), fixed.to_string()),
-            };
-            s.push_str(&format!(
-                "{},{},{method},{ndf},{fixed},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{:.4},{:.4},{:.6},{:.3},{},{}\n",
-                r.name(),
-                r.mode.samples,
-                r.prefilter,
-                r.light_ms[0],
-                r.light_ms[1],
-                r.light_ms[2],
-                r.cluster_ms,
-                r.light_ms_no_points,
-                r.frame_ms,
-                self.ratio(r).map_or(String::new(), |v| format!("{v:.4}")),
-                self.ideal(r),
-                r.pixels_lit_once as f64 / pixels,
-                r.flip,
-                r.psnr,
-                r.temporal.map_or(String::new(), |v| format!("{v:.6}")),
-                r.bytes
-            ));
-        }
-        s
-    }
-
-    /// The headline table (4× and 8×) in Markdown.
-    pub fn headline_table(&self) -> String {
-        let mut s = String::from(
-            "| mode | lighting ms (IQR) | vs SSAA same N | ideal | lit once | FLIP | PSNR dB | extra B/px |\n|---|---:|---:|---:|---:|---:|---:|---:|\n",
-        );
-        let pixels = (self.options.size.0 * self.options.size.1) as f64;
-        for r in self.rows.iter().filter(|r| headline(&r.mode) && r.prefilter) {
-            s.push_str(&format!(
-                "| {} | {:.1} ({:.1}–{:.1}) | {} | {:.2}x | {:.1}% | {:.4} | {:.2} | {} |\n",
-                r.name(),
-                r.light_ms[0],
-                r.light_ms[1],
-                r.light_ms[2],
-                self.ratio(r).map_or("-".into(), |v| format!("{v:.2}x")),
-                self.ideal(r),
-                100.0 * r.pixels_lit_once as f64 / pixels,
-                r.flip,
-                r.psnr,
-                r.bytes
-            ));
-        }
-        s
-    }
-
-    /// The whole report in Markdown (plots referenced by file name).
-    pub fn markdown(&self, command: &str, machine: &str, commit: &str) -> String {
-        let o = &self.options;
-        let pixels = (o.size.0 * o.size.1) as f64;
-        let mut s = format!(
-            "# agaa report\n\n{}×{}, {} point lights and the shadowed sun, {} timed runs per mode (median; IQR in brackets), \
-             seed {:#x}.\n\n- command: `{command}`\n- commit: {commit}\n- machine: {machine}\n- adapter: {}\n\n",
-            o.size.0, o.size.1, o.lights, o.runs, o.seed, self.adapter
-        );
-        s.push_str("## Headline (4× and 8×)\n\n");
-        s.push_str(&self.headline_table());
-        s.push_str(
-            "\nThe seed's anchors (UE4, GTX 1080, 1080p): 4× AGAA lighting 1.65× faster than 4× SSAA, 8× 2.6×, 26 extra bytes per \
-             pixel at 4×. *Ideal* is samples lit by SSAA over points lit by AGAA in the same frame (2× and 4× with two \
-             aggregates; adaptive aggregates go past it).\n\n![Pareto](pareto.png)\n\n",
-        );
-        s.push_str("## Every mode\n\n| mode | light ms (IQR) | cluster ms | light ms, no point lights | frame ms | vs SSAA | ideal | lit once | FLIP | PSNR dB | temporal σ − ref | B/px |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
-        for r in &self.rows {
-            s.push_str(&format!(
-                "| {} | {:.1} ({:.1}–{:.1}) | {:.1} | {:.1} | {:.1} | {} | {:.2}x | {:.1}% | {:.4} | {:.2} | {} | {} |\n",
-                r.name(),
-                r.light_ms[0],
-                r.light_ms[1],
-                r.light_ms[2],
-                r.cluster_ms,
-                r.light_ms_no_points,
-                r.frame_ms,
-                self.ratio(r).map_or("-".into(), |v| format!("{v:.2}x")),
-                self.ideal(r),
-                100.0 * r.pixels_lit_once as f64 / pixels,
-                r.flip,
-                r.psnr,
-                r.temporal.map_or("-".into(), |t| format!("{t:.5}")),
-                r.bytes
-            ));
-        }
-        s.push_str(&format!(
-            "\n*light ms, no point lights* is the lighting pass with the sun only: the cost of loading the samples and \
-             aggregating them, which the point lights' cost comes on top of. *Temporal σ − ref* is temporal instability along \
-             a {}-frame sub-pixel camera path: the mean over pixels and channels of each pixel's standard deviation across the \
-             frames (displayed sRGB values), minus the reference's ({:.5}) on the same path, which moves too; what remains is \
-             flicker. The reference (64 stratified samples) took {:.0} ms of lighting.\n\n",
-            o.frames, self.reference_temporal, self.reference_ms
-        ));
-        s.push_str("## Error decomposed\n\nFLIP means: *total* AGAA N against the reference, *sampling* SSAA N against the reference (what the sample count costs), *aggregation* AGAA N against SSAA N (what aggregating costs).\n\n| mode | region | total | sampling | aggregation |\n|---|---|---:|---:|---:|\n");
-        for d in &self.decompositions {
-            for (region, v) in &d.regions {
-                s.push_str(&format!("| {} | {region} | {:.4} | {:.4} | {:.4} |\n", d.mode, v[0], v[1], v[2]));
-            }
-        }
-        s.push_str("\n## Scaling\n\n");
-        for sc in &self.scaling {
-            for (name, _, (a, b)) in &sc.series {
-                s.push_str(&format!("- {name} against {}: {b:.3} ms per unit (intercept {a:.2} ms)\n", sc.variable));
-            }
-        }
-        s.push_str(
-            "\n![samples](scaling_samples.png)\n![lights](scaling_lights.png)\n![resolution](scaling_resolution.png)\n",
-        );
-        s
-    }
-
-    /// FLIP against lighting time, every mode a point; the seed's ratios and
-    /// the ideal ratio marked for the headline AGAA modes.
-    pub fn pareto(&self) -> Result<Image, String> {
-        let mut series = Vec::new();
-        let pick = |f: &dyn Fn(&ModeRow) -> bool| -> (Vec<(f64, f64)>, Vec<String>) {
-            let rows: Vec<&ModeRow> = self.rows.iter().filter(|r| f(r)).collect();
-            (rows.iter().map(|r| (r.light_ms[0], r.flip)).collect(), rows.iter().map(|r| r.name()).collect())
-        };
-        let (p, l) = pick(&|r| r.prefilter && matches!(r.mode.method, Method::Ssaa));
-        series.push(Series { name: "SSAA".into(), color: RED, points: p, line: true, point_labels: l });
-        let (p, l) = pick(&|r| r.prefilter && matches!(r.mode.method, Method::Agaa { fixed: false, .. }));
-        series.push(Series {
-            name: "AGAA adaptive".into(),
-            color: BLUE,
-            points: p,
-            line: false,
-            point_labels: l.iter().map(|n| n.trim_start_matches("agaa").to_string()).collect(),
-        });
-        let (p, _) = pick(&|r| r.prefilter && matches!(r.mode.method, Method::Agaa { fixed: true, .. }));
-        series.push(Series {
-            name: "AGAA fixed".into(),
-            color: GREY,
-            points: p,
-            line: false,
-            point_labels: Vec::new(),
-        });
-        let (p, l) = pick(&|r| !r.prefilter);
-        series.push(Series {
-            name: "pre-filtering off".into(),
-            color: ORANGE,
-            points: p,
-            line: false,
-            point_labels: l,
-        });
-        let mut markers = Vec::new();
-        let mut ideal = Vec::new();
-        for (n, seed) in [(4u32, 1.65), (8, 2.6)] {
-            if let (Some(t), Some(r)) = (self.ssaa_ms(n, true), self.row(Mode::agaa(n, NdfMode::Sggx, false), true)) {
-                markers.push(Marker { x: t / seed, label: format!("seed {n}x: SSAA/{seed}"), color: GREEN });
-                ideal.push((t / self.ideal(r), r.flip));
-            }
-        }
-        series.push(Series {
-            name: "ideal ratio (AGAA sggx)".into(),
-            color: GREEN,
-            points: ideal,
-            line: false,
-            point_labels: Vec::new(),
-        });
-        Plot {
-            title: "FLIP against lighting time".into(),
-            x_label: "lighting pass ms (median)".into(),
-            y_label: "FLIP mean".into(),
-            log_x: true,
-            log_y: true,
-            series,
-            markers,
-        }
-        .draw()
-    }
-
-    /// The scaling plots: `(file name, image)`.
-    pub fn scaling_plots(&self) -> Result<Vec<(String, Image)>, String> {
-        let mut out = Vec::new();
-        for sc in &self.scaling {
-            let (file, title, xl, log_x) = match sc.variable {
-                "samples" => {
-                    ("scaling_samples.png", "Lighting time against samples per pixel", "samples per pixel", true)
-                }
-                "lights" => ("scaling_lights.png", "Lighting time against point lights (4x)", "point lights", true),
-                _ => ("scaling_resolution.png", "Lighting time against resolution (4x)", "megapixels", false),
-            };
-            let series = sc
-                .series
-                .iter()
-                .zip([RED, BLUE])
-                .map(|((name, pts, (_, b)), color)| Series {
-                    name: format!("{name}: {b:.3} ms/unit"),
-                    color,
-                    points: pts.clone(),
-                    line: true,
-                    point_labels: Vec::new(),
-                })
-                .collect();
-            let plot = Plot {
-                title: title.into(),
-                x_label: xl.into(),
-                y_label: "light ms".into(),
-                log_x,
-                log_y: false,
-                series,
-                markers: Vec::new(),
-            };
-            out.push((file.to_string(), plot.draw()?));
-        }
-        Ok(out)
     }
 }

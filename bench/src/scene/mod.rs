@@ -150,6 +150,8 @@ pub struct Scene {
 pub const DEFAULT_LIGHTS: usize = 64;
 /// Default seed.
 pub const DEFAULT_SEED: u64 = 0xA6AA_2016;
+/// Point lights of [`Scene::lights_heavy`]: the light uniform's capacity.
+pub const HEAVY_LIGHTS: usize = 256;
 
 fn rect(centre: Vec3, normal: Vec3, tangent: Vec3, half: Vec2) -> Shape {
     Shape::Rect { centre, normal, tangent, half }
@@ -221,6 +223,20 @@ impl Scene {
             lights: point_lights(lights, seed),
             regions,
         }
+    }
+
+    /// The lights-heavy variant of the default scene: [`HEAVY_LIGHTS`] point
+    /// lights with 1.2× the radii (2.4–4.8 m), at a quarter of the intensity so
+    /// the room is about as bright. Every 8×8 tile of the default view at
+    /// 640×360 sees at least 16 of them (`report` measures and prints the
+    /// counts), so lighting, not loading the samples, is most of the frame.
+    pub fn lights_heavy(seed: u64) -> Scene {
+        let mut s = Scene::default_scene(HEAVY_LIGHTS, seed);
+        for l in &mut s.lights {
+            l.radius *= 1.2;
+            l.intensity *= 0.25;
+        }
+        s
     }
 
     /// A probe of Kaplanyan's filter where the surface is smooth at the

@@ -1,0 +1,225 @@
+//! The report's tables: the headline, the per-stage table, every mode, the
+//! error split, the scaling fits and the lights-heavy variant, in Markdown,
+//! and every mode as CSV.
+
+use super::{HEADLINE_SAMPLES, ModeRow, Report, Timings, headline};
+use crate::pipeline::frame::SHADING_PASSES;
+use crate::pipeline::mode::{Method, Mode, Output};
+
+fn ratio_cell(v: Option<f64>) -> String {
+    v.map_or("-".into(), |v| format!("{v:.2}x"))
+}
+
+fn output_name(o: Output) -> &'static str {
+    match o {
+        Output::Samples => "samples",
+        Output::Aggregates => "aggregates",
+        Output::Resolved => "resolved",
+    }
+}
+
+impl Report {
+    fn lit_once(&self, r: &ModeRow) -> f64 {
+        100.0 * r.pixels_lit_once as f64 / (self.options.size.0 * self.options.size.1) as f64
+    }
+
+    /// The table as CSV (one row per mode).
+    pub fn csv(&self) -> String {
+        let mut s = String::from(
+            "mode,samples,method,ndf,fixed,output,prefilter,shading_ms,shading_ms_q1,shading_ms_q3,fill_ms,light_ms,light_ms_q1,light_ms_q3,light_unlit_ms,merge_ms,resolve_ms,frame_ms,ratio_vs_ssaa,ideal_ratio,points_ratio,lit_once,flip,psnr_db,temporal_minus_reference,extra_bytes_per_pixel,seed_bytes_per_pixel\n",
+        );
+        for r in &self.rows {
+            let (method, ndf, fixed) = match r.mode.method {
+                Method::Ssaa => ("ssaa", "-".to_string(), "-".to_string()),
+                Method::Agaa { ndf, fixed } => ("agaa", format!("{ndf:?}").to_lowercase(), fixed.to_string()),
+            };
+            let t = &r.time;
+            let pass = |p: &str| t.pass_ms.get(p).copied().unwrap_or(0.0);
+            s.push_str(&format!(
+                "{},{},{method},{ndf},{fixed},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{},{:.4},{:.4},{:.6},{:.3},{},{},{}\n",
+                r.name(),
+                r.mode.samples,
+                output_name(r.mode.output),
+                r.prefilter,
+                t.shading_ms[0],
+                t.shading_ms[1],
+                t.shading_ms[2],
+                pass("fill"),
+                t.light_ms[0],
+                t.light_ms[1],
+                t.light_ms[2],
+                t.unlit_ms,
+                pass("merge"),
+                pass("resolve"),
+                t.frame_ms,
+                self.ratio(r).map_or(String::new(), |v| format!("{v:.4}")),
+                self.ideal(r).map_or(String::new(), |v| format!("{v:.4}")),
+                self.points_ratio(r),
+                self.lit_once(r) / 100.0,
+                r.flip,
+                r.psnr,
+                r.temporal.map_or(String::new(), |v| format!("{v:.6}")),
+                r.mode.extra_bytes(),
+                r.mode.seed_bytes().map_or(String::new(), |b| b.to_string()),
+            ));
+        }
+        s
+    }
+
+    /// The headline table (4×, 8×, 16×) in Markdown.
+    pub fn headline_table(&self) -> String {
+        let mut s = String::from(
+            "| mode | shading ms (IQR) | light pass ms | vs SSAA same N | ideal | lit once | FLIP | PSNR dB | extra B/px | seed's B/px |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+        );
+        for n in HEADLINE_SAMPLES {
+            for r in self.rows.iter().filter(|r| r.mode.samples == n && headline(&r.mode) && r.prefilter) {
+                let t = &r.time;
+                s.push_str(&format!(
+                    "| {} | {:.1} ({:.1}–{:.1}) | {:.1} | {} | {} | {:.1}% | {:.4} | {:.2} | {} | {} |\n",
+                    r.name(),
+                    t.shading_ms[0],
+                    t.shading_ms[1],
+                    t.shading_ms[2],
+                    t.light_ms[0],
+                    ratio_cell(self.ratio(r)),
+                    ratio_cell(self.ideal(r)),
+                    self.lit_once(r),
+                    r.flip,
+                    r.psnr,
+                    r.mode.extra_bytes(),
+                    r.mode.seed_bytes().map_or("-".into(), |b| b.to_string())
+                ));
+            }
+        }
+        s
+    }
+
+    /// Milliseconds per pass of SSAA and the default AGAA at the headline
+    /// counts, with each output layout, in Markdown.
+    pub fn stage_table(&self) -> String {
+        let mut s = format!(
+            "| mode | fill | {} | shading | light unlit | lighting (light − unlit) | vs SSAA |\n|---|{}\n",
+            SHADING_PASSES.join(" | "),
+            "---:|".repeat(SHADING_PASSES.len() + 5)
+        );
+        for n in HEADLINE_SAMPLES {
+            let modes = [
+                Mode::ssaa(n),
+                Mode::ssaa(n).with_output(Output::Resolved),
+                super::default_agaa(n),
+                super::default_agaa(n).with_output(Output::Aggregates),
+                super::default_agaa(n).with_output(Output::Resolved),
+            ];
+            for r in modes.iter().filter_map(|m| self.row(*m, true)) {
+                s.push_str(&stage_cells(&r.name(), &r.time, self.ratio(r)));
+            }
+        }
+        s
+    }
+
+    /// The lights-heavy variant's table in Markdown.
+    pub fn heavy_table(&self) -> String {
+        let h = &self.heavy;
+        let mut s = format!(
+            "{} point lights with 1.2× the radii (`Scene::lights_heavy`); each 8×8 tile's lighting pass sees {} to {} of them (median {}), counted by the culling's Rust twin on the G-buffer (`tile_light_counts`).\n\n| mode | fill | {} | shading | light unlit | lighting (light − unlit) | vs SSAA |\n|---|{}\n",
+            h.lights,
+            h.tile_lights[0],
+            h.tile_lights[2],
+            h.tile_lights[1],
+            SHADING_PASSES.join(" | "),
+            "---:|".repeat(SHADING_PASSES.len() + 5)
+        );
+        for (mode, t, _) in &h.rows {
+            let ssaa = h.rows.iter().find(|(m, _, _)| *m == Mode::ssaa(mode.samples)).map(|(_, t, _)| t.shading_ms[0]);
+            let ratio = ssaa.map(|b| b / t.shading_ms[0].max(1e-9));
+            s.push_str(&stage_cells(&mode.name(), t, ratio));
+        }
+        s
+    }
+
+    /// The whole report in Markdown (plots referenced by file name).
+    pub fn markdown(&self, command: &str, machine: &str, commit: &str) -> String {
+        let o = &self.options;
+        let mut s = format!(
+            "# agaa report\n\n{}×{}, {} point lights and the shadowed sun, {} timed runs per mode (median; IQR in brackets), \
+             seed {:#x}.\n\n- command: `{command}`\n- commit: {commit}\n- machine: {machine}\n- adapter: {}\n\n",
+            o.size.0, o.size.1, o.lights, o.runs, o.seed, self.adapter
+        );
+        s.push_str("## Headline (4×, 8×, 16×)\n\n");
+        s.push_str(&self.headline_table());
+        s.push_str(
+            "\n*Shading* is every pass after the G-buffer fill: the lighting pass (AGAA's clustering, aggregation, lighting and \
+             merge are all in it; SSAA lights every sample and adds its emissive) and the resolve. The ratio is SSAA's shading time \
+             at the same N over the mode's, both from this run. *Ideal* is what that ratio would be if the mode cost SSAA's time \
+             minus the lighting of the points it does not light (SSAA's lighting pass lit against unlit): the per-sample loading, \
+             merging and resolving stay, so it is the most that lighting fewer points buys on this device. *Extra B/px* is what the \
+             mode allocates beyond SSAA at the same N (AGAA: its metadata; with the seed's merge pass also its two aggregate colors); \
+             *seed's B/px* is the seed's accounting of AGAA's overhead, which counts the per-sample merged colors too (26 at 4×). The \
+             seed's anchors (UE4, GTX 1080, 1080p): 4× AGAA lighting 1.65× faster than 4× SSAA, 8× 2.6×.\n\n![Pareto](pareto.png)\n\n",
+        );
+        s.push_str("## Per stage\n\nMedian ms per pass. *samples*: the lighting pass writes the per-sample colors and the resolve pass resolves them (the default); *-merge*: the seed's layout, AGAA's lighting pass writes two colors per pixel and a merge pass the per-sample colors; *-fused*: the lighting pass resolves, no per-sample buffer. *Light unlit* is the lighting pass with its lighting compiled out and everything it loads and builds kept.\n\n");
+        s.push_str(&self.stage_table());
+        s.push_str("\n## Every mode\n\n| mode | shading ms (IQR) | light pass ms | light unlit | frame ms | vs SSAA | ideal | points | lit once | FLIP | PSNR dB | temporal σ − ref | extra B/px |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+        for r in &self.rows {
+            let t = &r.time;
+            s.push_str(&format!(
+                "| {} | {:.1} ({:.1}–{:.1}) | {:.1} | {:.1} | {:.1} | {} | {} | {:.2}x | {:.1}% | {:.4} | {:.2} | {} | {} |\n",
+                r.name(),
+                t.shading_ms[0],
+                t.shading_ms[1],
+                t.shading_ms[2],
+                t.light_ms[0],
+                t.unlit_ms,
+                t.frame_ms,
+                ratio_cell(self.ratio(r)),
+                ratio_cell(self.ideal(r)),
+                self.points_ratio(r),
+                self.lit_once(r),
+                r.flip,
+                r.psnr,
+                r.temporal.map_or("-".into(), |t| format!("{t:.5}")),
+                r.mode.extra_bytes()
+            ));
+        }
+        s.push_str(&format!(
+            "\n*Points* is samples lit by SSAA over points lit by the mode. *Temporal σ − ref* is temporal instability along \
+             a {}-frame sub-pixel camera path: the mean over pixels and channels of each pixel's standard deviation across the \
+             frames (displayed sRGB values), minus the reference's ({:.5}) on the same path, which moves too; what remains is \
+             flicker. The reference (64 stratified samples) took {:.0} ms of lighting.\n\n",
+            o.frames, self.reference_temporal, self.reference_ms
+        ));
+        s.push_str("## Lights-heavy scene\n\n");
+        s.push_str(&self.heavy_table());
+        s.push_str("\n## Error decomposed\n\nFLIP means: *total* AGAA N against the reference, *sampling* SSAA N against the reference (what the sample count costs), *aggregation* AGAA N against SSAA N (what aggregating costs).\n\n| mode | region | total | sampling | aggregation |\n|---|---|---:|---:|---:|\n");
+        for d in &self.decompositions {
+            for (region, v) in &d.regions {
+                s.push_str(&format!("| {} | {region} | {:.4} | {:.4} | {:.4} |\n", d.mode, v[0], v[1], v[2]));
+            }
+        }
+        s.push_str("\n## Scaling (shading ms)\n\n");
+        for sc in &self.scaling {
+            for (name, _, (a, b)) in &sc.series {
+                s.push_str(&format!("- {name} against {}: {b:.3} ms per unit (intercept {a:.2} ms)\n", sc.variable));
+            }
+        }
+        s.push_str(
+            "\n![samples](scaling_samples.png)\n![lights](scaling_lights.png)\n![resolution](scaling_resolution.png)\n",
+        );
+        s
+    }
+}
+
+/// One row of a stage table.
+fn stage_cells(name: &str, t: &Timings, ratio: Option<f64>) -> String {
+    let pass = |p: &str| t.pass_ms.get(p).map_or("-".into(), |v| format!("{v:.1}"));
+    let passes: Vec<String> = SHADING_PASSES.iter().map(|p| pass(p)).collect();
+    format!(
+        "| {name} | {} | {} | {:.1} | {:.1} | {:.1} | {} |\n",
+        pass("fill"),
+        passes.join(" | "),
+        t.shading_ms[0],
+        t.unlit_ms,
+        t.light_ms[0] - t.unlit_ms,
+        ratio_cell(ratio)
+    )
+}
