@@ -6,7 +6,7 @@
 
 use agaa_bench::pipeline::check::{TwinInputs, check_frame, twin_frame};
 use agaa_bench::pipeline::frame::Pipeline;
-use agaa_bench::pipeline::mode::{Mode, Output};
+use agaa_bench::pipeline::mode::{Mode, Output, Resolve, Split};
 use agaa_bench::scene::Scene;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
@@ -25,22 +25,25 @@ const FRAME_TOL: f32 = 1.0 / 256.0;
 #[test]
 fn every_pass_matches_its_twin() {
     let scene = Scene::default_scene(16, agaa_bench::scene::DEFAULT_SEED);
+    // Every method, NDF, split rule, output and resolve at least once.
     let modes = [
         Mode::ssaa(4),
-        Mode::agaa(4, NdfMode::Sggx, false),
-        Mode::agaa(4, NdfMode::Toksvig, true),
-        Mode::agaa(8, NdfMode::Sggx, false).with_output(Output::Resolved),
-        Mode::agaa(4, NdfMode::Sggx, false).with_output(Output::Aggregates),
-        Mode::ssaa(4).with_output(Output::Resolved),
-        Mode::agaa(8, NdfMode::None, false),
+        Mode::default_agaa(4),
+        Mode::agaa(4, NdfMode::Sggx, Split::Distance),
+        Mode::agaa(4, NdfMode::Toksvig, Split::Always),
+        Mode::agaa(8, NdfMode::SggxAniso, Split::Always).with_output(Output::Resolved),
+        Mode::agaa(4, NdfMode::Sggx, Split::Lobe).with_output(Output::Aggregates),
+        Mode::ssaa(4).with_output(Output::Resolved).with_resolve(Resolve::Linear),
+        Mode::default_agaa(8).with_resolve(Resolve::Linear),
+        Mode::agaa(8, NdfMode::None, Split::Distance),
         Mode::ssaa(8),
     ];
     for h in gpu_harnesses() {
         let gpu = h.gpu();
         let pipeline = Pipeline::new(gpu, &scene, W, H).unwrap_or_else(|e| panic!("{}: {e}", gpu.target));
-        let inputs = TwinInputs { lights: pipeline.view_lights(), tan_half_fov: pipeline.tan_half_fov() };
+        let inputs = TwinInputs::of(&pipeline);
         for mode in modes {
-            let (frame, buffers) = pipeline.render_buffers(gpu, mode, Prefilter::ON, Vec2::ZERO).unwrap();
+            let (frame, buffers) = pipeline.render_buffers(gpu, mode, Prefilter::SEED, Vec2::ZERO).unwrap();
             let check = check_frame(mode, &frame, &buffers, &inputs);
             eprintln!("{} {}: {}", gpu.target, mode.name(), check.summary());
             assert!(check.pass(), "{} {}: {}", gpu.target, mode.name(), check.failures.join("\n"));
@@ -73,11 +76,13 @@ fn agaa_of_identical_samples_is_ssaa() {
         let gpu = h.gpu();
         let pipeline = Pipeline::new(gpu, &scene, W, H).unwrap();
         let same = vec![Vec2::ZERO; 4];
-        let ssaa = pipeline.render_at(gpu, Mode::ssaa(4), Prefilter::ON, &same).unwrap();
-        let none = pipeline.render_at(gpu, Mode::agaa(4, NdfMode::None, false), Prefilter::ON, &same).unwrap();
+        let ssaa = pipeline.render_at(gpu, Mode::ssaa(4), Prefilter::SEED, &same).unwrap();
+        let none =
+            pipeline.render_at(gpu, Mode::agaa(4, NdfMode::None, Split::Distance), Prefilter::SEED, &same).unwrap();
         assert_eq!(none.pixels_lit_once, (W * H) as u64, "identical samples form one aggregate");
         assert_eq!(none.image, ssaa.image, "{}: AGAA (no NDF filter) of identical samples", gpu.target);
-        let sggx = pipeline.render_at(gpu, Mode::agaa(4, NdfMode::Sggx, false), Prefilter::ON, &same).unwrap();
+        let sggx =
+            pipeline.render_at(gpu, Mode::agaa(4, NdfMode::Sggx, Split::Distance), Prefilter::SEED, &same).unwrap();
         let worst =
             sggx.image.iter().zip(&ssaa.image).map(|(a, b)| (*a - *b).abs().max_element()).fold(0.0f32, f32::max);
         assert!(worst <= FRAME_TOL, "{}: SGGX of identical samples differs by {worst}", gpu.target);

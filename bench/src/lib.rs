@@ -17,12 +17,15 @@
 //! | [`csvio`] | the CSV input and output of `eval` |
 //! | [`failures`] | failing cases as replayable rows (`target/agaa/failures.csv`) |
 //! | [`fuzz`] | hostile inputs for every function on the CPU: the robustness contract |
-//! | [`cli`] | the `agaa-bench` commands: `eval`, `diff`, `fuzz`, `gbuffer`, `render`, `report`, `wgsl` |
+//! | [`measure`] | FLIP, PSNR, flicker, the error split, the cached ground truth |
+//! | [`calibrate`] | the pre-filters' parameters against the ground truth, on two views |
+//! | [`cli`] | the `agaa-bench` commands: `eval`, `diff`, `fuzz`, `gbuffer`, `render`, `report`, `calibrate`, `wgsl` |
 //!
 //! No features. It enables `agaa-math`'s `registry` and `agaa-wgsl`'s
 //! `harness`. `examples/consumer.rs` is a renderer's use of both crates
 //! (its own pass, composed plain, under naga_oil and under WESL).
 
+pub mod calibrate;
 pub mod cases;
 pub mod cli;
 pub mod compare;

@@ -35,6 +35,11 @@ pub enum NdfMode {
     /// Mean of the samples' surface-like SGGX matrices, projected back to an
     /// isotropic GGX lobe ([`aggregate_lobe_sggx`]).
     Sggx,
+    /// The same mean matrix, its spread over the mean lobe doubled as
+    /// [`aggregate_lobe_sggx`] doubles it, shaded with its anisotropy:
+    /// [`crate::sggx::sggx_specular`] instead of an isotropic GGX
+    /// ([`crate::stages::sggx_widened`]).
+    SggxAniso,
 }
 
 /// Pre-filtered attributes of one aggregate, in the format used for shading.
@@ -94,7 +99,8 @@ pub fn aggregate(
     }
     let samples: Vec<StageSample> = pixel.iter().map(StageSample::from).collect();
     let model = clusters.models[which];
-    let p = aggregate_samples(&samples, clusters.mask, which as u32, model, mode, centre.ndc, centre.tan_half_fov)?;
+    let p =
+        aggregate_samples(&samples, clusters.mask, which as u32, model, mode, 1.0, centre.ndc, centre.tan_half_fov)?;
     let sample_count = (0..pixel.len()).filter(|&i| clusters.aggregate_of(i) == which).count() as u32;
     Some(Aggregate {
         lobe: p.lobe,

@@ -85,7 +85,9 @@
 //! assignment is the first phase of the lighting pass,
 //! `wgsl/passes/light.wgsl`.
 
+use crate::brdf::clamp_a2;
 use crate::gbuffer::GSample;
+use crate::guard::saturate;
 
 use crate::twin::prelude32 as precision;
 
@@ -103,23 +105,52 @@ pub const MAX_SHADING_MODELS16: u32 = 16;
 /// Shading-model ids that fit the 32-bit metadata (8 bits).
 pub const MAX_SHADING_MODELS32: u32 = 256;
 
+/// When a one-model pixel's two seeds `a`, `b` become two aggregates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SplitCriterion {
+    /// `d(a, b) > split_threshold` ([`cluster_distance`] units).
+    Distance,
+    /// In units the shading sees: the seeds' relative depths differ by more
+    /// than [`CLUSTER_DEPTH_TOL`] (a silhouette), or their normals' chord
+    /// `sin(θ/2)` exceeds `split_threshold` times their mean GGX α (the
+    /// lobes' width: two glossy lobes 5° apart are two highlights, two
+    /// rough ones are one lobe).
+    Lobe,
+}
+
 /// Tuning of [`assign_clusters`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ClusterParams {
-    /// Largest [`cluster_distance`] between any two samples for which the
-    /// pixel keeps a single aggregate (lit once). 0 splits every pixel whose
-    /// samples differ; `f32::INFINITY` never splits a one-model pixel.
+    /// The criterion's threshold: the largest [`cluster_distance`] between
+    /// the seeds for which the pixel keeps a single aggregate (lit once),
+    /// or, for [`SplitCriterion::Lobe`], the largest normal chord in lobe
+    /// widths. 0 splits every pixel whose samples differ; `f32::INFINITY`
+    /// never splits a one-model pixel (a negative one always does).
     pub split_threshold: f32,
+    /// What the threshold measures.
+    pub criterion: SplitCriterion,
 }
 
 impl Default for ClusterParams {
-    /// `split_threshold = 0`: two aggregates whenever the samples differ, as
-    /// the seed lights two per pixel. A threshold of 1 ("one surface") lights
-    /// creases under 25.8° once and costs 2× to 20× their shading error
-    /// (module docs).
+    /// `split_threshold = 0` by distance: two aggregates whenever the
+    /// samples differ, as the seed lights two per pixel. A threshold of 1
+    /// ("one surface") lights creases under 25.8° once and costs 2× to 20×
+    /// their shading error (module docs).
     fn default() -> Self {
-        ClusterParams { split_threshold: 0.0 }
+        ClusterParams { split_threshold: 0.0, criterion: SplitCriterion::Distance }
     }
+}
+
+/// Whether seeds `a` and `b` split under the lobe criterion, and the
+/// decision's margin in [`cluster_distance`] units (each test's distance
+/// from its threshold over that term's tolerance).
+fn lobe_split(a: &GSample, b: &GSample, kappa: f32) -> (bool, f32) {
+    let scale = a.depth.abs().max(b.depth.abs()).max(MIN_CLUSTER_DEPTH);
+    let dz = saturate((a.depth - b.depth).abs() / scale);
+    let chord = saturate(0.5 * (a.normal - b.normal).length());
+    let width = kappa * 0.5 * (clamp_a2(a.a2_widened).sqrt() + clamp_a2(b.a2_widened).sqrt());
+    let margin = ((dz - CLUSTER_DEPTH_TOL).abs() / CLUSTER_DEPTH_TOL).min((chord - width).abs() / CLUSTER_NORMAL_TOL);
+    (dz > CLUSTER_DEPTH_TOL || chord > width, margin)
 }
 
 /// The assignment of one pixel's samples to aggregates.
@@ -212,10 +243,11 @@ fn farthest_from(samples: &[GSample], from: usize) -> (usize, f32, f32) {
 /// while a pixel has at most two; aggregate 0 takes the smaller id. (2) With
 /// one model the aggregates are seeded in O(N) by two farthest-point
 /// sweeps: `a` is the sample farthest from sample 0 and `b` the sample
-/// farthest from `a` (ties: the smaller index). If `d(a, b) ≤
-/// params.split_threshold`, or the samples are identical, all of them form
-/// aggregate 0; otherwise each sample joins its nearer seed (a sample as
-/// near to both joins `a`), and aggregate 0 is the one holding sample 0.
+/// farthest from `a` (ties: the smaller index). If `params` does not split
+/// them ([`SplitCriterion`]: by default `d(a, b) ≤ split_threshold`), or
+/// the samples are identical, all of them form aggregate 0; otherwise each
+/// sample joins its nearer seed (a sample as near to both joins `a`), and
+/// aggregate 0 is the one holding sample 0.
 /// (3) With more
 /// than two models the two most frequent (ties: smaller id) get the
 /// aggregates and the rest join the aggregate holding their nearest sample
@@ -229,7 +261,8 @@ pub fn assign_clusters(samples: &[GSample], params: ClusterParams) -> Result<Clu
 /// decisions was from a tie, in units of [`cluster_distance`].
 ///
 /// The decisions are each sweep's farthest sample (its distance against the
-/// runner-up's), the split (`d(a, b)` against `split_threshold`), each
+/// runner-up's), the split (`d(a, b)` against `split_threshold`, or the
+/// lobe criterion's two tests against theirs, in distance units), each
 /// sample's nearer seed, and, with more than two models, each demoted
 /// sample's nearer aggregate. Distances that are exactly 0 (identical
 /// samples) are exact on every target and decide nothing. Where another
@@ -267,8 +300,13 @@ pub fn assign_clusters_with_margin(
         let (a, _, gap_a) = farthest_from(samples, 0);
         let (b, d, gap_b) = farthest_from(samples, a);
         if d > 0.0 {
-            margin = margin.min(gap_a).min(gap_b).min((d - params.split_threshold).abs());
-            if d > params.split_threshold {
+            let (split, split_margin) = match params.criterion {
+                SplitCriterion::Distance => (d > params.split_threshold, (d - params.split_threshold).abs()),
+                SplitCriterion::Lobe if params.split_threshold < 0.0 => (true, f32::INFINITY),
+                SplitCriterion::Lobe => lobe_split(&samples[a], &samples[b], params.split_threshold),
+            };
+            margin = margin.min(gap_a).min(gap_b).min(split_margin);
+            if split {
                 for (i, s) in samples.iter().enumerate() {
                     let (to_b, to_a) = (distance(s, &samples[b]), distance(s, &samples[a]));
                     if i != a && i != b {

@@ -25,7 +25,9 @@ struct Frame {
     flags: u32,
     // The resolve's scale (1/N, or 1/total over a reference's batches).
     resolve_scale: f32,
-    pad0: f32,
+    // The share of an aggregate NDF filter's widening applied (1: the
+    // filter's own): α² = ᾱ² + k (α²_filter − ᾱ²).
+    spread_scale: f32,
     pad1: f32,
     pad2: f32,
     // Sub-pixel offset of each layer in pixels, +Y down (xy of each).
@@ -62,6 +64,15 @@ const WRAP: f32 = 0.5;
 // Rust twin: bench/src/pipeline/frame.rs meta_word
 fn frame_meta_word(frame: Frame, xy: vec2<u32>) -> u32 {
     return xy.y * ((frame.size.x + 1u) / 2u) + xy.x / 2u;
+}
+
+// A sample's color as the resolve sums it: tone-mapped (Karis) or linear.
+// Rust twin: math/src/stages/formulas.rs resolve_colors, resolve_colors_linear
+fn frame_resolve_map(c: vec3<f32>, tonemap: bool) -> vec3<f32> {
+    if tonemap {
+        return agaa_tonemap_karis(c);
+    }
+    return c;
 }
 
 // NDC of a point `offset` pixels from the centre of pixel `xy` (+Y up).

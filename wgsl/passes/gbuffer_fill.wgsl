@@ -12,7 +12,10 @@ struct FillUniforms {
     view: mat4x4<f32>,
     // World → the sun's shadow-map clip space.
     light_view_proj: mat4x4<f32>,
-    // Unit direction toward the sun; flags: bit 0 Toksvig, bit 1 Kaplanyan.
+    // Unit direction toward the sun; flags: bit 0 Toksvig, bit 1 Kaplanyan,
+    // bit 2 Kaplanyan's widening on perceptual roughness R (the listing's
+    // literal sqrt(R² + v)) instead of α, bit 3 the normal map at its finest
+    // level (the ground truth's: no pre-filtered mips).
     sun_direction: vec3<f32>,
     flags: u32,
     // Metres per normal-map tile; world size of a shadow-map texel; its uv size.
@@ -24,8 +27,15 @@ struct FillUniforms {
     // LOD bias: each layer's derivatives measure a pixel, a sample covers 1/N.
     footprint: f32,
     lod_bias: f32,
+    // The share of Toksvig's widening applied (1: Toksvig's), Kaplanyan's
+    // boost and largest footprint (the seed's AgaKaplanyanRoughnessBoost and
+    // AgaKaplanyanRoughnessMaxFootprint).
+    toksvig_scale: f32,
+    kaplanyan_boost: f32,
+    kaplanyan_max_footprint: f32,
     pad0: f32,
     pad1: f32,
+    pad2: f32,
 }
 
 // One object's material (bench/src/pipeline/gbuffer.rs GpuMaterial).
@@ -101,21 +111,30 @@ fn fill_fs(in: FillVertex) -> FillTexels {
     let n_x = agaa_quad_mean_step(n_geo, dpdxFine(n_geo), px);
     let n_q = agaa_quad_mean_step(n_x, dpdyFine(n_x), py);
     let hpp = agaa_kaplanyan_hpp(n_geo, in.tangent.xyz, n_q);
-    let rect = agaa_kaplanyan_rect(dpdxFine(hpp) * fill.footprint, dpdyFine(hpp) * fill.footprint, AGAA_KAPLANYAN_MAX_FOOTPRINT);
-    let nt = textureSampleBias(normal_map, normal_sampler, in.uv / fill.normal_tile, fill.lod_bias).xyz;
+    let rect = agaa_kaplanyan_rect(dpdxFine(hpp) * fill.footprint, dpdyFine(hpp) * fill.footprint, fill.kaplanyan_max_footprint);
+    let filtered = textureSampleBias(normal_map, normal_sampler, in.uv / fill.normal_tile, fill.lod_bias).xyz;
+    let finest = textureSampleLevel(normal_map, normal_sampler, in.uv / fill.normal_tile, 0.0).xyz;
+    let nt = select(filtered, finest, (fill.flags & 8u) != 0u);
     let r2 = m.roughness * m.roughness;
     var a2 = agaa_clamp_a2(r2 * r2);
     var normal = n_geo;
     if m.normal_mapped != 0u {
         if (fill.flags & 1u) != 0u {
-            a2 = agaa_toksvig_a2(a2, length(nt));
+            let widened = agaa_toksvig_a2(a2, length(nt));
+            a2 = select(a2 + fill.toksvig_scale * (widened - a2), widened, fill.toksvig_scale == 1.0);
         }
         let t = agaa_normalize_or(in.tangent.xyz - n_geo * dot(n_geo, in.tangent.xyz), agaa_orthonormal_tangent(n_geo));
         let b = cross(n_geo, t);
         normal = agaa_normalize_or(t * nt.x + b * nt.y + n_geo * nt.z, n_geo);
     }
-    if (fill.flags & 2u) != 0u {
-        a2 = agaa_kaplanyan_a2(a2, rect, AGAA_KAPLANYAN_BOOST);
+    if (fill.flags & 6u) == 2u {
+        a2 = agaa_kaplanyan_a2(a2, rect, fill.kaplanyan_boost);
+    } else if (fill.flags & 6u) == 6u {
+        // The listing read literally, on R: α' = R'² = R² + v, so
+        // α'² = (√α² + v)², v = max(2 b r.x², 2 b r.y²) as kaplanyan_a2's.
+        let cov = rect * rect * (2.0 * max(fill.kaplanyan_boost, 0.0));
+        let r = sqrt(a2) + max(cov.x, cov.y);
+        a2 = agaa_clamp_a2(r * r);
     }
     let depth = -(fill.view * vec4<f32>(in.world, 1.0)).z;
     let s = AgaaGSample(normal, depth, m.base_color, m.metallic, m.emissive, m.specular, a2, fill_shadow(in.world, n_geo), m.shading_model, 0u);

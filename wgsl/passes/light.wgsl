@@ -22,19 +22,30 @@
 override SAMPLES: u32 = 4u;
 // AGAA (at most two aggregates lit per pixel) or SSAA (every sample lit).
 override AGAA: bool = true;
-// An aggregate's NDF: 0 none (mean normal and α²), 1 Toksvig, 2 SGGX.
+// An aggregate's NDF: 0 none (mean normal and α²), 1 Toksvig, 2 SGGX read
+// back as an isotropic lobe, 3 SGGX shaded with its anisotropy.
 override NDF: u32 = 2u;
 // Always two aggregates, lit even when one is empty (the I3D paper's), not adaptive.
 override FIXED: bool = false;
+// The split criterion: the lobe one (depths 1% apart, or normals more than
+// frame.split_threshold lobe widths apart) or the distance one
+// (cluster_distance of the seeds above frame.split_threshold).
+override LOBE_SPLIT: bool = false;
 // Shade (the default), or write (next to) black: the pass's cost without
 // its lighting, i.e. of loading, clustering and aggregating the samples,
 // which the report measures to say how much of a mode's time lighting is.
 override SHADE: bool = true;
+// Cluster (the default), or keep every pixel one aggregate: with SHADE
+// off, the difference is what the clustering costs.
+override CLUSTER: bool = true;
 // What the pass writes: 0 the per-sample colors (each sample's lit color
 // plus its own emissive: the sample-rate color buffer), 1 AGAA's two lit
 // colors per pixel (the seed's layout, merged by the merge pass), 2 the
 // resolved pixel (the mean of the tone-mapped per-sample colors).
 override OUTPUT: u32 = 0u;
+// The resolve's samples tone-mapped (Karis, the seed's) or linear (the host
+// tone-maps the mean).
+override TONEMAP: bool = true;
 // The unlit color's scale: 2⁻¹⁰⁰, so every attribute of a point reaches
 // the output (the compiler cannot drop the work that built it, as it could
 // for a constant black) and the color rounds to black.
@@ -65,6 +76,8 @@ const TILE: u32 = 8u;
 // What is shaded: an aggregate or a sample. Rust twin: stages ShadePoint
 struct LightPoint {
     lobe: AgaaGgxLobe,
+    // The aggregate's SGGX matrix, widened (NDF 3; zero otherwise).
+    sg: AgaaSggx,
     diffuse_color: vec3<f32>,
     specular_color: vec3<f32>,
     position: vec3<f32>,
@@ -75,6 +88,10 @@ struct LightPoint {
 // Radiance toward the camera of a point lit by unit illuminance from l.
 // Rust twin: math/src/stages/formulas.rs shade_model
 fn light_model(p: LightPoint, v: vec3<f32>, l: vec3<f32>) -> vec3<f32> {
+    if p.model == MODEL_STANDARD && NDF == 3u {
+        let n_dot_l = saturate(dot(p.lobe.normal, l));
+        return (agaa_fd_lambert(p.diffuse_color) + agaa_sggx_specular(p.sg, p.lobe.normal, v, l, p.specular_color)) * n_dot_l;
+    }
     if p.model == MODEL_STANDARD {
         return agaa_standard_shading(p.diffuse_color, p.specular_color, p.lobe.a2_iso, p.lobe.normal, v, l);
     }
@@ -114,20 +131,52 @@ fn light_touches(light: PassLight, lo: vec3<f32>, hi: vec3<f32>) -> bool {
 
 // One sample shaded on its own. Rust twin: stages sample_point
 fn light_sample_point(s: AgaaGSample, ndc: vec2<f32>) -> LightPoint {
-    return LightPoint(AgaaGgxLobe(s.normal, agaa_clamp_a2(s.a2_widened)), agaa_diffuse_color(s.base_color, s.metallic),
+    return LightPoint(AgaaGgxLobe(s.normal, agaa_clamp_a2(s.a2_widened)), AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)),
+        agaa_diffuse_color(s.base_color, s.metallic),
         agaa_specular_color(s.base_color, s.metallic, s.specular), agaa_view_position(ndc, s.depth, frame.tan_half_fov),
         s.shadow, s.shading_model);
 }
 
-// An aggregate from its members' means (the NDF of NDF). Rust twin: stages aggregate_samples
+// An aggregate from its members' means (the NDF of NDF), the filter's
+// widening scaled by frame.spread_scale. Rust twin: stages aggregate_samples
 fn light_aggregate(normal: vec3<f32>, a2: f32, sg: AgaaSggx, diffuse: vec3<f32>, f0: vec3<f32>, depth: f32, shadow: f32, model: u32, ndc: vec2<f32>) -> LightPoint {
     var lobe = agaa_aggregate_lobe_mean(normal, a2);
+    var widened = sg;
     if NDF == 1u {
         lobe = agaa_aggregate_lobe_toksvig(normal, a2);
     } else if NDF == 2u {
         lobe = agaa_aggregate_lobe_sggx(sg, normal, a2);
+    } else if NDF == 3u {
+        widened = light_sggx_widened(sg, lobe);
     }
-    return LightPoint(lobe, diffuse, f0, agaa_view_position(ndc, depth, frame.tan_half_fov), shadow, model);
+    let k = frame.spread_scale;
+    if k != 1.0 && (NDF == 1u || NDF == 2u) {
+        let mean = agaa_clamp_a2(a2);
+        lobe.a2_iso = agaa_clamp_a2(mean + k * (lobe.a2_iso - mean));
+    }
+    return LightPoint(lobe, widened, diffuse, f0, agaa_view_position(ndc, depth, frame.tan_half_fov), shadow, model);
+}
+
+// The aggregate's mean SGGX matrix with its spread over the mean lobe's
+// doubled (the convention of agaa_aggregate_lobe_sggx: the normals' slope
+// variance σ² enters the mean matrix once, a lobe's α² holds 2σ²) and
+// scaled by frame.spread_scale: S' = S₀ + 2k (S − S₀), S₀ the mean lobe's
+// surface-like matrix. Rust twin: stages sggx_widened
+fn light_sggx_widened(s: AgaaSggx, mean: AgaaGgxLobe) -> AgaaSggx {
+    let s0 = agaa_sggx_from_normal(mean.normal, mean.a2_iso);
+    let k = 2.0 * frame.spread_scale;
+    return AgaaSggx(s0.diag + k * (s.diag - s0.diag), s0.off + k * (s.off - s0.off));
+}
+
+// Whether two seeds split under the lobe criterion.
+// Rust twin: math/src/cluster.rs lobe_split
+fn light_lobe_split(depth_a: f32, normal_a: vec3<f32>, a2_a: f32, depth_b: f32, normal_b: vec3<f32>, a2_b: f32, kappa: f32) -> bool {
+    let scale = max(max(abs(depth_a), abs(depth_b)), AGAA_MIN_CLUSTER_DEPTH);
+    let dz = saturate(abs(depth_a - depth_b) / scale);
+    let dn = normal_a - normal_b;
+    let chord = saturate(0.5 * sqrt(dot(dn, dn)));
+    let width = kappa * 0.5 * (sqrt(agaa_clamp_a2(a2_a)) + sqrt(agaa_clamp_a2(a2_b)));
+    return dz > AGAA_CLUSTER_DEPTH_TOL || chord > width;
 }
 
 // Whether (count, id) ranks before (other_count, other_id): more samples first, then the smaller id.
@@ -153,6 +202,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
         // The samples' clustering inputs: decoded normal, depth, model.
         var normal: array<vec3<f32>, 16>;
         var depth: array<f32, 16>;
+        var a2: array<f32, 16>;
         var model: array<u32, 16>;
         var one_model = true;
         for (var i = 0u; i < SAMPLES; i++) {
@@ -160,6 +210,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
             let material = textureLoad(g1, xy, i, 0);
             normal[i] = agaa_oct_decode(vec2<f32>(bitcast<f32>(surface.y), bitcast<f32>(surface.z)));
             depth[i] = bitcast<f32>(surface.x);
+            a2[i] = bitcast<f32>(surface.w);
             model[i] = (material.w >> 16u) & 0xffu;
             emissive_bits |= material.z | (material.w & 0xffffu);
             one_model = one_model && model[i] == model[0];
@@ -171,7 +222,9 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
         // Clustering (twin: agaa_math::cluster::assign_clusters).
         var mask = 0u;
         var pair = vec2<u32>(model[0], model[0]);
-        if one_model {
+        if !CLUSTER {
+            // One aggregate whatever the samples (a measurement variant).
+        } else if one_model {
             // Two farthest-point sweeps: a farthest from sample 0, b farthest
             // from a (ties: the smaller index), each seed's depth and normal
             // kept as it is found.
@@ -179,6 +232,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
             var a = 0u;
             var depth_a = depth[0];
             var normal_a = normal[0];
+            var a2_a = a2[0];
             for (var j = 1u; j < SAMPLES; j++) {
                 let d = agaa_cluster_distance(model[0], depth[0], normal[0], model[0], depth[j], normal[j]);
                 if d > best {
@@ -186,20 +240,28 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
                     a = j;
                     depth_a = depth[j];
                     normal_a = normal[j];
+                    a2_a = a2[j];
                 }
             }
             best = -1.0;
             var depth_b = depth_a;
             var normal_b = normal_a;
+            var a2_b = a2_a;
             for (var j = 0u; j < SAMPLES; j++) {
                 let d = agaa_cluster_distance(model[0], depth_a, normal_a, model[0], depth[j], normal[j]);
                 if j != a && d > best {
                     best = d;
                     depth_b = depth[j];
                     normal_b = normal[j];
+                    a2_b = a2[j];
                 }
             }
-            if SAMPLES > 1u && best > frame.split_threshold {
+            let t = frame.split_threshold;
+            var split = best > t;
+            if LOBE_SPLIT {
+                split = best > 0.0 && (t < 0.0 || light_lobe_split(depth_a, normal_a, a2_a, depth_b, normal_b, a2_b, t));
+            }
+            if SAMPLES > 1u && split {
                 for (var i = 0u; i < SAMPLES; i++) {
                     let to_b = agaa_cluster_distance(model[0], depth[i], normal[i], model[0], depth_b, normal_b);
                     let to_a = agaa_cluster_distance(model[0], depth[i], normal[i], model[0], depth_a, normal_a);
@@ -294,7 +356,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
             depth_sum[1] += select(0.0, depth[i], in1);
             shadow_sum[0] += select(s.shadow, 0.0, in1);
             shadow_sum[1] += select(0.0, s.shadow, in1);
-            if NDF == 2u {
+            if NDF >= 2u {
                 let t = agaa_sggx_from_normal(normal[i], s.a2_widened);
                 sg[0] = agaa_sggx_add(sg[0], t, select(w0, 0.0, in1));
                 sg[1] = agaa_sggx_add(sg[1], t, select(0.0, w1, in1));
@@ -376,8 +438,8 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
         // packed or tone-mapped values.
         let packed0 = agaa_pack_r11g11b10(c0);
         let packed1 = agaa_pack_r11g11b10(c1);
-        let t0 = agaa_tonemap_karis(c0);
-        let t1 = agaa_tonemap_karis(c1);
+        let t0 = frame_resolve_map(c0, TONEMAP);
+        let t1 = frame_resolve_map(c1, TONEMAP);
         for (var i = 0u; i < SAMPLES; i++) {
             let in1 = ((packed >> i) & 1u) == 1u;
             if emissive_bits != 0u {
@@ -385,7 +447,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
                 let e = vec3<f32>(agaa_f16_value(t.z & 0xffffu), agaa_f16_value(t.z >> 16u), agaa_f16_value(t.w & 0xffffu));
                 let c = select(c0, c1, in1) + e;
                 if OUTPUT == 2u {
-                    sum += agaa_tonemap_karis(c);
+                    sum += frame_resolve_map(c, TONEMAP);
                 } else {
                     lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
                 }
@@ -401,7 +463,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
             let s = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
             let c = light_shade(light_sample_point(s, frame_ndc(frame, xy, frame.offsets[i].xy))) + s.emissive;
             if OUTPUT == 2u {
-                sum += agaa_tonemap_karis(c);
+                sum += frame_resolve_map(c, TONEMAP);
             } else {
                 lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
             }

@@ -8,6 +8,8 @@
 
 // Samples per pixel (a pipeline constant, as in the lighting pass).
 override SAMPLES: u32 = 4u;
+// The samples tone-mapped (Karis, the seed's) or linear (the host tone-maps the mean).
+override TONEMAP: bool = true;
 
 @group(0) @binding(0) var<uniform> frame: Frame;
 @group(0) @binding(1) var g1: texture_2d_array<u32>;
@@ -63,7 +65,7 @@ fn resolve_main(@builtin(global_invocation_id) gid: vec3<u32>) {
     let pixel = gid.y * frame.size.x + gid.x;
     var sum = vec3<f32>(0.0);
     for (var i = 0u; i < SAMPLES; i++) {
-        sum += agaa_tonemap_karis(agaa_unpack_r11g11b10(merged[pixel * SAMPLES + i]));
+        sum += frame_resolve_map(agaa_unpack_r11g11b10(merged[pixel * SAMPLES + i]), TONEMAP);
     }
     resolve_store(pixel, sum);
 }

@@ -1,13 +1,12 @@
 //! `agaa-bench gbuffer`: the supersampled G-buffer of the default scene,
 //! one PNG per attribute, for sample 0 and for the per-pixel mean.
 
-use super::{Failure, GpuTarget, bad, check_samples, environment, parse_size};
+use super::{Failure, GpuTarget, PrefilterArg, bad, check_samples, environment, parse_size};
 use crate::gpu::Gpu;
 use crate::output::{Image, OutputDir};
 use crate::pipeline::gbuffer::{GBuffer, GBufferData, GBufferFill};
 use crate::scene::agreement::compare;
 use crate::scene::camera::standard_pattern;
-use crate::scene::raycast::Prefilter;
 use crate::scene::{DEFAULT_LIGHTS, DEFAULT_SEED, Scene};
 use agaa_math::gbuffer::GSample;
 use agaa_math::tonemap::tonemap_karis;
@@ -32,9 +31,9 @@ pub struct GbufferArgs {
     /// Replace the output folder if it is not empty.
     #[arg(long)]
     force: bool,
-    /// Turn Toksvig and Kaplanyan pre-filtering off.
-    #[arg(long)]
-    no_prefilter: bool,
+    /// The sample-level pre-filter.
+    #[arg(long, value_enum, default_value_t = PrefilterArg::Calibrated)]
+    prefilter: PrefilterArg,
     /// The device.
     #[arg(long, value_enum, default_value_t = GpuTarget::Vulkan)]
     target: GpuTarget,
@@ -55,7 +54,7 @@ pub fn run(args: GbufferArgs, out: &mut dyn Write, log: &mut dyn Write) -> Resul
     let gpu = Gpu::open(args.target.target()).map_err(|e| environment(e.to_string()))?;
     let _ = writeln!(log, "adapter {}", gpu.describe());
     let scene = Scene::default_scene(DEFAULT_LIGHTS, args.seed);
-    let prefilter = if args.no_prefilter { Prefilter::OFF } else { Prefilter::ON }.for_samples(args.samples);
+    let prefilter = args.prefilter.prefilter().for_samples(args.samples);
     let offsets = standard_pattern(args.samples).expect("checked sample count");
     let fill = GBufferFill::new(&gpu, &scene).map_err(|e| environment(e.to_string()))?;
     let gb = GBuffer::new(&gpu, w, h, args.samples).map_err(|e| bad(e.to_string()))?;

@@ -1,5 +1,6 @@
 //! The `agaa-bench` command line: one file per command.
 
+mod calibrate;
 mod diff;
 mod eval;
 mod fuzz;
@@ -30,10 +31,12 @@ pub enum Command {
     Fuzz(fuzz::FuzzArgs),
     /// Fill the supersampled G-buffer of the default scene and write one PNG per attribute.
     Gbuffer(gbuffer::GbufferArgs),
-    /// Render the default scene in the reference, SSAA and AGAA: pictures, FLIP maps, the table.
+    /// Render the default scene's ground truth, SSAA and AGAA: pictures, FLIP maps, the table.
     Render(render::RenderArgs),
     /// Speed against error for every mode: report.md, report.csv and plots.
     Report(report::ReportArgs),
+    /// The pre-filters' parameters against the ground truth, on a calibration and a validation view.
+    Calibrate(calibrate::CalibrateArgs),
     /// Write the WGSL library as plain WGSL, naga_oil modules or WESL modules into a directory.
     Wgsl(wgsl::WgslArgs),
 }
@@ -53,6 +56,38 @@ impl GpuTarget {
         match self {
             GpuTarget::Vulkan => crate::target::Target::Vulkan,
             GpuTarget::Gl => crate::target::Target::Gl,
+        }
+    }
+}
+
+/// The sample-level pre-filter of the G-buffer fill, on the command line.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PrefilterArg {
+    /// What `agaa-bench calibrate` chose against the ground truth: no Toksvig, no Kaplanyan, the normal map's finest level.
+    Calibrated,
+    /// The seed's: Toksvig from the normal map's mips, Kaplanyan (boost 2, footprint 0.3).
+    Seed,
+    /// No Toksvig, no Kaplanyan, the normal map's mips (the seed's "G-buffer NDF pre-filtering OFF").
+    Off,
+}
+
+impl PrefilterArg {
+    /// The pre-filter.
+    pub fn prefilter(self) -> crate::scene::raycast::Prefilter {
+        use crate::scene::raycast::Prefilter;
+        match self {
+            PrefilterArg::Calibrated => Prefilter::DEFAULT,
+            PrefilterArg::Seed => Prefilter::SEED,
+            PrefilterArg::Off => Prefilter::OFF,
+        }
+    }
+
+    /// How a summary line names it.
+    pub fn describe(self) -> &'static str {
+        match self {
+            PrefilterArg::Calibrated => "sample-level pre-filter as calibrated (none, finest normal-map level)",
+            PrefilterArg::Seed => "the seed's Toksvig and Kaplanyan",
+            PrefilterArg::Off => "pre-filtering off",
         }
     }
 }
@@ -136,6 +171,7 @@ pub fn run(cli: Cli, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Fai
         Command::Gbuffer(args) => gbuffer::run(args, out, log),
         Command::Render(args) => render::run(args, out, log),
         Command::Report(args) => report::run(args, out, log),
+        Command::Calibrate(args) => calibrate::run(args, out, log),
         Command::Wgsl(args) => wgsl::run(args, out, log),
     }
 }

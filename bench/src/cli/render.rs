@@ -1,15 +1,18 @@
-//! `agaa-bench render`: the main job. The default scene in the reference,
-//! SSAA and AGAA at the same sample counts; one PNG per mode, a contact
-//! sheet of the seed's problem cases, FLIP error maps, and a table of
-//! lighting time, speed-up, FLIP, PSNR and memory.
+//! `agaa-bench render`: the main job. The default scene's ground truth
+//! (256 samples per pixel, no pre-filtering, cached under
+//! `target/agaa/truth/`), SSAA and AGAA at the same sample counts; one PNG
+//! per mode, a contact sheet of the seed's problem cases, FLIP error maps
+//! against the truth, and a table of shading time, speed-up, FLIP, PSNR and
+//! memory.
 
-use super::{Failure, GpuTarget, bad, check_samples, environment, parse_size};
+use super::{Failure, GpuTarget, PrefilterArg, bad, check_samples, environment, parse_size};
 use crate::gpu::Gpu;
-use crate::measure::{display, flip, psnr, temporal_std};
+use crate::measure::{display, flicker, flip, psnr, temporal_std, truth};
 use crate::output::font::{HEIGHT, text_width};
 use crate::output::{Image, OutputDir};
 use crate::pipeline::frame::{Frame, Pipeline};
-use crate::pipeline::mode::{Method, Mode, Output};
+use crate::pipeline::mode::{Method, Mode, Output, Resolve, Split};
+use crate::pipeline::reference::TRUTH_SIDE;
 use crate::scene::camera::subpixel_path;
 use crate::scene::raycast::Prefilter;
 use crate::scene::{DEFAULT_LIGHTS, DEFAULT_SEED, Scene};
@@ -36,8 +39,10 @@ pub enum NdfArg {
     None,
     /// α² widened by the mean normal's length.
     Toksvig,
-    /// The samples' mean SGGX matrix.
+    /// The samples' mean SGGX matrix, read back as an isotropic lobe.
     Sggx,
+    /// The samples' mean SGGX matrix, shaded with its anisotropy.
+    SggxAniso,
 }
 
 impl NdfArg {
@@ -46,6 +51,28 @@ impl NdfArg {
             NdfArg::None => NdfMode::None,
             NdfArg::Toksvig => NdfMode::Toksvig,
             NdfArg::Sggx => NdfMode::Sggx,
+            NdfArg::SggxAniso => NdfMode::SggxAniso,
+        }
+    }
+}
+
+/// When AGAA splits a pixel into two aggregates, on the command line.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SplitArg {
+    /// Always two aggregates.
+    Always,
+    /// When the clustering's seeds are farther apart than the distance threshold.
+    Distance,
+    /// When the seeds' depths differ by 1% or their normals by more than a lobe width.
+    Lobe,
+}
+
+impl SplitArg {
+    pub(crate) fn split(self) -> Split {
+        match self {
+            SplitArg::Always => Split::Always,
+            SplitArg::Distance => Split::Distance,
+            SplitArg::Lobe => Split::Lobe,
         }
     }
 }
@@ -63,11 +90,11 @@ pub struct RenderArgs {
     #[arg(long, value_enum, value_delimiter = ',', default_values_t = [MethodArg::Ssaa, MethodArg::Agaa])]
     modes: Vec<MethodArg>,
     /// AGAA's normal distribution per aggregate.
-    #[arg(long, value_enum, default_value_t = NdfArg::Sggx)]
+    #[arg(long, value_enum, default_value_t = NdfArg::SggxAniso)]
     ndf: NdfArg,
-    /// AGAA with always two aggregates per pixel (the I3D paper's), not adaptive.
-    #[arg(long)]
-    fixed: bool,
+    /// When AGAA lights a pixel as two aggregates: always (the I3D paper's), or adaptively by distance or by lobe width.
+    #[arg(long, value_enum, default_value_t = SplitArg::Lobe)]
+    split: SplitArg,
     /// Resolve in the lighting pass (no per-sample color buffer, for pipelines with no sample-rate post-processing).
     #[arg(long, conflicts_with = "merge_pass")]
     fused: bool,
@@ -77,9 +104,9 @@ pub struct RenderArgs {
     /// Point lights (at most 256).
     #[arg(long, default_value_t = DEFAULT_LIGHTS)]
     lights: usize,
-    /// Turn Toksvig and Kaplanyan pre-filtering off (the seed's "G-buffer NDF pre-filtering OFF").
-    #[arg(long)]
-    no_prefilter: bool,
+    /// The G-buffer's sample-level pre-filter.
+    #[arg(long, value_enum, default_value_t = PrefilterArg::Calibrated)]
+    prefilter: PrefilterArg,
     /// Frames along the sub-pixel camera path (0: a still frame only); writes them and a temporal-instability figure.
     #[arg(long, default_value_t = 0)]
     frames: u32,
@@ -147,7 +174,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     let gpu = Gpu::open(args.target.target()).map_err(|e| environment(e.to_string()))?;
     let _ = writeln!(log, "adapter {}", gpu.describe());
     let scene = Scene::default_scene(args.lights, args.seed);
-    let prefilter = if args.no_prefilter { Prefilter::OFF } else { Prefilter::ON };
+    let prefilter = args.prefilter.prefilter();
     let pipeline = Pipeline::new(&gpu, &scene, w, h).map_err(|e| environment(e.to_string()))?;
     let mut modes = Vec::new();
     for &n in &args.samples {
@@ -156,7 +183,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
                 MethodArg::Ssaa => {
                     Mode::ssaa(n).with_output(if args.fused { Output::Resolved } else { Output::Samples })
                 }
-                MethodArg::Agaa => Mode::agaa(n, args.ndf.mode(), args.fixed).with_output(if args.fused {
+                MethodArg::Agaa => Mode::agaa(n, args.ndf.mode(), args.split.split()).with_output(if args.fused {
                     Output::Resolved
                 } else if args.merge_pass {
                     Output::Aggregates
@@ -172,18 +199,30 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     } else {
         indicatif::ProgressBar::hidden()
     };
-    bar.set_message("reference");
+    bar.set_message("ground truth");
     let gpu_err = |e: crate::pipeline::PipelineError| environment(e.to_string());
-    let reference = pipeline.reference(&gpu, prefilter, Vec2::ZERO).map_err(gpu_err)?;
+    let (truth, source) =
+        truth::truth(&gpu, &scene, &pipeline, TRUTH_SIDE, Vec2::ZERO, Resolve::Tonemapped).map_err(gpu_err)?;
+    if let truth::Source::Uncached(why) = &source {
+        let _ = writeln!(log, "warning: the ground truth is not cached ({why})");
+    }
     bar.inc(1);
-    let reference_display = display(&reference.image);
+    let reference_display = display(&truth);
+    let pixels = w as u64 * h as u64;
     let mut rendered = vec![Rendered {
-        name: "reference".into(),
+        name: "truth".into(),
         mode: None,
-        shading_ms: reference.shading_ms(),
-        light_ms: reference.ms("light"),
+        shading_ms: 0.0,
+        light_ms: 0.0,
         display: reference_display.clone(),
-        frame: reference,
+        frame: Frame {
+            width: w,
+            height: h,
+            image: truth,
+            pass_ms: Default::default(),
+            points_lit: pixels * (TRUTH_SIDE * TRUTH_SIDE) as u64,
+            pixels_lit_once: 0,
+        },
         flip: 0.0,
         psnr: f64::INFINITY,
         temporal: None,
@@ -224,7 +263,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
         });
     }
     if args.frames > 0 {
-        temporal(&args, &pipeline, &gpu, prefilter, &mut rendered, &dir, &bar)?;
+        temporal(&args, &scene, &pipeline, &gpu, prefilter, &mut rendered, &dir, &bar)?;
     }
     bar.finish_and_clear();
     for r in &rendered {
@@ -241,18 +280,22 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
         out,
         "\n{w}x{h}, {} point lights, {}; pictures in {} ({:.1} s)",
         args.lights,
-        if args.no_prefilter { "pre-filtering off" } else { "Toksvig and Kaplanyan on" },
+        args.prefilter.describe(),
         target.display(),
         start.elapsed().as_secs_f64()
     );
     Ok(())
 }
 
-/// The sub-pixel camera path: every mode and the reference rendered with
-/// all samples shifted along it; the frames, and the per-pixel temporal
-/// standard deviation of each mode as a figure.
+/// The sub-pixel camera path: the ground truth and every mode rendered
+/// with all samples shifted along it; the frames, each mode's flicker
+/// against the truth along the same path ([`flicker`]), and the per-pixel
+/// temporal standard deviation of each mode's difference from the truth
+/// (of the truth itself in its column) as a figure.
+#[allow(clippy::too_many_arguments)]
 fn temporal(
     args: &RenderArgs,
+    scene: &Scene,
     pipeline: &Pipeline,
     gpu: &Gpu,
     prefilter: Prefilter,
@@ -265,28 +308,35 @@ fn temporal(
     let frames_dir = dir.path("frames");
     std::fs::create_dir_all(&frames_dir)
         .map_err(|e| environment(format!("cannot create {}: {e}", frames_dir.display())))?;
+    let gpu_err = |e: crate::pipeline::PipelineError| environment(e.to_string());
+    let mut truths = Vec::new();
+    for &shift in &path {
+        truths.push(display(
+            &truth::truth(gpu, scene, pipeline, TRUTH_SIDE, shift, Resolve::Tonemapped).map_err(gpu_err)?.0,
+        ));
+    }
     let mut maps = Vec::new();
-    let mut reference_std = 0.0;
     for r in rendered.iter_mut() {
         let mut seq = Vec::new();
         for (k, &shift) in path.iter().enumerate() {
-            let f = match r.mode {
-                None => pipeline.reference(gpu, prefilter, shift),
-                Some(m) => pipeline.render(gpu, m, prefilter, shift),
-            }
-            .map_err(|e| environment(e.to_string()))?;
-            let d = display(&f.image);
+            let d = match r.mode {
+                None => truths[k].clone(),
+                Some(m) => display(&pipeline.render(gpu, m, prefilter, shift).map_err(gpu_err)?.image),
+            };
             Image::from_display(w, h, |x, y| d[(y * w + x) as usize])
                 .write_png(&frames_dir.join(format!("{}_{k:02}.png", r.name)))
                 .map_err(environment)?;
             seq.push(d);
             bar.inc(1);
         }
-        let (mean, per_pixel) = temporal_std(&seq);
-        if r.mode.is_none() {
-            reference_std = mean;
-        }
-        r.temporal = Some(mean - reference_std);
+        let per_pixel = if r.mode.is_some() {
+            r.temporal = Some(flicker(&seq, &truths));
+            let diff: Vec<Vec<Vec3>> =
+                seq.iter().zip(&truths).map(|(m, t)| m.iter().zip(t).map(|(a, b)| *a - *b).collect()).collect();
+            temporal_std(&diff).1
+        } else {
+            temporal_std(&seq).1
+        };
         maps.push((r.name.clone(), per_pixel));
     }
     // The figure: each mode's per-pixel temporal σ (×8, clamped), side by side.
@@ -367,7 +417,7 @@ fn table(rendered: &[Rendered]) -> String {
         "| mode | shading ms | light pass ms | vs SSAA same N | lit once | FLIP | PSNR dB | extra B/px | seed B/px |",
     );
     if temporal {
-        s.push_str(" temporal σ − ref |");
+        s.push_str(" flicker vs truth |");
     }
     s.push_str("\n|---|---:|---:|---:|---:|---:|---:|---:|---:|");
     if temporal {

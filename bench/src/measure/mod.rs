@@ -6,6 +6,8 @@
 //! of NVIDIA's implementation) takes it as 8-bit sRGB; PSNR takes the sRGB
 //! values in `[0, 1]`.
 
+pub mod truth;
+
 use crate::output::{Image, srgb_encode};
 use glam::Vec3;
 
@@ -58,4 +60,51 @@ pub fn temporal_std(frames: &[Vec<Vec3>]) -> (f64, Vec<f64>) {
     }
     let mean = per_pixel.iter().sum::<f64>() / pixels.max(1) as f64;
     (mean, per_pixel)
+}
+
+/// Flicker of a mode along a camera path against the ground truth along the
+/// same path: the mean over pixels and channels of the per-pixel standard
+/// deviation across frames of `mode − truth` (display values). The truth
+/// moves too; what its difference from the mode does across frames is the
+/// mode's own instability. 0 for a mode equal to the truth up to a constant.
+pub fn flicker(mode: &[Vec<Vec3>], truth: &[Vec<Vec3>]) -> f64 {
+    let diff: Vec<Vec<Vec3>> =
+        mode.iter().zip(truth).map(|(m, t)| m.iter().zip(t).map(|(a, b)| *a - *b).collect()).collect();
+    temporal_std(&diff).0
+}
+
+/// The mean squared error of AGAA against the truth split so that it adds
+/// up: with `A` the AGAA image, `S` SSAA at the same N and `G` the truth
+/// (display values), `|A − G|² = |S − G|² + |A − S|² + 2 (A − S)·(S − G)`
+/// per pixel, each term's mean over pixels and channels.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ErrorSplit {
+    /// `|A − G|²`: the mode's error.
+    pub total: f64,
+    /// `|S − G|²`: what the sample count costs.
+    pub sampling: f64,
+    /// `|A − S|²`: what aggregating costs.
+    pub aggregation: f64,
+    /// `2 (A − S)·(S − G)`: negative where aggregating moves toward the truth.
+    pub cross: f64,
+}
+
+/// The [`ErrorSplit`] of `agaa` against `truth` through `ssaa`, over the
+/// pixels `(x, y)` with `x0 ≤ x < x0 + w`, `y0 ≤ y < y0 + h` of images
+/// `width` wide.
+pub fn error_split(truth: &[Vec3], ssaa: &[Vec3], agaa: &[Vec3], width: u32, rect: (u32, u32, u32, u32)) -> ErrorSplit {
+    let (x0, y0, w, h) = rect;
+    let mut e = ErrorSplit::default();
+    for y in y0..y0 + h {
+        for x in x0..x0 + w {
+            let p = (y * width + x) as usize;
+            let (g, s, a) = (truth[p].as_dvec3(), ssaa[p].as_dvec3(), agaa[p].as_dvec3());
+            e.total += (a - g).length_squared();
+            e.sampling += (s - g).length_squared();
+            e.aggregation += (a - s).length_squared();
+            e.cross += 2.0 * (a - s).dot(s - g);
+        }
+    }
+    let n = (3 * w * h).max(1) as f64;
+    ErrorSplit { total: e.total / n, sampling: e.sampling / n, aggregation: e.aggregation / n, cross: e.cross / n }
 }

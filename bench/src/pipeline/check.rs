@@ -13,12 +13,14 @@
 
 use super::frame::{FrameBuffers, TILE, ViewLights};
 use super::gbuffer::GBufferData;
-use super::mode::{ADAPTIVE_SPLIT_THRESHOLD, Method, Mode, Output};
+use super::mode::{Method, Mode, Output, Resolve, Split};
 use crate::pipeline::frame::Frame;
-use agaa_math::cluster::{ClusterParams, assign_clusters_with_margin, meta_aggregate, meta_model};
+use agaa_math::cluster::{assign_clusters_with_margin, meta_aggregate, meta_model};
 use agaa_math::gbuffer::{GSample, gbuffer_encode};
 use agaa_math::packing::{pack_r11g11b10, unpack_r11g11b10};
-use agaa_math::stages::{MODEL_UNLIT, StageSample, StageSun, aggregate_samples, resolve_colors, sample_point, shade};
+use agaa_math::stages::{
+    MODEL_UNLIT, StageSample, StageSun, aggregate_samples, resolve_colors, resolve_colors_linear, sample_point, shade,
+};
 use glam::{Vec2, Vec3};
 
 /// Relative decision margin below which GPU and twin may cluster a pixel
@@ -115,6 +117,19 @@ pub struct TwinInputs<'a> {
     pub lights: &'a ViewLights,
     /// `(tan(fov_x/2), tan(fov_y/2))`.
     pub tan_half_fov: Vec2,
+    /// The aggregate NDF filters' widening scale.
+    pub spread_scale: f32,
+}
+
+impl<'a> TwinInputs<'a> {
+    /// What `pipeline` uploaded.
+    pub fn of(pipeline: &'a super::frame::Pipeline) -> TwinInputs<'a> {
+        TwinInputs {
+            lights: pipeline.view_lights(),
+            tan_half_fov: pipeline.tan_half_fov(),
+            spread_scale: pipeline.spread_scale(),
+        }
+    }
 }
 
 fn ndc(w: u32, h: u32, x: u32, y: u32, offset: Vec2) -> Vec2 {
@@ -150,6 +165,14 @@ fn code_diff(a: u32, b: u32) -> u32 {
     [(0, 11), (11, 11), (22, 10)].iter().map(|&(s, k)| channel(a, s, k).abs_diff(channel(b, s, k))).max().unwrap_or(0)
 }
 
+/// The resolve of `mode` over one pixel's per-sample colors.
+fn resolve(mode: Mode, colors: &[Vec3]) -> Vec3 {
+    match mode.resolve {
+        Resolve::Tonemapped => resolve_colors(colors),
+        Resolve::Linear => resolve_colors_linear(colors),
+    }
+}
+
 /// The lit color of each sample of one pixel, unrounded, as the twins
 /// compute it: SSAA shades the sample and adds its emissive; AGAA shades
 /// the aggregates of `mask` (the GPU's own clustering) and each sample
@@ -183,7 +206,8 @@ fn pixel_colors(
             let mask = meta & if n > 8 { 0xffff } else { 0xff };
             let agg = [0u32, 1].map(|which| {
                 let model = meta_model(meta, n, which);
-                aggregate_samples(&stage, mask, which, model, ndf, ndc(w, h, x, y, Vec2::ZERO), inputs.tan_half_fov)
+                let centre = ndc(w, h, x, y, Vec2::ZERO);
+                aggregate_samples(&stage, mask, which, model, ndf, inputs.spread_scale, centre, inputs.tan_half_fov)
                     .map(|point| shade(&point, sun, lights))
             });
             let emissive = mode.output != Output::Aggregates;
@@ -223,13 +247,13 @@ pub fn check_frame(mode: Mode, frame: &Frame, buffers: &FrameBuffers, inputs: &T
             let p = (y * w + x) as usize;
             let px = g.pixel(x, y);
             let meta = if mode.is_agaa() { buffers.meta_of(x, y) } else { 0 };
-            if let Method::Agaa { fixed, .. } = mode.method {
+            if let Method::Agaa { split, .. } = mode.method {
                 out.pixels += 1;
-                check_clustering(&mut out, px, meta, fixed, x, y);
+                check_clustering(&mut out, px, meta, split, x, y);
             }
             let (colors, agg) = pixel_colors(mode, px, meta, (w, h, x, y), buffers, inputs);
             let resolved_twin = match mode.output {
-                Output::Resolved => resolve_colors(&colors),
+                Output::Resolved => resolve(mode, &colors),
                 Output::Samples => {
                     for (i, c) in colors.iter().enumerate() {
                         let slot = p * n as usize + i;
@@ -237,7 +261,7 @@ pub fn check_frame(mode: Mode, frame: &Frame, buffers: &FrameBuffers, inputs: &T
                     }
                     let gpu: Vec<Vec3> =
                         (0..n as usize).map(|i| unpack_r11g11b10(buffers.samples[p * n as usize + i])).collect();
-                    resolve_colors(&gpu)
+                    resolve(mode, &gpu)
                 }
                 Output::Aggregates => {
                     // An empty aggregate (fixed mode, identical samples) is lit
@@ -265,7 +289,7 @@ pub fn check_frame(mode: Mode, frame: &Frame, buffers: &FrameBuffers, inputs: &T
                     }
                     let gpu: Vec<Vec3> =
                         (0..n as usize).map(|i| unpack_r11g11b10(buffers.samples[p * n as usize + i])).collect();
-                    resolve_colors(&gpu)
+                    resolve(mode, &gpu)
                 }
             };
             let tol = if mode.output == Output::Resolved { RESOLVED_TOL } else { RESOLVE_TOL };
@@ -281,10 +305,9 @@ pub fn check_frame(mode: Mode, frame: &Frame, buffers: &FrameBuffers, inputs: &T
 
 /// The GPU's clustering of one pixel (`meta`) against the twin's: identical,
 /// or different only where the twin's margin allows it; models never mixed.
-fn check_clustering(out: &mut PassCheck, px: &[GSample], meta: u32, fixed: bool, x: u32, y: u32) {
+fn check_clustering(out: &mut PassCheck, px: &[GSample], meta: u32, split: Split, x: u32, y: u32) {
     let n = px.len() as u32;
-    let params = ClusterParams { split_threshold: if fixed { -1.0 } else { ADAPTIVE_SPLIT_THRESHOLD } };
-    match assign_clusters_with_margin(px, params) {
+    match assign_clusters_with_margin(px, split.params()) {
         Ok((c, margin)) => {
             if c.meta() != meta {
                 if margin <= TIE_MARGIN * CLUSTER_RANGE {
@@ -326,10 +349,9 @@ pub fn twin_frame(mode: Mode, buffers: &FrameBuffers, inputs: &TwinInputs<'_>) -
             let px = g.pixel(x, y);
             let meta = match mode.method {
                 Method::Ssaa => 0,
-                Method::Agaa { fixed, .. } => {
-                    let params = ClusterParams { split_threshold: if fixed { -1.0 } else { ADAPTIVE_SPLIT_THRESHOLD } };
-                    assign_clusters_with_margin(px, params).map(|(c, _)| c.meta()).unwrap_or_else(|e| panic!("{e}"))
-                }
+                Method::Agaa { split, .. } => assign_clusters_with_margin(px, split.params())
+                    .map(|(c, _)| c.meta())
+                    .unwrap_or_else(|e| panic!("{e}")),
             };
             let (colors, agg) = pixel_colors(mode, px, meta, (w, h, x, y), buffers, inputs);
             let colors: Vec<Vec3> = match mode.output {
@@ -342,7 +364,7 @@ pub fn twin_frame(mode: Mode, buffers: &FrameBuffers, inputs: &TwinInputs<'_>) -
                     })
                     .collect(),
             };
-            image.push(resolve_colors(&colors));
+            image.push(resolve(mode, &colors));
         }
     }
     image

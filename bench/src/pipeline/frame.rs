@@ -14,8 +14,8 @@
 //! at a time.
 
 use super::gbuffer::{BYTES_PER_SAMPLE, GBuffer, GBufferData, GBufferFill};
-use super::mode::{ADAPTIVE_SPLIT_THRESHOLD, Method, Mode, Output};
-use super::passes::{Entry, LightBinding, Passes};
+use super::mode::{Method, Mode, Output, Resolve, Split};
+use super::passes::{Entry, LightBinding, Passes, Variant};
 use super::timer::Timer;
 use super::{PipelineError, checked, read_buffer};
 use crate::gpu::Gpu;
@@ -129,7 +129,8 @@ pub struct GpuFrame {
     sun_illuminance: [f32; 3],
     flags: u32,
     resolve_scale: f32,
-    pad: [f32; 3],
+    spread_scale: f32,
+    pad: [f32; 2],
     offsets: [[f32; 4]; 16],
 }
 
@@ -191,6 +192,7 @@ pub struct Pipeline {
     tan_half_fov: Vec2,
     pub(crate) seed: u64,
     light_count: u32,
+    spread_scale: f32,
 }
 
 /// A zeroed storage buffer of `words` 32-bit words (at least one), named
@@ -252,6 +254,7 @@ impl Pipeline {
             light_count: view_lights.points.len() as u32,
             view_lights,
             seed: crate::scene::DEFAULT_SEED,
+            spread_scale: super::mode::AGGREGATE_SPREAD_SCALE,
         })
     }
 
@@ -266,6 +269,19 @@ impl Pipeline {
     pub fn use_lights(&mut self, k: usize) -> u32 {
         self.light_count = k.min(self.view_lights.points.len()) as u32;
         self.light_count
+    }
+
+    /// Scales the aggregate NDF filters' widening from now on: `α² = ᾱ² + k
+    /// (α²_filter − ᾱ²)` (1: the filter's own; the SGGX anisotropic
+    /// aggregate scales its matrix's spread alike; the default is the
+    /// calibrated [`super::mode::AGGREGATE_SPREAD_SCALE`]).
+    pub fn set_spread_scale(&mut self, k: f32) {
+        self.spread_scale = k;
+    }
+
+    /// The aggregate NDF filters' widening scale ([`Pipeline::set_spread_scale`]).
+    pub fn spread_scale(&self) -> f32 {
+        self.spread_scale
     }
 
     /// `(tan(fov_x/2), tan(fov_y/2))` of the camera at this size.
@@ -296,7 +312,8 @@ impl Pipeline {
             sun_illuminance: self.view_lights.sun_illuminance.to_array(),
             flags,
             resolve_scale,
-            pad: [0.0; 3],
+            spread_scale: self.spread_scale,
+            pad: [0.0; 2],
             offsets: o,
         };
         gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -310,16 +327,23 @@ impl Pipeline {
     /// sub-pixel camera path; zero for a still frame).
     pub fn render(&self, gpu: &Gpu, mode: Mode, prefilter: Prefilter, shift: Vec2) -> Result<Frame, PipelineError> {
         let offsets = Self::pattern(mode, shift)?;
-        self.run(gpu, mode, prefilter, &offsets, true, false).map(|(f, _)| f)
+        self.run(gpu, mode, prefilter, &offsets, Variant::FULL, false).map(|(f, _)| f)
     }
 
-    /// [`Pipeline::render`] with the lighting pass writing black instead of
-    /// shading (AGAA still clusters and aggregates, SSAA still loads every
-    /// sample): what the mode costs before any light, for the report's
-    /// accounting of the load cost.
-    pub fn render_unlit(&self, gpu: &Gpu, mode: Mode, prefilter: Prefilter) -> Result<Frame, PipelineError> {
+    /// [`Pipeline::render`] with the lighting pass as `variant`: unlit, it
+    /// writes (next to) black instead of shading (AGAA still clusters and
+    /// aggregates, SSAA still loads every sample): what the mode costs
+    /// before any light; unclustered too, what it costs without clustering.
+    /// For the report's accounting.
+    pub fn render_variant(
+        &self,
+        gpu: &Gpu,
+        mode: Mode,
+        prefilter: Prefilter,
+        variant: Variant,
+    ) -> Result<Frame, PipelineError> {
         let offsets = Self::pattern(mode, Vec2::ZERO)?;
-        self.run(gpu, mode, prefilter, &offsets, false, false).map(|(f, _)| f)
+        self.run(gpu, mode, prefilter, &offsets, variant, false).map(|(f, _)| f)
     }
 
     /// [`Pipeline::render`], and every intermediate buffer read back.
@@ -331,7 +355,7 @@ impl Pipeline {
         shift: Vec2,
     ) -> Result<(Frame, FrameBuffers), PipelineError> {
         let offsets = Self::pattern(mode, shift)?;
-        let (frame, buffers) = self.run(gpu, mode, prefilter, &offsets, true, true)?;
+        let (frame, buffers) = self.run(gpu, mode, prefilter, &offsets, Variant::FULL, true)?;
         let buffers = buffers.ok_or_else(|| PipelineError::Gpu("the frame's buffers were not read back".into()))?;
         Ok((frame, buffers))
     }
@@ -348,7 +372,7 @@ impl Pipeline {
         if offsets.len() as u32 != mode.samples {
             return Err(PipelineError::Limit(format!("{} offsets for {} samples", offsets.len(), mode.samples)));
         }
-        self.run(gpu, mode, prefilter, offsets, true, false).map(|(f, _)| f)
+        self.run(gpu, mode, prefilter, offsets, Variant::FULL, false).map(|(f, _)| f)
     }
 
     fn pattern(mode: Mode, shift: Vec2) -> Result<Vec<Vec2>, PipelineError> {
@@ -366,7 +390,7 @@ impl Pipeline {
         mode: Mode,
         prefilter: Prefilter,
         offsets: &[Vec2],
-        shade: bool,
+        variant: Variant,
         keep: bool,
     ) -> Result<(Frame, Option<FrameBuffers>), PipelineError> {
         let n = mode.samples;
@@ -375,8 +399,8 @@ impl Pipeline {
         let agaa = mode.is_agaa();
         let gb = GBuffer::new(gpu, w, h, n)?;
         let split = match mode.method {
-            Method::Agaa { fixed: true, .. } => -1.0,
-            _ => ADAPTIVE_SPLIT_THRESHOLD,
+            Method::Agaa { split, .. } => split.params().split_threshold,
+            Method::Ssaa => 0.0,
         };
         let uniform = self.frame_uniform(gpu, offsets, 0, split, 1.0 / n as f32);
         let meta = storage(gpu, "metadata", if agaa { meta_words(w, h, n) } else { 1 });
@@ -387,8 +411,8 @@ impl Pipeline {
         let resolved = storage(gpu, "resolved", pixels * 4);
         let unused = storage(gpu, "unused binding", 4);
         let (v0, v1) = (gb.array_view(0), gb.array_view(1));
-        let light = self.passes.pipeline(gpu, Entry::Light, mode, shade)?;
-        let resolve = self.passes.pipeline(gpu, Entry::Resolve, mode, true)?;
+        let light = self.passes.pipeline(gpu, Entry::Light, mode, variant)?;
+        let resolve = self.passes.pipeline(gpu, Entry::Resolve, mode, Variant::FULL)?;
         let mut timer = Timer::new(gpu, true)?;
         let mut enc = gpu.device.create_command_encoder(&Default::default());
         checked(&gpu.device, "frame", || -> Result<(), PipelineError> {
@@ -399,7 +423,7 @@ impl Pipeline {
             light.dispatch(gpu, &mut enc, &l, groups, &mut timer, "light");
             if aggregates {
                 let m = [res(&uniform), tex(&v1), res(&meta), res(&lit), res(&samples), res(&unused)];
-                let merge = self.passes.pipeline(gpu, Entry::Merge, mode, true)?;
+                let merge = self.passes.pipeline(gpu, Entry::Merge, mode, Variant::FULL)?;
                 merge.dispatch(gpu, &mut enc, &m, groups, &mut timer, "merge");
             }
             if mode.output != Output::Resolved {
@@ -409,15 +433,15 @@ impl Pipeline {
             Ok(())
         })??;
         let pass_ms = timer.submit(gpu, enc)?;
-        let image = read_image(gpu, &resolved, pixels)?;
+        let image = read_image(gpu, &resolved, pixels, mode.resolve)?;
         let words = |b: &wgpu::Buffer, count: u64| -> Result<Vec<u32>, PipelineError> {
             Ok(bytemuck::pod_collect_to_vec(&read_buffer(&gpu.device, &gpu.queue, b, count.max(1) * 4)?))
         };
         let meta_words = if agaa { words(&meta, meta_words(w, h, n))? } else { Vec::new() };
         let (points_lit, pixels_lit_once) = match mode.method {
             Method::Ssaa => (pixels * n as u64, if n == 1 { pixels } else { 0 }),
-            Method::Agaa { fixed: true, .. } => (pixels * 2, 0),
-            Method::Agaa { fixed: false, .. } => {
+            Method::Agaa { split: Split::Always, .. } => (pixels * 2, 0),
+            Method::Agaa { .. } => {
                 let all = (1u32 << n) - 1;
                 let mut once = 0;
                 for y in 0..h {
@@ -454,10 +478,18 @@ pub(crate) fn tex(v: &wgpu::TextureView) -> wgpu::BindingResource<'_> {
     wgpu::BindingResource::TextureView(v)
 }
 
-pub(crate) fn read_image(gpu: &Gpu, resolved: &wgpu::Buffer, pixels: u64) -> Result<Vec<Vec3>, PipelineError> {
+/// The resolved image read back; a linear resolve's means tone-mapped here,
+/// as [`agaa_math::stages::resolve_colors_linear`] does.
+pub(crate) fn read_image(
+    gpu: &Gpu,
+    resolved: &wgpu::Buffer,
+    pixels: u64,
+    resolve: Resolve,
+) -> Result<Vec<Vec3>, PipelineError> {
     let data = read_buffer(&gpu.device, &gpu.queue, resolved, pixels * 16)?;
     let v: &[[f32; 4]] = bytemuck::cast_slice(&data);
-    Ok(v.iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect())
+    let map = |c: Vec3| if resolve == Resolve::Linear { agaa_math::tonemap::tonemap_karis(c) } else { c };
+    Ok(v.iter().map(|p| map(Vec3::new(p[0], p[1], p[2]))).collect())
 }
 
 /// Bytes of the G-buffer per pixel at `samples`.

@@ -41,7 +41,7 @@ struct GpuMaterial {
     _pad: u32,
 }
 
-/// The fill pass's uniforms (`FillUniforms`, 240 bytes).
+/// The fill pass's uniforms (`FillUniforms`, 256 bytes).
 #[repr(C)]
 #[derive(Debug, Clone, Copy, Pod, Zeroable)]
 struct FillUniforms {
@@ -56,7 +56,10 @@ struct FillUniforms {
     shadow_depth_bias: f32,
     footprint: f32,
     lod_bias: f32,
-    _pad: [f32; 2],
+    toksvig_scale: f32,
+    kaplanyan_boost: f32,
+    kaplanyan_max_footprint: f32,
+    _pad: [f32; 3],
 }
 
 /// Constant depth bias of the shadow test, in shadow-map depth (its range is
@@ -447,7 +450,10 @@ impl GBufferFill {
         }
         let device = &gpu.device;
         let (w, h) = (target.width, target.height);
-        let flags = prefilter.toksvig as u32 | (prefilter.kaplanyan as u32) << 1;
+        let flags = prefilter.toksvig as u32
+            | (prefilter.kaplanyan as u32) << 1
+            | (prefilter.kaplanyan_on_roughness as u32) << 2
+            | (prefilter.finest as u32) << 3;
         let view = self.camera.view();
         let mut bytes = vec![0u8; UNIFORM_STRIDE as usize * offsets.len().max(1)];
         for (i, &o) in offsets.iter().enumerate() {
@@ -463,7 +469,10 @@ impl GBufferFill {
                 shadow_depth_bias: SHADOW_DEPTH_BIAS,
                 footprint: prefilter.footprint,
                 lod_bias: prefilter.footprint.log2(),
-                _pad: [0.0; 2],
+                toksvig_scale: prefilter.toksvig_scale,
+                kaplanyan_boost: prefilter.kaplanyan_boost,
+                kaplanyan_max_footprint: prefilter.kaplanyan_max_footprint,
+                _pad: [0.0; 3],
             };
             let at = i * UNIFORM_STRIDE as usize;
             bytes[at..at + core::mem::size_of::<FillUniforms>()].copy_from_slice(bytemuck::bytes_of(&u));

@@ -1,6 +1,7 @@
 //! Anti-aliasing modes, and what each one allocates after the G-buffer.
 
 use agaa_math::aggregate::NdfMode;
+use agaa_math::cluster::{ClusterParams, SplitCriterion};
 
 /// The adaptive mode's split threshold: pixels whose two clustering seeds
 /// are within [`cluster_distance`](agaa_math::cluster::cluster_distance) 1
@@ -15,6 +16,63 @@ use agaa_math::aggregate::NdfMode;
 /// in the same run.
 pub const ADAPTIVE_SPLIT_THRESHOLD: f32 = 1.0;
 
+/// The lobe criterion's threshold ([`SplitCriterion::Lobe`]): a pixel
+/// splits where its seeds' normal chord exceeds this many of their lobes'
+/// mean GGX α (or their depths differ by 1%). Chosen by
+/// `math/tests/all/cluster_study.rs` (module docs of `agaa_math::cluster`):
+/// at κ = 0.5 it lights about as many of the study's pixels once as the
+/// distance threshold 1 does (15% against 13% at N = 8) with less error
+/// (mean 0.00382 against 0.00391 at 8×, 0.00268 against 0.00319 at 4×,
+/// most of it on creases); κ = 1 lights twice as many once and doubles the
+/// error.
+pub const LOBE_SPLIT_KAPPA: f32 = 0.5;
+
+/// The share of the aggregate NDF filters' widening the pipeline applies
+/// ([`crate::pipeline::frame::Pipeline::set_spread_scale`]): 0.2, what
+/// `agaa-bench calibrate` chooses against the truth (tone-mapped resolve)
+/// for the anisotropic SGGX aggregate at 4× and 8× on the default view,
+/// FLIP 0.0176 against 0.0192 unfiltered (k = 0) and 0.0217 at the
+/// filter's own widening (k = 1); the door crop 0.128 against 0.162, the
+/// pipe 0.041 against 0.039. The validation view agrees (0.0193 against
+/// 0.0205 and 0.0216). Under a linear resolve the best share is larger:
+/// the tone map compresses a widened highlight less than the samples'
+/// separate ones (`calibrate --linear`).
+pub const AGGREGATE_SPREAD_SCALE: f32 = 0.2;
+
+/// AGAA's default NDF: the mean SGGX matrix shaded with its anisotropy,
+/// the calibrated mode with the smallest error (module docs of
+/// `agaa_bench::calibrate`, the report's goals).
+pub const DEFAULT_NDF: NdfMode = NdfMode::SggxAniso;
+
+/// AGAA's default split rule: by lobe width ([`LOBE_SPLIT_KAPPA`]).
+pub const DEFAULT_SPLIT: Split = Split::Lobe;
+
+/// When AGAA lights a pixel's samples as two aggregates rather than one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Split {
+    /// Always two (the I3D paper's), lit even when one is empty.
+    Always,
+    /// When the clustering's seeds are farther apart than
+    /// [`ADAPTIVE_SPLIT_THRESHOLD`] in `cluster_distance`.
+    Distance,
+    /// When the seeds' depths differ by more than 1% or their normals by
+    /// more than [`LOBE_SPLIT_KAPPA`] lobe widths.
+    Lobe,
+}
+
+impl Split {
+    /// The clustering's parameters for this rule.
+    pub const fn params(self) -> ClusterParams {
+        match self {
+            Split::Always => ClusterParams { split_threshold: -1.0, criterion: SplitCriterion::Distance },
+            Split::Distance => {
+                ClusterParams { split_threshold: ADAPTIVE_SPLIT_THRESHOLD, criterion: SplitCriterion::Distance }
+            }
+            Split::Lobe => ClusterParams { split_threshold: LOBE_SPLIT_KAPPA, criterion: SplitCriterion::Lobe },
+        }
+    }
+}
+
 /// How a frame is anti-aliased.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Method {
@@ -24,9 +82,8 @@ pub enum Method {
     Agaa {
         /// How each aggregate's NDF is built.
         ndf: NdfMode,
-        /// Always two aggregates (the I3D paper's), or one where the
-        /// clustering's seeds are within [`ADAPTIVE_SPLIT_THRESHOLD`] (adaptive).
-        fixed: bool,
+        /// When a pixel gets two aggregates.
+        split: Split,
     },
 }
 
@@ -45,8 +102,19 @@ pub enum Output {
     Resolved,
 }
 
-/// An anti-aliasing mode: a sample count, a method and what the lighting
-/// pass writes.
+/// How a pixel's samples are resolved.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Resolve {
+    /// The mean of the tone-mapped samples `Σ T(cᵢ)/N` (Karis 2014; the
+    /// seed's: "always resolving tone-mapped colors").
+    Tonemapped,
+    /// The mean of the linear samples, tone-mapped after: `T(Σ cᵢ/N)`; for
+    /// the study of what the tone-mapped resolve changes.
+    Linear,
+}
+
+/// An anti-aliasing mode: a sample count, a method, what the lighting
+/// pass writes and how the samples are resolved.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct Mode {
     /// Samples per pixel (1, 2, 4, 8, 16).
@@ -55,6 +123,8 @@ pub struct Mode {
     pub method: Method,
     /// What the lighting pass writes ([`Output::Aggregates`] is AGAA's only).
     pub output: Output,
+    /// How the samples are resolved.
+    pub resolve: Resolve,
 }
 
 /// Bytes per pixel of the AGAA metadata at `samples` as allocated: 16 bits
@@ -66,12 +136,17 @@ pub const fn metadata_bytes(samples: u32) -> u32 {
 impl Mode {
     /// SSAA at `samples`.
     pub const fn ssaa(samples: u32) -> Mode {
-        Mode { samples, method: Method::Ssaa, output: Output::Samples }
+        Mode { samples, method: Method::Ssaa, output: Output::Samples, resolve: Resolve::Tonemapped }
+    }
+
+    /// AGAA at `samples` with the default NDF and split rule.
+    pub const fn default_agaa(samples: u32) -> Mode {
+        Mode::agaa(samples, DEFAULT_NDF, DEFAULT_SPLIT)
     }
 
     /// AGAA at `samples`.
-    pub const fn agaa(samples: u32, ndf: NdfMode, fixed: bool) -> Mode {
-        Mode { samples, method: Method::Agaa { ndf, fixed }, output: Output::Samples }
+    pub const fn agaa(samples: u32, ndf: NdfMode, split: Split) -> Mode {
+        Mode { samples, method: Method::Agaa { ndf, split }, output: Output::Samples, resolve: Resolve::Tonemapped }
     }
 
     /// Whether this is an AGAA mode.
@@ -84,26 +159,39 @@ impl Mode {
         Mode { output, ..self }
     }
 
-    /// A short name: `ssaa4`, `agaa4-sggx`, `agaa8-toksvig-fixed`, with
-    /// `-merge` for the seed's separate merge pass and `-fused` for the
-    /// resolve in the lighting pass.
+    /// The same mode resolved as `resolve`.
+    pub const fn with_resolve(self, resolve: Resolve) -> Mode {
+        Mode { resolve, ..self }
+    }
+
+    /// A short name: `ssaa4`, `agaa4-sggx`, `agaa8-toksvig-fixed`,
+    /// `agaa8-none-lobe`, with
+    /// `-merge` for the seed's separate merge pass, `-fused` for the
+    /// resolve in the lighting pass and `-linear` for the linear resolve.
     pub fn name(&self) -> String {
         let base = match self.method {
             Method::Ssaa => format!("ssaa{}", self.samples),
-            Method::Agaa { ndf, fixed } => {
+            Method::Agaa { ndf, split } => {
                 let ndf = match ndf {
                     NdfMode::None => "none",
                     NdfMode::Toksvig => "toksvig",
                     NdfMode::Sggx => "sggx",
+                    NdfMode::SggxAniso => "sggx-aniso",
                 };
-                format!("agaa{}-{ndf}{}", self.samples, if fixed { "-fixed" } else { "" })
+                let split = match split {
+                    Split::Always => "-fixed",
+                    Split::Distance => "",
+                    Split::Lobe => "-lobe",
+                };
+                format!("agaa{}-{ndf}{split}", self.samples)
             }
         };
-        match self.output {
+        let base = match self.output {
             Output::Samples => base,
             Output::Aggregates => format!("{base}-merge"),
             Output::Resolved => format!("{base}-fused"),
-        }
+        };
+        if self.resolve == Resolve::Linear { format!("{base}-linear") } else { base }
     }
 
     /// The buffers the mode allocates after the G-buffer, bytes per pixel
@@ -132,8 +220,14 @@ impl Mode {
     /// merge pass, 8 B of aggregate colors. 0 for SSAA.
     pub fn extra_bytes(&self) -> i64 {
         let total = |m: &Mode| m.allocation().iter().map(|(_, b)| *b as i64).sum::<i64>();
+        total(self) - total(&self.baseline())
+    }
+
+    /// The SSAA mode this one is compared with: the same N and resolve,
+    /// resolved in the lighting pass if this one is, else per-sample colors.
+    pub fn baseline(&self) -> Mode {
         let output = if self.output == Output::Resolved { Output::Resolved } else { Output::Samples };
-        total(self) - total(&Mode::ssaa(self.samples).with_output(output))
+        Mode::ssaa(self.samples).with_output(output).with_resolve(self.resolve)
     }
 
     /// The seed's accounting of AGAA's video-memory overhead (its table for

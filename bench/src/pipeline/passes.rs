@@ -9,7 +9,7 @@
 //! and keeps the per-sample arrays in registers; with the count in a
 //! uniform, lavapipe kept them in memory indexed at run time.
 
-use super::mode::{Method, Mode, Output};
+use super::mode::{Method, Mode, Output, Resolve, Split};
 use super::timer::Timer;
 use super::{PipelineError, checked, shader};
 use crate::gpu::Gpu;
@@ -25,6 +25,27 @@ pub enum LightBinding {
     Uniform,
     /// A read-only storage buffer.
     Storage,
+}
+
+/// A variant of the lighting pass for measurements: the default shades and
+/// clusters; unlit writes (next to) black, its lighting compiled out and
+/// everything it loads and builds kept; unclustered keeps every pixel one
+/// aggregate. Unlit against unlit and unclustered is the clustering's cost.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Variant {
+    /// Light the points.
+    pub shade: bool,
+    /// Cluster the samples (AGAA).
+    pub cluster: bool,
+}
+
+impl Variant {
+    /// What a frame runs.
+    pub const FULL: Variant = Variant { shade: true, cluster: true };
+    /// No lighting.
+    pub const UNLIT: Variant = Variant { shade: false, cluster: true };
+    /// No lighting, no clustering.
+    pub const UNLIT_UNCLUSTERED: Variant = Variant { shade: false, cluster: false };
 }
 
 /// A compute entry point of the frame's passes.
@@ -74,7 +95,7 @@ struct Module {
 pub struct Passes {
     light: Module,
     resolve: Module,
-    pipelines: Mutex<HashMap<(Entry, Mode, bool), wgpu::ComputePipeline>>,
+    pipelines: Mutex<HashMap<(Entry, Mode, Variant), wgpu::ComputePipeline>>,
 }
 
 fn module(gpu: &Gpu, label: &str, source: &agaa_wgsl::Composed, slots: &[Slot]) -> Result<Module, PipelineError> {
@@ -142,30 +163,31 @@ impl Passes {
     }
 
     /// The pipeline of `entry` for `mode` (the resolve pass's entries read
-    /// only its sample count); the lighting pass shades unless `shade` is
-    /// false (then it writes next to black: its cost without the lighting).
-    pub fn pipeline(&self, gpu: &Gpu, entry: Entry, mode: Mode, shade: bool) -> Result<Pipeline, PipelineError> {
+    /// only its sample count and resolve); the lighting pass as `variant`.
+    pub fn pipeline(&self, gpu: &Gpu, entry: Entry, mode: Mode, variant: Variant) -> Result<Pipeline, PipelineError> {
         let light = entry == Entry::Light;
         if !mode.is_agaa() && mode.output == Output::Aggregates {
             return Err(PipelineError::Limit(format!("{}: SSAA has no aggregates to write", mode.name())));
         }
-        let key = if light { (entry, mode, shade) } else { (entry, Mode::ssaa(mode.samples), true) };
+        let key = if light { (entry, mode, variant) } else { (entry, mode.baseline(), Variant::FULL) };
         let module = if light { &self.light } else { &self.resolve };
         let mut cache = self.pipelines.lock().map_err(|_| PipelineError::Gpu("pipeline cache poisoned".into()))?;
         if let Some(p) = cache.get(&key) {
             return Ok(Pipeline { pipeline: p.clone(), layout: module.bind_layout.clone() });
         }
-        let mut constants = vec![("SAMPLES", mode.samples as f64)];
+        let mut constants =
+            vec![("SAMPLES", mode.samples as f64), ("TONEMAP", (mode.resolve == Resolve::Tonemapped) as u8 as f64)];
         if light {
-            let (agaa, ndf, fixed) = match mode.method {
-                Method::Ssaa => (false, 0, false),
-                Method::Agaa { ndf, fixed } => {
+            let (agaa, ndf, split) = match mode.method {
+                Method::Ssaa => (false, 0, Split::Distance),
+                Method::Agaa { ndf, split } => {
                     let ndf = match ndf {
                         NdfMode::None => 0,
                         NdfMode::Toksvig => 1,
                         NdfMode::Sggx => 2,
+                        NdfMode::SggxAniso => 3,
                     };
-                    (true, ndf, fixed)
+                    (true, ndf, split)
                 }
             };
             let output = match mode.output {
@@ -176,9 +198,11 @@ impl Passes {
             constants.extend([
                 ("AGAA", agaa as u8 as f64),
                 ("NDF", ndf as f64),
-                ("FIXED", fixed as u8 as f64),
+                ("FIXED", (split == Split::Always) as u8 as f64),
+                ("LOBE_SPLIT", (split == Split::Lobe) as u8 as f64),
                 ("OUTPUT", output as f64),
-                ("SHADE", shade as u8 as f64),
+                ("SHADE", variant.shade as u8 as f64),
+                ("CLUSTER", variant.cluster as u8 as f64),
             ]);
         }
         let name = entry.name();

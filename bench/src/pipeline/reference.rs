@@ -1,11 +1,13 @@
-//! The reference frame: SSAA over a stratified `REFERENCE_SIDE²` pattern,
-//! filled and lit `REFERENCE_BATCH` layers at a time, the tone-mapped
-//! samples accumulated across batches.
+//! Supersampled frames: SSAA over a stratified `side²` pattern, filled and
+//! lit [`SUPERSAMPLE_BATCH`] layers at a time and resolved in the lighting
+//! pass, accumulated across batches. The ground truth is one of them
+//! ([`Pipeline::ground_truth`]): no sample-level pre-filtering, the normal
+//! map at its finest level, [`TRUTH_SIDE`]² samples per pixel.
 
 use super::frame::{FLAG_ACCUMULATE, Frame, Pipeline, TILE, read_image, res, storage, tex};
 use super::gbuffer::GBuffer;
-use super::mode::{Mode, Output};
-use super::passes::Entry;
+use super::mode::{Mode, Output, Resolve};
+use super::passes::{Entry, Variant};
 use super::timer::Timer;
 use super::{PipelineError, checked};
 use crate::gpu::Gpu;
@@ -14,39 +16,53 @@ use crate::scene::raycast::Prefilter;
 use glam::Vec2;
 use std::collections::BTreeMap;
 
-/// Layers per batch of the reference (and the most a G-buffer binding needs
-/// at 640×360: 8 layers are 59 MB, under the 128 MiB storage-binding limit).
-pub const REFERENCE_BATCH: u32 = 8;
-/// Side of the reference's stratified pattern: 8² = 64 samples per pixel.
-pub const REFERENCE_SIDE: u32 = 8;
+/// Layers per batch of a supersampled frame (and the most a G-buffer
+/// binding needs at 640×360: 8 layers are 59 MB, under the 128 MiB
+/// storage-binding limit).
+pub const SUPERSAMPLE_BATCH: u32 = 8;
+/// Side of the ground truth's stratified pattern: 16² = 256 samples per
+/// pixel. `agaa-bench report` shows it converged: FLIP against 32² samples
+/// is below a fifth of the smallest error it judges.
+pub const TRUTH_SIDE: u32 = 16;
+/// Side of the pattern the ground truth is checked against for convergence: 32² = 1024.
+pub const CONVERGENCE_SIDE: u32 = 32;
 
 impl Pipeline {
-    /// The reference: SSAA over a stratified `REFERENCE_SIDE²` pattern (64
-    /// samples), filled and lit `REFERENCE_BATCH` layers at a time, the
-    /// tone-mapped samples accumulated across batches; `shift` as in
-    /// [`Pipeline::render`].
-    pub fn reference(&self, gpu: &Gpu, prefilter: Prefilter, shift: Vec2) -> Result<Frame, PipelineError> {
-        let pattern: Vec<Vec2> = stratified_pattern(REFERENCE_SIDE, self.seed).into_iter().map(|o| o + shift).collect();
+    /// SSAA over a stratified `side²` pattern (`side²` a multiple of
+    /// [`SUPERSAMPLE_BATCH`]), the G-buffer filled with `prefilter` at the
+    /// footprint of one of `side²` samples, every sample shifted by
+    /// `shift` pixels, resolved as `resolve`.
+    pub fn supersample(
+        &self,
+        gpu: &Gpu,
+        side: u32,
+        prefilter: Prefilter,
+        shift: Vec2,
+        resolve: Resolve,
+    ) -> Result<Frame, PipelineError> {
+        let pattern: Vec<Vec2> = stratified_pattern(side, self.seed).into_iter().map(|o| o + shift).collect();
         let total = pattern.len() as u32;
+        if total == 0 || !total.is_multiple_of(SUPERSAMPLE_BATCH) {
+            return Err(PipelineError::Limit(format!(
+                "{side}² samples: a supersampled frame takes a multiple of {SUPERSAMPLE_BATCH}"
+            )));
+        }
         let (w, h) = (self.width, self.height);
         let pixels = w as u64 * h as u64;
-        let gb = GBuffer::new(gpu, w, h, REFERENCE_BATCH)?;
+        let gb = GBuffer::new(gpu, w, h, SUPERSAMPLE_BATCH)?;
         let (v0, v1) = (gb.array_view(0), gb.array_view(1));
         let unused = storage(gpu, "unused binding", 4);
         let resolved = storage(gpu, "resolved", pixels * 4);
         // SSAA resolving in the lighting pass: no per-sample buffer.
-        let mode = Mode::ssaa(REFERENCE_BATCH).with_output(Output::Resolved);
-        let light = self.passes.pipeline(gpu, Entry::Light, mode, true)?;
+        let mode = Mode::ssaa(SUPERSAMPLE_BATCH).with_output(Output::Resolved).with_resolve(resolve);
+        let light = self.passes.pipeline(gpu, Entry::Light, mode, Variant::FULL)?;
         let mut pass_ms = BTreeMap::new();
-        for (b, batch) in pattern.chunks(REFERENCE_BATCH as usize).enumerate() {
-            if batch.len() as u32 != REFERENCE_BATCH {
-                return Err(PipelineError::Limit(format!("a reference batch of {} layers", batch.len())));
-            }
+        for (b, batch) in pattern.chunks(SUPERSAMPLE_BATCH as usize).enumerate() {
             let flags = if b > 0 { FLAG_ACCUMULATE } else { 0 };
             let uniform = self.frame_uniform(gpu, batch, flags, 0.0, 1.0 / total as f32);
             let mut timer = Timer::new(gpu, true)?;
             let mut enc = gpu.device.create_command_encoder(&Default::default());
-            checked(&gpu.device, "reference batch", || -> Result<(), PipelineError> {
+            checked(&gpu.device, "supersampled batch", || -> Result<(), PipelineError> {
                 self.fill.record(gpu, &mut enc, &gb, batch, prefilter.for_samples(total), &mut timer)?;
                 let groups = (w.div_ceil(TILE), h.div_ceil(TILE));
                 let l =
@@ -58,7 +74,15 @@ impl Pipeline {
                 *pass_ms.entry(k).or_insert(0.0) += v;
             }
         }
-        let image = read_image(gpu, &resolved, pixels)?;
+        let image = read_image(gpu, &resolved, pixels, resolve)?;
         Ok(Frame { width: w, height: h, image, pass_ms, points_lit: pixels * total as u64, pixels_lit_once: 0 })
+    }
+
+    /// The ground truth: [`Pipeline::supersample`] at `side²` samples (the
+    /// default [`TRUTH_SIDE`]) with [`Prefilter::TRUTH`], no sample-level
+    /// pre-filtering and the normal map's finest level, so that it carries
+    /// none of the filters it judges. `measure::truth` caches it.
+    pub fn ground_truth(&self, gpu: &Gpu, side: u32, shift: Vec2, resolve: Resolve) -> Result<Frame, PipelineError> {
+        self.supersample(gpu, side, Prefilter::TRUTH, shift, resolve)
     }
 }

@@ -4,7 +4,7 @@
 use super::Report;
 use super::plot::{Marker, Plot, Series};
 use crate::output::Image;
-use crate::pipeline::mode::{Method, Mode, Output};
+use crate::pipeline::mode::{Method, Mode, Output, Split};
 
 const RED: [u8; 3] = [200, 50, 40];
 const BLUE: [u8; 3] = [40, 90, 200];
@@ -25,7 +25,8 @@ impl Report {
         };
         let (p, l) = pick(&|r| r.prefilter && matches!(r.mode.method, Method::Ssaa));
         series.push(Series { name: "SSAA".into(), color: RED, points: p, line: true, point_labels: l });
-        let (p, l) = pick(&|r| r.prefilter && matches!(r.mode.method, Method::Agaa { fixed: false, .. }));
+        let (p, l) =
+            pick(&|r| r.prefilter && matches!(r.mode.method, Method::Agaa { split, .. } if split != Split::Always));
         series.push(Series {
             name: "AGAA adaptive".into(),
             color: BLUE,
@@ -33,7 +34,7 @@ impl Report {
             line: false,
             point_labels: l.iter().map(|n| n.trim_start_matches("agaa").to_string()).collect(),
         });
-        let (p, _) = pick(&|r| r.prefilter && matches!(r.mode.method, Method::Agaa { fixed: true, .. }));
+        let (p, _) = pick(&|r| r.prefilter && matches!(r.mode.method, Method::Agaa { split: Split::Always, .. }));
         series.push(Series {
             name: "AGAA fixed".into(),
             color: GREY,

@@ -26,17 +26,19 @@ impl Report {
     /// The table as CSV (one row per mode).
     pub fn csv(&self) -> String {
         let mut s = String::from(
-            "mode,samples,method,ndf,fixed,output,prefilter,shading_ms,shading_ms_q1,shading_ms_q3,fill_ms,light_ms,light_ms_q1,light_ms_q3,light_unlit_ms,merge_ms,resolve_ms,frame_ms,ratio_vs_ssaa,ideal_ratio,points_ratio,lit_once,flip,psnr_db,temporal_minus_reference,extra_bytes_per_pixel,seed_bytes_per_pixel\n",
+            "mode,samples,method,ndf,split,output,prefilter,shading_ms,shading_ms_q1,shading_ms_q3,fill_ms,light_ms,light_ms_q1,light_ms_q3,light_unlit_ms,merge_ms,resolve_ms,frame_ms,ratio_vs_ssaa,ideal_ratio,points_ratio,lit_once,flip,psnr_db,flicker,extra_bytes_per_pixel,seed_bytes_per_pixel\n",
         );
         for r in &self.rows {
-            let (method, ndf, fixed) = match r.mode.method {
+            let (method, ndf, split) = match r.mode.method {
                 Method::Ssaa => ("ssaa", "-".to_string(), "-".to_string()),
-                Method::Agaa { ndf, fixed } => ("agaa", format!("{ndf:?}").to_lowercase(), fixed.to_string()),
+                Method::Agaa { ndf, split } => {
+                    ("agaa", format!("{ndf:?}").to_lowercase(), format!("{split:?}").to_lowercase())
+                }
             };
             let t = &r.time;
             let pass = |p: &str| t.pass_ms.get(p).copied().unwrap_or(0.0);
             s.push_str(&format!(
-                "{},{},{method},{ndf},{fixed},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{},{:.4},{:.4},{:.6},{:.3},{},{},{}\n",
+                "{},{},{method},{ndf},{split},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{},{:.4},{:.4},{:.6},{:.3},{:.6},{},{}\n",
                 r.name(),
                 r.mode.samples,
                 output_name(r.mode.output),
@@ -58,7 +60,7 @@ impl Report {
                 self.lit_once(r) / 100.0,
                 r.flip,
                 r.psnr,
-                r.temporal.map_or(String::new(), |v| format!("{v:.6}")),
+                r.flicker,
                 r.mode.extra_bytes(),
                 r.mode.seed_bytes().map_or(String::new(), |b| b.to_string()),
             ));
@@ -98,9 +100,9 @@ impl Report {
     /// counts, with each output layout, in Markdown.
     pub fn stage_table(&self) -> String {
         let mut s = format!(
-            "| mode | fill | {} | shading | light unlit | lighting (light − unlit) | vs SSAA |\n|---|{}\n",
+            "| mode | fill | {} | shading | light unlit | lighting (light − unlit) | clustering (unlit − unclustered) | vs SSAA |\n|---|{}\n",
             SHADING_PASSES.join(" | "),
-            "---:|".repeat(SHADING_PASSES.len() + 5)
+            "---:|".repeat(SHADING_PASSES.len() + 6)
         );
         for n in HEADLINE_SAMPLES {
             let modes = [
@@ -121,13 +123,13 @@ impl Report {
     pub fn heavy_table(&self) -> String {
         let h = &self.heavy;
         let mut s = format!(
-            "{} point lights with 1.2× the radii (`Scene::lights_heavy`); each 8×8 tile's lighting pass sees {} to {} of them (median {}), counted by the culling's Rust twin on the G-buffer (`tile_light_counts`).\n\n| mode | fill | {} | shading | light unlit | lighting (light − unlit) | vs SSAA |\n|---|{}\n",
+            "{} point lights with 1.2× the radii (`Scene::lights_heavy`); each 8×8 tile's lighting pass sees {} to {} of them (median {}), counted by the culling's Rust twin on the G-buffer (`tile_light_counts`).\n\n| mode | fill | {} | shading | light unlit | lighting (light − unlit) | clustering (unlit − unclustered) | vs SSAA |\n|---|{}\n",
             h.lights,
             h.tile_lights[0],
             h.tile_lights[2],
             h.tile_lights[1],
             SHADING_PASSES.join(" | "),
-            "---:|".repeat(SHADING_PASSES.len() + 5)
+            "---:|".repeat(SHADING_PASSES.len() + 6)
         );
         for (mode, t, _) in &h.rows {
             let ssaa = h.rows.iter().find(|(m, _, _)| *m == Mode::ssaa(mode.samples)).map(|(_, t, _)| t.shading_ms[0]);
@@ -142,8 +144,21 @@ impl Report {
         let o = &self.options;
         let mut s = format!(
             "# agaa report\n\n{}×{}, {} point lights and the shadowed sun, {} timed runs per mode (median; IQR in brackets), \
-             seed {:#x}.\n\n- command: `{command}`\n- commit: {commit}\n- machine: {machine}\n- adapter: {}\n\n",
-            o.size.0, o.size.1, o.lights, o.runs, o.seed, self.adapter
+             seed {:#x}.\n\n- command: `{command}`\n- commit: {commit}\n- machine: {machine}\n- adapter: {}\n\n\
+             Every error is against the ground truth: {}² samples per pixel, no sample-level pre-filtering, the normal map at its \
+             finest level, the seed's tone-mapped resolve (`measure::truth`, cached under `target/agaa/truth/`). Converged: FLIP \
+             against {}² samples is {:.4}, {:.2} of the smallest mode error it judges ({:.4}).\n\n",
+            o.size.0,
+            o.size.1,
+            o.lights,
+            o.runs,
+            o.seed,
+            self.adapter,
+            crate::pipeline::reference::TRUTH_SIDE,
+            crate::pipeline::reference::CONVERGENCE_SIDE,
+            self.convergence,
+            self.convergence / self.smallest_error().max(1e-12),
+            self.smallest_error()
         );
         s.push_str("## Headline (4×, 8×, 16×)\n\n");
         s.push_str(&self.headline_table());
@@ -159,11 +174,11 @@ impl Report {
         );
         s.push_str("## Per stage\n\nMedian ms per pass. *samples*: the lighting pass writes the per-sample colors and the resolve pass resolves them (the default); *-merge*: the seed's layout, AGAA's lighting pass writes two colors per pixel and a merge pass the per-sample colors; *-fused*: the lighting pass resolves, no per-sample buffer. *Light unlit* is the lighting pass with its lighting compiled out and everything it loads and builds kept.\n\n");
         s.push_str(&self.stage_table());
-        s.push_str("\n## Every mode\n\n| mode | shading ms (IQR) | light pass ms | light unlit | frame ms | vs SSAA | ideal | points | lit once | FLIP | PSNR dB | temporal σ − ref | extra B/px |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+        s.push_str("\n## Every mode\n\n| mode | shading ms (IQR) | light pass ms | light unlit | frame ms | vs SSAA | ideal | points | lit once | FLIP | PSNR dB | flicker | extra B/px |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
         for r in &self.rows {
             let t = &r.time;
             s.push_str(&format!(
-                "| {} | {:.1} ({:.1}–{:.1}) | {:.1} | {:.1} | {:.1} | {} | {} | {:.2}x | {:.1}% | {:.4} | {:.2} | {} | {} |\n",
+                "| {} | {:.1} ({:.1}–{:.1}) | {:.1} | {:.1} | {:.1} | {} | {} | {:.2}x | {:.1}% | {:.4} | {:.2} | {:.5} | {} |\n",
                 r.name(),
                 t.shading_ms[0],
                 t.shading_ms[1],
@@ -177,24 +192,48 @@ impl Report {
                 self.lit_once(r),
                 r.flip,
                 r.psnr,
-                r.temporal.map_or("-".into(), |t| format!("{t:.5}")),
+                r.flicker,
                 r.mode.extra_bytes()
             ));
         }
         s.push_str(&format!(
-            "\n*Points* is samples lit by SSAA over points lit by the mode. *Temporal σ − ref* is temporal instability along \
-             a {}-frame sub-pixel camera path: the mean over pixels and channels of each pixel's standard deviation across the \
-             frames (displayed sRGB values), minus the reference's ({:.5}) on the same path, which moves too; what remains is \
-             flicker. The reference (64 stratified samples) took {:.0} ms of lighting.\n\n",
-            o.frames, self.reference_temporal, self.reference_ms
+            "\n*Points* is samples lit by SSAA over points lit by the mode. *Flicker* is the mean over pixels and channels of \
+             each pixel's standard deviation, across the {} frames of a sub-pixel camera path, of the mode's displayed (sRGB) \
+             image minus the ground truth's along the same path: the mode's own instability, the truth's motion taken out.\n\n",
+            o.frames
         ));
         s.push_str("## Lights-heavy scene\n\n");
         s.push_str(&self.heavy_table());
-        s.push_str("\n## Error decomposed\n\nFLIP means: *total* AGAA N against the reference, *sampling* SSAA N against the reference (what the sample count costs), *aggregation* AGAA N against SSAA N (what aggregating costs).\n\n| mode | region | total | sampling | aggregation |\n|---|---|---:|---:|---:|\n");
+        s.push_str("\n## Error decomposed\n\nMean squared error of the displayed image (sRGB, ×10⁴) against the truth, split so that it adds up: *total* = *sampling* (SSAA N against the truth: what the sample count costs) + *aggregation* (AGAA N against SSAA N: what aggregating costs) + *cross* (2 (A − S)·(S − G): negative where aggregating moves toward the truth); FLIP of the mode beside it.\n\n| mode | region | total | sampling | aggregation | cross | FLIP |\n|---|---|---:|---:|---:|---:|---:|\n");
         for d in &self.decompositions {
-            for (region, v) in &d.regions {
-                s.push_str(&format!("| {} | {region} | {:.4} | {:.4} | {:.4} |\n", d.mode, v[0], v[1], v[2]));
+            for (region, e, fl) in &d.regions {
+                s.push_str(&format!(
+                    "| {} | {region} | {:.3} | {:.3} | {:.3} | {:.3} | {fl:.4} |\n",
+                    d.mode,
+                    1e4 * e.total,
+                    1e4 * e.sampling,
+                    1e4 * e.aggregation,
+                    1e4 * e.cross
+                ));
             }
+        }
+        s.push_str("\n## Validation view\n\nThe same measurements on `Scene::validation` (another seed's lights and bumps, another camera) against its own ground truth: nothing here was tuned on it.\n\n| mode | shading ms | FLIP | door | pipe | flicker |\n|---|---:|---:|---:|---:|---:|\n");
+        for v in &self.validation {
+            s.push_str(&format!(
+                "| {} | {:.1} | {:.4} | {:.4} | {:.4} | {:.5} |\n",
+                v.mode.name(),
+                v.shading_ms,
+                v.flip[0],
+                v.flip[1],
+                v.flip[2],
+                v.flicker
+            ));
+        }
+        s.push_str(
+            "\n## Goals\n\nEach claim the project makes about AGAA against SSAA, checked on this run's numbers.\n\n",
+        );
+        for (claim, holds) in self.goals() {
+            s.push_str(&format!("- {} {claim}\n", if holds { "holds:" } else { "**does not hold**:" }));
         }
         s.push_str("\n## Scaling (shading ms)\n\n");
         for sc in &self.scaling {
@@ -214,12 +253,13 @@ fn stage_cells(name: &str, t: &Timings, ratio: Option<f64>) -> String {
     let pass = |p: &str| t.pass_ms.get(p).map_or("-".into(), |v| format!("{v:.1}"));
     let passes: Vec<String> = SHADING_PASSES.iter().map(|p| pass(p)).collect();
     format!(
-        "| {name} | {} | {} | {:.1} | {:.1} | {:.1} | {} |\n",
+        "| {name} | {} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {} |\n",
         pass("fill"),
         passes.join(" | "),
         t.shading_ms[0],
         t.unlit_ms,
         t.light_ms[0] - t.unlit_ms,
+        t.unlit_ms - t.unclustered_ms,
         ratio_cell(ratio)
     )
 }

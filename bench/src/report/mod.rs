@@ -10,21 +10,29 @@
 //! *unlit* (its lighting compiled out, everything it loads and builds kept):
 //! what the mode costs before any light, from which the *ideal* ratio is
 //! the best that lighting fewer points can give on this device. Error: FLIP
-//! and PSNR of the displayed image against the 64-sample reference
-//! ([`crate::measure`]); the error split, the scaling fits and a
-//! lights-heavy scene variant follow.
+//! and PSNR of the displayed image against the ground truth (256 samples,
+//! no sample-level pre-filtering, the normal map's finest level, shown
+//! converged against 1024; [`crate::measure::truth`]), flicker of every mode
+//! against the truth along a sub-pixel path, the error split into sampling,
+//! aggregation and their cross term (mean squared error, which adds up),
+//! the orderings again on a validation view (another seed and camera); the
+//! scaling fits and a lights-heavy scene variant follow.
 
 pub mod figures;
+pub mod goals;
 pub mod kernels;
 pub mod markdown;
 pub mod plot;
 
 use crate::gpu::Gpu;
-use crate::measure::{display, flip, psnr, temporal_std};
+use crate::measure::truth::truth;
+use crate::measure::{ErrorSplit, display, error_split, flicker, flip, psnr};
 use crate::pipeline::PipelineError;
 use crate::pipeline::check::{TwinInputs, tile_light_counts};
 use crate::pipeline::frame::{Frame, Pipeline};
-use crate::pipeline::mode::{Mode, Output};
+use crate::pipeline::mode::{DEFAULT_NDF, DEFAULT_SPLIT, Mode, Output, Resolve, Split};
+use crate::pipeline::passes::Variant;
+use crate::pipeline::reference::{CONVERGENCE_SIDE, TRUTH_SIDE};
 use crate::scene::Scene;
 use crate::scene::camera::subpixel_path;
 use crate::scene::raycast::Prefilter;
@@ -102,12 +110,15 @@ pub struct Timings {
     pub light_ms: [f64; 3],
     /// The lighting pass unlit (its lighting compiled out), median ms.
     pub unlit_ms: f64,
+    /// The lighting pass unlit and unclustered, median ms (AGAA; the same
+    /// as unlit for SSAA): unlit minus this is what the clustering costs.
+    pub unclustered_ms: f64,
     /// Every pass, fill included, median ms.
     pub frame_ms: f64,
 }
 
 impl Timings {
-    fn of(frames: &[Frame], unlit: &[Frame]) -> Timings {
+    fn of(frames: &[Frame], unlit: &[Frame], unclustered: &[Frame]) -> Timings {
         let mut per_pass: BTreeMap<&'static str, Vec<f64>> = BTreeMap::new();
         for f in frames {
             for (p, ms) in &f.pass_ms {
@@ -119,6 +130,7 @@ impl Timings {
             shading_ms: quartiles(frames.iter().map(Frame::shading_ms).collect()),
             light_ms: quartiles(frames.iter().map(|f| f.ms("light")).collect()),
             unlit_ms: quartiles(unlit.iter().map(|f| f.ms("light")).collect())[0],
+            unclustered_ms: quartiles(unclustered.iter().map(|f| f.ms("light")).collect())[0],
             frame_ms: quartiles(frames.iter().map(|f| f.pass_ms.values().sum()).collect())[0],
         }
     }
@@ -129,7 +141,9 @@ impl Timings {
 pub struct ModeRow {
     /// The mode.
     pub mode: Mode,
-    /// Whether sample-level pre-filtering was on.
+    /// Whether the G-buffer was filled with the default sample-level
+    /// pre-filter ([`Prefilter::DEFAULT`], the calibrated one) rather than
+    /// the seed's ([`Prefilter::SEED`]).
     pub prefilter: bool,
     /// Its timings.
     pub time: Timings,
@@ -137,30 +151,44 @@ pub struct ModeRow {
     pub points_lit: u64,
     /// Pixels lit once.
     pub pixels_lit_once: u64,
-    /// FLIP mean against the reference.
+    /// FLIP mean against the ground truth.
     pub flip: f64,
-    /// PSNR (dB) against the reference.
+    /// PSNR (dB) against the ground truth.
     pub psnr: f64,
-    /// Temporal instability minus the reference's, where measured.
-    pub temporal: Option<f64>,
+    /// Flicker against the ground truth along the sub-pixel path ([`flicker`]).
+    pub flicker: f64,
     /// The displayed image.
     pub display: Vec<Vec3>,
 }
 
 impl ModeRow {
-    /// The mode's name, `-noprefilter` when off.
+    /// The mode's name, `-seedfilter` with the seed's sample-level filters.
     pub fn name(&self) -> String {
-        if self.prefilter { self.mode.name() } else { format!("{}-noprefilter", self.mode.name()) }
+        if self.prefilter { self.mode.name() } else { format!("{}-seedfilter", self.mode.name()) }
     }
 }
 
-/// An AGAA mode's error split per crop: total, sampling, aggregation FLIP.
+/// An AGAA mode's error split per crop.
 #[derive(Debug, Clone)]
 pub struct Decomposition {
     /// The AGAA mode's name.
     pub mode: String,
-    /// Region name (`all`, `door`, ...) → (total, sampling, aggregation) FLIP means.
-    pub regions: Vec<(String, [f64; 3])>,
+    /// Region name (`all`, `door`, ...) → the mean squared error split
+    /// (which adds up) and FLIP of the mode against the truth.
+    pub regions: Vec<(String, ErrorSplit, f64)>,
+}
+
+/// A mode measured on the validation view ([`Scene::validation`]).
+#[derive(Debug, Clone)]
+pub struct ValidationRow {
+    /// The mode.
+    pub mode: Mode,
+    /// Shading ms, median.
+    pub shading_ms: f64,
+    /// FLIP against the validation view's truth: the whole image, the door, the pipe.
+    pub flip: [f64; 3],
+    /// Flicker against its truth along the sub-pixel path.
+    pub flicker: f64,
 }
 
 /// One method's scaling: name, points `(x, median shading ms)`, fitted `(intercept, slope)`.
@@ -195,10 +223,8 @@ type Region = (String, Option<(u32, u32, u32)>);
 pub struct Report {
     /// Options it ran with.
     pub options: ReportOptions,
-    /// The reference's lighting ms (one run).
-    pub reference_ms: f64,
-    /// The reference's temporal σ along the path.
-    pub reference_temporal: f64,
+    /// FLIP of the ground truth against its 1024-sample version.
+    pub convergence: f64,
     /// One row per mode.
     pub rows: Vec<ModeRow>,
     /// Error decompositions of the AGAA modes.
@@ -207,6 +233,8 @@ pub struct Report {
     pub scaling: Vec<Scaling>,
     /// The lights-heavy variant.
     pub heavy: Heavy,
+    /// The validation view's modes.
+    pub validation: Vec<ValidationRow>,
     /// The adapter, for the record.
     pub adapter: String,
 }
@@ -215,23 +243,26 @@ pub struct Report {
 /// compared: those of the seed (4, 8) and 16.
 pub const HEADLINE_SAMPLES: [u32; 3] = [4, 8, 16];
 
-/// The report's default AGAA mode at `n` samples: SGGX, adaptive, per-sample colors.
+/// The report's default AGAA mode at `n` samples ([`Mode::default_agaa`]):
+/// anisotropic SGGX, split by lobe width, per-sample colors.
 pub fn default_agaa(n: u32) -> Mode {
-    Mode::agaa(n, NdfMode::Sggx, false)
+    Mode::default_agaa(n)
 }
 
-/// The modes of the grid: SSAA at every count, AGAA at every count ≥ 2 with
-/// every NDF, fixed and adaptive; at the headline counts, SSAA resolved in
-/// its lighting pass and the default AGAA with the seed's merge pass and
-/// resolved in its lighting pass; then the 4× and 8× SSAA and default AGAA
-/// without pre-filtering.
+/// The modes of the grid: SSAA at every count; AGAA at every count ≥ 2
+/// with every NDF (the default split) and with every split rule (the
+/// default NDF); at the headline counts, SSAA resolved in its lighting pass
+/// and the default AGAA with the seed's merge pass and resolved in its
+/// lighting pass; then the 4× and 8× SSAA and default AGAA with the seed's
+/// sample-level pre-filter instead of the calibrated one.
 pub fn mode_grid(samples: &[u32]) -> Vec<(Mode, bool)> {
     let mut out: Vec<(Mode, bool)> = samples.iter().map(|&n| (Mode::ssaa(n), true)).collect();
     for &n in samples.iter().filter(|&&n| n >= 2) {
-        for ndf in [NdfMode::None, NdfMode::Toksvig, NdfMode::Sggx] {
-            for fixed in [false, true] {
-                out.push((Mode::agaa(n, ndf, fixed), true));
-            }
+        for ndf in [NdfMode::None, NdfMode::Toksvig, NdfMode::Sggx, NdfMode::SggxAniso] {
+            out.push((Mode::agaa(n, ndf, DEFAULT_SPLIT), true));
+        }
+        for split in [Split::Distance, Split::Always].into_iter().filter(|s| *s != DEFAULT_SPLIT) {
+            out.push((Mode::agaa(n, DEFAULT_NDF, split), true));
         }
     }
     for n in HEADLINE_SAMPLES.into_iter().filter(|n| samples.contains(n)) {
@@ -254,7 +285,7 @@ pub fn headline(mode: &Mode) -> bool {
 }
 
 fn prefilter(on: bool) -> Prefilter {
-    if on { Prefilter::ON } else { Prefilter::OFF }
+    if on { Prefilter::DEFAULT } else { Prefilter::SEED }
 }
 
 /// Renders each of `modes` once (warm-up: pipelines are built on first
@@ -272,20 +303,65 @@ fn time_modes(
     for &(mode, on) in modes {
         progress(&format!("{label}warm-up {}", mode.name()));
         first.push(pipeline.render(gpu, mode, prefilter(on), Vec2::ZERO)?);
-        pipeline.render_unlit(gpu, mode, prefilter(on))?;
+        for v in [Variant::UNLIT, Variant::UNLIT_UNCLUSTERED] {
+            pipeline.render_variant(gpu, mode, prefilter(on), v)?;
+        }
     }
-    let mut frames: Vec<Vec<Frame>> = vec![Vec::new(); modes.len()];
-    let mut unlit: Vec<Vec<Frame>> = vec![Vec::new(); modes.len()];
+    let n = modes.len();
+    let (mut frames, mut unlit, mut unclustered) = (vec![Vec::new(); n], vec![Vec::new(); n], vec![Vec::new(); n]);
     for run in 0..runs {
         for (k, &(mode, on)) in modes.iter().enumerate() {
             progress(&format!("{label}run {}/{runs} {}", run + 1, mode.name()));
             frames[k].push(pipeline.render(gpu, mode, prefilter(on), Vec2::ZERO)?);
             if run < runs.div_ceil(2) {
-                unlit[k].push(pipeline.render_unlit(gpu, mode, prefilter(on))?);
+                unlit[k].push(pipeline.render_variant(gpu, mode, prefilter(on), Variant::UNLIT)?);
+                if mode.is_agaa() {
+                    unclustered[k].push(pipeline.render_variant(
+                        gpu,
+                        mode,
+                        prefilter(on),
+                        Variant::UNLIT_UNCLUSTERED,
+                    )?);
+                } else {
+                    unclustered[k] = unlit[k].clone();
+                }
             }
         }
     }
-    Ok(first.into_iter().zip(frames.iter().zip(&unlit)).map(|(f, (fs, us))| (f, Timings::of(fs, us))).collect())
+    Ok((0..n).zip(first).map(|(k, f)| (f, Timings::of(&frames[k], &unlit[k], &unclustered[k]))).collect())
+}
+
+/// The ground truth of `scene` at each of `shifts` (cached), as displayed.
+fn truths(
+    gpu: &Gpu,
+    scene: &Scene,
+    pipeline: &Pipeline,
+    shifts: &[Vec2],
+    label: &str,
+    progress: &mut dyn FnMut(&str),
+) -> Result<Vec<Vec<Vec3>>, PipelineError> {
+    let mut out = Vec::with_capacity(shifts.len());
+    for (i, &s) in shifts.iter().enumerate() {
+        progress(&format!("{label}ground truth {}/{}", i + 1, shifts.len()));
+        out.push(display(&truth(gpu, scene, pipeline, TRUTH_SIDE, s, Resolve::Tonemapped)?.0));
+    }
+    Ok(out)
+}
+
+/// The flicker of `mode` against `truths` along `path` ([`flicker`]).
+fn mode_flicker(
+    gpu: &Gpu,
+    pipeline: &Pipeline,
+    mode: Mode,
+    on: bool,
+    path: &[Vec2],
+    truths: &[Vec<Vec3>],
+) -> Result<f64, PipelineError> {
+    let seq: Vec<Vec<Vec3>> = path
+        .iter()
+        .map(|&s| pipeline.render(gpu, mode, prefilter(on), s).map(|f| display(&f.image)))
+        .collect::<Result<_, _>>()?;
+    Ok(flicker(&seq, truths))
 }
 
 /// Runs every measurement. `progress` is told each step's name.
@@ -293,59 +369,94 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
     let (w, h) = options.size;
     let scene = Scene::default_scene(options.lights, options.seed);
     let pipeline = Pipeline::new(gpu, &scene, w, h)?;
-    progress("reference");
-    let reference = pipeline.reference(gpu, Prefilter::ON, Vec2::ZERO)?;
-    let reference_display = display(&reference.image);
+    let path = subpixel_path(options.frames, options.seed);
+    let mut shifts = vec![Vec2::ZERO];
+    shifts.extend(&path);
+    let mut truth_frames = truths(gpu, &scene, &pipeline, &shifts, "", progress)?;
+    let ground = truth_frames.remove(0);
+    progress("ground truth at 1024 samples");
+    let dense = display(&truth(gpu, &scene, &pipeline, CONVERGENCE_SIDE, Vec2::ZERO, Resolve::Tonemapped)?.0);
+    let convergence = flip(&dense, &ground, w, h).0;
     let grid = mode_grid(&options.samples);
     let timed = time_modes(gpu, &pipeline, &grid, options.runs, "", progress)?;
     let mut rows = Vec::new();
     for (&(mode, on), (f, time)) in grid.iter().zip(timed) {
+        progress(&format!("flicker {}", mode.name()));
         let d = display(&f.image);
-        let (fl, _) = flip(&reference_display, &d, w, h);
         rows.push(ModeRow {
             mode,
             prefilter: on,
             time,
             points_lit: f.points_lit,
             pixels_lit_once: f.pixels_lit_once,
-            flip: fl,
-            psnr: psnr(&reference_display, &d),
-            temporal: None,
+            flip: flip(&ground, &d, w, h).0,
+            psnr: psnr(&ground, &d),
+            flicker: mode_flicker(gpu, &pipeline, mode, on, &path, &truth_frames)?,
             display: d,
         });
     }
-    // Temporal instability of the headline modes along the sub-pixel path.
-    let path = subpixel_path(options.frames, options.seed);
-    let mut reference_temporal = 0.0;
-    if !path.is_empty() {
-        let mut seq = Vec::new();
-        for (i, &s) in path.iter().enumerate() {
-            progress(&format!("path {}/{} reference", i + 1, path.len()));
-            seq.push(display(&pipeline.reference(gpu, Prefilter::ON, s)?.image));
-        }
-        reference_temporal = temporal_std(&seq).0;
-        for row in rows.iter_mut().filter(|r| headline(&r.mode)) {
-            let mut seq = Vec::new();
-            for (i, &s) in path.iter().enumerate() {
-                progress(&format!("path {}/{} {}", i + 1, path.len(), row.name()));
-                seq.push(display(&pipeline.render(gpu, row.mode, prefilter(row.prefilter), s)?.image));
-            }
-            row.temporal = Some(temporal_std(&seq).0 - reference_temporal);
-        }
-    }
-    let decompositions = decompose(&scene, w, h, &reference_display, &rows);
+    let decompositions = decompose(&scene, w, h, &ground, &rows);
     let scaling = scale(gpu, options, &scene, &rows, progress)?;
     let heavy = heavy(gpu, options, progress)?;
+    let validation = validate(gpu, options, &path, progress)?;
     Ok(Report {
         options: options.clone(),
-        reference_ms: reference.ms("light"),
-        reference_temporal,
+        convergence,
         rows,
         decompositions,
         scaling,
         heavy,
+        validation,
         adapter: gpu.describe(),
     })
+}
+
+/// The modes the validation view measures: SSAA and the default AGAA at 4×
+/// and 8×, and every other NDF at 8×.
+pub fn validation_modes() -> Vec<Mode> {
+    let mut out = vec![Mode::ssaa(4), default_agaa(4), Mode::ssaa(8), default_agaa(8)];
+    for ndf in [NdfMode::None, NdfMode::Toksvig, NdfMode::Sggx, NdfMode::SggxAniso] {
+        let m = Mode::agaa(8, ndf, DEFAULT_SPLIT);
+        if !out.contains(&m) {
+            out.push(m);
+        }
+    }
+    out
+}
+
+/// The validation view ([`Scene::validation`]): its own truth, the
+/// [`validation_modes`] timed, FLIP on the whole image and the door and
+/// pipe crops, flicker along the path.
+fn validate(
+    gpu: &Gpu,
+    o: &ReportOptions,
+    path: &[Vec2],
+    progress: &mut dyn FnMut(&str),
+) -> Result<Vec<ValidationRow>, PipelineError> {
+    let (w, h) = o.size;
+    let scene = Scene::validation(o.lights);
+    let pipeline = Pipeline::new(gpu, &scene, w, h)?;
+    let mut shifts = vec![Vec2::ZERO];
+    shifts.extend(path);
+    let mut frames = truths(gpu, &scene, &pipeline, &shifts, "validation ", progress)?;
+    let ground = frames.remove(0);
+    let modes: Vec<(Mode, bool)> = validation_modes().into_iter().map(|m| (m, true)).collect();
+    let timed = time_modes(gpu, &pipeline, &modes, o.runs.div_ceil(2), "validation ", progress)?;
+    let crop = |name: &str| scene.regions.iter().find(|r| r.name == name).map(|r| crop_rect(&scene, w, h, r.at));
+    let mut out = Vec::new();
+    for (&(mode, on), (f, t)) in modes.iter().zip(timed) {
+        progress(&format!("validation flicker {}", mode.name()));
+        let d = display(&f.image);
+        let map = flip_map(&ground, &d, w, h);
+        let region = |name: &str| crop(name).map_or(0.0, |r| mean_over(&map, w, Some(r)));
+        out.push(ValidationRow {
+            mode,
+            shading_ms: t.shading_ms[0],
+            flip: [mean_over(&map, w, None), region("door"), region("pipe")],
+            flicker: mode_flicker(gpu, &pipeline, mode, on, path, &frames)?,
+        });
+    }
+    Ok(out)
 }
 
 /// The lights-heavy scene: SSAA and the default AGAA at the headline counts.
@@ -353,8 +464,8 @@ fn heavy(gpu: &Gpu, o: &ReportOptions, progress: &mut dyn FnMut(&str)) -> Result
     let scene = Scene::lights_heavy(o.seed);
     let (w, h) = o.size;
     let pipeline = Pipeline::new(gpu, &scene, w, h)?;
-    let (_, buffers) = pipeline.render_buffers(gpu, Mode::ssaa(1), Prefilter::ON, Vec2::ZERO)?;
-    let inputs = TwinInputs { lights: pipeline.view_lights(), tan_half_fov: pipeline.tan_half_fov() };
+    let (_, buffers) = pipeline.render_buffers(gpu, Mode::ssaa(1), Prefilter::SEED, Vec2::ZERO)?;
+    let inputs = TwinInputs::of(&pipeline);
     let mut counts = tile_light_counts(&buffers.gbuffer, &inputs);
     counts.sort_unstable();
     let tile_lights = [counts[0], counts[counts.len() / 2], counts[counts.len() - 1]];
@@ -378,43 +489,43 @@ pub fn crop_rect(scene: &Scene, w: u32, h: u32, at: Vec3) -> (u32, u32, u32) {
     (x, y, crop)
 }
 
-fn decompose(scene: &Scene, w: u32, h: u32, reference: &[Vec3], rows: &[ModeRow]) -> Vec<Decomposition> {
-    let mean_over = |map: &[f32], rect: Option<(u32, u32, u32)>| -> f64 {
-        match rect {
-            None => map.iter().map(|v| *v as f64).sum::<f64>() / map.len().max(1) as f64,
-            Some((x0, y0, c)) => {
-                let mut s = 0.0;
-                for y in y0..y0 + c {
-                    for x in x0..x0 + c {
-                        s += map[(y * w + x) as usize] as f64;
-                    }
+/// FLIP's per-pixel error map of `test` against `reference`.
+fn flip_map(reference: &[Vec3], test: &[Vec3], w: u32, h: u32) -> Vec<f32> {
+    let r = nv_flip::FlipImageRgb8::with_data(w, h, &crate::measure::to_rgb8(reference));
+    let t = nv_flip::FlipImageRgb8::with_data(w, h, &crate::measure::to_rgb8(test));
+    nv_flip::flip(r, t, crate::measure::PIXELS_PER_DEGREE).to_vec()
+}
+
+/// The mean of a per-pixel map over a crop (the whole image for `None`).
+fn mean_over(map: &[f32], w: u32, rect: Option<(u32, u32, u32)>) -> f64 {
+    match rect {
+        None => map.iter().map(|v| *v as f64).sum::<f64>() / map.len().max(1) as f64,
+        Some((x0, y0, c)) => {
+            let mut s = 0.0;
+            for y in y0..y0 + c {
+                for x in x0..x0 + c {
+                    s += map[(y * w + x) as usize] as f64;
                 }
-                s / (c * c) as f64
             }
+            s / (c * c) as f64
         }
-    };
-    let flip_map = |a: &[Vec3], b: &[Vec3]| -> Vec<f32> {
-        let r = nv_flip::FlipImageRgb8::with_data(w, h, &crate::measure::to_rgb8(a));
-        let t = nv_flip::FlipImageRgb8::with_data(w, h, &crate::measure::to_rgb8(b));
-        nv_flip::flip(r, t, crate::measure::PIXELS_PER_DEGREE).to_vec()
-    };
+    }
+}
+
+fn decompose(scene: &Scene, w: u32, h: u32, truth: &[Vec3], rows: &[ModeRow]) -> Vec<Decomposition> {
     let mut regions: Vec<Region> = vec![("all".into(), None)];
     regions.extend(scene.regions.iter().map(|r| (r.name.to_string(), Some(crop_rect(scene, w, h, r.at)))));
     let mut out = Vec::new();
     for row in rows.iter().filter(|r| r.mode.is_agaa() && r.prefilter && r.mode.output == Output::Samples) {
         let Some(ssaa) = rows.iter().find(|r| r.mode == Mode::ssaa(row.mode.samples) && r.prefilter) else { continue };
-        let total = flip_map(reference, &row.display);
-        let sampling = flip_map(reference, &ssaa.display);
-        let aggregation = flip_map(&ssaa.display, &row.display);
+        let total = flip_map(truth, &row.display, w, h);
         out.push(Decomposition {
             mode: row.name(),
             regions: regions
                 .iter()
                 .map(|(name, rect)| {
-                    (
-                        name.clone(),
-                        [mean_over(&total, *rect), mean_over(&sampling, *rect), mean_over(&aggregation, *rect)],
-                    )
+                    let r = rect.map_or((0, 0, w, h), |(x, y, c)| (x, y, c, c));
+                    (name.clone(), error_split(truth, &ssaa.display, &row.display, w, r), mean_over(&total, w, *rect))
                 })
                 .collect(),
         });
@@ -483,8 +594,7 @@ impl Report {
     /// The SSAA row a mode is compared with: the same N and pre-filtering,
     /// resolved in the lighting pass if the mode is, else per-sample colors.
     pub fn baseline(&self, row: &ModeRow) -> Option<&ModeRow> {
-        let output = if row.mode.output == Output::Resolved { Output::Resolved } else { Output::Samples };
-        self.row(Mode::ssaa(row.mode.samples).with_output(output), row.prefilter)
+        self.row(row.mode.baseline(), row.prefilter)
     }
 
     /// The speed-up of a row's shading time over its SSAA baseline's.

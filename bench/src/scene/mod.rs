@@ -150,6 +150,9 @@ pub struct Scene {
 pub const DEFAULT_LIGHTS: usize = 64;
 /// Default seed.
 pub const DEFAULT_SEED: u64 = 0xA6AA_2016;
+/// Seed of the validation view ([`Scene::validation`]): other lights and
+/// other bump phases than the default's.
+pub const VALIDATION_SEED: u64 = 0x5EED_0F17;
 /// Point lights of [`Scene::lights_heavy`]: the light uniform's capacity.
 pub const HEAVY_LIGHTS: usize = 256;
 
@@ -223,6 +226,17 @@ impl Scene {
             lights: point_lights(lights, seed),
             regions,
         }
+    }
+
+    /// The validation view: the default scene with [`VALIDATION_SEED`]'s
+    /// lights and bumps, seen from 2.4 m to the left and 1 m nearer, looking
+    /// across the room at the rails. What is calibrated on the default view
+    /// is judged on this one (`agaa-bench calibrate`, `report`).
+    pub fn validation(lights: usize) -> Scene {
+        let mut s = Scene::default_scene(lights, VALIDATION_SEED);
+        s.camera.position = Vec3::new(-2.4, 1.4, 5.5);
+        s.camera.target = Vec3::new(0.8, 1.1, -1.5);
+        s
     }
 
     /// The lights-heavy variant of the default scene: [`HEAVY_LIGHTS`] point

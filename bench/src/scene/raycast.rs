@@ -25,7 +25,8 @@ use agaa_math::toksvig::toksvig_a2;
 use glam::{UVec2, Vec2, Vec3};
 
 /// Which sample-level pre-filters run (the seed's "G-buffer NDF
-/// pre-filtering" switch is both off), and over what footprint.
+/// pre-filtering" switch is both off), with which parameters, and over what
+/// footprint.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Prefilter {
     /// Toksvig from the normal map's mip chain.
@@ -40,13 +41,53 @@ pub struct Prefilter {
     /// detail biased by `log2(footprint)`; without it, N samples would be
     /// pre-filtered N times too wide (in variance).
     pub footprint: f32,
+    /// The share of Toksvig's widening applied: `α² + s (α²_Toksvig − α²)`
+    /// (1: Toksvig's own; `agaa-bench calibrate` measures others).
+    pub toksvig_scale: f32,
+    /// Kaplanyan's boost (the seed's `AgaKaplanyanRoughnessBoost`).
+    pub kaplanyan_boost: f32,
+    /// Kaplanyan's largest footprint (the seed's `AgaKaplanyanRoughnessMaxFootprint`).
+    pub kaplanyan_max_footprint: f32,
+    /// Kaplanyan's widening on perceptual roughness R, the listing's
+    /// `sqrt(R² + v)` read literally (`α'² = (√α² + v)²`), instead of on α
+    /// (`α'² = α² + v`, this crate's reading).
+    pub kaplanyan_on_roughness: bool,
+    /// The normal map at its finest level, no mips: the ground truth's,
+    /// whose samples integrate the bumps themselves.
+    pub finest: bool,
 }
 
 impl Prefilter {
-    /// Both on, over a pixel's footprint (one sample per pixel).
-    pub const ON: Prefilter = Prefilter { toksvig: true, kaplanyan: true, footprint: 1.0 };
-    /// Both off.
-    pub const OFF: Prefilter = Prefilter { toksvig: false, kaplanyan: false, footprint: 1.0 };
+    /// The seed's: both on, with its parameters (the library's
+    /// `KAPLANYAN_BOOST` 2 and `KAPLANYAN_MAX_FOOTPRINT` 0.3, on α), the
+    /// normal map's mips, over a pixel's footprint (one sample per pixel).
+    pub const SEED: Prefilter = Prefilter {
+        toksvig: true,
+        kaplanyan: true,
+        footprint: 1.0,
+        toksvig_scale: 1.0,
+        kaplanyan_boost: KAPLANYAN_BOOST,
+        kaplanyan_max_footprint: KAPLANYAN_MAX_FOOTPRINT,
+        kaplanyan_on_roughness: false,
+        finest: false,
+    };
+    /// Both off, the normal map's mips.
+    pub const OFF: Prefilter = Prefilter { toksvig: false, kaplanyan: false, ..Prefilter::SEED };
+    /// The ground truth's: no pre-filtering and the normal map at its
+    /// finest level. Fixed: the truth must not move with what it judges.
+    pub const TRUTH: Prefilter = Prefilter { finest: true, ..Prefilter::OFF };
+    /// The pipeline's default, what `agaa-bench calibrate` chooses against
+    /// the truth at 4× and 8× on both views: no Toksvig (every share of its
+    /// widening adds error: SSAA 8× FLIP 0.0144 at none, 0.0202 at the
+    /// seed's full share), no Kaplanyan (SSAA 8× 0.0160 off, 0.0202 at the
+    /// seed's boost 2, 0.0175 with the widening on R; the pipe crop 0.012
+    /// against 0.135), and the normal map's finest level rather than its
+    /// mips at the sample's footprint (0.0128 against 0.0202). Each sample
+    /// is the truth's, fewer of them: against a converged truth the seed's
+    /// sample-level filters widen lobes the samples already resolve. The
+    /// cost of changing it back to [`Prefilter::SEED`] is that error, for
+    /// less flicker at low sample counts (`report` measures both).
+    pub const DEFAULT: Prefilter = Prefilter { finest: true, ..Prefilter::OFF };
 
     /// The same filters over the footprint of one of `samples` samples per pixel.
     pub fn for_samples(self, samples: u32) -> Prefilter {
@@ -122,17 +163,18 @@ pub fn sample(
         // Implicit derivatives, per quad (the top-left lane's differences).
         let duv_dx = uv(&quad_hits[1]) - uv(&quad_hits[0]);
         let duv_dy = uv(&quad_hits[2]) - uv(&quad_hits[0]);
-        let f = prefilter.footprint;
+        let f = if prefilter.finest { 0.0 } else { prefilter.footprint };
         let nt = scene.normal_map.trilinear(uv(&hit), duv_dx * f, duv_dy * f);
         let len = nt.length();
         if prefilter.toksvig {
-            a2 = toksvig_a2(a2, len);
+            let widened = toksvig_a2(a2, len);
+            a2 = if prefilter.toksvig_scale == 1.0 { widened } else { a2 + prefilter.toksvig_scale * (widened - a2) };
         }
         let bitangent = n_geo.cross(tangent);
         normal = (tangent * nt.x + bitangent * nt.y + n_geo * nt.z).normalize_or(n_geo);
     }
     if prefilter.kaplanyan {
-        a2 = kaplanyan_lanes(&quad_hits, lane, [x0, y0], a2, prefilter.footprint);
+        a2 = kaplanyan_lanes(&quad_hits, lane, [x0, y0], a2, prefilter);
     }
     let shadow = if sunlit(scene, hit.position, n_geo) { 1.0 } else { 0.0 };
     let s = GSample::new(normal, cam.view_depth(hit.position), a2, m.model)
@@ -144,8 +186,10 @@ pub fn sample(
 
 /// Kaplanyan's α² at `lane` of a quad whose four lanes see `hits`, with
 /// fine derivatives as `dpdxFine`/`dpdyFine` take them (the difference
-/// along the quad's row or column), scaled to the sample's footprint.
-fn kaplanyan_lanes(hits: &[Hit], lane: usize, origin: [u32; 2], a2: f32, footprint: f32) -> f32 {
+/// along the quad's row or column), scaled to the sample's footprint, with
+/// the pre-filter's parameters as the fill pass reads them.
+fn kaplanyan_lanes(hits: &[Hit], lane: usize, origin: [u32; 2], a2: f32, prefilter: Prefilter) -> f32 {
+    let footprint = prefilter.footprint;
     let n = |k: usize| hits[k].normal;
     let px = |k: usize| origin[0] + (k as u32 & 1);
     let py = |k: usize| origin[1] + (k as u32 >> 1);
@@ -156,6 +200,11 @@ fn kaplanyan_lanes(hits: &[Hit], lane: usize, origin: [u32; 2], a2: f32, footpri
     let tangent = |k: usize| hits[k].tangent;
     let hpp = |k: usize| kaplanyan_hpp(n(k), tangent(k), n_q(k)).extend(0.0);
     let (dx, dy) = (ddx(&hpp, lane).truncate() * footprint, ddy(&hpp, lane).truncate() * footprint);
-    let rect = kaplanyan_rect(dx, dy, KAPLANYAN_MAX_FOOTPRINT);
-    kaplanyan_a2(a2, rect, KAPLANYAN_BOOST)
+    let rect = kaplanyan_rect(dx, dy, prefilter.kaplanyan_max_footprint);
+    if !prefilter.kaplanyan_on_roughness {
+        return kaplanyan_a2(a2, rect, prefilter.kaplanyan_boost);
+    }
+    let cov = rect * rect * (2.0 * prefilter.kaplanyan_boost.max(0.0));
+    let r = a2.sqrt() + cov.x.max(cov.y);
+    clamp_a2(r * r)
 }

@@ -63,6 +63,9 @@ pub struct StageSun {
 pub struct ShadePoint {
     /// The lobe's unit normal and α².
     pub lobe: GgxLobe,
+    /// The aggregate's widened SGGX matrix, shaded with its anisotropy
+    /// ([`NdfMode::SggxAniso`]); `None` for an isotropic lobe.
+    pub sggx: Option<Sggx>,
     /// Diffuse color.
     pub diffuse_color: V3,
     /// Specular color F0.
@@ -76,19 +79,24 @@ pub struct ShadePoint {
 }
 
 /// The aggregate of the samples whose bit in `mask` is `which`, in the
-/// format used for shading: mean diffuse color and F0, the NDF of `mode`,
-/// mean view depth rebuilt at the pixel centre `ndc`, mean shadow; `model`
-/// is the aggregate's shading model (the cluster's). `None` when empty.
+/// format used for shading: mean diffuse color and F0, the NDF of `mode`
+/// with the filter's widening scaled by `spread_scale` (`α² = ᾱ² + k
+/// (α²_filter − ᾱ²)`, 1 the filter's own; for [`NdfMode::SggxAniso`] see
+/// [`sggx_widened`]), mean view depth rebuilt at the pixel centre `ndc`, mean
+/// shadow; `model` is the aggregate's shading model (the cluster's). `None`
+/// when empty.
 ///
 /// The same sums, in the same order, as the aggregation of
 /// `wgsl/passes/light.wgsl`; [`crate::aggregate::aggregate`] is this over
 /// `GSample`s.
+#[allow(clippy::too_many_arguments)]
 pub fn aggregate_samples(
     samples: &[StageSample],
     mask: u32,
     which: u32,
     model: u32,
     mode: NdfMode,
+    spread_scale: F,
     ndc: V2,
     tan_half_fov: V2,
 ) -> Option<ShadePoint> {
@@ -122,13 +130,19 @@ pub fn aggregate_samples(
         s = sggx_add(s, sggx_from_normal(m.normal, m.a2), w);
     }
     let (normal, a2) = (normal * w, a2 * w);
-    let lobe = match mode {
-        NdfMode::None => aggregate_lobe_mean(normal, a2),
+    let mean = aggregate_lobe_mean(normal, a2);
+    let mut lobe = match mode {
+        NdfMode::None | NdfMode::SggxAniso => mean,
         NdfMode::Toksvig => aggregate_lobe_toksvig(normal, a2),
         NdfMode::Sggx => aggregate_lobe_sggx(s, normal, a2),
     };
+    if spread_scale != 1.0 && matches!(mode, NdfMode::Toksvig | NdfMode::Sggx) {
+        let m = clamp_a2(a2);
+        lobe.a2_iso = clamp_a2(m + spread_scale * (lobe.a2_iso - m));
+    }
     Some(ShadePoint {
         lobe,
+        sggx: (mode == NdfMode::SggxAniso).then(|| sggx_widened(s, mean, spread_scale)),
         diffuse_color: diffuse * w,
         specular_color: f0 * w,
         position: view_position(ndc, depth * w, tan_half_fov),
@@ -137,10 +151,26 @@ pub fn aggregate_samples(
     })
 }
 
+/// An aggregate's mean SGGX matrix `s` with its spread over the mean lobe
+/// `mean` doubled and scaled by `spread_scale`: `S' = S₀ + 2k (S − S₀)`,
+/// `S₀ = sggx_from_normal(n̄, ᾱ²)`.
+///
+/// The doubling is [`aggregate_lobe_sggx`]'s convention (the normals' slope
+/// variance σ² enters the mean matrix once, while a lobe's α² holds 2σ²),
+/// kept here in matrix form so that the anisotropic aggregate with `k = 1`
+/// has the isotropic one's trace. WGSL twin: `light_sggx_widened` in
+/// `wgsl/passes/light.wgsl`.
+pub fn sggx_widened(s: Sggx, mean: GgxLobe, spread_scale: F) -> Sggx {
+    let s0 = sggx_from_normal(mean.normal, mean.a2_iso);
+    let k = 2.0 * spread_scale;
+    Sggx { diag: s0.diag + (s.diag - s0.diag) * k, off: s0.off + (s.off - s0.off) * k }
+}
+
 /// One sample shaded on its own (SSAA), at its own sub-pixel position `ndc`.
 pub fn sample_point(s: &StageSample, ndc: V2, tan_half_fov: V2) -> ShadePoint {
     ShadePoint {
         lobe: GgxLobe { normal: s.normal, a2_iso: clamp_a2(s.a2) },
+        sggx: None,
         diffuse_color: diffuse_color(s.base_color, s.metallic),
         specular_color: specular_color(s.base_color, s.metallic, s.specular),
         position: view_position(ndc, s.depth, tan_half_fov),
@@ -150,9 +180,15 @@ pub fn sample_point(s: &StageSample, ndc: V2, tan_half_fov: V2) -> ShadePoint {
 }
 
 /// The radiance of `p` toward the camera for a light of unit illuminance
-/// from `l`, in `p`'s shading model (0 for unlit).
+/// from `l`, in `p`'s shading model (0 for unlit): the standard model with
+/// an isotropic lobe is [`standard_shading`], with an SGGX matrix
+/// `(c_diff/π + sggx_specular(S, n, v, l, F0)) (n·l)`.
 pub fn shade_model(p: &ShadePoint, v: V3, l: V3) -> V3 {
-    if p.model == MODEL_STANDARD {
+    if let (MODEL_STANDARD, Some(s)) = (p.model, p.sggx) {
+        // The lobe's anisotropy: the SGGX specular with UE4's Lambert.
+        let n_dot_l = saturate(p.lobe.normal.dot(l));
+        (fd_lambert(p.diffuse_color) + sggx_specular(s, p.lobe.normal, v, l, p.specular_color)) * n_dot_l
+    } else if p.model == MODEL_STANDARD {
         standard_shading(p.diffuse_color, p.specular_color, p.lobe.a2_iso, p.lobe.normal, v, l)
     } else if p.model == MODEL_WRAPPED {
         wrap_shading(p.diffuse_color, WRAP, p.lobe.normal, l)
@@ -173,6 +209,18 @@ pub fn shade(p: &ShadePoint, sun: StageSun, lights: &[StageLight]) -> V3 {
         c += shade_model(p, v, l) * (light.intensity * light_falloff(d2, light.inv_radius));
     }
     c
+}
+
+/// The linear resolve of one pixel: the mean of the per-sample colors,
+/// tone-mapped after, `T(Σ cᵢ / N)`; what the seed's tone-mapped resolve
+/// ([`resolve_colors`]) is compared with (its HDR samples are averaged
+/// before the map, so one bright sample brightens the whole pixel).
+pub fn resolve_colors_linear(colors: &[V3]) -> V3 {
+    let mut sum = V3::ZERO;
+    for c in colors {
+        sum += *c;
+    }
+    tonemap_karis(if colors.is_empty() { sum } else { sum * (1.0 / colors.len() as F) })
 }
 
 /// The resolve of one pixel: the mean of the tone-mapped per-sample colors

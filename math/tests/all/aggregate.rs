@@ -14,10 +14,10 @@ use glam::{DVec3, Vec2, Vec3};
 use proptest::prelude::*;
 
 const CENTRE: PixelCentre = PixelCentre { ndc: Vec2::new(0.25, -0.5), tan_half_fov: Vec2::new(0.7, 0.4) };
-const MODES: [NdfMode; 3] = [NdfMode::None, NdfMode::Toksvig, NdfMode::Sggx];
+const MODES: [NdfMode; 4] = [NdfMode::None, NdfMode::Toksvig, NdfMode::Sggx, NdfMode::SggxAniso];
 
 fn one_aggregate(px: &[GSample]) -> Clusters {
-    assign_clusters(px, ClusterParams { split_threshold: f32::INFINITY }).unwrap()
+    assign_clusters(px, ClusterParams { split_threshold: f32::INFINITY, ..Default::default() }).unwrap()
 }
 
 proptest! {
@@ -36,7 +36,9 @@ proptest! {
             prop_assert!(a.lobe.normal.dot(s.normal) >= 1.0 - 1e-5);
             // α² exact up to the f32 rounding of the normal's length / of S's entries.
             let a2_tol = match mode {
-                NdfMode::None => 1e-6 * n as f32,
+                // The anisotropic mode's isotropic lobe is the mean one (its
+                // matrix is what is shaded: tests below).
+                NdfMode::None | NdfMode::SggxAniso => 1e-6 * n as f32,
                 NdfMode::Toksvig => 4e-6 * n as f32 + 1e-6,
                 NdfMode::Sggx => 128.0 * f32::EPSILON / s.a2_widened,
             };
@@ -79,7 +81,9 @@ fn diverging_normals_widen_the_lobe_in_the_filtering_modes_only() {
         let a = aggregate(&px, &c, 0, mode, CENTRE).unwrap();
         assert!(a.lobe.normal.abs_diff_eq(Vec3::Z, 1e-6), "{mode:?}");
         match mode {
-            NdfMode::None => assert!((a.lobe.a2_iso - 0.01).abs() < 1e-8, "{}", a.lobe.a2_iso),
+            // The anisotropic mode's lobe is the mean; its spread is in the
+            // matrix it shades with (`the_anisotropic_aggregate_keeps_the_spread_as_a_matrix`).
+            NdfMode::None | NdfMode::SggxAniso => assert!((a.lobe.a2_iso - 0.01).abs() < 1e-8, "{}", a.lobe.a2_iso),
             _ => assert!(a.lobe.a2_iso > 0.05, "{mode:?}: α² {} must exceed the samples' 0.01", a.lobe.a2_iso),
         }
     }
@@ -338,4 +342,83 @@ fn both_aggregates_of_a_split_pixel_hold_their_members() {
         assert!((d0.lobe.a2_iso - 0.01).abs() < 1e-6 && (d1.lobe.a2_iso - 0.25).abs() < 1e-6);
         assert!(aggregate(&px, &c, 2, mode, CENTRE).is_none());
     }
+}
+
+/// The aggregate NDF filters' widening scale, from its definition
+/// `α² = ᾱ² + k (α²_filter − ᾱ²)`: 0 is the unfiltered mean α², 1 the
+/// filter's own lobe, and it is linear in k, on normals spread 20° apart.
+#[test]
+fn the_spread_scale_interpolates_between_the_mean_and_the_filter() {
+    use agaa_math::stages::{StageSample, aggregate_samples};
+    let tilt = |a: f32| GSample::new(Vec3::new(a.sin(), 0.0, a.cos()), 2.0, 0.01, 0);
+    let px = [tilt(-0.17), tilt(0.17), tilt(-0.17), tilt(0.17)];
+    let stage: Vec<StageSample> = px.iter().map(StageSample::from).collect();
+    let mean_n = px.iter().map(|s| s.normal).sum::<Vec3>() / 4.0;
+    let s = px.iter().fold(Sggx::default(), |acc, p| sggx_add(acc, sggx_from_normal(p.normal, p.a2_widened), 0.25));
+    for (mode, filtered) in [
+        (NdfMode::Toksvig, aggregate_lobe_toksvig(mean_n, 0.01).a2_iso),
+        (NdfMode::Sggx, aggregate_lobe_sggx(s, mean_n, 0.01).a2_iso),
+    ] {
+        let at = |k: f32| aggregate_samples(&stage, 0, 0, 0, mode, k, CENTRE.ndc, CENTRE.tan_half_fov).unwrap();
+        assert!(filtered > 0.03, "{mode:?}: the spread widens ({filtered})");
+        assert_eq!(at(1.0).lobe.a2_iso, filtered, "{mode:?}: k = 1 is the filter");
+        assert!((at(0.0).lobe.a2_iso - 0.01).abs() < 1e-8, "{mode:?}: k = 0 is the mean");
+        for k in [0.25f32, 0.5, 2.0] {
+            let want = 0.01 + k * (filtered - 0.01);
+            assert!((at(k).lobe.a2_iso - want).abs() <= 2e-7, "{mode:?} k {k}: {} vs {want}", at(k).lobe.a2_iso);
+        }
+    }
+}
+
+/// The anisotropic SGGX aggregate: of identical samples its matrix is the
+/// sample's own surface-like one, whatever k, and it shades as UE4's
+/// standard model (the DESIGN identity D_SGGX = D_GGX, σ = Vis_Smith's);
+/// of two normals tilted ±20° about x its matrix is the mean lobe's plus
+/// twice (k = 1) the mixture's spread, worked out by hand.
+#[test]
+fn the_anisotropic_aggregate_keeps_the_spread_as_a_matrix() {
+    use agaa_math::brdf::standard_shading;
+    use agaa_math::stages::{MODEL_STANDARD, StageSample, aggregate_samples, sggx_widened, shade_model};
+    let one = GSample::new(Vec3::new(0.3, 0.1, 0.95).normalize(), 2.0, 0.04, MODEL_STANDARD).with_material(
+        Vec3::new(0.8, 0.6, 0.4),
+        0.0,
+        0.5,
+    );
+    let stage = vec![StageSample::from(&one); 4];
+    for k in [0.5f32, 1.0, 2.0] {
+        let p = aggregate_samples(&stage, 0, 0, MODEL_STANDARD, NdfMode::SggxAniso, k, CENTRE.ndc, CENTRE.tan_half_fov)
+            .unwrap();
+        let want = sggx_from_normal(one.normal, 0.04);
+        let got = p.sggx.expect("a matrix");
+        assert!(got.diag.abs_diff_eq(want.diag, 1e-6) && got.off.abs_diff_eq(want.off, 1e-6), "k {k}: {got:?}");
+        let v = Vec3::new(0.0, 0.2, 1.0).normalize();
+        for l in [Vec3::new(0.5, -0.1, 0.86).normalize(), Vec3::new(-0.3, 0.4, 0.87).normalize()] {
+            let iso = standard_shading(p.diffuse_color, p.specular_color, 0.04, one.normal, v, l);
+            let aniso = shade_model(&p, v, l);
+            assert!((aniso - iso).abs().max_element() <= 1e-4 * iso.max_element(), "k {k}: {aniso} vs {iso}");
+        }
+    }
+    // ±20° about x: normals (0, ±sin, cos). The mean matrix has
+    // Syy = a2 cos² + sin², Szz = a2 sin² + cos², Syz = 0 (the tilts
+    // cancel), Sxx = a2; the mean lobe is +Z with α² = a2, so
+    // S' = S₀ + 2 (S − S₀) = diag(a2, a2 + 2 (sin²)(1 − a2), 1 − 2 sin² (1 − a2)).
+    let (a2, t) = (0.01f32, 20f32.to_radians());
+    let tilt = |sign: f32| GSample::new(Vec3::new(0.0, sign * t.sin(), t.cos()), 2.0, a2, MODEL_STANDARD);
+    let px = [tilt(1.0), tilt(-1.0)];
+    let stage: Vec<StageSample> = px.iter().map(StageSample::from).collect();
+    let p = aggregate_samples(&stage, 0, 0, MODEL_STANDARD, NdfMode::SggxAniso, 1.0, CENTRE.ndc, CENTRE.tan_half_fov)
+        .unwrap();
+    let s2 = t.sin() * t.sin();
+    let want = Vec3::new(a2, a2 + 2.0 * s2 * (1.0 - a2), 1.0 - 2.0 * s2 * (1.0 - a2));
+    let got = p.sggx.unwrap();
+    assert!(got.diag.abs_diff_eq(want, 2e-6), "{:?} vs {want:?}", got.diag);
+    assert!(got.off.abs_diff_eq(Vec3::ZERO, 1e-6), "{:?}", got.off);
+    assert_eq!(
+        got,
+        sggx_widened(
+            px.iter().fold(Sggx::default(), |acc, s| sggx_add(acc, sggx_from_normal(s.normal, a2), 0.5)),
+            p.lobe,
+            1.0
+        )
+    );
 }

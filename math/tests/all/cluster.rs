@@ -35,7 +35,7 @@ fn counts() -> impl Strategy<Value = usize> {
 proptest! {
     #[test]
     fn shading_models_never_share_an_aggregate(px in counts().prop_flat_map(|n| pixel(n, 2)), t in 0.0f32..10.0) {
-        let c = assign_clusters(&px, ClusterParams { split_threshold: t }).unwrap();
+        let c = assign_clusters(&px, ClusterParams { split_threshold: t, ..Default::default() }).unwrap();
         for (i, s) in px.iter().enumerate() {
             prop_assert_eq!(s.shading_model, c.models[c.aggregate_of(i)]);
         }
@@ -324,11 +324,17 @@ fn split_threshold_is_exclusive() {
     let a = GSample::new(Vec3::Z, 2.0, 0.1, 0);
     let b = GSample::new(Vec3::new(0.6, 0.0, 0.8), 2.5, 0.1, 0);
     let d = cluster_distance(0, a.depth, a.normal, 0, b.depth, b.normal);
-    assert_eq!(assign_clusters(&[a, b], ClusterParams { split_threshold: d }).unwrap().mask, 0);
+    assert_eq!(assign_clusters(&[a, b], ClusterParams { split_threshold: d, ..Default::default() }).unwrap().mask, 0);
     let below = f32::from_bits(d.to_bits() - 1);
-    assert_eq!(assign_clusters(&[a, b], ClusterParams { split_threshold: below }).unwrap().mask, 0b10);
+    assert_eq!(
+        assign_clusters(&[a, b], ClusterParams { split_threshold: below, ..Default::default() }).unwrap().mask,
+        0b10
+    );
     // Identical samples never split, even at a negative threshold.
-    assert_eq!(assign_clusters(&[a; 4], ClusterParams { split_threshold: -1.0 }).unwrap().mask, 0);
+    assert_eq!(
+        assign_clusters(&[a; 4], ClusterParams { split_threshold: -1.0, ..Default::default() }).unwrap().mask,
+        0
+    );
 }
 
 /// With three models the two most frequent get aggregates even when they
@@ -426,9 +432,45 @@ proptest! {
         t in -2.0f32..3.0,
     ) {
         for p in [&px, &mixed] {
-            let (c, margin) = assign_clusters_with_margin(p, ClusterParams { split_threshold: t }).unwrap();
-            prop_assert_eq!(c, assign_clusters(p, ClusterParams { split_threshold: t }).unwrap());
+            let (c, margin) = assign_clusters_with_margin(p, ClusterParams { split_threshold: t, ..Default::default() }).unwrap();
+            prop_assert_eq!(c, assign_clusters(p, ClusterParams { split_threshold: t, ..Default::default() }).unwrap());
             prop_assert_eq!(margin, margin_by_definition(p, t), "{} samples", p.len());
         }
     }
+}
+
+/// The lobe criterion from its definition: two samples at one depth whose
+/// normals are θ apart split exactly when sin(θ/2) exceeds κ times their
+/// GGX α (the lobe width), on both sides of it; a 1% relative depth gap
+/// splits whatever the normals; the margin is the nearer test's distance
+/// from its threshold in distance units.
+#[test]
+fn the_lobe_criterion_splits_at_kappa_lobe_widths() {
+    use agaa_math::cluster::{CLUSTER_DEPTH_TOL, CLUSTER_NORMAL_TOL, SplitCriterion};
+    let lobe = |kappa: f32| ClusterParams { split_threshold: kappa, criterion: SplitCriterion::Lobe };
+    let at = |theta: f32, depth: f32, a2: f32| {
+        [GSample::new(Vec3::Z, 2.0, a2, 0), GSample::new(Vec3::new(theta.sin(), 0.0, theta.cos()), depth, a2, 0)]
+    };
+    for (a2, kappa) in [(0.01f32, 0.5f32), (0.25, 0.5), (0.0016, 2.0)] {
+        let alpha = a2.sqrt();
+        let theta = 2.0 * (kappa * alpha).asin();
+        let below = at(theta * 0.98, 2.0, a2);
+        let above = at(theta * 1.02, 2.0, a2);
+        assert_eq!(assign_clusters(&below, lobe(kappa)).unwrap().mask, 0, "α² {a2} κ {kappa}: inside the lobe");
+        assert_eq!(assign_clusters(&above, lobe(kappa)).unwrap().mask, 0b10, "α² {a2} κ {kappa}: outside it");
+        let (_, margin) = assign_clusters_with_margin(&above, lobe(kappa)).unwrap();
+        let chord = (0.51 * theta).sin();
+        // The depth test's margin is |0 − 1%| / 1% = 1.
+        let want =
+            ((chord - kappa * alpha) / CLUSTER_NORMAL_TOL).min((0.0 - CLUSTER_DEPTH_TOL).abs() / CLUSTER_DEPTH_TOL);
+        assert!((margin - want).abs() <= 1e-3 * want.abs().max(1e-3), "α² {a2}: margin {margin} vs {want}");
+    }
+    // A rough pair 40° apart is one lobe at κ = 0.5 (α = 0.8): one aggregate;
+    // the same pair 1.5% apart in depth splits.
+    let rough = at(40f32.to_radians(), 2.0, 0.64);
+    assert_eq!(assign_clusters(&rough, lobe(0.5)).unwrap().mask, 0);
+    let behind = at(40f32.to_radians(), 2.0 / (1.0 - 0.015), 0.64);
+    assert_eq!(assign_clusters(&behind, lobe(0.5)).unwrap().mask, 0b10);
+    // A negative threshold always splits, as the distance criterion's does.
+    assert_eq!(assign_clusters(&at(0.01, 2.0, 0.25), lobe(-1.0)).unwrap().mask, 0b10);
 }

@@ -34,7 +34,7 @@
 
 use agaa_math::aggregate::{NdfMode, PixelCentre, aggregate};
 use agaa_math::brdf::standard_shading;
-use agaa_math::cluster::{ClusterParams, Clusters, assign_clusters, cluster_distance};
+use agaa_math::cluster::{ClusterParams, Clusters, SplitCriterion, assign_clusters, cluster_distance};
 use agaa_math::gbuffer::GSample;
 use agaa_math::tonemap::tonemap_karis;
 use agaa_math::view::view_position;
@@ -262,6 +262,11 @@ fn farthest_pair(px: &Pixel, dist: &dyn Fn(&GSample, &GSample) -> f32, threshold
     s.iter().enumerate().filter(|(_, x)| dist(x, &s[b]) < dist(x, &s[a])).fold(0, |m, (i, _)| m | 1 << i)
 }
 
+/// The library's `assign_clusters` with an adaptive rule.
+fn assign(px: &Pixel, split_threshold: f32, criterion: SplitCriterion) -> u32 {
+    assign_clusters(&px.samples, ClusterParams { split_threshold, criterion }).unwrap().mask
+}
+
 /// Refines a 2-partition by Lloyd (k-means) steps: each aggregate's centre
 /// is its mean depth and normalized mean normal, each sample joins the
 /// nearer centre by the library's metric.
@@ -337,11 +342,11 @@ struct Row {
     /// The kind of each (pixel, light).
     kinds: Vec<&'static str>,
     /// Share of pixels each heuristic lights once (one aggregate).
-    lit_once: [f64; 8],
+    lit_once: [f64; 12],
 }
 
 /// The partitions compared, in table order.
-const METHODS: [&str; 10] = [
+const METHODS: [&str; 14] = [
     "previous",
     "sq. chord t=0",
     "chord t=1",
@@ -350,6 +355,10 @@ const METHODS: [&str; 10] = [
     "rough t=0",
     "+1 Lloyd",
     "+3 Lloyd",
+    "sweeps t=1",
+    "lobe k=0.5",
+    "lobe k=1",
+    "lobe k=2",
     "best per pixel",
     "best per light",
 ];
@@ -359,13 +368,18 @@ const METHODS: [&str; 10] = [
 const CHOSEN: usize = 4;
 const PREVIOUS: usize = 0;
 const FARTHEST_PAIR: usize = 3;
-const BEST_PER_PIXEL: usize = 8;
+const BEST_PER_PIXEL: usize = 12;
+/// Columns of the adaptive rules: the sweeps with the distance threshold 1
+/// (the pipeline's `Split::Distance`) and with the lobe criterion at
+/// κ = 0.5 (its `Split::Lobe`), 1, 2.
+const DISTANCE: usize = 8;
+const LOBE: usize = 9;
 
 fn study(n: usize, pixels_per_kind: usize, seed: u64) -> Row {
     let mut rng = SplitMix(seed ^ n as u64);
     let mut errors = vec![Vec::new(); METHODS.len()];
     let mut kinds = Vec::new();
-    let (mut lit_once, mut pixels) = ([0usize; 8], 0usize);
+    let (mut lit_once, mut pixels) = ([0usize; 12], 0usize);
     for kind in ["edge", "bump", "crease", "models"] {
         for _ in 0..pixels_per_kind {
             let px = random_pixel(&mut rng, kind, n);
@@ -381,6 +395,10 @@ fn study(n: usize, pixels_per_kind: usize, seed: u64) -> Row {
                 farthest_pair(&px, &rough_distance, 0.0),
                 lloyd(&px, assign_clusters(&px.samples, ClusterParams::default()).unwrap().mask, 1),
                 lloyd(&px, assign_clusters(&px.samples, ClusterParams::default()).unwrap().mask, 3),
+                assign(&px, 1.0, SplitCriterion::Distance),
+                assign(&px, 0.5, SplitCriterion::Lobe),
+                assign(&px, 1.0, SplitCriterion::Lobe),
+                assign(&px, 2.0, SplitCriterion::Lobe),
             ];
             for (k, &mask) in masks.iter().enumerate() {
                 lit_once[k] += (mask == 0) as usize;
@@ -469,6 +487,15 @@ fn cluster_study_table() {
         // The sweeps seed with a pair at least half the diameter apart, not
         // the diameter itself; measured no worse at any N (mean 1.00, 0.99,
         // 0.96, 0.94 of the farthest pair's at N = 2, 4, 8, 16).
+        // The lobe criterion at κ = 0.5 errs less than the distance
+        // threshold 1 at every N while lighting about as many pixels once
+        // (measured 54/25/15/8% against 56/27/13/9% at N = 2, 4, 8, 16):
+        // creases under 25.8° of glossy lobes split by lobe width.
+        assert!(
+            mean(&r.errors[LOBE]) <= mean(&r.errors[DISTANCE]),
+            "N {}: the lobe criterion errs more than the distance one",
+            r.n
+        );
         let pair = &r.errors[FARTHEST_PAIR];
         assert!(mean(chosen) <= mean(pair) && p99(chosen) <= p99(pair), "N {}: worse than the farthest pair", r.n);
         if r.n <= 8 {

@@ -42,6 +42,7 @@ use glam::Vec2;
 fn wrapped_point(model: u32) -> ShadePoint {
     ShadePoint {
         lobe: GgxLobe { normal: Vec3::new(0.0, 0.0, 1.0), a2_iso: 0.09 },
+        sggx: None,
         diffuse_color: Vec3::new(0.6, 0.3, 0.15),
         specular_color: Vec3::splat(0.04),
         position: Vec3::new(1.0, 0.0, -4.0),

@@ -1,0 +1,187 @@
+//! The claims the project makes about AGAA against SSAA, checked on a
+//! report's own numbers: speed counted whole (issue 16's goals), error
+//! against the ground truth and on the validation view (issue 17's).
+
+use super::{ModeRow, Report, default_agaa};
+use crate::pipeline::mode::{DEFAULT_SPLIT, Method, Mode, Output};
+use agaa_math::aggregate::NdfMode;
+
+/// FLIP of SSAA's line (log-log, through SSAA's points) at `ms`; `None`
+/// outside its range.
+fn ssaa_line(points: &[(f64, f64)], ms: f64) -> Option<f64> {
+    points.windows(2).find(|w| w[0].0 <= ms && ms <= w[1].0).map(|w| {
+        let t = (ms.ln() - w[0].0.ln()) / (w[1].0.ln() - w[0].0.ln()).max(1e-12);
+        (w[0].1.ln() + t * (w[1].1.ln() - w[0].1.ln())).exp()
+    })
+}
+
+impl Report {
+    /// The smallest FLIP of any mode against the truth (what the truth's
+    /// convergence is compared with).
+    pub fn smallest_error(&self) -> f64 {
+        self.rows.iter().map(|r| r.flip).fold(f64::INFINITY, f64::min)
+    }
+
+    /// The AGAA mode at `n` samples (per-sample colors, pre-filtered) with
+    /// the smallest FLIP × shading ms: the best error per millisecond.
+    pub fn best_agaa(&self, n: u32) -> Option<&ModeRow> {
+        self.rows
+            .iter()
+            .filter(|r| r.mode.is_agaa() && r.mode.samples == n && r.prefilter && r.mode.output == Output::Samples)
+            .min_by(|a, b| (a.flip * a.time.shading_ms[0]).total_cmp(&(b.flip * b.time.shading_ms[0])))
+    }
+
+    fn main(&self, mode: Mode) -> Option<&ModeRow> {
+        self.row(mode, true)
+    }
+
+    /// Each claim, and whether this run's numbers bear it out.
+    pub fn goals(&self) -> Vec<(String, bool)> {
+        let mut out = Vec::new();
+        let mut claim = |text: String, holds: Option<bool>| out.push((text, holds.unwrap_or(false)));
+        for (n, goal) in [(4u32, 1.9), (8, 3.5), (16, 6.0)] {
+            let r = self.main(default_agaa(n));
+            let ratio = r.and_then(|r| self.ratio(r));
+            claim(
+                format!(
+                    "{} shading is ≥ {goal}× faster than SSAA {n}×, counted whole (measured {})",
+                    default_agaa(n).name(),
+                    ratio.map_or("-".into(), |v| format!("{v:.2}×"))
+                ),
+                ratio.map(|v| v >= goal),
+            );
+        }
+        if let Some(r) = self.main(default_agaa(8)) {
+            let c = (r.time.unlit_ms - r.time.unclustered_ms).max(0.0);
+            let share = c / r.time.shading_ms[0].max(1e-9);
+            claim(
+                format!(
+                    "{}: the clustering is ≤ 10% of its shading time (unlit against unlit and unclustered: {c:.1} of {:.1} ms, {:.0}%)",
+                    r.name(),
+                    r.time.shading_ms[0],
+                    100.0 * share
+                ),
+                Some(share <= 0.10),
+            );
+        }
+        let (agaa8, ssaa8, ssaa4) = (self.main(default_agaa(8)), self.main(Mode::ssaa(8)), self.main(Mode::ssaa(4)));
+        if let (Some(a), Some(s8), Some(s4)) = (agaa8, ssaa8, ssaa4) {
+            claim(
+                format!("{}: FLIP ≤ 1.1 × SSAA 8×'s ({:.4} vs {:.4})", a.name(), a.flip, s8.flip),
+                Some(a.flip <= 1.1 * s8.flip),
+            );
+            claim(
+                format!("{}: FLIP below SSAA 4×'s ({:.4} vs {:.4})", a.name(), a.flip, s4.flip),
+                Some(a.flip < s4.flip),
+            );
+            claim(
+                format!(
+                    "{}: shading cheaper than SSAA 4×'s ({:.1} vs {:.1} ms)",
+                    a.name(),
+                    a.time.shading_ms[0],
+                    s4.time.shading_ms[0]
+                ),
+                Some(a.time.shading_ms[0] < s4.time.shading_ms[0]),
+            );
+            claim(
+                format!("{}: flicker ≤ SSAA 8×'s ({:.5} vs {:.5})", a.name(), a.flicker, s8.flicker),
+                Some(a.flicker <= s8.flicker),
+            );
+        }
+        // NDF filtering against none on the door and the pipe, at 8×.
+        let region = |mode: Mode, name: &str| {
+            self.decompositions
+                .iter()
+                .find(|d| d.mode == mode.name())
+                .and_then(|d| d.regions.iter().find(|r| r.0 == name).map(|r| r.2))
+        };
+        let none = Mode::agaa(8, NdfMode::None, DEFAULT_SPLIT);
+        for ndf in [NdfMode::Toksvig, NdfMode::Sggx, NdfMode::SggxAniso] {
+            let m = Mode::agaa(8, ndf, DEFAULT_SPLIT);
+            for crop in ["door", "pipe"] {
+                let (f, b) = (region(m, crop), region(none, crop));
+                claim(
+                    format!(
+                        "{}: lower FLIP than {} on the {crop} ({} vs {})",
+                        m.name(),
+                        none.name(),
+                        f.map_or("-".into(), |v| format!("{v:.4}")),
+                        b.map_or("-".into(), |v| format!("{v:.4}"))
+                    ),
+                    f.zip(b).map(|(f, b)| f < b),
+                );
+            }
+        }
+        // Every default-NDF AGAA point below SSAA's line.
+        let mut ssaa: Vec<(f64, f64)> = self
+            .rows
+            .iter()
+            .filter(|r| r.prefilter && r.mode == Mode::ssaa(r.mode.samples))
+            .map(|r| (r.time.shading_ms[0], r.flip))
+            .collect();
+        ssaa.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for r in self.rows.iter().filter(|r| r.prefilter && r.mode == default_agaa(r.mode.samples)) {
+            let line = ssaa_line(&ssaa, r.time.shading_ms[0]);
+            claim(
+                format!(
+                    "{} lies below SSAA's line on the Pareto plot (FLIP {:.4}, SSAA's at {:.1} ms: {})",
+                    r.name(),
+                    r.flip,
+                    r.time.shading_ms[0],
+                    line.map_or("out of its range".into(), |v| format!("{v:.4}"))
+                ),
+                line.map(|v| r.flip < v),
+            );
+        }
+        if let Some(best) = self.best_agaa(8) {
+            claim(
+                format!("the default AGAA mode is the best per shading ms at 8× (best: {})", best.name()),
+                Some(best.mode == default_agaa(8)),
+            );
+        }
+        out.extend(self.validation_goals());
+        out
+    }
+
+    /// The error orderings again on the validation view.
+    fn validation_goals(&self) -> Vec<(String, bool)> {
+        let v = |m: Mode| self.validation.iter().find(|r| r.mode == m);
+        let mut out = Vec::new();
+        let (Some(a), Some(s8), Some(s4)) = (v(default_agaa(8)), v(Mode::ssaa(8)), v(Mode::ssaa(4))) else {
+            return out;
+        };
+        let name = a.mode.name();
+        out.push((
+            format!("validation: {name} FLIP ≤ 1.1 × SSAA 8×'s ({:.4} vs {:.4})", a.flip[0], s8.flip[0]),
+            a.flip[0] <= 1.1 * s8.flip[0],
+        ));
+        out.push((
+            format!("validation: {name} FLIP below SSAA 4×'s ({:.4} vs {:.4})", a.flip[0], s4.flip[0]),
+            a.flip[0] < s4.flip[0],
+        ));
+        out.push((
+            format!("validation: {name} flicker ≤ SSAA 8×'s ({:.5} vs {:.5})", a.flicker, s8.flicker),
+            a.flicker <= s8.flicker,
+        ));
+        if let Some(none) = v(Mode::agaa(8, NdfMode::None, DEFAULT_SPLIT)) {
+            for r in self.validation.iter().filter(|r| {
+                r.mode.samples == 8 && matches!(r.mode.method, Method::Agaa { ndf, .. } if ndf != NdfMode::None)
+            }) {
+                let better = |k: usize| r.flip[k] < none.flip[k];
+                out.push((
+                    format!(
+                        "validation: {} lower FLIP than {} on the door ({:.4} vs {:.4}) and the pipe ({:.4} vs {:.4})",
+                        r.mode.name(),
+                        none.mode.name(),
+                        r.flip[1],
+                        none.flip[1],
+                        r.flip[2],
+                        none.flip[2]
+                    ),
+                    better(1) && better(2),
+                ));
+            }
+        }
+        out
+    }
+}
