@@ -128,18 +128,12 @@ fn shader(dialect: Dialect) -> Result<wgpu::ShaderSource<'static>, String> {
 /// α² log-spread over [10⁻², 1] (where standard_shading's bound holds),
 /// metals and dielectrics.
 /// What the registry allows between a GPU result and Rust's f32 one for
-/// the function `name` at the flat input `row`, per output slot: both
-/// sides' bounds against f64 at this case (the triangle through the
-/// reference), condition term included.
+/// the function `name` at the flat input `row`, per output slot: the radii
+/// of both sides' acceptance intervals at this case (the triangle through
+/// the reference).
 fn allowed(name: &str, row: &[f64]) -> Vec<f64> {
     let e = find(name).expect("registered");
-    let reference = (e.reference)(row);
-    let sensitivity = e.sensitivity(row);
-    reference
-        .iter()
-        .zip(&sensitivity)
-        .map(|(&r, &s)| e.bound.allowed(true, r, s) + e.bound.allowed(false, r, s))
-        .collect()
+    e.hulls(row).iter().map(|h| e.bound.accept(h, true).radius() + e.bound.accept(h, false).radius()).collect()
 }
 
 fn samples(count: usize) -> Vec<GSample> {

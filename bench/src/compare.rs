@@ -3,7 +3,7 @@
 use crate::expect::Agreement;
 use crate::harness::{Harness, HarnessError};
 use crate::target::Target;
-use agaa_math::registry::{Entry, ulp_distance, within};
+use agaa_math::registry::{Entry, contract_violation, ulp_distance};
 use agaa_wgsl::Composed;
 
 /// Evaluates `entry` on `target` over `rows` (GPU targets run `library`).
@@ -25,6 +25,14 @@ pub fn evaluate(
 }
 
 /// The measurement of one function on one target.
+///
+/// Every case is one of three: an *accuracy pass* (every slot
+/// well-conditioned and inside its acceptance interval, the contract and
+/// the expectation kept), *ill-conditioned* (a slot whose hull is wider than
+/// [`agaa_math::registry::ILL_CONDITIONED`]: only the robustness contract
+/// and the expectation against the Rust result are checked, and it is
+/// never counted as a pass), or a *failure* (a well-conditioned slot
+/// outside its interval, the contract broken, or the expectation missed).
 #[derive(Debug, Clone)]
 pub struct Stats {
     /// Function.
@@ -33,28 +41,34 @@ pub struct Stats {
     pub target: Target,
     /// Cases compared.
     pub cases: usize,
-    /// Largest ULP distance from the reference, over every slot.
+    /// Cases that pass the accuracy check: `cases = accurate + ill_conditioned + failures`.
+    pub accurate: usize,
+    /// Cases with an ill-conditioned slot (and no failure).
+    pub ill_conditioned: usize,
+    /// Largest ULP distance from the reference over the well-conditioned slots.
     pub max_ulp: f64,
     /// 99th percentile of the same.
     pub p99_ulp: f64,
-    /// Largest absolute error against the reference.
+    /// Largest absolute error against the reference (well-conditioned slots).
     pub max_abs: f64,
-    /// Largest relative error against the reference, over slots whose
-    /// reference is a normal f32 (relative error means nothing at 0).
+    /// Largest relative error against the reference, over well-conditioned
+    /// slots whose reference is a normal f32 (relative error means nothing at 0).
     pub max_rel: f64,
-    /// Largest ULP distance from the Rust f32 result (GPU targets).
+    /// Largest ULP distance from the Rust f32 result (GPU targets), over every slot.
     pub max_ulp_vs_cpu: Option<f64>,
     /// GPU targets: the largest distance from the CPU result as a share of
-    /// the CPU's bound at the case (what [`Agreement::Share`] limits).
+    /// the CPU's acceptance radius at the case (what [`Agreement::Share`]
+    /// limits), over every slot.
     pub max_share_vs_cpu: Option<f64>,
     /// The bound that applies, as a formula ([`agaa_math::registry::Bound::describe`]).
     pub bound: String,
     /// Its ULP part.
     pub bound_ulp: f64,
-    /// The largest share of the bound any slot uses (its error over what
-    /// the bound allows at its case), so ≤ 1 means every slot is within it.
+    /// The largest share of its acceptance interval any well-conditioned
+    /// slot uses ([`agaa_math::registry::Acceptance::share`]): ≤ 1 means
+    /// every one is inside.
     pub bound_used: f64,
-    /// Slots outside the bound.
+    /// Failing cases.
     pub failures: usize,
     /// The first few failures, fully described.
     pub examples: Vec<String>,
@@ -65,8 +79,11 @@ pub struct Stats {
 /// Failing cases kept per function and target for `failures.csv`.
 pub const KEPT_FAILURES: usize = 64;
 
+/// Failures described in full per function and target.
+const DESCRIBED_FAILURES: usize = 5;
+
 impl Stats {
-    /// Whether every case is within the bound.
+    /// Whether no case failed.
     pub fn pass(&self) -> bool {
         self.failures == 0
     }
@@ -86,12 +103,14 @@ fn describe_row(entry: &Entry, row: &[f64]) -> String {
         .join(", ")
 }
 
-/// Compares `got` (from `target`) with the reference and, for GPU targets,
-/// with `cpu`, against the registry bound (per case: its ULP part, its
-/// condition part from [`Entry::sensitivity`], its floor). GPU against CPU
-/// is held to `vs_cpu`, the target's expectation ([`crate::expect`]) when
-/// it has one, else to the sum of both bounds (the triangle inequality
-/// through the reference).
+/// Compares `got` (from `target`) with the acceptance intervals of the
+/// registry bound ([`Entry::hulls`], [`agaa_math::registry::Bound::accept`])
+/// and with the robustness contract
+/// ([`agaa_math::registry::contract_violation`]) at every case and, for
+/// GPU targets, with `cpu`: held to `vs_cpu`, the target's expectation
+/// ([`crate::expect`]), when it has one, else to the two intervals' radii
+/// (the triangle inequality through the reference). `reference` is each
+/// row's f64 reference (the hulls' centre).
 pub fn compare(
     entry: &'static Entry,
     target: Target,
@@ -106,65 +125,86 @@ pub fn compare(
     let bound_ulp = if gpu { b.gpu_ulp } else { b.cpu_ulp };
     let names = entry.output_names();
     let mut ulps = Vec::new();
-    let (mut max_rel, mut max_abs, mut vs_cpu_max, mut failures) = (0.0f64, 0.0f64, 0.0f64, 0usize);
-    let mut share_vs_cpu_max = 0.0f64;
-    let mut bound_used = 0.0f64;
+    let (mut max_rel, mut max_abs, mut vs_cpu_max, mut share_vs_cpu_max) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let (mut accurate, mut ill_conditioned, mut failures, mut bound_used) = (0usize, 0usize, 0usize, 0.0f64);
     let mut examples = Vec::new();
     let mut failing_cases = Vec::new();
     for (i, ((g_row, r_row), row)) in got.iter().zip(reference).zip(rows).enumerate() {
-        let sens = entry.sensitivity(row);
+        let hulls = entry.hulls(row);
+        let mut why = contract_violation(entry, row, g_row).map(|c| format!("robustness contract: {c}"));
+        let mut ill = false;
         for (k, (&g, &r)) in g_row.iter().zip(r_row).enumerate() {
+            let h = &hulls[k];
+            debug_assert!(h.reference.to_bits() == r.to_bits() || (h.reference.is_nan() && r.is_nan()));
+            let accept = b.accept(h, gpu);
             let u = ulp_distance(g, r);
-            ulps.push(u);
-            let err = if g == r { 0.0 } else { (g - r).abs() };
-            max_abs = max_abs.max(err);
-            let allowed = b.allowed(gpu, r, sens[k]);
-            let share = if err == 0.0 {
-                0.0
-            } else if allowed > 0.0 && err.is_finite() {
-                err / allowed
+            let mut slot_why = None;
+            if accept.ill_conditioned {
+                ill = true;
             } else {
-                f64::INFINITY
-            };
-            bound_used = bound_used.max(share);
-            if r.abs() > f32::MIN_POSITIVE as f64 && r.is_finite() {
-                max_rel = max_rel.max(err / r.abs());
+                ulps.push(u);
+                let err = if g == r { 0.0 } else { (g - r).abs() };
+                max_abs = max_abs.max(err);
+                if r.abs() > f32::MIN_POSITIVE as f64 && r.is_finite() {
+                    max_rel = max_rel.max(err / r.abs());
+                }
+                bound_used = bound_used.max(accept.share(g));
+                if !accept.accepts(g) {
+                    slot_why = Some(format!(
+                        "outside [{:e}, {:e}] ({}, hull [{:e}, {:e}])",
+                        accept.lo,
+                        accept.hi,
+                        b.describe(gpu),
+                        h.lo,
+                        h.hi
+                    ));
+                }
             }
-            let mut ok = within(b, gpu, g, r, sens[k]);
             let mut c_text = String::new();
             if let Some(c) = cpu.map(|c| c[i][k]) {
+                let cpu_accept = b.accept(h, false);
                 let uc = ulp_distance(g, c);
-                let allowed_cpu = b.allowed(false, r, sens[k]);
-                let sc = if g == c { 0.0 } else { (g - c).abs() / allowed_cpu };
+                let sc = if g == c { 0.0 } else { (g - c).abs() / cpu_accept.radius() };
                 vs_cpu_max = vs_cpu_max.max(uc);
                 share_vs_cpu_max = share_vs_cpu_max.max(sc);
-                ok &= match vs_cpu {
+                let agrees = match vs_cpu {
                     Some(a) => a.admits(uc, sc),
-                    None => g == c || (g - c).abs() <= allowed + allowed_cpu,
+                    None => g == c || (g - c).abs() <= accept.radius() + cpu_accept.radius(),
                 };
-                c_text = format!(
-                    ", cpu {c:e} ({uc:.1} ULP, {sc:.2} of its bound from it{})",
-                    vs_cpu.map_or(String::new(), |a| format!(", expected {a}"))
-                );
+                if !agrees && slot_why.is_none() {
+                    slot_why = Some(format!(
+                        "{uc:.1} ULP and {sc:.2} of the CPU's radius from the CPU's {c:e}, expected {}",
+                        vs_cpu.map_or("within both radii".into(), |a| a.to_string())
+                    ));
+                }
+                c_text = format!(", cpu {c:e}");
             }
-            if !ok {
+            if let Some(slot_why) = slot_why {
+                why.get_or_insert(format!(
+                    "{}: got {g:e} ({:#010x}){c_text}, ref {r:e} ({u:.1} ULP{}): {slot_why}",
+                    names[k],
+                    (g as f32).to_bits(),
+                    if accept.ill_conditioned { ", ill-conditioned" } else { "" }
+                ));
+            }
+        }
+        match why {
+            Some(why) => {
                 failures += 1;
-                if failing_cases.len() < KEPT_FAILURES && failing_cases.last() != Some(&i) {
+                if failing_cases.len() < KEPT_FAILURES {
                     failing_cases.push(i);
                 }
-                if examples.len() < 5 {
+                if examples.len() < DESCRIBED_FAILURES {
                     examples.push(format!(
-                        "{} on {target}: case {i} [{}] {}: got {g:e} ({:#010x}){c_text}, ref {r:e}: {u:.1} ULP, allowed {allowed:.3e} = {} at S = {:.3e} ({})",
+                        "{} on {target}: case {i} [{}] {why} ({})",
                         entry.name,
                         describe_row(entry, row),
-                        names[k],
-                        (g as f32).to_bits(),
-                        b.describe(gpu),
-                        sens[k],
                         b.reason
                     ));
                 }
             }
+            None if ill => ill_conditioned += 1,
+            None => accurate += 1,
         }
     }
     ulps.sort_by(f64::total_cmp);
@@ -174,6 +214,8 @@ pub fn compare(
         function: entry.name,
         target,
         cases: rows.len(),
+        accurate,
+        ill_conditioned,
         max_ulp,
         p99_ulp,
         max_abs,

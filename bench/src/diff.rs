@@ -74,30 +74,34 @@ fn cells(s: &Stats) -> [String; COLUMNS] {
     [
         s.function.to_string(),
         s.target.to_string(),
+        s.cases.to_string(),
+        s.ill_conditioned.to_string(),
         format!("{:.2}", s.max_ulp),
         format!("{:.2}", s.p99_ulp),
-        format!("{:.2e}", s.max_abs),
         format!("{:.2e}", s.max_rel),
         s.max_ulp_vs_cpu.map_or("-".into(), |u| format!("{u:.2}")),
         s.bound.clone(),
         format!("{:.0}%", 100.0 * s.bound_used),
-        s.cases.to_string(),
         if s.pass() { "pass".into() } else { format!("FAIL ({})", s.failures) },
     ]
 }
 
 const COLUMNS: usize = 11;
+/// The columns: the ULP and error figures are over the well-conditioned
+/// slots (the ill-conditioned cases are counted in `ill-cond.` and checked
+/// against the contract and the expectation only); `max ULP vs cpu` is over
+/// every slot.
 const HEADER: [&str; COLUMNS] = [
     "function",
     "target",
+    "cases",
+    "ill-cond.",
     "max ULP",
     "p99 ULP",
-    "max abs err",
     "max rel err",
     "max ULP vs cpu",
     "bound",
     "bound used",
-    "cases",
     "result",
 ];
 
@@ -135,13 +139,17 @@ pub fn markdown(stats: &[Stats]) -> String {
 /// The same table as CSV (numbers unformatted).
 pub fn csv(stats: &[Stats]) -> String {
     let mut out = String::from(
-        "function,target,max_ulp,p99_ulp,max_abs,max_rel,max_ulp_vs_cpu,max_share_vs_cpu,bound,bound_used,cases,failures\n",
+        "function,target,cases,accurate,ill_conditioned,failures,max_ulp,p99_ulp,max_abs,max_rel,max_ulp_vs_cpu,max_share_vs_cpu,bound,bound_used\n",
     );
     for s in stats {
         out.push_str(&format!(
-            "{},{},{},{},{},{},{},{},{},{},{},{}\n",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
             s.function,
             s.target,
+            s.cases,
+            s.accurate,
+            s.ill_conditioned,
+            s.failures,
             s.max_ulp,
             s.p99_ulp,
             s.max_abs,
@@ -150,8 +158,6 @@ pub fn csv(stats: &[Stats]) -> String {
             s.max_share_vs_cpu.map_or(String::new(), |u| u.to_string()),
             s.bound,
             s.bound_used,
-            s.cases,
-            s.failures
         ));
     }
     out

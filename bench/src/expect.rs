@@ -15,8 +15,15 @@
 //! Measured on Mesa 22.3.6 / LLVM 15 over the mirror's rows (the default
 //! seed's 2¹⁶ random cases plus the hard cases): small ULP counts as
 //! measured, large ones rounded up to the next power of two, shares of the
-//! CPU bound rounded up to ½, 1, 1.5 or 4, never past twice the measurement
-//! (the mirror test fails on a stale one). lavapipe is bit-identical to
+//! CPU's acceptance radius rounded up to ½, 1, 1.5 or 4, never past twice
+//! the measurement (the mirror test fails on a stale one). An expectation
+//! holds on every case, ill-conditioned ones included: there it is the
+//! only check besides the robustness contract, so a GPU result on the far
+//! side of a snap the CPU did not take (`aggregate_lobe_toksvig` on
+//! llvmpipe, 1.005 of the CPU's radius) sets the share. The shares were
+//! measured again when the per-case bound became the acceptance interval
+//! (`sggx_d` on gl 1 → ½, `sggx_to_ggx_aniso` 4 → 1.5,
+//! `aggregate_lobe_toksvig` on gl 1 → 1.5). lavapipe is bit-identical to
 //! the Rust function everywhere except where the SGGX eigen axis goes
 //! through the driver's `acos`/`cos` (and the tangent through `atan2`),
 //! whose ε-level difference from libm rotates the frame, and in
@@ -37,8 +44,10 @@ pub enum Agreement {
     Exact,
     /// Within this many ULP of the CPU result (of the reference's binade).
     Ulp(f64),
-    /// Within this share of the CPU's own registry bound at each case
-    /// (`|gpu − cpu| ≤ share · allowed_cpu(case)`): for functions whose
+    /// Within this share of the radius of the CPU's own acceptance interval
+    /// at each case (`|gpu − cpu| ≤ share · radius_cpu(case)`, the radius
+    /// the larger distance from the reference to an end of the interval,
+    /// [`agaa_math::registry::Acceptance::radius`]): for functions whose
     /// results cross 0 or come near it (a ULP of a tiny reference makes any
     /// absolute difference huge) or whose GPU route goes through
     /// trigonometry, where a ULP count says nothing but a share of the
@@ -107,15 +116,15 @@ pub const MESA: &[Expectation] = &[
     e("sggx_add", Exact, Exact),
     e("sggx_quad", Exact, Exact),
     e("sggx_sigma", Exact, Exact),
-    e("sggx_d", Share(1.0), Share(1.0)),
+    e("sggx_d", Share(1.0), Share(0.5)),
     e("sggx_d_adjugate", Exact, Exact),
     e("sggx_principal", Ulp(1024.0), Ulp(1024.0)),
     e("sggx_eigenvalues", Ulp(256.0), Share(1.0)),
     e("sggx_to_ggx", Ulp(8192.0), Ulp(8192.0)),
-    e("sggx_to_ggx_aniso", Share(4.0), Share(4.0)),
+    e("sggx_to_ggx_aniso", Share(1.5), Share(1.5)),
     e("sggx_specular", Share(1.0), Share(1.0)),
     e("aggregate_lobe_mean", Exact, Ulp(2.0)),
-    e("aggregate_lobe_toksvig", Exact, Share(1.0)),
+    e("aggregate_lobe_toksvig", Exact, Share(1.5)),
     e("aggregate_lobe_sggx", Exact, Share(0.5)),
     e("quad_mean_step", Exact, Exact),
     e("kaplanyan_hpp", Exact, Share(0.5)),

@@ -100,15 +100,14 @@ fn eval_round_trips_every_function_on_every_target() {
                 // Bit for bit: the CSV carries the shortest round-trip form.
                 assert_eq!(got, cpu_expected, "{}: eval cpu equals the Rust function", e.name);
             } else {
-                // Within the target's bound of the f64 reference plus the
-                // CPU's (the triangle through it), at each case.
+                // Within the radii of the target's acceptance interval and
+                // the CPU's (the triangle through the reference), at each case.
                 let gpu = target != "ref";
                 for ((g, w), row) in got.iter().zip(&cpu_expected).zip(&rows) {
-                    let (reference, sens) = ((e.reference)(row), e.sensitivity(row));
-                    for (k, (a, b)) in g.iter().zip(w).enumerate() {
-                        let allowed = e.bound.allowed(gpu, reference[k], sens[k])
-                            + if gpu { e.bound.allowed(false, reference[k], sens[k]) } else { 0.0 };
-                        assert!(a == b || (a - b).abs() <= allowed, "{} on {target}: {a} vs cpu {b}", e.name);
+                    for (k, ((a, b), h)) in g.iter().zip(w).zip(e.hulls(row)).enumerate() {
+                        let allowed = e.bound.accept(&h, gpu).radius()
+                            + if gpu { e.bound.accept(&h, false).radius() } else { 0.0 };
+                        assert!(a == b || (a - b).abs() <= allowed, "{} on {target} slot {k}: {a} vs cpu {b}", e.name);
                     }
                 }
             }
@@ -522,8 +521,8 @@ fn list_json_names_every_function_once() {
         assert!(line.starts_with(&format!("{{\"name\":\"{}\",\"module\":\"{}\"", e.name, e.module)), "{line}");
         assert!(
             line.contains(&format!(
-                "\"cpu_ulp\":{},\"gpu_ulp\":{},\"cond\":{}",
-                e.bound.cpu_ulp, e.bound.gpu_ulp, e.bound.cond
+                "\"cpu_ulp\":{},\"gpu_ulp\":{},\"backward\":{}",
+                e.bound.cpu_ulp, e.bound.gpu_ulp, e.bound.backward
             )),
             "{line}"
         );

@@ -149,7 +149,7 @@ fn list_text(e: &Entry) -> String {
     let params: Vec<String> = e.params.iter().map(|p| format!("{}: {}", p.name, p.ty.wgsl())).collect();
     let b = &e.bound;
     format!(
-        "{:28} {}::{}({}) -> {} [{} outputs]\n    domain: {}\n    bound: cpu {}, gpu {}: {}\n",
+        "{:28} {}::{}({}) -> {} [{} outputs]\n    domain: {}\n    bound: cpu {}, gpu {} ({}): {}\n",
         e.name,
         e.module,
         e.name,
@@ -159,6 +159,7 @@ fn list_text(e: &Entry) -> String {
         e.params.iter().map(|p| p.domain.describe(p.name)).collect::<Vec<_>>().join(", "),
         b.describe(false),
         b.describe(true),
+        b.basis.describe(),
         b.reason
     )
 }
@@ -194,7 +195,7 @@ fn list_json(e: &Entry) -> String {
         .collect();
     let b = &e.bound;
     format!(
-        "{{\"name\":{},\"module\":{},\"wgsl\":{},\"params\":[{}],\"output\":{},\"outputs\":{},\"bound\":{{\"cpu_ulp\":{},\"gpu_ulp\":{},\"cond\":{},\"abs\":{},\"gpu_abs\":{},\"reason\":{},\"slack\":{}}}}}",
+        "{{\"name\":{},\"module\":{},\"wgsl\":{},\"params\":[{}],\"output\":{},\"outputs\":{},\"bound\":{{\"cpu_ulp\":{},\"gpu_ulp\":{},\"backward\":{},\"abs\":{},\"gpu_abs\":{},\"reason\":{},\"basis\":{},\"slack\":{},\"gpu_slack\":{}}}}}",
         json_str(e.name),
         json_str(e.module),
         json_str(&e.wgsl_name()),
@@ -203,10 +204,12 @@ fn list_json(e: &Entry) -> String {
         e.output_width(),
         b.cpu_ulp,
         b.gpu_ulp,
-        b.cond,
+        b.backward,
         b.abs,
         b.gpu_abs,
         json_str(b.reason),
-        json_str(b.slack)
+        json_str(&b.basis.describe()),
+        json_str(b.slack),
+        json_str(b.gpu_slack)
     )
 }

@@ -1,17 +1,20 @@
 //! GPU kernel benchmarks (`report --kernels`): every registry function
-//! timed over one large batch with GPU timestamps, the lighting kernels per
+//! timed over one large batch with GPU timestamps and checked on it against
+//! its acceptance intervals (`agaa_bench::compare`), the lighting kernels per
 //! sample and per aggregate against the light count with the lights in a
 //! uniform or a storage buffer, and each faster variant paired with its
 //! error against the exact one from the same inputs.
 
 use crate::cases::random_rows;
+use crate::compare::compare;
+use crate::expect::expected;
 use crate::gpu::Gpu;
 use crate::harness::Harness;
 use crate::pipeline::frame::{LightBinding, Mode, Pipeline};
 use crate::scene::Scene;
 use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
-use agaa_math::registry::{Entry, find, registry, ulp_distance};
+use agaa_math::registry::{Entry, find, registry};
 use glam::{DVec3, Vec2};
 
 /// One timed kernel.
@@ -23,8 +26,15 @@ pub struct KernelRow {
     pub cases: usize,
     /// Median GPU ms per dispatch.
     pub ms: f64,
-    /// Largest ULP distance from the f64 reference over the batch.
-    pub max_ulp: f64,
+    /// The largest share of its acceptance interval any well-conditioned
+    /// slot of the batch uses (≤ 1: inside).
+    pub bound_used: f64,
+    /// Cases of the batch that are ill-conditioned (checked against the
+    /// contract and the expectation only).
+    pub ill_conditioned: usize,
+    /// Cases of the batch that fail (outside an interval, the contract or
+    /// the expectation).
+    pub failures: usize,
 }
 
 impl KernelRow {
@@ -108,12 +118,19 @@ pub fn measure(
         progress(e.name);
         let rows = random_rows(e, cases, seed);
         let (ms, got) = timed(harness, e, &rows, repeats)?;
-        let max_ulp = got
-            .iter()
-            .zip(&rows)
-            .flat_map(|(g, r)| g.iter().zip((e.reference)(r)).map(|(a, b)| ulp_distance(*a, b)).collect::<Vec<_>>())
-            .fold(0.0, f64::max);
-        out.functions.push(KernelRow { name: e.name.to_string(), cases, ms, max_ulp });
+        let reference: Vec<Vec<f64>> = rows.iter().map(|r| (e.reference)(r)).collect();
+        let cpu: Vec<Vec<f64>> = rows.iter().map(|r| (e.cpu)(r)).collect();
+        let gpu = harness.gpu();
+        let vs_cpu = expected(e.name, gpu.target, &gpu.info.name);
+        let s = compare(e, gpu.target, &rows, &got, &reference, Some(&cpu), vs_cpu);
+        out.functions.push(KernelRow {
+            name: e.name.to_string(),
+            cases,
+            ms,
+            bound_used: s.bound_used,
+            ill_conditioned: s.ill_conditioned,
+            failures: s.failures,
+        });
     }
     let ns = |name: &str, out: &Kernels| out.functions.iter().find(|k| k.name == name).map_or(0.0, |k| k.ns_per_case());
     // Vis_Smith against UE4's joint approximation, on the same inputs.
@@ -259,16 +276,18 @@ impl Kernels {
     /// The kernel tables in Markdown.
     pub fn markdown(&self) -> String {
         let mut s = String::from(
-            "## Kernels\n\nEvery registry function over one batch on the GPU target (GPU timestamps, median), and its largest ULP distance from the f64 reference on that batch.\n\n| function | cases | ms | ns/case | max ULP |\n|---|---:|---:|---:|---:|\n",
+            "## Kernels\n\nEvery registry function over one batch on the GPU target (GPU timestamps, median), checked on that batch against its acceptance intervals: the largest share of the per-case interval a well-conditioned case uses (≤ 100%: inside), the cases too ill-conditioned for an interval to mean anything (checked against the robustness contract and the expectation against the Rust result only) and the failures.\n\n| function | cases | ms | ns/case | bound used | ill-conditioned | failures |\n|---|---:|---:|---:|---:|---:|---:|\n",
         );
         for k in &self.functions {
             s.push_str(&format!(
-                "| {} | {} | {:.3} | {:.2} | {:.1} |\n",
+                "| {} | {} | {:.3} | {:.2} | {:.0}% | {} | {} |\n",
                 k.name,
                 k.cases,
                 k.ms,
                 k.ns_per_case(),
-                k.max_ulp
+                100.0 * k.bound_used,
+                k.ill_conditioned,
+                k.failures
             ));
         }
         s.push_str("\n### Faster variants against the exact ones\n\n| what | exact (ns/case) | fast (ns/case) | error |\n|---|---|---|---|\n");

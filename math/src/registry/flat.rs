@@ -5,10 +5,8 @@ use crate::sggx::{GgxAniso, GgxLobe, Sggx, reference as sggx64};
 use glam::{DVec2, DVec3, UVec4, Vec2, Vec3};
 
 /// A read cursor over one flat input row. f64 values are the row's values
-/// rounded to f32 (so the reference sees the f32 function's inputs), or,
-/// with `exact`, the row's values as they are ([`super::Entry::sensitivity`]
-/// perturbs inputs by less than an f32 ULP).
-pub(crate) struct Cursor<'a>(pub(crate) &'a [f64], pub(crate) bool);
+/// rounded to f32, so the reference sees the f32 function's inputs.
+pub(crate) struct Cursor<'a>(pub(crate) &'a [f64]);
 
 /// Values that read themselves from a flat row.
 pub(crate) trait FromFlat: Sized {
@@ -35,8 +33,7 @@ impl FromFlat for f32 {
 }
 impl FromFlat for f64 {
     fn read(c: &mut Cursor<'_>) -> Self {
-        let x = c.next();
-        if c.1 { x } else { x as f32 as f64 }
+        c.next() as f32 as f64
     }
 }
 impl FromFlat for u32 {

@@ -14,13 +14,17 @@
 //! one slot (a `u32` as its integer value), `vec2`/`vec3` two/three, a struct
 //! its fields in order.
 
+mod bound;
 mod contract;
 mod domain;
 mod flat;
+mod interval;
 mod table;
 
+pub use bound::{Basis, Bound, STALE_SHARE};
 pub use contract::{BIT_DECODERS, CONTRACT_MAX, contract_violation};
 pub use domain::{Domain, SGGX_AXIS_MIN_Z, to_gpu_f32};
+pub use interval::{Acceptance, Hull, ILL_CONDITIONED};
 
 /// A WGSL-compatible parameter or result type.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -132,112 +136,6 @@ pub struct Param {
     pub domain: Domain,
 }
 
-/// The allowed error of a function against its f64 reference, per case.
-///
-/// For an output slot with f64 reference `r` at input `x`, the result `g`
-/// passes when
-///
-/// `|g − r| ≤ ulp · ULP(r) + cond · u · S(x) + abs`,
-///
-/// `u = 2⁻²⁴`, `ULP(r)` the f32 spacing at `r` ([`ulp_distance`]'s unit)
-/// and `S(x) ≈ Σᵢ Nᵢ |∂r/∂xᵢ|` the reference's sensitivity to a
-/// perturbation of each input slot by a share of its parameter's size `Nᵢ`
-/// ([`Entry::sensitivity`], a secant over `cond` roundings; `S(x)/|r|` is
-/// the relative condition number κ(x) under that perturbation).
-///
-/// How the terms are derived. A correctly rounded operation adds at most u
-/// relative error, and one f32 ULP is between u and 2u relative, so k
-/// roundings that do not cancel cost at most k ULP: `ulp` counts the
-/// roundings of a well-conditioned evaluation, or of the steps after the
-/// one that cancels. Where a step cancels (a difference of nearly equal
-/// products, a cosine near 1), its rounding errors are those of its
-/// operands: the computed value is the exact one of inputs perturbed by a
-/// few u each, so its error is `cond · u · S(x)` with `cond` the number of
-/// roundings that reach an input (backward error, counted per entry). Near
-/// a discontinuity (a branch, a clamp's edge) `S` is what an input rounding
-/// can move the result by, so the bound is wide exactly where it must be.
-/// A function that is well conditioned everywhere has `cond = 0`: a plain
-/// ULP bound. `abs` is an absolute floor, 0 unless a slot's reference is
-/// exactly 0 where the computation has a rounding error that no input
-/// perturbation explains; each entry says why it has one.
-///
-/// GPU targets add what WGSL allows per operation: ÷ 2.5 ULP, `inverseSqrt`
-/// 2 ULP with `sqrt` inherited from it, `exp2`/`log2` 3 + 2|x| ULP, the
-/// trigonometric functions an absolute 2⁻¹¹ on lavapipe's polynomials
-/// (inside WGSL's "inherited" rules), and fused or unfused `a·b + c` alike.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Bound {
-    /// ULPs allowed for the Rust f32 function (correctly rounded `+ − × ÷ √`).
-    pub cpu_ulp: f64,
-    /// ULPs allowed on a GPU target (WGSL's accuracy rules, lavapipe's lowerings).
-    pub gpu_ulp: f64,
-    /// Backward error in units of u: the allowed error adds `cond · u · S(x)`.
-    /// 0 for a plain ULP bound.
-    pub cond: f64,
-    /// Absolute error allowed on top; 0 when none.
-    pub abs: f64,
-    /// Absolute error allowed on GPU targets only, on top of `abs`: WGSL's
-    /// trigonometric functions are accurate to an absolute error, not a
-    /// relative one; 0 when none.
-    pub gpu_abs: f64,
-    /// Why: the operations the bound is derived from.
-    pub reason: &'static str,
-    /// Why the measured error may use less than [`STALE_SHARE`] of the
-    /// bound (the stale-bound test reads it); empty when it does not.
-    pub slack: &'static str,
-}
-
-/// The share of its bound below which a function's measured maximum error
-/// (CPU, fixed-seed diff) makes the bound stale unless [`Bound::slack`]
-/// says why: ⅛. A bound derived by counting roundings is a worst case the
-/// random cases reach within a factor of a few; eight is past that.
-pub const STALE_SHARE: f64 = 0.125;
-
-/// u = 2⁻²⁴, the unit roundoff of f32.
-pub const UNIT_ROUNDOFF: f64 = 1.0 / 16_777_216.0;
-
-impl Bound {
-    /// A plain bound: `cpu` and `gpu` ULP, no condition term, no floor.
-    pub const fn ulp(cpu: f64, gpu: f64, reason: &'static str) -> Bound {
-        Bound { cpu_ulp: cpu, gpu_ulp: gpu, cond: 0.0, abs: 0.0, gpu_abs: 0.0, reason, slack: "" }
-    }
-    /// The same with a condition term of `cond` u.
-    pub const fn cond(self, cond: f64) -> Bound {
-        Bound { cond, ..self }
-    }
-    /// The same with an absolute floor.
-    pub const fn abs(self, abs: f64) -> Bound {
-        Bound { abs, ..self }
-    }
-    /// The same with a GPU-only absolute floor.
-    pub const fn gpu_abs(self, gpu_abs: f64) -> Bound {
-        Bound { gpu_abs, ..self }
-    }
-    /// The same with a reason for a small measured share.
-    pub const fn slack(self, slack: &'static str) -> Bound {
-        Bound { slack, ..self }
-    }
-    /// The absolute error allowed for a slot whose reference is `reference`
-    /// and whose sensitivity is `sensitivity`, on a CPU or GPU target.
-    pub fn allowed(&self, gpu: bool, reference: f64, sensitivity: f64) -> f64 {
-        let ulps = if gpu { self.gpu_ulp } else { self.cpu_ulp };
-        let floor = if gpu { self.abs + self.gpu_abs } else { self.abs };
-        ulps * ulp_of(reference) + self.cond * UNIT_ROUNDOFF * sensitivity + floor
-    }
-    /// The bound as a short formula: `8 ULP`, `4 ULP + 3u·S`, `2 ULP + 1.2e-7`.
-    pub fn describe(&self, gpu: bool) -> String {
-        let mut s = format!("{} ULP", if gpu { self.gpu_ulp } else { self.cpu_ulp });
-        if self.cond > 0.0 {
-            s.push_str(&format!(" + {}u·S", self.cond));
-        }
-        let floor = if gpu { self.abs + self.gpu_abs } else { self.abs };
-        if floor > 0.0 {
-            s.push_str(&format!(" + {floor:.1e}"));
-        }
-        s
-    }
-}
-
 /// One mirrored function.
 #[derive(Debug, Clone, Copy)]
 pub struct Entry {
@@ -254,13 +152,9 @@ pub struct Entry {
     /// panics, extra values are ignored).
     pub cpu: fn(&[f64]) -> Vec<f64>,
     /// The f64 reference: the same formula and guards in f64, of the row's
-    /// values rounded to f32 (the inputs the f32 function sees).
+    /// values rounded to f32 (the inputs the f32 function sees; `u32`
+    /// slots as they are).
     pub reference: fn(&[f64]) -> Vec<f64>,
-    /// The same of the row's values as they are (f64 inputs), for
-    /// [`Entry::sensitivity`]'s perturbations below an f32 ULP. Texel
-    /// decoders and encoders, whose inputs are bit patterns, have this one
-    /// equal to `reference`.
-    pub reference_exact: fn(&[f64]) -> Vec<f64>,
     /// Allowed error against the reference.
     pub bound: Bound,
     /// Hard inputs, one flat row each (edges of the domain, degenerate cases).
@@ -313,60 +207,6 @@ impl Entry {
             p.domain.sample(p.ty, u, &mut row);
         }
         out.extend(row);
-    }
-
-    /// The sensitivity `S(x)` of each output slot of the f64 reference at
-    /// `row`: `Σᵢ max±|r(x ± h Nᵢ eᵢ) − r(x)| / h` over the f32 input slots
-    /// (the larger one-sided secant: a central one is 0 at a peak, whatever
-    /// its curvature), with `h = cond · u` (the bound's backward error)
-    /// and `Nᵢ` the magnitude of the parameter the slot belongs to (the
-    /// largest magnitude among its slots: `|x|` for a scalar, the largest
-    /// component of a vector or matrix). Where the function is smooth on
-    /// that scale, `S` is `Σᵢ Nᵢ |∂r/∂xᵢ|`, so `cond · u · S` is the first
-    /// order error of inputs perturbed by `cond` roundings; where it is not
-    /// (a branch or snap within reach, a singular matrix whose smallest
-    /// eigenvalue f32 cannot hold, a GGX peak narrower than an f32 ULP of
-    /// its cosine) `cond · u · S` is what such a perturbation actually does,
-    /// which a smaller step would underestimate. Perturbing every component
-    /// by a share of its parameter's size, not of itself, is the error model
-    /// of vector arithmetic: a dot product, cross product, rotation or
-    /// normalization errs by a few u of its operands' norms, so a zero
-    /// component of a unit vector moves as much as the others. `u32` slots
-    /// are exact. A difference that is not finite makes the slot's
-    /// sensitivity infinite (the case sits on a singularity). All zeros,
-    /// without evaluating anything, when the bound has no condition term.
-    pub fn sensitivity(&self, row: &[f64]) -> Vec<f64> {
-        let mut s = vec![0.0; self.output_width()];
-        if self.bound.cond == 0.0 {
-            return s;
-        }
-        let step = self.bound.cond * UNIT_ROUNDOFF;
-        let row: Vec<f64> = row.iter().map(|&v| v as f32 as f64).collect();
-        let is_u32 = self.input_is_u32();
-        let mut x = row.clone();
-        let centre = (self.reference_exact)(&row);
-        let mut at = 0;
-        for p in self.params {
-            let slots = at..at + p.ty.width();
-            at = slots.end;
-            let size = slots.clone().filter(|&i| !is_u32[i]).map(|i| row[i].abs()).fold(0.0, f64::max);
-            if !(size > 0.0 && size.is_finite()) {
-                continue;
-            }
-            let h = step * size;
-            for i in slots.filter(|&i| !is_u32[i]) {
-                x[i] = row[i] + h;
-                let up = (self.reference_exact)(&x);
-                x[i] = row[i] - h;
-                let down = (self.reference_exact)(&x);
-                x[i] = row[i];
-                for (k, ((a, b), c)) in up.iter().zip(&down).zip(&centre).enumerate() {
-                    let d = (a - c).abs().max((b - c).abs()) / step;
-                    s[k] += if d.is_finite() { d } else { f64::INFINITY };
-                }
-            }
-        }
-        s
     }
 
     /// The sentence each registered function's doc ends with: the domain on
@@ -443,12 +283,4 @@ pub fn ulp_distance(got: f64, reference: f64) -> f64 {
         return f64::INFINITY;
     }
     (got - reference).abs() / ulp_of(reference)
-}
-
-/// Whether `got` is within `bound` of `reference` for a CPU (`gpu = false`)
-/// or GPU target, at a case of sensitivity `sensitivity`
-/// ([`Entry::sensitivity`]; 0 when the bound has no condition term).
-/// `u32` slots have 0 bounds and must match exactly.
-pub fn within(bound: &Bound, gpu: bool, got: f64, reference: f64, sensitivity: f64) -> bool {
-    got == reference || (got.is_finite() && (got - reference).abs() <= bound.allowed(gpu, reference, sensitivity))
 }

@@ -4,27 +4,20 @@ use super::Domain;
 use super::flat::{Cursor, FromFlat, ToFlat};
 use super::{Bound, Entry, GGX_ANISO, GGX_LOBE, GSAMPLE, GTEXELS, Param, SGGX, Ty};
 
-/// The three evaluations of `$module::$f` over flat rows: f32, the f64
-/// reference of f32-rounded inputs, and the f64 reference of the row as it is.
-macro_rules! eval_triple {
+/// The two evaluations of `$module::$f` over flat rows: f32, and the f64
+/// reference of f32-rounded inputs.
+macro_rules! eval_pair {
     ($module:ident :: $f:ident ( $($p:ident),* )) => {
         (
             |x: &[f64]| {
-                let mut c = Cursor(x, false);
+                let mut c = Cursor(x);
                 $(let $p = FromFlat::read(&mut c);)*
                 let mut out = Vec::new();
                 crate::$module::$f($($p),*).flat(&mut out);
                 out
             },
             |x: &[f64]| {
-                let mut c = Cursor(x, false);
-                $(let $p = FromFlat::read(&mut c);)*
-                let mut out = Vec::new();
-                crate::$module::reference::$f($($p),*).flat(&mut out);
-                out
-            },
-            |x: &[f64]| {
-                let mut c = Cursor(x, true);
+                let mut c = Cursor(x);
                 $(let $p = FromFlat::read(&mut c);)*
                 let mut out = Vec::new();
                 crate::$module::reference::$f($($p),*).flat(&mut out);
@@ -41,8 +34,7 @@ macro_rules! entry {
         hard: [$($hard:expr),* $(,)?] $(,)?
     ) => {{
         #[allow(clippy::type_complexity)]
-        const EVAL: (fn(&[f64]) -> Vec<f64>, fn(&[f64]) -> Vec<f64>, fn(&[f64]) -> Vec<f64>) =
-            eval_triple!($module::$f($($p),*));
+        const EVAL: (fn(&[f64]) -> Vec<f64>, fn(&[f64]) -> Vec<f64>) = eval_pair!($module::$f($($p),*));
         Entry {
             name: stringify!($f),
             module: stringify!($module),
@@ -50,7 +42,6 @@ macro_rules! entry {
             output: $out,
             cpu: EVAL.0,
             reference: EVAL.1,
-            reference_exact: EVAL.2,
             bound: $bound,
             hard_cases: &[$(&$hard),*],
         }
@@ -72,6 +63,10 @@ const GRAZING: Domain = LogUniform(1.0e-8, 1.0);
 const DOT: Domain = Uniform(-0.05, 1.0);
 const COLOR: Domain = Uniform(0.0, 1.0);
 
+/// Why `sggx_d_adjugate` uses little of its bound on every target (Mesa
+/// returns the Rust result bit for bit).
+const ADJUGATE_SLACK: &str = "the derived worst case needs det at its smallest with the cancellation at its largest, two lobes of α² = 1/16 whose frames are rotated against each other and against the axes; random pairs sit far from that corner (measured 15 ULP on 65,536 cases) and the adjugate form is kept for those rough lobes only (sggx_d covers the rest with a per-case bound)";
+
 pub(super) static REGISTRY: &[Entry] = &[
     entry!(brdf::fd_lambert(diffuse_color: V3 => COLOR) -> V3,
         bound: Bound::ulp(3.0, 3.0, "three roundings: π to f32, 1/π, the product"),
@@ -80,10 +75,10 @@ pub(super) static REGISTRY: &[Entry] = &[
         bound: Bound::ulp(0.0, 0.0, "a clamp is exact"),
         hard: [[0.0], [SUB], [1.0], [-1.0], [2.0]]),
     entry!(brdf::d_ggx(a2: F32 => A2, n_dot_h: F32 => COS) -> F32,
-        bound: Bound::ulp(8.0, 12.0, "d: 1−x and 1+x exact or 0.5 ULP, two products and a sum ≤ 2 ULP relative (no cancellation: both terms ≥ 0); d² doubles it to 4, π·d² and the division add 1 (GPU: ÷ is 2.5 ULP)"),
+        bound: Bound::ulp(6.0, 8.0, "relative errors in units of u (k u of a result is < k ULP): d = (1 − x)(1 + x) + x²α²: 1 − x exact for x ≥ ½ (Sterbenz) or 0.5u, 1 + x 0.5u, their product 0.5u, x·x·α² 1u, the sum of non-negative terms 0.5u: d ≤ 2u; d² 4.5u, π rounded to f32 and π·d² 1u, the division 0.5u: ≤ 6u, 6 ULP. GPU: ÷ 2.5 ULP for the 0.5u: ≤ 5.5 + 2.5 = 8 ULP. (The bound was 8, GPU 12, above a count of 5 that left out π's rounding and the square's own: tightened to the count)"),
         hard: [[0.0, 1.0], [SUB, 1.0], [1.0, 1.0], [1.0, 0.0], [1.0e-4, NEAR1], [1.0e-4, 1.0], [0.5, -1.0e-3], [0.5, 1.0000001]]),
     entry!(brdf::d_ggx_vec(a2: F32 => A2, n: V3 => UnitSphere, h: V3 => Lobe { axis: "n", at: 1, lo: 1.0e-14, hi: 2.0 }) -> F32,
-        bound: Bound::ulp(4.0, 9.0, "rounding: |n × h|² and (n·h)² are sums of non-negative products, d = sin²θ + c²α² one more mul-add, d², π·d² and ÷: 4 ULP (GPU ÷ 2.5 and unfused mul-adds: 9). Conditioning: the products round n and h by ≤ 2u of their norm, a backward error of 2u, and ∂ln D/∂(n·h) reaches 4/α² at the peak, so cond 2 (× S, the reference's response to 2u of each input) covers every α² down to MIN_A2, which no plain ULP figure can").cond(2.0),
+        bound: Bound::ulp(4.0, 9.0, "rounding: |n × h|² and (n·h)² are sums of non-negative products, d = sin²θ + c²α² one more mul-add, d², π·d² and ÷: 4 ULP (GPU ÷ 2.5 and unfused mul-adds: 9). Conditioning: the products round n and h by ≤ 2u of their norm, a backward error of 2u, and ∂ln D/∂(n·h) reaches 4/α² at the peak, so the neighbourhood (backward 2: n and h ± 2 ULP of their norm) spans what such a rounding does at every α² down to MIN_A2; near the peak of the sharpest lobes it spans more than 2⁻¹⁰ and the case is ill-conditioned").backward(2.0),
         hard: [[1.0e-4, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0], [1.0e-4, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0], [0.5, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0],
                [SUB, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0], [0.01, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
                // The denominator floor: a short h (not unit) with n·h > 0 and n × h = 0 gives d = (n·h)²α² < α².
@@ -97,7 +92,7 @@ pub(super) static REGISTRY: &[Entry] = &[
         bound: Bound::ulp(8.0, 12.0, "√α² 0.5 ULP; 1 − α loses relative accuracy only where α·(…) dominates; two nested mul-adds of non-negative terms ≤ 3 ULP each, sum and 0.5/x add 1 (GPU ÷ 2.5, √ from inverseSqrt 2)"),
         hard: [[0.0, 0.0, 0.0], [1.0, 1.0, 1.0], [1.0e-4, 0.0, 1.0], [0.5, -1.0e-3, 0.5], [SUB, 1.0, 1.0]]),
     entry!(brdf::f_schlick(specular_color: V3 => COLOR, v_dot_h: F32 => DOT) -> V3,
-        bound: Bound::ulp(8.0, 10.0, "relative errors in units of u (k u of a result is < k ULP): m = 1 − x is exact by Sterbenz for x ≥ ½ and rounds by u/2 below, which Fc = m⁵ multiplies by 5 (2.5u) and 1 − Fc's polynomial by ≤ 4 (2u); pow5's three products 1.5u; 1 − Fc = x(1 + m(1 + m(1 + m(1 + m)))), four nested mul-adds of non-negative terms and a product, ≤ 4.5u; the blend f90·Fc + F0·(1 − Fc), two products and a sum of non-negative terms, 1u more: ≤ 8u, 8 ULP (measured 6.1). No cancellation anywhere, so no condition term. GPU: mul-adds fused or not, 2 more"),
+        bound: Bound::ulp(8.0, 10.0, "relative errors in units of u (k u of a result is < k ULP): m = 1 − x is exact by Sterbenz for x ≥ ½ and rounds by u/2 below, which Fc = m⁵ multiplies by 5 (2.5u) and 1 − Fc's polynomial by ≤ 4 (2u); pow5's three products 1.5u; 1 − Fc = x(1 + m(1 + m(1 + m(1 + m)))), four nested mul-adds of non-negative terms and a product, ≤ 4.5u; the blend f90·Fc + F0·(1 − Fc), two products and a sum of non-negative terms, 1u more: ≤ 8u, 8 ULP. No cancellation anywhere, so no neighbourhood. GPU: mul-adds fused or not, 2 more").raised("written 6 (GPU 8) with the polynomial; the full diff's 65,536 cases reached 6.1 ULP, and the count above, in relative units, was made after that measurement (9e1b53a)"),
         hard: [[0.04, 0.04, 0.04, 1.0], [0.04, 0.04, 0.04, 0.0], [1.0, 1.0, 1.0, 0.0], [0.0, 0.0, 0.0, 0.5], [0.5, 0.01, 0.2, -1.0e-3], [0.9, 0.6, 0.3, NEAR1]]),
     entry!(brdf::diffuse_color(base_color: V3 => COLOR, metallic: F32 => COLOR) -> V3,
         bound: Bound::ulp(2.0, 2.0, "b·(1 − m): 1 − m is exact by Sterbenz for m ≥ ½ and within 0.5 ULP below, where it is ≥ ½ (so no cancellation anywhere, m → 1 included), and the product adds 0.5: ≤ 1 ULP relative, 2 with the binade rounding of ULP(result)"),
@@ -106,17 +101,17 @@ pub(super) static REGISTRY: &[Entry] = &[
         bound: Bound::ulp(4.0, 4.0, "0.08·s, 1 − m, two products and a sum of non-negative terms: 4 roundings, no cancellation"),
         hard: [[1.0, 1.0, 1.0, 0.0, 0.5], [1.0, 1.0, 1.0, 1.0, 0.5], [0.04, 0.04, 0.04, 0.5, 0.5], [0.3, 0.2, 0.1, 2.0, -1.0]]),
     entry!(brdf::half_vector(v: V3 => UnitSphere, l: V3 => UnitSphere) -> V3,
-        bound: Bound::ulp(4.0, 6.0, "v + l rounds each component by 0.5u of its operands, a backward error of ≤ 1u each, which cancels for v ≈ −l where the direction is as sensitive as S says (cond 2 for both inputs' roundings); |s|², √ and ÷ add 2.5 ULP (GPU inverseSqrt 2, ÷ 2.5: 6)").cond(2.0),
+        bound: Bound::ulp(4.0, 6.0, "v + l rounds each component by 0.5u of its operands, a backward error of ≤ 1u each, which cancels for v ≈ −l, where the direction is as sensitive as the neighbourhood shows (backward 2 for both inputs' roundings); |s|², √ and ÷ add 2.5 ULP (GPU inverseSqrt 2, ÷ 2.5: 6)").backward(2.0),
         hard: [[0.0, 0.0, 1.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.0, 0.0, -1.0], [1.0, 0.0, 0.0, 0.0, 1.0, 0.0], [0.6, 0.0, 0.8, -0.6, 0.0, -0.79999995]]),
     entry!(brdf::standard_shading(diffuse_color: V3 => COLOR, specular_color: V3 => COLOR, a2: F32 => A2,
             n: V3 => UnitSphere, v: V3 => UnitSphere, l: V3 => Mirror { axis: "n", at: 7, view: "v", at_view: 10, lo: 1.0e-14, hi: 2.0 }) -> V3,
-        bound: Bound::ulp(4.0, 12.0, "rounding of the result: the products fd·nl and F·(D·Vis·nl) and their sum, 4 ULP (GPU ÷ in D and Vis, inverseSqrt in the half vector: 12). Everything upstream (the half vector, n·h, n·l, n·v, 1 − v·h) errs by ≤ 2u of unit operands, a backward error of 2u in the inputs (cond 2); D's peak (∂ln D/∂(n·h) = 4/α² at α² down to MIN_A2) and n·l, n·v → 0 are ill-conditioned, which S measures per case").cond(2.0),
+        bound: Bound::ulp(4.0, 12.0, "rounding of the result: the products fd·nl and F·(D·Vis·nl) and their sum, 4 ULP (GPU ÷ in D and Vis, inverseSqrt in the half vector: 12). Everything upstream (the half vector, n·h, n·l, n·v, 1 − v·h) errs by ≤ 2u of unit operands, a backward error of 2u in the inputs (backward 2); D's peak (∂ln D/∂(n·h) = 4/α² at α² down to MIN_A2) and n·l, n·v → 0 are ill-conditioned, which the neighbourhood's hull measures per case").backward(2.0),
         hard: [[0.5, 0.5, 0.5, 0.04, 0.04, 0.04, 1.0e-4, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0],
                [0.5, 0.5, 0.5, 0.04, 0.04, 0.04, 0.5, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0],
                [0.5, 0.5, 0.5, 0.04, 0.04, 0.04, SUB, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0],
                [0.5, 0.5, 0.5, 0.04, 0.04, 0.04, 0.25, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, -1.0, 0.0, 0.0]]),
     entry!(brdf::wrap_shading(diffuse_color: V3 => COLOR, wrap: F32 => Uniform(0.0, 1.0), n: V3 => UnitSphere, l: V3 => UnitSphere) -> V3,
-        bound: Bound::ulp(6.0, 9.0, "c/π (3 roundings, see fd_lambert); ÷ (1 + w) and the product add 1.5 (GPU ÷ 2.5: 9). n·l + w cancels near the wrapped terminator n·l = −w: the dot's rounding is ≤ 2u of the unit inputs, a backward error of 2u (cond 2), which S turns into the result's error there").cond(2.0),
+        bound: Bound::ulp(6.0, 9.0, "c/π (3 roundings, see fd_lambert); ÷ (1 + w) and the product add 1.5 (GPU ÷ 2.5: 9). n·l + w cancels near the wrapped terminator n·l = −w: the dot's rounding is ≤ 2u of the unit inputs, a backward error of 2u (backward 2), which the neighbourhood turns into the result's spread there").backward(2.0),
         hard: [[0.5, 0.5, 0.5, 0.5, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0], [0.5, 0.5, 0.5, 0.5, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0],
                [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0], [1.0, 1.0, 1.0, -1.0, 0.0, 0.0, 1.0, 0.6, 0.0, -0.8]]),
     entry!(guard::pow5(x: F32 => Uniform(0.0, 1.0)) -> F32,
@@ -128,7 +123,7 @@ pub(super) static REGISTRY: &[Entry] = &[
                // |v|² = MIN_LEN2 exactly (2⁻⁶³ squared): the guard's edge, which normalizes.
                [1.0842022e-19, 0.0, 0.0, 0.0, 1.0, 0.0]]),
     entry!(guard::orthonormal_tangent(n: V3 => UnitSphere) -> V3,
-        bound: Bound::ulp(4.0, 6.0, "1/(s + n.z) and ≤ 3 products: 4 ULP (GPU ÷ 2.5: 6). 1 + s·x²·a cancels toward 0 near n = ±X; its rounding is n perturbed by ≤ 1u of its norm (cond 1)").cond(1.0),
+        bound: Bound::ulp(4.0, 6.0, "1/(s + n.z) and ≤ 3 products: 4 ULP (GPU ÷ 2.5: 6). 1 + s·x²·a cancels toward 0 near n = ±X; its rounding is n perturbed by ≤ 1u of its norm (backward 1)").backward(1.0),
         hard: [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 0.0]]),
     entry!(toksvig::toksvig_a2(a2: F32 => A2, normal_length: F32 => OneMinus(1.0e-9, 1.0)) -> F32,
         bound: Bound::ulp(6.0, 8.0, "1 − α² and 1 − |N̄| each 0.5 ULP (exact by Sterbenz near 1); numerator and denominator are sums of non-negative terms, ≤ 2.5 ULP each; the division adds 0.5 (GPU 2.5)"),
@@ -136,19 +131,19 @@ pub(super) static REGISTRY: &[Entry] = &[
                // The length slack's edge 1 − 2⁻²⁰ (counts as 1) and the f32 below it (widens by ~2⁻¹⁹: 2% of α² = 10⁻⁴).
                [1.0e-4, 0.99999905], [1.0e-4, 0.9999990]]),
     entry!(sggx::sggx_from_normal(n: V3 => UnitSphere, a2: F32 => A2) -> SGGX,
-        bound: Bound::ulp(3.0, 3.0, "α² + (1 − α²)n²: two products and a sum of non-negative terms; off-diagonals: two products, which cross 0, where their rounding is n perturbed by 1u (cond 1)").cond(1.0),
+        bound: Bound::ulp(3.0, 3.0, "α² + (1 − α²)n²: two products and a sum of non-negative terms; off-diagonals: two products, which cross 0, where their rounding is n perturbed by 1u (backward 1)").backward(1.0),
         hard: [[0.0, 0.0, 1.0, 0.0], [0.0, 0.0, 1.0, 1.0], [0.57735026, 0.57735026, 0.57735026, SUB], [1.0, 0.0, 0.0, 0.5]]),
     entry!(sggx::sggx_add(acc: SGGX => SggxSurface(1.0e-3, 1.0), s: SGGX => SggxSurface(1.0e-3, 1.0), weight: F32 => Uniform(0.0, 1.0)) -> SGGX,
-        bound: Bound::ulp(1.0, 1.0, "one product and one sum: 1 ULP without cancellation; off-diagonals of opposite sign cancel, and the product's rounding is the weight perturbed by 1u (cond 1). A fused multiply-add is within the same bound").cond(1.0),
+        bound: Bound::ulp(1.0, 1.0, "one product and one sum: 1 ULP without cancellation; off-diagonals of opposite sign cancel, and the product's rounding is the weight perturbed by 1u (backward 1). A fused multiply-add is within the same bound").backward(1.0),
         hard: [[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.5]]),
     entry!(sggx::sggx_quad(s: SGGX => SggxPair(1.0e-8, 1.0), w: V3 => UnitSphere) -> F32,
-        bound: Bound::ulp(4.0, 4.0, "six products and five sums: where no term cancels, 4 ULP relative (the terms pair up); where off-diagonal terms cancel against the diagonal, each product's rounding is S or ω perturbed by ≤ 2u of its size (cond 2)").cond(2.0),
+        bound: Bound::ulp(4.0, 4.0, "six products and five sums: where no term cancels, 4 ULP relative (the terms pair up); where off-diagonal terms cancel against the diagonal, each product's rounding is S or ω perturbed by ≤ 2u of its size (backward 2)").backward(2.0),
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]]),
     entry!(sggx::sggx_sigma(s: SGGX => SggxPair(1.0e-8, 1.0), w: V3 => UnitSphere) -> F32,
-        bound: Bound::ulp(4.0, 6.0, "√ of sggx_quad (4 ULP, cond 2): halves the relative error and adds 0.5; the condition term is the quadratic form's, halved by √ in S itself (GPU √ inherits inverseSqrt: 6)").cond(2.0),
+        bound: Bound::ulp(4.0, 6.0, "√ of sggx_quad (4 ULP, backward 2): halves the relative error and adds 0.5; the neighbourhood is the quadratic form's, whose spread the √ halves in the hull itself (GPU √ inherits inverseSqrt: 6)").backward(2.0),
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0]]),
     entry!(sggx::sggx_d(s: SGGX => SggxPair(1.0e-8, 1.0), m: V3 => UnitSphere) -> F32,
-        bound: Bound::ulp(4.0, 4.0, "the principal frame's entries are quadratic forms of the inputs, good to ≤ 4u of |S| (a backward error, cond 4); D = 1/(π√|S| (mᵀS⁻¹m)²) from them in 4 roundings. A nearly singular S (α² down to 10⁻⁸) makes D as sensitive to those 4u as S measures, which no ULP figure covers").cond(4.0),
+        bound: Bound::ulp(4.0, 4.0, "the principal frame's entries are quadratic forms of the inputs, good to ≤ 4u of |S| (a backward error, backward 4); D = 1/(π√|S| (mᵀS⁻¹m)²) from them in 4 roundings. A nearly singular S (α² down to 10⁻⁸) makes D as sensitive to those 4u as the hull shows, past 2⁻¹⁰ (ill-conditioned) for the sharpest lobes near their peak").backward(4.0),
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
                [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0],
@@ -157,12 +152,12 @@ pub(super) static REGISTRY: &[Entry] = &[
                // Regression: nearly isotropic S, whose axis is the hint: dropping the off-block terms cost 7e-5 relative.
                [0.9987335, 0.99913937, 0.99790275, 9.1208005e-4, -9.599631e-5, -7.0702044e-5, 0.7828785, 0.46875995, -0.40910304]]),
     entry!(sggx::sggx_d_adjugate(s: SGGX => SggxPair(0.0625, 1.0), m: V3 => UnitSphere) -> F32,
-        bound: Bound::ulp(1024.0, 1024.0, "det and q cancel: their absolute errors ~4ε·|S|³ relative to det ≥ α⁴ give ~4ε/α⁴ = 2¹⁰ ULP at the domain's α² = 1/16 (module docs); the rest (square, √, ÷) adds a few").slack("the derived worst case needs det at its smallest with the cancellation at its largest, two lobes of α² = 1/16 whose frames are rotated against each other and against the axes; random pairs sit far from that corner (measured 15 ULP on 65,536 cases) and the adjugate form is kept for those rough lobes only (sggx_d covers the rest with a per-case bound)"),
+        bound: Bound::ulp(1024.0, 1024.0, "det and q cancel: their absolute errors ~4ε·|S|³ relative to det ≥ α⁴ give ~4ε/α⁴ = 2¹⁰ ULP at the domain's α² = 1/16 (module docs); the rest (square, √, ÷) adds a few").slack(ADJUGATE_SLACK).gpu_slack(ADJUGATE_SLACK),
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0],
                [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                [1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]]),
     entry!(sggx::sggx_principal(s: SGGX => SggxAniso(1.0e-8, 0.2), hint: V3 => UnitCap(0.9)) -> V3,
-        bound: Bound::ulp(4.0, 4.0, "the eigenvector of the largest eigenvalue from the rows of S − λ₃I: their rounding is S perturbed by ≤ 4u of |S| (cond 4), which moves the axis by that over the gap λ₃ − λ₂, as S measures per case; the normalization adds 4 ULP").cond(4.0),
+        bound: Bound::ulp(4.0, 4.0, "the eigenvector of the largest eigenvalue from the rows of S − λ₃I: their rounding is S perturbed by ≤ 4u of |S| (backward 4), which moves the axis by that over the gap λ₃ − λ₂, as the hull measures per case; the normalization adds 4 ULP").backward(4.0),
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.5, 0.5, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0],
                [0.5, 0.5, 1.0e-4, 0.0, 0.0, 0.0, 1.0, 1.0, 0.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0],
@@ -170,17 +165,17 @@ pub(super) static REGISTRY: &[Entry] = &[
                [0.6997465, 0.3726197, 0.5407165, -0.27962565, -0.29707393, -0.030332021, -0.11427487, -0.46151236, 0.8797429],
                [0.5659552, 0.74155694, 0.3103951, 0.13384254, -0.15310638, -0.32431656, -0.13507894, -0.94540864, 0.296574]]),
     entry!(sggx::sggx_eigenvalues(s: SGGX => SggxAniso(1.0e-8, 0.2)) -> V3,
-        bound: Bound::ulp(4.0, 4.0, "λ₃ = nᵀSn (Rayleigh, second order in the axis), λ₁, λ₂ from the tangent block: quadratic forms whose rounding is S perturbed by ≤ 4u of |S| (cond 4); m ∓ r and the products add 4 ULP. Near-singular S: small eigenvalues are exactly as sensitive as S says").cond(4.0),
+        bound: Bound::ulp(4.0, 4.0, "λ₃ = nᵀSn (Rayleigh, second order in the axis), λ₁, λ₂ from the tangent block: quadratic forms whose rounding is S perturbed by ≤ 4u of |S| (backward 4); m ∓ r and the products add 4 ULP. Near-singular S: small eigenvalues are exactly as sensitive as the hull shows").backward(4.0),
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [1.0, 0.5, 0.25, 0.0, 0.0, 0.0], [0.5, 0.5, 0.0, 0.5, 0.0, 0.0]]),
     entry!(sggx::sggx_to_ggx(s: SGGX => SggxPair(1.0e-8, 1.0), hint: V3 => UnitCap(0.9)) -> GGX_LOBE,
-        bound: Bound::ulp(4.0, 4.0, "α² = √(λ₁λ₂)/λ₃ from sggx_eigenvalues (cond 4) plus the √, product and ÷: 4 ULP").cond(4.0),
+        bound: Bound::ulp(4.0, 4.0, "α² = √(λ₁λ₂)/λ₃ from sggx_eigenvalues (backward 4) plus the √, product and ÷: 4 ULP").backward(4.0),
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
                [1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0], [0.5, 0.5, 0.0, 0.5, 0.0, 0.0, 0.0, 0.0, 1.0]]),
     entry!(sggx::sggx_to_ggx_aniso(s: SGGX => SggxAniso(1.0e-8, 0.2), hint: V3 => UnitCap(0.9)) -> GGX_ANISO,
-        bound: Bound::ulp(4.0, 4.0, "the frame and ratios from sggx_eigenvalues and the tangent block's eigenvector: S perturbed by ≤ 2u of |S| moves the tangent by that over λ₂ − λ₁ (cond 2, S measures it, and it is unbounded as the lobe turns isotropic); the √ and ÷ add 4 ULP. GPU: the tangent's angle goes through atan2 and cos/sin, which WGSL makes accurate to an absolute error (2⁻¹¹ allowed; lavapipe's and llvmpipe's polynomials measured ≤ 1.3e-6 on the unit tangent's components), so GPU targets add 4e-6 absolute: 3× Mesa's").cond(2.0).gpu_abs(4.0e-6),
+        bound: Bound::ulp(4.0, 4.0, "the normal is sggx_principal's and the ratios come from sggx_eigenvalues' quadratic forms, each S perturbed by ≤ 4u of |S| (backward 4; written 2 before, which left out the normal's 4: the acceptance intervals found a case at 1.06 of it), which moves the tangent by that over λ₂ − λ₁ (unbounded as the lobe turns isotropic: the hull passes 2⁻¹⁰ and the case is ill-conditioned); the √ and ÷ add 4 ULP. GPU: the tangent's angle goes through atan2 and cos/sin, which WGSL makes accurate to an absolute error (2⁻¹¹ allowed), so GPU targets add an absolute term").backward(4.0).gpu_abs(4.0e-6).measured("the GPU's absolute 4e-6 is 3× what lavapipe's and llvmpipe's atan2, cos and sin were measured to cost on the unit tangent's components (≤ 1.3e-6), not derived; WGSL would allow 2⁻¹¹"),
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [1.0e-4, 4.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]]),
     entry!(sggx::sggx_specular(s: SGGX => SggxPair(1.0e-8, 1.0), n: V3 => UnitSphere, v: V3 => UnitSphere, l: V3 => Mirror { axis: "n", at: 6, view: "v", at_view: 9, lo: 1.0e-14, hi: 2.0 }, specular_color: V3 => COLOR) -> V3,
-        bound: Bound::ulp(4.0, 12.0, "D (sggx_d) and σ(ω) (sggx_sigma) from quadratic forms that perturb S, v and l by ≤ 2u of their size (cond 2), F and the half vector as standard_shading; the final products 4 ULP (GPU ÷ and inverseSqrt: 12). D·Vis capped at MAX_SGGX_D_VIS").cond(2.0),
+        bound: Bound::ulp(4.0, 12.0, "D (sggx_d) and σ(ω) (sggx_sigma) from quadratic forms that perturb S, v and l by ≤ 2u of their size (backward 2), F and the half vector as standard_shading; the final products 4 ULP (GPU ÷ and inverseSqrt: 12). D·Vis capped at MAX_SGGX_D_VIS").backward(2.0),
         hard: [[1.0e-4, 1.0e-4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.04, 0.04, 0.04],
                [1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, -1.0, 0.04, 0.04, 0.04],
                [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0]]),
@@ -188,20 +183,20 @@ pub(super) static REGISTRY: &[Entry] = &[
         bound: Bound::ulp(4.0, 9.0, "normalize_or (4 ULP, GPU 9); α² is clamped, exact"),
         hard: [[0.0, 0.0, 0.0, 0.01], [0.0, 0.0, 1.0, 2.0], [1.0e-20, 0.0, 0.0, -1.0]]),
     entry!(aggregate::aggregate_lobe_toksvig(mean_normal: V3 => Ball(1.0e-9, 1.0), mean_a2: F32 => A2) -> GGX_LOBE,
-        bound: Bound::ulp(4.0, 9.0, "normalize_or (4 ULP, GPU 9) and toksvig_a2 of |N̄|: the length is √ of a sum of squares, ≤ 2u of |N̄| (a backward error), and α'² = α² + (1 − L)/L… grows without bound in relative terms as L → 1 at small α², exactly as S measures; the snap at 1 − 2⁻²⁰ is within 4u of such an L, so cond 4. A case whose f32 |N̄| rounds across the snap errs by the jump (≈ 2·2⁻²⁰); the one-sided secant, whose step reaches the snap, measures exactly that jump for any cond, so such a case uses nearly all of the bound (0.995 on the last hard row: the margin is the 4 ULP and the other components' secants) and would pass 1 only if |N̄| erred by more than the 4u step, twice the ≤ 2u of a rounded √ of three squares").cond(4.0),
+        bound: Bound::ulp(4.0, 9.0, "normalize_or (4 ULP, GPU 9) and toksvig_a2 of |N̄|: the length is √ of a sum of squares, ≤ 2u of |N̄| (a backward error: backward 2), and α'² = α² + (1 − L)/L… grows without bound in relative terms as L → 1 at small α², as the hull shows. A case whose |N̄| lies within that rounding of the snap at 1 − 2⁻²⁰ has both sides of the jump in its neighbourhood and is ill-conditioned (the last hard row). The entry had backward 4 before, chosen so the old secant's step would reach the snap, not counted").backward(2.0),
         hard: [[0.0, 0.0, 0.0, 0.01], [0.0, 0.0, 1.0, 0.01], [0.0, 0.0, 0.99999994, 1.0e-6], [1.0e-20, 0.0, 0.0, 0.5],
                // f32 |N̄| rounds onto the snap (1 − 2⁻²⁰), the exact length is 1.8e-8 below it.
                [0.0021837219, 0.019981852, 0.999797, 1.0e-6]]),
     entry!(aggregate::aggregate_lobe_sggx(s: SGGX => SggxPair(1.0e-8, 1.0), mean_normal: V3 => UnitCap(0.9), mean_a2: F32 => LogUniform(1.0e-8, 1.0)) -> GGX_LOBE,
-        bound: Bound::ulp(4.0, 9.0, "n: normalize_or (4 ULP, GPU 9); q = nᵀSn and tr S are sums of ≤ 6 terms whose rounding perturbs S by ≤ 4u of |S| (cond 4); tr S − q ~ 2α̃²q cancels for sharp lobes, which S measures per case").cond(4.0),
+        bound: Bound::ulp(4.0, 9.0, "n: normalize_or (4 ULP, GPU 9); q = nᵀSn and tr S are sums of ≤ 6 terms whose rounding perturbs S by ≤ 4u of |S| (backward 4); tr S − q ~ 2α̃²q cancels for sharp lobes, which the hull measures per case").backward(4.0),
         hard: [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0], [0.01, 0.01, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.5], [0.5, 0.0, 0.5, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 0.01],
                // Regression: nearly isotropic S; rounding noise chose the axis (128 ULP) before the isotropy test.
                [0.9987335, 0.99913937, 0.99790275, 9.1208005e-4, -9.599631e-5, -7.0702044e-5, 0.7828785, 0.46875995, -0.40910304, 0.9987]]),
     entry!(kaplanyan::quad_mean_step(v: V3 => UnitSphere, dv: V3 => Uniform(-0.5, 0.5), pixel: U32 => Integer(0, 4096)) -> V3,
-        bound: Bound::ulp(1.0, 1.0, "dv·(±½) is exact; one subtraction: 0.5 ULP where it does not cancel; where it does, the exact difference of perturbed inputs (cond 1: each operand's own 0.5u)").cond(1.0),
+        bound: Bound::ulp(1.0, 1.0, "dv·(±½) is exact; one subtraction: 0.5 ULP where it does not cancel; where it does, the exact difference of perturbed inputs (backward 1: each operand's own 0.5u)").backward(1.0),
         hard: [[0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.1, 0.0, 0.0, 1.0], [0.5, 0.5, 0.5, 1.0, 1.0, 1.0, 4294967295.0]]),
     entry!(kaplanyan::kaplanyan_hpp(normal: V3 => Ball(1.0e-9, 0.5), tangent: V3 => UnitBand(0.2), quad_normal: V3 => UnitCap(0.8)) -> V2,
-        bound: Bound::ulp(8.0, 16.0, "two normalizations (4 ULP each, GPU 9), a cross product and Gram-Schmidt dot products whose rounding is the inputs perturbed by ≤ 8u of their size (cond 8): the projection onto the half-vector plane divides by N·q, so a quad normal far from the normal amplifies them by what S measures (GPU ÷ and inverseSqrt: 16)").cond(8.0),
+        bound: Bound::ulp(8.0, 16.0, "two normalizations (4 ULP each, GPU 9), a cross product and Gram-Schmidt dot products whose rounding is the inputs perturbed by ≤ 8u of their size (backward 8): the projection onto the half-vector plane divides by N·q, so a quad normal far from the normal amplifies them by what the hull measures (GPU ÷ and inverseSqrt: 16)").backward(8.0),
         hard: [[0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0],
                [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, -1.0], [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0],
                // An interpolated (non-unit) normal and a tangent with a normal component: the function normalizes both.
@@ -231,10 +226,10 @@ pub(super) static REGISTRY: &[Entry] = &[
         bound: Bound::ulp(0.0, 0.0, "integer bit operations are exact"),
         hard: [[65535.0, 8.0, 1.0], [4294967295.0, 16.0, 1.0], [0.0, 1.0, 0.0], [61440.0, 4.0, 3.0]]),
     entry!(packing::oct_encode(n: V3 => UnitSphere) -> V2,
-        bound: Bound::ulp(3.0, 5.0, "|x| + |y| + |z| (sums of non-negative terms: 1 ULP), the two divisions 0.5 (GPU 2.5: 5); the lower-hemisphere fold 1 − |p| cancels toward 0 at the equator, where the L1 sum's rounding is n perturbed by 2u (cond 2)").cond(2.0),
+        bound: Bound::ulp(3.0, 5.0, "|x| + |y| + |z| (sums of non-negative terms: 1 ULP), the two divisions 0.5 (GPU 2.5: 5); the lower-hemisphere fold 1 − |p| cancels toward 0 at the equator, where the L1 sum's rounding is n perturbed by 2u (backward 2)").backward(2.0),
         hard: [[0.0, 0.0, 1.0], [0.0, 0.0, -1.0], [0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [-0.6, 0.0, -0.8], [0.57735026, -0.57735026, -0.57735026]]),
     entry!(packing::oct_decode(e: V2 => Uniform(-1.0, 1.0)) -> V3,
-        bound: Bound::ulp(5.0, 10.0, "1 − |x| − |y| cancels near the fold: its roundings are e perturbed by 2u (cond 2); then normalize_or (4 ULP, GPU 9) and the fold's sign flip (exact)").cond(2.0),
+        bound: Bound::ulp(5.0, 10.0, "1 − |x| − |y| cancels near the fold: its roundings are e perturbed by 2u (backward 2); then normalize_or (4 ULP, GPU 9) and the fold's sign flip (exact)").backward(2.0),
         hard: [[0.0, 0.0], [1.0, 0.0], [-1.0, 0.0], [0.5, 0.5], [1.0, 1.0], [-1.0, -1.0], [2.0, -3.0], [0.25, -0.75]]),
     entry!(packing::pack_r11g11b10(c: V3 => LogUniform(1.0e-6, 6.0e4)) -> U32,
         bound: Bound::ulp(0.0, 0.0, "bit manipulation of the f32 input and round-to-nearest-even, both exact"),
@@ -256,7 +251,7 @@ pub(super) static REGISTRY: &[Entry] = &[
         bound: Bound::ulp(0.0, 0.0, "assembling f32 bits, and a power-of-two scaling for denormals: exact"),
         hard: [[0.0], [1.0], [1023.0], [1024.0], [31743.0], [32768.0], [64511.0], [15360.0]]),
     entry!(light::light_falloff(dist2: F32 => LogUniform(1.0e-6, 1.0e4), inv_radius: F32 => LogUniform(1.0e-3, 10.0)) -> F32,
-        bound: Bound::ulp(8.0, 12.0, "x = d²/r²: 2 roundings; the window (1 − x)² and ÷ (d² + 1): 6 ULP of non-cancelling operations (GPU ÷ 2.5 twice: 12). As d → r the window cancels (relative condition 2x/(1 − x), unbounded): the roundings of x are d² perturbed by ≤ 4u (cond 4), which S turns into the window's error per case, so the domain reaches the light's edge").cond(4.0),
+        bound: Bound::ulp(8.0, 12.0, "x = d²/r²: 2 roundings; the window (1 − x)² and ÷ (d² + 1): 6 ULP of non-cancelling operations (GPU ÷ 2.5 twice: 12). As d → r the window cancels (relative condition 2x/(1 − x), unbounded): the roundings of x are d² perturbed by ≤ 4u (backward 4), which the neighbourhood turns into the window's spread per case, so the domain reaches the light's edge").backward(4.0),
         hard: [[0.0, 0.05], [1.0, 0.05], [4.0, 0.09], [100.0, 0.09], [400.0, 0.1], [-1.0, 0.05], [1.0, 0.0], [0.99999994, 0.0]]),
     entry!(view::view_position(ndc: V2 => Uniform(-1.0, 1.0), view_depth: F32 => LogUniform(0.01, 10000.0), tan_half_fov: V2 => Uniform(0.1, 2.0)) -> V3,
         bound: Bound::ulp(2.0, 2.0, "two products per component: 1 ULP; negation is exact"),
@@ -277,7 +272,6 @@ pub(super) static REGISTRY: &[Entry] = &[
         output: GTEXELS,
         cpu: gbuffer_encode_flat,
         reference: gbuffer_encode_flat,
-        reference_exact: gbuffer_encode_flat,
         bound: Bound::ulp(0.0, 0.0, "a format: the texel bits are defined by the f32 operations themselves (oct_encode's code is f32 by definition, the unorm and f16 roundings are written out), so the reference is the f32 function and every target must give the same bits"),
         hard_cases: &[
             &[0.0, 0.0, 1.0, 1.0, 0.5, 0.5, 0.5, 0.0, 0.0, 0.0, 0.0, 0.5, 0.01, 1.0, 0.0, 0.0, 0.0],
@@ -313,8 +307,7 @@ pub(super) static REGISTRY: &[Entry] = &[
         output: GSAMPLE,
         cpu: gbuffer_decode_flat::<false>,
         reference: gbuffer_decode_flat::<true>,
-        reference_exact: gbuffer_decode_flat::<true>,
-        bound: Bound::ulp(5.0, 10.0, "depth, α² and the f16 emissive are exact; v/255 and v/65535 one correctly rounded division (GPU 2.5 ULP); the normal is oct_decode's (5 ULP, GPU 10). The floor is oct_decode's condition term: its fold 1 − |x| − |y| cancels near the equator, a 2ε absolute error in components near 0 (oct_decode's 2u·S there); the texels are u32, exact inputs with no perturbation for S to measure, so that term is written as its absolute value, 2ε = 2.4e-7, and only the normal's slots can use it (every other slot is exact)").abs(2.4e-7),
+        bound: Bound::ulp(5.0, 10.0, "depth, α² and the f16 emissive are exact; v/255 and v/65535 one correctly rounded division (GPU 2.5 ULP); the normal is oct_decode's (5 ULP, GPU 10). The floor is oct_decode's neighbourhood: its fold 1 − |x| − |y| cancels near the equator, a 2ε absolute error in components near 0 (oct_decode's backward 2 there); the texels are u32, exact inputs with no neighbourhood to span, so that spread is written as its absolute value, 2ε = 2.4e-7, and only the normal's slots can use it (every other slot is exact)").abs(2.4e-7),
         hard_cases: &[
             &[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
             &[1065353216.0, 1065353216.0, 0.0, 1065353216.0, 4294967295.0, 4294967295.0, 2080340991.0, 4278418431.0],
@@ -336,7 +329,7 @@ pub(super) static REGISTRY: &[Entry] = &[
 /// same decode with the normal from the f64 `oct_decode`. Every other field
 /// is exact, so the two differ only by the normalization's rounding.
 fn gbuffer_decode_flat<const REFERENCE: bool>(x: &[f64]) -> Vec<f64> {
-    let mut c = Cursor(x, false);
+    let mut c = Cursor(x);
     let t0: glam::UVec4 = FromFlat::read(&mut c);
     let t1: glam::UVec4 = FromFlat::read(&mut c);
     let s = crate::gbuffer::gbuffer_decode(t0, t1);
@@ -352,7 +345,7 @@ fn gbuffer_decode_flat<const REFERENCE: bool>(x: &[f64]) -> Vec<f64> {
 
 /// `gbuffer_encode` over a flat row (its own reference: a format).
 fn gbuffer_encode_flat(x: &[f64]) -> Vec<f64> {
-    let mut c = Cursor(x, false);
+    let mut c = Cursor(x);
     let s: crate::gbuffer::GSample = FromFlat::read(&mut c);
     let object: u32 = FromFlat::read(&mut c);
     let mut out = Vec::new();

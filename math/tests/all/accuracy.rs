@@ -1,7 +1,11 @@
-//! Every registry function in f32 against its f64 reference, in ULPs, over
-//! its declared domain and its hard cases, checked against the registry bound.
+//! Every registry function in f32 against its f64 reference over its
+//! declared domain and its hard cases: each well-conditioned case inside its
+//! acceptance interval (`agaa_math::registry::Entry::acceptance`), every
+//! case within the robustness contract, and no bound stale. (The GPU
+//! bounds' staleness is checked where GPU results exist, in
+//! `tests/mirror.rs`, with the same [`STALE_SHARE`].)
 
-use agaa_math::registry::{Entry, STALE_SHARE, registry, ulp_distance, within};
+use agaa_math::registry::{Entry, STALE_SHARE, contract_violation, registry, ulp_distance};
 
 /// SplitMix64: a tiny fixed-seed generator so the test needs no RNG crate.
 struct SplitMix(u64);
@@ -18,35 +22,48 @@ impl SplitMix {
 
 const CASES: usize = 20_000;
 
-/// Largest share of the bound used over the rows (error over what the
-/// bound allows at each case), and the first row that breaks the bound.
-fn measure(e: &Entry, rows: &[Vec<f64>]) -> (f64, Option<String>) {
-    let mut worst = 0.0f64;
+/// What one function's CPU results do against their acceptance intervals.
+#[derive(Default)]
+struct Measured {
+    /// Largest share of its interval a well-conditioned slot uses.
+    worst: f64,
+    /// Cases with an ill-conditioned slot (checked against the contract only).
+    ill: usize,
+    /// The first row outside an interval or breaking the contract.
+    failure: Option<String>,
+}
+
+fn measure(e: &Entry, rows: &[Vec<f64>]) -> Measured {
+    let mut m = Measured::default();
     for row in rows {
         let got = (e.cpu)(row);
-        let want = (e.reference)(row);
-        let sens = e.sensitivity(row);
         assert_eq!(got.len(), e.output_width(), "{}: output width", e.name);
-        for (k, (&g, &r)) in got.iter().zip(&want).enumerate() {
-            let allowed = e.bound.allowed(false, r, sens[k]);
-            if g != r {
-                worst = worst.max((g - r).abs() / allowed);
+        if let Some(why) = contract_violation(e, row, &got) {
+            m.failure = Some(format!("{}: input {row:?}: {why}", e.name));
+            return m;
+        }
+        let accept = e.acceptance(row, false);
+        m.ill += accept.iter().any(|a| a.ill_conditioned) as usize;
+        for (k, (&g, a)) in got.iter().zip(&accept).enumerate() {
+            if a.ill_conditioned {
+                continue;
             }
-            if !within(&e.bound, false, g, r, sens[k]) {
-                return (
-                    worst,
-                    Some(format!(
-                        "{}: input {row:?} slot {k}: cpu {g:e} ref {r:e} ({} ULP; allowed {allowed:e} = {} at S = {:e})",
-                        e.name,
-                        ulp_distance(g, r),
-                        e.bound.describe(false),
-                        sens[k]
-                    )),
-                );
+            m.worst = m.worst.max(a.share(g));
+            if !a.accepts(g) {
+                m.failure = Some(format!(
+                    "{}: input {row:?} slot {k}: cpu {g:e} ref {:e} ({} ULP) outside [{:e}, {:e}] ({})",
+                    e.name,
+                    a.reference,
+                    ulp_distance(g, a.reference),
+                    a.lo,
+                    a.hi,
+                    e.bound.describe(false)
+                ));
+                return m;
             }
         }
     }
-    (worst, None)
+    m
 }
 
 /// `CASES` random rows of each function's domain, from one fixed seed.
@@ -66,9 +83,15 @@ fn every_function_is_within_its_cpu_bound_over_its_domain() {
     let mut failures = Vec::new();
     for e in registry() {
         let rows = random_rows(e, &mut rng);
-        let (worst, fail) = measure(e, &rows);
-        println!("{:28} uses {:6.1}% of {}", e.name, 100.0 * worst, e.bound.describe(false));
-        failures.extend(fail);
+        let m = measure(e, &rows);
+        println!(
+            "{:28} uses {:6.1}% of {}, {} of {CASES} cases ill-conditioned",
+            e.name,
+            100.0 * m.worst,
+            e.bound.describe(false),
+            m.ill
+        );
+        failures.extend(m.failure);
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
@@ -82,29 +105,29 @@ fn every_function_is_within_its_cpu_bound_on_its_hard_cases() {
         for r in &rows {
             assert_eq!(r.len(), e.input_width(), "{}: hard case {r:?} has the wrong width", e.name);
         }
-        failures.extend(measure(e, &rows).1);
+        failures.extend(measure(e, &rows).failure);
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 
-/// libm's xfail idea: a bound the fixed-seed cases (random and hard) use
-/// less than [`STALE_SHARE`] of is stale unless the entry says why in
-/// `slack`, and a `slack` whose bound is used more than that is stale too.
-/// Exact bounds (0 ULP, no condition term, no floor) are not shares of
-/// anything and are skipped.
+/// libm's xfail idea: a bound the fixed-seed cases (random and hard,
+/// well-conditioned ones) use less than [`STALE_SHARE`] of is stale unless
+/// the entry says why in `slack`, and a `slack` whose bound is used more
+/// than that is stale too. Exact bounds (0 ULP, no neighbourhood, no
+/// floor) are not shares of anything and are skipped.
 #[test]
 fn no_bound_is_stale() {
     let mut rng = SplitMix(0x5EED_A6AA);
     let mut stale = Vec::new();
     for e in registry() {
         let b = &e.bound;
-        let exact = b.cpu_ulp == 0.0 && b.cond == 0.0 && b.abs == 0.0;
+        let exact = b.cpu_ulp == 0.0 && b.backward == 0.0 && b.abs == 0.0;
         let mut rows = random_rows(e, &mut rng);
         if exact {
             continue;
         }
         rows.extend(e.hard_cases.iter().map(|r| r.to_vec()));
-        let worst = measure(e, &rows).0;
+        let worst = measure(e, &rows).worst;
         if worst < STALE_SHARE && b.slack.is_empty() {
             stale.push(format!(
                 "{}: uses {:.1}% of {}: tighten it or say why in `slack`",

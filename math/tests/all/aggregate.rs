@@ -239,16 +239,16 @@ fn toksvig_lobe_at_a_length_is_the_tan2_of_its_mean_angle() {
 
 /// A mean normal whose f32 length rounds onto Toksvig's snap (1 − 2⁻²⁰, the
 /// length slack) while its exact length lies 1.8e-8 below it: the f32 lobe
-/// keeps the mean α², the exact one is widened by `(1 − α²) tan² θ̄`. The
-/// registry's bound must cover that jump through its sensitivity, whose
-/// one-sided secant reaches the snap, and not through a floor or a wider
-/// constant: such a case uses nearly all of its bound, whatever the entry's
-/// `cond` as long as the secant's step reaches the snap (the jump over the
-/// step, times the step, is the jump). A floor, or a step too short to
-/// reach the snap, fails here (the reason written in the registry entry,
-/// and its hard row).
+/// keeps the mean α², the exact one is widened by `(1 − α²) tan² θ̄`. No
+/// bound that accepts the f32 result there could fail a formula that
+/// forgot the widening, so the case must be ill-conditioned: the inputs'
+/// rounding neighbourhood (the registry entry's backward error, each
+/// component ± 2 ULP of |N̄|) reaches both sides of the snap, and its hull
+/// holds the snapped α² and the widened one. A neighbourhood too small to
+/// reach the snap (backward 0, or a step below the 1.8e-8) fails here, and
+/// so would a classification that let the jump through as accurate.
 #[test]
-fn a_length_rounding_onto_the_snap_uses_the_bound_its_jump_needs() {
+fn a_length_rounding_onto_the_snap_is_ill_conditioned() {
     let mean = Vec3::new(0.0021837219, 0.019981852, 0.999797);
     let snap = 1.0 - TOKSVIG_LENGTH_SLACK;
     let exact = mean.as_dvec3().length();
@@ -262,11 +262,12 @@ fn a_length_rounding_onto_the_snap_uses_the_bound_its_jump_needs() {
         let a = a2 as f64;
         let want = a + (1.0 - a) * exact.acos().tan().powi(2);
         let row = [mean.x as f64, mean.y as f64, mean.z as f64, a];
-        let reference = (entry.reference)(&row)[3];
-        assert!((reference / want - 1.0).abs() <= 1.0e-9, "α² {a}: reference {reference} vs {want}");
-        let allowed = entry.bound.allowed(false, reference, entry.sensitivity(&row)[3]);
-        let share = (lobe.a2_iso as f64 - reference).abs() / allowed;
-        assert!(share > 0.9 && share <= 1.0, "α² {a}: {share} of the bound");
+        let hull = entry.hulls(&row)[3];
+        assert!((hull.reference / want - 1.0).abs() <= 1.0e-9, "α² {a}: reference {} vs {want}", hull.reference);
+        assert!(hull.ill_conditioned(), "α² {a}: {hull:?}");
+        assert!(hull.lo <= a && want <= hull.hi, "α² {a}: the hull {hull:?} holds both sides of the snap");
+        // The f32 result is one of the values the neighbourhood reaches.
+        assert!(hull.lo <= lobe.a2_iso as f64 && lobe.a2_iso as f64 <= hull.hi, "α² {a}: {hull:?}");
     }
 }
 
