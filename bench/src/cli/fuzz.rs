@@ -27,6 +27,11 @@ pub struct FuzzArgs {
     /// Where the failing cases go, one replayable row each.
     #[arg(long, default_value = FAILURES_PATH)]
     failures: PathBuf,
+    /// Where the summary goes, as Markdown and CSV (`PATH.md`, `PATH.csv`):
+    /// the run's settings and one row per function, written whether or not
+    /// a case failed (`bench/docs/fuzz.md` is a copy of the last full run).
+    #[arg(long, default_value = "target/agaa/fuzz")]
+    summary: PathBuf,
 }
 
 /// Runs `fuzz`.
@@ -48,6 +53,10 @@ pub fn run(args: FuzzArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result<(
     let stats: Vec<FuzzStats> = functions.iter().map(|e| fuzz(e, args.cases, args.seed, threads)).collect();
     std::panic::set_hook(hook);
     let _ = out.write_all(table(&stats).as_bytes());
+    let md = args.summary.with_extension("md");
+    write_atomic(&md, &markdown(&stats, args.cases, args.seed)).map_err(environment)?;
+    write_atomic(&args.summary.with_extension("csv"), &csv(&stats)).map_err(environment)?;
+    let _ = writeln!(log, "summary: {} and .csv", md.display());
     let rows: Vec<_> = stats.iter().flat_map(|s| s.examples.iter().map(|(_, r, _)| r.clone())).collect();
     for s in &stats {
         for (_, r, why) in s.examples.iter().take(3) {
@@ -91,5 +100,43 @@ fn table(stats: &[FuzzStats]) -> String {
         "total: {cases} cases in {seconds:.1} s ({:.2} Mcases/s)\n",
         cases as f64 / seconds.max(1e-9) / 1e6
     ));
+    out
+}
+
+/// The summary in Markdown: what was run and one row per function. No
+/// timings: the file is committed (`bench/docs/fuzz.md`) and quoted by the
+/// README, so it holds only what the same command reproduces on any
+/// machine (the cases are the same on any number of threads).
+pub fn markdown(stats: &[FuzzStats], cases: u64, seed: u64) -> String {
+    let total: u64 = stats.iter().map(|s| s.cases).sum();
+    let failures: u64 = stats.iter().map(|s| s.failures).sum();
+    let panics: u64 = stats.iter().map(|s| s.panics).sum();
+    let non_finite: u64 = stats.iter().map(|s| s.non_finite_inputs).sum();
+    let mut out = format!(
+        "# Fuzz summary\n\nWritten by `agaa-bench fuzz` (`cargo run --release -p agaa-bench -- fuzz`): {} functions, \
+         {cases} cases each, seed {seed:#x}; the robustness contract \
+         (`agaa_math::registry::contract_violation`) on every case.\n\n\
+         **{total} cases, {non_finite} with a non-finite input, {failures} failures, {panics} panics.**\n\n\
+         | function | cases | non-finite inputs | failures | panics |\n|---|---:|---:|---:|---:|\n",
+        stats.len()
+    );
+    for s in stats {
+        out.push_str(&format!(
+            "| {} | {} | {} | {} | {} |\n",
+            s.function, s.cases, s.non_finite_inputs, s.failures, s.panics
+        ));
+    }
+    out
+}
+
+/// The summary as CSV, with each function's wall time.
+pub fn csv(stats: &[FuzzStats]) -> String {
+    let mut out = String::from("function,cases,non_finite_inputs,failures,panics,seconds\n");
+    for s in stats {
+        out.push_str(&format!(
+            "{},{},{},{},{},{}\n",
+            s.function, s.cases, s.non_finite_inputs, s.failures, s.panics, s.seconds
+        ));
+    }
     out
 }
