@@ -73,7 +73,7 @@ fn every_function_is_within_its_bound_on_every_gpu_target() {
         // bound: every GPU target using less than ⅛ of it needs a written
         // reason, and a reason whose bound is used more is stale too.
         let b = &e.bound;
-        let exact = b.gpu_ulp == 0.0 && b.backward == 0.0 && b.abs + b.gpu_abs == 0.0;
+        let exact = b.gpu_ulp == 0.0 && b.backward == 0.0 && b.gpu_abs == 0.0;
         if !harnesses.is_empty() && !exact && seed == DEFAULT_SEED {
             if gpu_used < STALE_SHARE && b.gpu_slack.is_empty() {
                 failures.push(format!(

@@ -195,7 +195,7 @@ fn list_json(e: &Entry) -> String {
         .collect();
     let b = &e.bound;
     format!(
-        "{{\"name\":{},\"module\":{},\"wgsl\":{},\"params\":[{}],\"output\":{},\"outputs\":{},\"bound\":{{\"cpu_ulp\":{},\"gpu_ulp\":{},\"backward\":{},\"abs\":{},\"gpu_abs\":{},\"reason\":{},\"basis\":{},\"slack\":{},\"gpu_slack\":{}}}}}",
+        "{{\"name\":{},\"module\":{},\"wgsl\":{},\"params\":[{}],\"output\":{},\"outputs\":{},\"bound\":{{\"cpu_ulp\":{},\"gpu_ulp\":{},\"backward\":{},\"gpu_abs\":{},\"reason\":{},\"basis\":{},\"slack\":{},\"gpu_slack\":{}}}}}",
         json_str(e.name),
         json_str(e.module),
         json_str(&e.wgsl_name()),
@@ -205,7 +205,6 @@ fn list_json(e: &Entry) -> String {
         b.cpu_ulp,
         b.gpu_ulp,
         b.backward,
-        b.abs,
         b.gpu_abs,
         json_str(b.reason),
         json_str(&b.basis.describe()),

@@ -7,7 +7,7 @@
 /// interval ([`super::Entry::acceptance`]): the f64 reference over the
 /// inputs' rounding neighbourhood of radius [`Bound::backward`] ULP of each
 /// parameter's size, widened by [`Bound::cpu_ulp`] or [`Bound::gpu_ulp`]
-/// ULP and the floors, unless the case is ill-conditioned
+/// ULP (and [`Bound::gpu_abs`] on GPU targets), unless the case is ill-conditioned
 /// ([`super::ILL_CONDITIONED`]), when only the robustness contract and the
 /// GPU targets' expectation apply.
 ///
@@ -22,10 +22,10 @@
 /// of its operands' norms), so `backward` counts the roundings that reach
 /// an input, and m u ≤ m ULP of the input's size is the neighbourhood's
 /// radius. A function that is well conditioned everywhere has `backward =
-/// 0`: a plain ULP bound around the reference. `abs` is an absolute floor,
-/// 0 unless a slot's reference is exactly 0 where the computation has a
-/// rounding error that no input perturbation explains; each entry says why
-/// it has one.
+/// 0`: a plain ULP bound around the reference. There is no absolute floor:
+/// the ULPs are counted at the output's scale (a vector's largest
+/// component), so a component near 0 of a unit vector may err by k u of
+/// the vector, as vector arithmetic does, and nothing more.
 ///
 /// GPU targets add what WGSL allows per operation: ÷ 2.5 ULP, `inverseSqrt`
 /// 2 ULP with `sqrt` inherited from it, `exp2`/`log2` 3 + 2|x| ULP, the
@@ -41,11 +41,11 @@ pub struct Bound {
     /// the rounding neighbourhood the acceptance interval spans. 0 for a
     /// plain ULP bound.
     pub backward: f64,
-    /// Absolute error allowed on top; 0 when none.
-    pub abs: f64,
-    /// Absolute error allowed on GPU targets only, on top of `abs`: WGSL's
-    /// trigonometric functions are accurate to an absolute error, not a
-    /// relative one; 0 when none.
+    /// Error allowed on GPU targets only in the output's vector slots, as a
+    /// share of the vector's scale (an absolute error on a unit vector):
+    /// WGSL's trigonometric functions are accurate to an absolute error,
+    /// not a relative one, and a direction built from them errs by that in
+    /// every component; 0 when none. Scalar slots never get it.
     pub gpu_abs: f64,
     /// Why: the operations the bound is derived from.
     pub reason: &'static str,
@@ -100,7 +100,6 @@ impl Bound {
             cpu_ulp: cpu,
             gpu_ulp: gpu,
             backward: 0.0,
-            abs: 0.0,
             gpu_abs: 0.0,
             reason,
             basis: Basis::Derived,
@@ -112,11 +111,7 @@ impl Bound {
     pub const fn backward(self, backward: f64) -> Bound {
         Bound { backward, ..self }
     }
-    /// The same with an absolute floor.
-    pub const fn abs(self, abs: f64) -> Bound {
-        Bound { abs, ..self }
-    }
-    /// The same with a GPU-only absolute floor.
+    /// The same with a GPU-only error on the output's directions.
     pub const fn gpu_abs(self, gpu_abs: f64) -> Bound {
         Bound { gpu_abs, ..self }
     }
@@ -137,15 +132,14 @@ impl Bound {
         Bound { gpu_slack, ..self }
     }
     /// The bound as a short formula: `8 ULP`, `4 ULP over inputs ± 2 ULP`,
-    /// `2 ULP + 1.2e-7`.
+    /// `4 ULP + 4.0e-6 on directions`.
     pub fn describe(&self, gpu: bool) -> String {
         let mut s = format!("{} ULP", if gpu { self.gpu_ulp } else { self.cpu_ulp });
         if self.backward > 0.0 {
             s.push_str(&format!(" over inputs ± {} ULP", self.backward));
         }
-        let floor = if gpu { self.abs + self.gpu_abs } else { self.abs };
-        if floor > 0.0 {
-            s.push_str(&format!(" + {floor:.1e}"));
+        if gpu && self.gpu_abs > 0.0 {
+            s.push_str(&format!(" + {:.1e} on directions", self.gpu_abs));
         }
         s
     }

@@ -27,7 +27,9 @@
 //!    finite anywhere in the search makes the hull infinite.
 //! 3. **The acceptance interval** `[h⁻ − k·ULP(h⁻) − a, h⁺ + k·ULP(h⁺) + a]`,
 //!    `k` the target's ULP count ([`Bound::cpu_ulp`] or [`Bound::gpu_ulp`]:
-//!    the roundings of the evaluation itself) and `a` its absolute floor.
+//!    the roundings of the evaluation itself) and `a` the GPU's error on
+//!    directions ([`Bound::gpu_abs`] times the scale, vector slots on GPU
+//!    targets only, else 0).
 //!    The ULP is taken at the larger of the end and the slot's scale (below):
 //!    a vector's or a matrix's rounding is a share of its size, not of each
 //!    component (a rotation `t₀ cos φ + b₀ sin φ`, a cross product or a
@@ -76,6 +78,9 @@ pub struct Hull {
     pub hi: f64,
     /// The slot's scale: the largest |reference| in its output group.
     pub scale: f64,
+    /// Whether the slot's group has more than one slot (a vector, a matrix):
+    /// [`Bound::gpu_abs`] applies to such slots only.
+    pub vector: bool,
     /// A `u32` slot, or a reference that is not finite: only the reference
     /// itself is accepted.
     pub exact: bool,
@@ -142,7 +147,7 @@ impl Bound {
             return Acceptance { reference: hull.reference, lo: hull.reference, hi: hull.reference, ill_conditioned };
         }
         let ulps = if gpu { self.gpu_ulp } else { self.cpu_ulp };
-        let floor = if gpu { self.abs + self.gpu_abs } else { self.abs };
+        let floor = if gpu && hull.vector { self.gpu_abs * hull.scale } else { 0.0 };
         Acceptance {
             reference: hull.reference,
             lo: hull.lo - ulps * ulp_of(hull.lo.abs().max(hull.scale)) - floor,
@@ -239,7 +244,8 @@ impl Entry {
             .map(|k| {
                 let exact = out_u32[k] || !r[k].is_finite();
                 let (lo, hi) = if exact { (r[k], r[k]) } else { (lo[k], hi[k]) };
-                Hull { reference: r[k], lo, hi, scale: scale[k], exact }
+                let vector = groups.iter().filter(|&&g| g == groups[k]).count() > 1;
+                Hull { reference: r[k], lo, hi, scale: scale[k], exact, vector }
             })
             .collect()
     }

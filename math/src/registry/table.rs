@@ -272,7 +272,11 @@ pub(super) static REGISTRY: &[Entry] = &[
         output: GTEXELS,
         cpu: gbuffer_encode_flat,
         reference: gbuffer_encode_flat,
-        bound: Bound::ulp(0.0, 0.0, "a format: the texel bits are defined by the f32 operations themselves (oct_encode's code is f32 by definition, the unorm and f16 roundings are written out), so the reference is the f32 function and every target must give the same bits"),
+        bound: Bound::ulp(
+            0.0,
+            0.0,
+            "a format: the texel bits are defined by the f32 operations themselves (oct_encode's code is f32 by definition, the unorm and f16 roundings are written out), so the reference is the f32 function and every target must give the same bits",
+        ),
         hard_cases: &[
             &[0.0, 0.0, 1.0, 1.0, 0.5, 0.5, 0.5, 0.0, 0.0, 0.0, 0.0, 0.5, 0.01, 1.0, 0.0, 0.0, 0.0],
             &[0.0, 0.0, -1.0, 1000.0, 1.0, 1.0, 1.0, 1.0, 65504.0, 70000.0, 1.0e-7, 1.0, 1.0, 0.0, 3.0, 0.0, 255.0],
@@ -307,7 +311,11 @@ pub(super) static REGISTRY: &[Entry] = &[
         output: GSAMPLE,
         cpu: gbuffer_decode_flat::<false>,
         reference: gbuffer_decode_flat::<true>,
-        bound: Bound::ulp(5.0, 10.0, "depth, α² and the f16 emissive are exact; v/255 and v/65535 one correctly rounded division (GPU 2.5 ULP); the normal is oct_decode's (5 ULP, GPU 10). The floor is oct_decode's neighbourhood: its fold 1 − |x| − |y| cancels near the equator, a 2ε absolute error in components near 0 (oct_decode's backward 2 there); the texels are u32, exact inputs with no neighbourhood to span, so that spread is written as its absolute value, 2ε = 2.4e-7, and only the normal's slots can use it (every other slot is exact)").abs(2.4e-7),
+        bound: Bound::ulp(
+            5.0,
+            10.0,
+            "depth, α² and the f16 emissive are exact; v/255 and v/65535 one correctly rounded division (GPU 2.5 ULP); the normal is oct_decode's (5 ULP, GPU 10). oct_decode's fold 1 − |x| − |y| cancels near the equator, a 2ε absolute error in components near 0 (oct_decode's backward 2 there), and the texels are u32, exact inputs with no neighbourhood to span: the 5 ULP, counted at the normal's scale (its largest component, ≥ 1/√3), are ≥ 5u = 3.0e-7 absolute, which holds that 2ε = 2.4e-7. (An absolute floor of 2.4e-7 did before, and applied to every slot, the exact ones too)",
+        ),
         hard_cases: &[
             &[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
             &[1065353216.0, 1065353216.0, 0.0, 1065353216.0, 4294967295.0, 4294967295.0, 2080340991.0, 4278418431.0],

@@ -121,7 +121,7 @@ fn no_bound_is_stale() {
     let mut stale = Vec::new();
     for e in registry() {
         let b = &e.bound;
-        let exact = b.cpu_ulp == 0.0 && b.backward == 0.0 && b.abs == 0.0;
+        let exact = b.cpu_ulp == 0.0 && b.backward == 0.0;
         let mut rows = random_rows(e, &mut rng);
         if exact {
             continue;
