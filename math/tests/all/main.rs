@@ -16,6 +16,7 @@ mod brdf;
 mod brdf_closed_form;
 mod brdf_furnace;
 mod brdf_wrap;
+mod checker;
 mod cluster;
 mod cluster_study;
 mod gbuffer;
