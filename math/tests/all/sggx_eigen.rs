@@ -256,3 +256,41 @@ fn a_subnormal_scale_matrix_returns_the_hint() {
     let hint = Vec3::new(0.6, 0.0, 0.8);
     assert_eq!(sggx::sggx_axis(s, 4.0e-20, hint), hint);
 }
+
+/// `longest3` returns the first of equally long vectors (its documented
+/// tie rule, the WGSL twin's strict `>`): with an inexact λ the crossed rows
+/// of `S − λI` can tie in length while pointing along different axes, so
+/// the rule decides the axis and both twins must take the same one.
+#[test]
+fn longest3_keeps_the_first_of_a_tie() {
+    let (x, y, z) = (Vec3::X, Vec3::Y, Vec3::Z);
+    assert_eq!(sggx::longest3(x, y, z * 0.5), (x, 1.0), "a and b tie: a");
+    assert_eq!(sggx::longest3(x * 0.5, y, z), (y, 1.0), "b and c tie: b");
+    assert_eq!(sggx::longest3(x, y, z), (x, 1.0), "all three tie: a");
+    assert_eq!(sggx::longest3(x * 0.5, y * 0.5, z), (z, 1.0), "the longest wins");
+    // Through the eigenvector: S = diag(½, ½, ¼) with the estimate λ = 1 (not
+    // an eigenvalue) has rows r₀ = (−½, 0, 0), r₁ = (0, −½, 0), r₂ = (0, 0, −¾),
+    // whose crosses r₀ × r₁ = (0, 0, ¼), r₀ × r₂ = (0, −⅜, 0), r₁ × r₂ = (⅜, 0, 0)
+    // tie between the second and the third: the second, −Y, turned into the
+    // hint's hemisphere.
+    let s = Sggx { diag: Vec3::new(0.5, 0.5, 0.25), off: Vec3::ZERO };
+    let axis = sggx::sggx_axis(s, 1.0, Vec3::new(0.6, 0.6, 0.529_150_3));
+    assert!(axis.abs_diff_eq(y, 1.0e-6), "{axis:?}: the first of the tied crosses");
+}
+
+/// A zero (or isotropic) tangent block has no λ₁ axis: the documented
+/// answer is angle 0, so the anisotropic lobe's tangent is Duff et al.'s
+/// `orthonormal_tangent(n)` itself (the registry's zero-matrix hard row of
+/// `sggx_to_ggx_aniso`). `atan2(−0, −0) / 2 = −π/2` would turn it a quarter.
+#[test]
+fn a_zero_tangent_block_gives_the_orthonormal_tangent() {
+    let (l1, l2, angle) = sggx::sggx_tangent_block(Sggx::default(), Vec3::X, Vec3::Y);
+    assert_eq!((l1, l2, angle.to_bits()), (0.0, 0.0, 0.0f32.to_bits()));
+    let (_, _, angle) = sggx::sggx_tangent_block(Sggx { diag: Vec3::ONE, off: Vec3::ZERO }, Vec3::X, Vec3::Y);
+    assert_eq!(angle, 0.0, "isotropic: angle 0");
+    for s in [Sggx::default(), Sggx { diag: Vec3::new(0.3, 0.3, 1.0), off: Vec3::ZERO }] {
+        let lobe = sggx::sggx_to_ggx_aniso(s, Vec3::Z);
+        let t0 = agaa_math::guard::orthonormal_tangent(lobe.normal);
+        assert!(lobe.tangent.abs_diff_eq(t0, 1.0e-7), "{s:?}: {:?} vs {t0:?}", lobe.tangent);
+    }
+}
