@@ -36,35 +36,31 @@
 //! `split_threshold` (default 0: only when the samples are identical) the
 //! pixel gets a single aggregate and is lit once.
 //!
-//! What it optimizes, measured (`math/tests/all/cluster_study.rs`, which
-//! prints this table): the shading error of lighting aggregates instead of
-//! samples, `|Σ_k (n_k/N) T(lit(aggregate_k)) − Σ_i T(lit(sample_i))/N|`
-//! (largest channel, Karis-tone-mapped, so in display units of [0, 1)),
-//! over random pixels (silhouettes with depth gaps, normal-mapped bumps,
-//! creases, shading-model boundaries) under a directional and three point
-//! lights, SGGX lobes. Mean / p99 over 600 pixels × 4 lights per N:
+//! What it optimizes, measured by `math/tests/all/cluster_study.rs`, which
+//! writes the table below to `math/src/cluster/study.md` (the test fails
+//! when the file is not what the study computes): the shading error of
+//! lighting aggregates instead of samples,
+//! `|Σ_k (n_k/N) T(lit(aggregate_k)) − Σ_i T(lit(sample_i))/N|` (largest
+//! channel, Karis-tone-mapped, so in display units of [0, 1)), over random
+//! pixels (silhouettes with depth gaps, normal-mapped bumps, creases,
+//! shading-model boundaries) under a directional and three point lights,
+//! SGGX lobes.
 //!
-//! | N | previous: (1 − cos)/2, threshold 1 | `assign_clusters`: chord, threshold 0 | best partition per pixel | best per pixel and light |
-//! |---|---|---|---|---|
-//! | 2 | 0.00141 / 0.0278 | 0.00024 / 0.0023 | 0.00024 / 0.0022 | 0.00024 / 0.0022 |
-//! | 4 | 0.00336 / 0.0623 | 0.00200 / 0.0365 | 0.00155 / 0.0258 | 0.00122 / 0.0193 |
-//! | 8 | 0.00418 / 0.0716 | 0.00337 / 0.0661 | 0.00230 / 0.0452 | 0.00182 / 0.0325 |
-//! | 16 | 0.00378 / 0.0642 | 0.00290 / 0.0547 | – (2¹⁵ partitions) | – |
+#![doc = include_str!("cluster/study.md")]
 //!
-//! ("Best" is brute force over all 2^(N−1) partitions, knowing the lights:
-//! a floor, not a heuristic.) What the columns say: the threshold, not the
-//! metric's shape, is what costs error. Lighting "one surface" pixels once
-//! (threshold 1) lit creases under 25.8° and gentle bumps as one lobe and
-//! cost 10× the error on creases; with threshold 0 the squared chord and
-//! the chord are within 3% of each other at every N (the chord is kept for
-//! the guarantee above), and edges, creases and model boundaries are at the
-//! floor. What remains, 1.0×, 1.3× and 1.5× the best per-pixel partition
-//! at N = 2, 4, 8, is normal-mapped bumps: two lobes cannot hold a pixel's
-//! whole NDF, and the best split depends on the lights. A roughness-scaled
-//! normal term (not a metric) changed the mean by under 2%. Three Lloyd
-//! (k-means) steps after the seeding lower the mean by 5% and the p99 by
-//! 10 to 15% at N = 8 and 16 (nothing at N ≤ 4); not adopted, for three
-//! more passes over the samples and the loss of the factor-2 guarantee.
+//! What the table says (its ratios are the last lines): the threshold, not
+//! the metric's shape, is what costs error. Lighting "one surface" pixels
+//! once (threshold 1) lit creases under 25.8° and gentle bumps as one lobe
+//! and cost an order of magnitude more on creases; with threshold 0 the
+//! squared chord and the chord agree at every N (the chord is kept for the
+//! guarantee above), and edges, creases and model boundaries are at the
+//! floor. What remains against the best per-pixel partition is normal-mapped
+//! bumps: two lobes cannot hold a pixel's whole NDF, and the best split
+//! depends on the lights. A roughness-scaled normal term (not a metric)
+//! changes little. Three Lloyd (k-means) steps after the seeding lower the
+//! mean and the p99 at N = 8 and 16 (nothing at N ≤ 4); not adopted, for
+//! three more passes over the samples and the loss of the factor-2
+//! guarantee.
 //!
 //! Metadata, as the seed's `R16_UINT` for N ≤ 8: bits 0..8 one bit per
 //! sample (its aggregate), bits 8..12 and 12..16 the two aggregates' shading

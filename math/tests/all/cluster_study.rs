@@ -2,7 +2,11 @@
 //! an aggregate instead of its samples.
 //!
 //! Rerun and print the table with
-//! `cargo test -p agaa-math --test all cluster_study -- --nocapture`.
+//! `cargo test -p agaa-math --test all cluster_study -- --nocapture`. The
+//! test also checks that `math/src/cluster/study.md`, the table
+//! `math/src/cluster.rs` includes in its docs, is what this run writes;
+//! `AGAA_BLESS=1 cargo test -p agaa-math --test all cluster_study` writes
+//! it after a change.
 //!
 //! Random pixels (1080p, 60° vertical field of view) of four kinds, N ∈ {2,
 //! 4, 8, 16} jittered samples each:
@@ -427,9 +431,74 @@ fn p99(x: &[f64]) -> f64 {
     v[((v.len() - 1) as f64 * 0.99) as usize]
 }
 
+/// Where the study's table goes: `math/src/cluster.rs` includes it.
+const STUDY_MD: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/cluster/study.md");
+
+/// The study as Markdown, every figure `math/src/cluster.rs` quotes.
+fn study_markdown(rows: &[Row]) -> String {
+    let cell = |e: &[f64]| if e.is_empty() { "–".to_string() } else { format!("{:.5} / {:.4}", mean(e), p99(e)) };
+    let mut s = String::from(
+        "<!-- Written by math/tests/all/cluster_study.rs: `AGAA_BLESS=1 cargo test -p agaa-math --test all cluster_study`. Do not edit. -->\n\n",
+    );
+    s.push_str("Shading error |AGAA − SSAA| on tone-mapped values (largest channel), mean / p99 over 600 pixels × 4 lights per N (150 pixels of each kind). \"Best\" is brute force over every partition that keeps shading models apart, knowing the lights: a floor, not a heuristic (N ≤ 8).\n\n");
+    s.push_str(&format!("| N | pixels | {} |\n|---|---|{}\n", METHODS.join(" | "), "---|".repeat(METHODS.len())));
+    for r in rows {
+        let all: Vec<String> = r.errors.iter().map(|e| cell(e)).collect();
+        s.push_str(&format!("| {} | all | {} |\n", r.n, all.join(" | ")));
+        for kind in ["edge", "bump", "crease", "models"] {
+            let cells: Vec<String> = r
+                .errors
+                .iter()
+                .map(|e| {
+                    let e: Vec<f64> = e.iter().zip(&r.kinds).filter(|(_, k)| **k == kind).map(|(x, _)| *x).collect();
+                    cell(&e)
+                })
+                .collect();
+            s.push_str(&format!("| {} | {kind} | {} |\n", r.n, cells.join(" | ")));
+        }
+        let once: Vec<String> = r.lit_once.iter().map(|f| format!("{:.0}%", 100.0 * f)).collect();
+        s.push_str(&format!("| {} | lit once | {} | – | – |\n", r.n, once.join(" | ")));
+    }
+    let ratio = |num: usize, den: usize, r: &Row, kind: Option<&str>, p: fn(&[f64]) -> f64| {
+        let pick = |k: usize| -> Vec<f64> {
+            r.errors[k].iter().zip(&r.kinds).filter(|(_, x)| kind.is_none_or(|kd| **x == kd)).map(|(e, _)| *e).collect()
+        };
+        format!("{:.2}", p(&pick(num)) / p(&pick(den)))
+    };
+    let line = |what: &str, num: usize, den: usize, kind: Option<&str>, p: fn(&[f64]) -> f64, upto: usize| {
+        let cells: Vec<String> = rows
+            .iter()
+            .filter(|r| r.n <= upto)
+            .map(|r| format!("{} at N = {}", ratio(num, den, r, kind, p), r.n))
+            .collect();
+        format!("- {what}: {}\n", cells.join(", "))
+    };
+    s.push_str("\nRatios of the means (and p99s) above:\n\n");
+    s.push_str(&line(
+        "`assign_clusters` over the best partition per pixel, mean",
+        CHOSEN,
+        BEST_PER_PIXEL,
+        None,
+        mean,
+        8,
+    ));
+    s.push_str(&line("the squared chord over the chord, both at threshold 0, mean", 1, CHOSEN, None, mean, 16));
+    s.push_str(&line("threshold 1 over threshold 0 (chord) on creases, mean", 2, CHOSEN, Some("crease"), mean, 16));
+    s.push_str(&line("three Lloyd steps over `assign_clusters`, mean", 5, CHOSEN, None, mean, 16));
+    s.push_str(&line("three Lloyd steps over `assign_clusters`, p99", 5, CHOSEN, None, p99, 16));
+    s.push_str(&line("the roughness-scaled normal term over the chord, mean", 4, CHOSEN, None, mean, 16));
+    s
+}
+
 #[test]
 fn cluster_study_table() {
     let rows: Vec<Row> = [2usize, 4, 8, 16].iter().map(|&n| study(n, 150, 0xC1_0057)).collect();
+    let md = study_markdown(&rows);
+    if std::env::var_os("AGAA_BLESS").is_some() {
+        std::fs::write(STUDY_MD, &md).unwrap_or_else(|e| panic!("{STUDY_MD}: {e}"));
+    }
+    let committed = std::fs::read_to_string(STUDY_MD).unwrap_or_default();
+    assert!(committed == md, "{STUDY_MD} is not what the study writes (rerun with AGAA_BLESS=1 and commit it):\n{md}");
     println!(
         "shading error |AGAA − SSAA| on tone-mapped values (max channel), mean / p99, 600 pixels × 4 lights per N"
     );
