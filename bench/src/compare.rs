@@ -3,7 +3,7 @@
 use crate::expect::Agreement;
 use crate::harness::{Harness, HarnessError};
 use crate::target::Target;
-use agaa_math::registry::{Entry, contract_violation, ulp_distance};
+use agaa_math::registry::{Entry, contract_violation, ulp_of};
 use agaa_wgsl::Composed;
 
 /// Evaluates `entry` on `target` over `rows` (GPU targets run `library`).
@@ -45,17 +45,23 @@ pub struct Stats {
     pub accurate: usize,
     /// Cases with an ill-conditioned slot (and no failure).
     pub ill_conditioned: usize,
-    /// Largest ULP distance from the reference over the well-conditioned slots.
+    /// Largest distance from the reference over the well-conditioned slots,
+    /// in ULP at the slot's scale ([`scaled_ulps`]).
     pub max_ulp: f64,
     /// 99th percentile of the same.
     pub p99_ulp: f64,
     /// Largest absolute error against the reference (well-conditioned slots).
     pub max_abs: f64,
-    /// Largest relative error against the reference, over well-conditioned
-    /// slots whose reference is a normal f32 (relative error means nothing at 0).
+    /// Largest error against the reference relative to the slot's scale
+    /// (the larger of |reference| and its output's largest |reference|),
+    /// over well-conditioned slots of a normal f32 scale (relative error
+    /// means nothing at 0).
     pub max_rel: f64,
-    /// Largest ULP distance from the Rust f32 result (GPU targets), over every slot.
+    /// Largest distance from the Rust f32 result (GPU targets), over every
+    /// slot, in ULP at the slot's scale ([`scaled_ulps`]).
     pub max_ulp_vs_cpu: Option<f64>,
+    /// GPU targets: the expectation the results were held to, if any.
+    pub expectation: Option<Agreement>,
     /// GPU targets: the largest distance from the CPU result as a share of
     /// the CPU's acceptance radius at the case (what [`Agreement::Share`]
     /// limits), over every slot.
@@ -86,6 +92,21 @@ impl Stats {
     /// Whether no case failed.
     pub fn pass(&self) -> bool {
         self.failures == 0
+    }
+}
+
+/// The distance from `want` to `got` in f32 ULP at `scale` or `want`,
+/// whichever is larger: the unit the acceptance interval counts its k ULP
+/// in ([`agaa_math::registry::Bound::accept`]), so that a component near 0
+/// of a unit vector is measured against the vector, as its rounding is.
+/// 0 when equal, +∞ when either is not finite (unless equal).
+pub fn scaled_ulps(got: f64, want: f64, scale: f64) -> f64 {
+    if got == want {
+        0.0
+    } else if got.is_finite() && want.is_finite() {
+        (got - want).abs() / ulp_of(want.abs().max(scale))
+    } else {
+        f64::INFINITY
     }
 }
 
@@ -137,7 +158,7 @@ pub fn compare(
             let h = &hulls[k];
             debug_assert!(h.reference.to_bits() == r.to_bits() || (h.reference.is_nan() && r.is_nan()));
             let accept = b.accept(h, gpu);
-            let u = ulp_distance(g, r);
+            let u = scaled_ulps(g, r, h.scale);
             let mut slot_why = None;
             if accept.ill_conditioned {
                 ill = true;
@@ -145,8 +166,9 @@ pub fn compare(
                 ulps.push(u);
                 let err = if g == r { 0.0 } else { (g - r).abs() };
                 max_abs = max_abs.max(err);
-                if r.abs() > f32::MIN_POSITIVE as f64 && r.is_finite() {
-                    max_rel = max_rel.max(err / r.abs());
+                let scale = r.abs().max(h.scale);
+                if scale > f32::MIN_POSITIVE as f64 && scale.is_finite() {
+                    max_rel = max_rel.max(err / scale);
                 }
                 bound_used = bound_used.max(accept.share(g));
                 if !accept.accepts(g) {
@@ -163,7 +185,7 @@ pub fn compare(
             let mut c_text = String::new();
             if let Some(c) = cpu.map(|c| c[i][k]) {
                 let cpu_accept = b.accept(h, false);
-                let uc = ulp_distance(g, c);
+                let uc = scaled_ulps(g, c, h.scale);
                 let sc = if g == c { 0.0 } else { (g - c).abs() / cpu_accept.radius() };
                 vs_cpu_max = vs_cpu_max.max(uc);
                 share_vs_cpu_max = share_vs_cpu_max.max(sc);
@@ -221,6 +243,7 @@ pub fn compare(
         max_abs,
         max_rel,
         max_ulp_vs_cpu: cpu.map(|_| vs_cpu_max),
+        expectation: vs_cpu,
         max_share_vs_cpu: cpu.map(|_| share_vs_cpu_max),
         bound: b.describe(gpu),
         bound_ulp,

@@ -3,7 +3,7 @@
 
 use crate::cases::{hard_rows, random_rows};
 use crate::compare::{Stats, compare, evaluate};
-use crate::expect::expected;
+use crate::expect::{Agreement, expected};
 use crate::failures::FailureRow;
 use crate::harness::Harness;
 use crate::target::Target;
@@ -70,6 +70,18 @@ pub fn run_diff(
     Ok((stats, failing))
 }
 
+/// The GPU's largest distance from the CPU in the measure its expectation
+/// limits, and the expectation: `2.00 ULP (≤ 2 ULP)`, `0.52 (≤ 1 of the CPU
+/// radius)`; `-` on the CPU.
+fn vs_cpu(s: &Stats) -> String {
+    let (Some(ulp), Some(share)) = (s.max_ulp_vs_cpu, s.max_share_vs_cpu) else { return "-".into() };
+    match s.expectation {
+        Some(Agreement::Share(f)) => format!("{share:.2} (≤ {f} of the CPU radius)"),
+        Some(a) => format!("{ulp:.2} ULP ({a})"),
+        None => format!("{ulp:.2} ULP, {share:.2} of the CPU radius"),
+    }
+}
+
 fn cells(s: &Stats) -> [String; COLUMNS] {
     [
         s.function.to_string(),
@@ -79,7 +91,7 @@ fn cells(s: &Stats) -> [String; COLUMNS] {
         format!("{:.2}", s.max_ulp),
         format!("{:.2}", s.p99_ulp),
         format!("{:.2e}", s.max_rel),
-        s.max_ulp_vs_cpu.map_or("-".into(), |u| format!("{u:.2}")),
+        vs_cpu(s),
         s.bound.clone(),
         format!("{:.0}%", 100.0 * s.bound_used),
         if s.pass() { "pass".into() } else { format!("FAIL ({})", s.failures) },
@@ -88,9 +100,10 @@ fn cells(s: &Stats) -> [String; COLUMNS] {
 
 const COLUMNS: usize = 11;
 /// The columns: the ULP and error figures are over the well-conditioned
-/// slots (the ill-conditioned cases are counted in `ill-cond.` and checked
-/// against the contract and the expectation only); `max ULP vs cpu` is over
-/// every slot.
+/// slots, ULPs counted at each slot's scale (the ill-conditioned cases are
+/// counted in `ill-cond.` and checked against the contract and the
+/// expectation only); `vs cpu` is over every slot, in the expectation's
+/// measure (ULP, or a share of the CPU's acceptance radius).
 const HEADER: [&str; COLUMNS] = [
     "function",
     "target",
@@ -99,7 +112,7 @@ const HEADER: [&str; COLUMNS] = [
     "max ULP",
     "p99 ULP",
     "max rel err",
-    "max ULP vs cpu",
+    "vs cpu (expected)",
     "bound",
     "bound used",
     "result",

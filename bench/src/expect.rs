@@ -23,7 +23,12 @@
 //! llvmpipe, 1.005 of the CPU's radius) sets the share. The shares were
 //! measured again when the per-case bound became the acceptance interval
 //! (`sggx_d` on gl 1 → ½, `sggx_to_ggx_aniso` 4 → 1.5,
-//! `aggregate_lobe_toksvig` on gl 1 → 1.5). lavapipe is bit-identical to
+//! `aggregate_lobe_toksvig` on gl 1 → 1.5), and the ULP counts when they
+//! came to be counted at the slot's scale, as the intervals count theirs (a
+//! component near 0 of a unit vector measured against the vector):
+//! `orthonormal_tangent` on gl 256 → 2, `sggx_principal` 1024 → 16,
+//! `sggx_eigenvalues` on vulkan 256 → 6, `sggx_to_ggx` 8192 → 128 on
+//! vulkan and 4096 on gl. lavapipe is bit-identical to
 //! the Rust function everywhere except where the SGGX eigen axis goes
 //! through the driver's `acos`/`cos` (and the tangent through `atan2`),
 //! whose ε-level difference from libm rotates the frame, and in
@@ -42,7 +47,9 @@ use crate::target::Target;
 pub enum Agreement {
     /// Bit-identical in every slot.
     Exact,
-    /// Within this many ULP of the CPU result (of the reference's binade).
+    /// Within this many ULP of the CPU result, at the slot's scale (the
+    /// larger of |cpu| and its output's largest |reference|:
+    /// [`crate::compare::scaled_ulps`]).
     Ulp(f64),
     /// Within this share of the radius of the CPU's own acceptance interval
     /// at each case (`|gpu − cpu| ≤ share · radius_cpu(case)`, the radius
@@ -72,7 +79,7 @@ impl std::fmt::Display for Agreement {
         match self {
             Agreement::Exact => write!(f, "bit-identical"),
             Agreement::Ulp(n) => write!(f, "≤ {n} ULP"),
-            Agreement::Share(s) => write!(f, "≤ {s} of the CPU bound"),
+            Agreement::Share(s) => write!(f, "≤ {s} of the CPU radius"),
         }
     }
 }
@@ -110,7 +117,7 @@ pub const MESA: &[Expectation] = &[
     e("wrap_shading", Exact, Share(0.5)),
     e("pow5", Exact, Exact),
     e("normalize_or", Exact, Ulp(2.0)),
-    e("orthonormal_tangent", Exact, Ulp(256.0)),
+    e("orthonormal_tangent", Exact, Ulp(2.0)),
     e("toksvig_a2", Exact, Exact),
     e("sggx_from_normal", Exact, Exact),
     e("sggx_add", Exact, Exact),
@@ -118,9 +125,9 @@ pub const MESA: &[Expectation] = &[
     e("sggx_sigma", Exact, Exact),
     e("sggx_d", Share(1.0), Share(0.5)),
     e("sggx_d_adjugate", Exact, Exact),
-    e("sggx_principal", Ulp(1024.0), Ulp(1024.0)),
-    e("sggx_eigenvalues", Ulp(256.0), Share(1.0)),
-    e("sggx_to_ggx", Ulp(8192.0), Ulp(8192.0)),
+    e("sggx_principal", Ulp(16.0), Ulp(16.0)),
+    e("sggx_eigenvalues", Ulp(6.0), Share(1.0)),
+    e("sggx_to_ggx", Ulp(128.0), Ulp(4096.0)),
     e("sggx_to_ggx_aniso", Share(1.5), Share(1.5)),
     e("sggx_specular", Share(1.0), Share(1.0)),
     e("aggregate_lobe_mean", Exact, Ulp(2.0)),
