@@ -11,7 +11,10 @@
 //!   documented handling is the contract: a clamped parameter maps NaN to
 //!   its lower bound and ±∞ to its ends, anything else propagates. NaN and
 //!   ±∞ count as one class: which comes out depends on rounding (∞·(1 − F)
-//!   is ∞ in f64 and NaN where 1 − F rounds to 0 in f32).
+//!   is ∞ in f64 and NaN where 1 − F rounds to 0 in f32). An infinite input
+//!   beside a finite one below [`CONTRACT_MIN`] in magnitude (not 0) has an
+//!   unspecified result: a product f32 underflows to 0 and f64 does not
+//!   meets the ∞ as 0·∞ = NaN on one side and ∞ on the other.
 
 use super::Entry;
 
@@ -28,6 +31,20 @@ use super::Entry;
 /// never panics; its result is unspecified.
 pub const CONTRACT_MAX: f64 = 4_294_967_296.0;
 
+/// The smallest non-zero magnitude beside an infinite input for which the
+/// finiteness class is promised: 2⁻³² = 1/[`CONTRACT_MAX`].
+///
+/// A product of four inputs of magnitude ≥ 2⁻³² is ≥ 2⁻¹²⁸, above f32's
+/// smallest subnormal 2⁻¹⁴⁹, so it does not underflow to 0 and a 0·∞ in the
+/// f32 function is a 0·∞ in the f64 reference too. Below it (a subnormal,
+/// or 10⁻³⁰ squared) f32 rounds a product to 0 that f64 keeps, and 0·∞ =
+/// NaN meets ∞·tiny = ∞: the fuzz found exactly that in five SGGX functions
+/// (1 to 8 of 2·10⁵ cases each, 21 in all, every one it printed with a
+/// subnormal or tiny input beside the ∞) once ±∞ inputs were checked at
+/// all (before, the magnitude test for [`CONTRACT_MAX`] skipped them as
+/// "past 2³²").
+pub const CONTRACT_MIN: f64 = 1.0 / CONTRACT_MAX;
+
 /// Functions that decode bit patterns: a NaN or infinite code (an f16 or
 /// f32 field) decodes to what it encodes.
 pub const BIT_DECODERS: &[&str] = &["f16_value", "gbuffer_decode"];
@@ -37,11 +54,19 @@ pub const BIT_DECODERS: &[&str] = &["f16_value", "gbuffer_decode"];
 pub fn contract_violation(entry: &Entry, row: &[f64], got: &[f64]) -> Option<String> {
     let is_u32 = entry.input_is_u32();
     let finite_in = row.iter().zip(&is_u32).all(|(x, u)| *u || x.is_finite());
-    if row.iter().zip(&is_u32).any(|(x, u)| !*u && x.abs() > CONTRACT_MAX) {
+    // Finite inputs past CONTRACT_MAX have an unspecified result; ±∞ is not
+    // one of them (it is checked below, against the reference's class), but
+    // ±∞ beside a tiny input is (CONTRACT_MIN).
+    let floats = || row.iter().zip(&is_u32).filter(|(_, u)| !**u).map(|(x, _)| x.abs());
+    if floats().any(|x| x.is_finite() && x > CONTRACT_MAX) {
         return None;
     }
-    // The common case, finite in and finite out, needs no reference.
-    if finite_in && got.iter().all(|g| g.is_finite()) {
+    if floats().any(|x| x == f64::INFINITY) && floats().any(|x| x > 0.0 && x < CONTRACT_MIN) {
+        return None;
+    }
+    // The common case, finite in and finite out, needs no reference (but a
+    // bit decoder's finite result may be the wrong decoding of a NaN or ∞ code).
+    if finite_in && got.iter().all(|g| g.is_finite()) && !BIT_DECODERS.contains(&entry.name) {
         return None;
     }
     let want = (entry.reference)(row);

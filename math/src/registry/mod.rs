@@ -22,7 +22,7 @@ mod interval;
 mod table;
 
 pub use bound::{Basis, Bound, STALE_SHARE};
-pub use contract::{BIT_DECODERS, CONTRACT_MAX, contract_violation};
+pub use contract::{BIT_DECODERS, CONTRACT_MAX, CONTRACT_MIN, contract_violation};
 pub use domain::{Domain, SGGX_AXIS_MIN_Z, to_gpu_f32};
 pub use interval::{Acceptance, Hull, ILL_CONDITIONED};
 
