@@ -46,7 +46,9 @@ pub enum Domain {
     /// A unit `vec3` (a light direction): half the cases uniform, half the
     /// mirror of the unit parameter `view` (offset `at_view`) about a half
     /// vector drawn as [`Domain::Lobe`] about `axis` (offset `at`), so that
-    /// `h = normalize(v + l)` lands in the lobe.
+    /// `h = normalize(v + l)` lands in the lobe where the view faces the
+    /// drawn half vector, and on its opposite where it does not (`v + l =
+    /// 2(v·h)h`): a quarter of the cases in the lobe, for a uniform view.
     Mirror {
         /// The normal the half vector is drawn about.
         axis: &'static str,

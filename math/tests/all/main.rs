@@ -32,6 +32,8 @@ mod packing_oct;
 mod packing_r11g11b10;
 mod packing_unorm;
 mod registry;
+mod registry_domains;
+mod registry_table;
 mod sggx;
 mod sggx_closed_form;
 mod sggx_eigen;
