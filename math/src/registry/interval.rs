@@ -19,12 +19,17 @@
 //!    the function acts on the perturbed inputs as it would in f32) over a
 //!    small search of that box: its centre, the `2n` points `x ± δ eᵢ`, and
 //!    for each output slot the two corners `x ± Σᵢ sᵢ δ eᵢ`, `sᵢ` the sign
-//!    of the slot's secant along `i` (where a function that is linear on
-//!    the box takes its extremes), together with the first-order enclosure
-//!    `r + Σᵢ [min(0, Δᵢ⁻, Δᵢ⁺), max(0, Δᵢ⁻, Δᵢ⁺)]` of the one-sided
-//!    differences `Δᵢ± = r(x ± δ eᵢ) − r(x)` (for the corners a function
-//!    curved on the box would hide from the search). A value that is not
-//!    finite anywhere in the search makes the hull infinite.
+//!    of the slot's secant along `i` (where a function linear on the box
+//!    takes its extremes, and where a snap or branch that only a joint move
+//!    of several inputs crosses is crossed), together with the first-order
+//!    enclosure `r + Σᵢ [min(0, Δᵢ⁻, Δᵢ⁺), max(0, Δᵢ⁻, Δᵢ⁺)]` of the
+//!    one-sided differences `Δᵢ± = r(x ± δ eᵢ) − r(x)`: near a sharp peak,
+//!    where every secant is level or nearly so and the corners go nowhere,
+//!    it adds up what each input's move does. That is the box's range to
+//!    first order; what curvature adds beyond it (at a peak of two unit
+//!    vectors a diagonal move drops by more than the sum of the single
+//!    ones) is far below the k ULP step 3 adds. A value that is not finite
+//!    anywhere in the search makes the hull infinite.
 //! 3. **The acceptance interval** `[h⁻ − k·ULP(h⁻) − a, h⁺ + k·ULP(h⁺) + a]`,
 //!    `k` the target's ULP count ([`Bound::cpu_ulp`] or [`Bound::gpu_ulp`]:
 //!    the roundings of the evaluation itself) and `a` the GPU's error on

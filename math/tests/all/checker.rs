@@ -7,6 +7,7 @@
 use agaa_math::registry::{
     Acceptance, Entry, GGX_ANISO, GSAMPLE, Hull, ILL_CONDITIONED, SGGX, Ty, find, registry, ulp_of,
 };
+use glam::DVec3;
 
 /// SplitMix64, for rows of the declared domains.
 struct SplitMix(u64);
@@ -165,13 +166,20 @@ fn the_classification_finds_what_rounding_makes_meaningless() {
     // inputs' rounding (4 ULP of 1 = 2.4e-7) is larger than their gap, so
     // the tangent is any direction. (Exactly equal ones are not: the
     // degenerate guard then fixes the angle at 0, EIGEN_DEGENERATE, and
-    // the tangent is well-conditioned, while α² = 10⁻³ of a matrix of size 1
-    // moves by 2.4e-7 per entry, 2⁻¹⁰ in all: ill-conditioned.)
+    // the tangent is well-conditioned, while α² = 10⁻⁵ of a matrix of size 1
+    // moves by 2.4e-7 per entry: ill-conditioned.)
     let close = [1.0e-8, 4.0e-8, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
     assert!((3..6).any(|k| ill("sggx_to_ggx_aniso", &close, k)));
-    let iso = [1.0e-3, 1.0e-3, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
-    assert!((0..6).all(|k| !ill("sggx_to_ggx_aniso", &iso, k)) && ill("sggx_to_ggx_aniso", &iso, 6));
+    let iso = |a: f64| [a, a, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+    assert!((0..6).all(|k| !ill("sggx_to_ggx_aniso", &iso(1.0e-3), k)));
+    assert!(ill("sggx_to_ggx_aniso", &iso(1.0e-5), 6) && ill("sggx_to_ggx_aniso", &iso(1.0e-5), 7));
     assert!((3..6).all(|k| !ill("sggx_to_ggx_aniso", &[0.1, 0.4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], k)));
+    // A u32 input never moves (quad_mean_step's pixel parity picks the
+    // sign of its step), and a group of size 0 has itself as its
+    // neighbourhood (a zero matrix stays zero), so neither is ill-conditioned.
+    assert!(!ill("quad_mean_step", &[0.5, 0.5, 0.5, 0.25, 0.25, 0.25, 4096.0], 0));
+    assert!(!ill("quad_mean_step", &[0.5, 0.5, 0.5, 0.25, 0.25, 0.25, 4095.0], 0));
+    assert!(!ill("sggx_quad", &[0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0], 0));
     // No neighbourhood, no ill-conditioned case.
     for e in registry().iter().filter(|e| e.bound.backward == 0.0) {
         for row in rows(e, 200) {
@@ -225,73 +233,153 @@ fn the_interval_widens_the_hull_by_k_ulp_at_the_scale() {
     assert!(b.accept(&wide, false).ill_conditioned);
 }
 
-/// The hull against a brute-force search of its neighbourhood: every point
-/// of the 3ⁿ grid `{xᵢ − δ, xᵢ, xᵢ + δ}` (rounded to f32, δ = backward ULP
-/// of each parameter's size), evaluated with the reference, lies in the
-/// hull, and the hull is not wider than the grid's range by more than the
-/// curvature its first-order enclosure adds (a half, here), on
-/// well-conditioned random cases of functions whose inputs are few enough
-/// to search.
-#[test]
-fn the_hull_holds_the_whole_neighbourhood() {
-    for name in ["half_vector", "quad_mean_step", "oct_encode", "oct_decode", "light_falloff", "orthonormal_tangent"] {
-        let e = find(name).unwrap();
-        let n = e.input_width();
-        let is_u32 = e.input_is_u32();
-        for row in rows(e, 40).into_iter().skip(e.hard_cases.len()) {
-            let hulls = e.hulls(&row);
-            if hulls.iter().any(|h| h.ill_conditioned()) {
-                continue;
-            }
-            // δ per slot: backward ULP of the largest magnitude of its group.
-            let mut delta = vec![0.0; n];
-            let mut at = 0;
-            for p in e.params {
-                let groups = p.ty.slot_groups();
-                for (i, g) in groups.iter().enumerate() {
-                    let size = (0..groups.len())
-                        .filter(|j| groups[*j] == *g)
-                        .map(|j| (row[at + j] as f32 as f64).abs())
-                        .fold(0.0, f64::max);
-                    if !is_u32[at + i] && size > 0.0 {
-                        delta[at + i] = e.bound.backward * ulp_of(size);
-                    }
-                }
-                at += p.ty.width();
-            }
-            let mut lo = vec![f64::INFINITY; hulls.len()];
-            let mut hi = vec![f64::NEG_INFINITY; hulls.len()];
-            let mut x = vec![0.0; n];
-            for code in 0..3usize.pow(n as u32) {
-                let mut c = code;
-                for i in 0..n {
-                    let step = (c % 3) as f64 - 1.0;
-                    c /= 3;
-                    x[i] = if is_u32[i] { row[i] } else { (row[i] as f32 as f64 + step * delta[i]) as f32 as f64 };
-                }
-                for (k, v) in (e.reference)(&x).into_iter().enumerate() {
-                    lo[k] = lo[k].min(v);
-                    hi[k] = hi[k].max(v);
-                }
-            }
-            for (k, h) in hulls.iter().enumerate() {
-                let slack = 1.0e-9 * h.scale;
-                assert!(
-                    h.lo <= lo[k] + slack && hi[k] <= h.hi + slack,
-                    "{name} slot {k} at {row:?}: grid [{:e}, {:e}] hull {h:?}",
-                    lo[k],
-                    hi[k]
-                );
-                let width = hi[k] - lo[k];
-                assert!(
-                    h.hi - h.lo <= 1.5 * width + slack,
-                    "{name} slot {k} at {row:?}: grid [{:e}, {:e}] hull {h:?}",
-                    lo[k],
-                    hi[k]
-                );
+/// The smallest and largest reference value per output slot over the 3ⁿ
+/// grid `{xᵢ − δ, xᵢ, xᵢ + δ}` of `row` (rounded to f32, δ = backward ULP of
+/// the largest magnitude of the slot's group), by brute force.
+fn grid_range(e: &Entry, row: &[f64]) -> (Vec<f64>, Vec<f64>) {
+    let n = e.input_width();
+    let is_u32 = e.input_is_u32();
+    let mut delta = vec![0.0; n];
+    let mut at = 0;
+    for p in e.params {
+        let groups = p.ty.slot_groups();
+        for (i, g) in groups.iter().enumerate() {
+            let size = (0..groups.len())
+                .filter(|j| groups[*j] == *g)
+                .map(|j| (row[at + j] as f32 as f64).abs())
+                .fold(0.0, f64::max);
+            if !is_u32[at + i] && size > 0.0 {
+                delta[at + i] = e.bound.backward * ulp_of(size);
             }
         }
+        at += p.ty.width();
     }
+    let width = e.output_width();
+    let (mut lo, mut hi) = (vec![f64::INFINITY; width], vec![f64::NEG_INFINITY; width]);
+    let mut x = vec![0.0; n];
+    for code in 0..3usize.pow(n as u32) {
+        let mut c = code;
+        for i in 0..n {
+            let step = (c % 3) as f64 - 1.0;
+            c /= 3;
+            x[i] = if is_u32[i] { row[i] } else { (row[i] as f32 as f64 + step * delta[i]) as f32 as f64 };
+        }
+        for (k, v) in (e.reference)(&x).into_iter().enumerate() {
+            lo[k] = lo[k].min(v);
+            hi[k] = hi[k].max(v);
+        }
+    }
+    (lo, hi)
+}
+
+/// The hull holds the grid's range to first order: its search reaches what
+/// the grid's combined moves do up to the box's curvature, which the test
+/// allows as 1% of the grid's width, and it is not wider than the grid by
+/// more than half.
+fn hull_holds_the_grid(e: &Entry, row: &[f64]) -> Result<(), String> {
+    let (lo, hi) = grid_range(e, row);
+    for (k, h) in e.hulls(row).iter().enumerate() {
+        let width = hi[k] - lo[k];
+        let slack = 0.01 * width + 4.0 * f64::EPSILON * h.scale.max(h.reference.abs());
+        if h.lo > lo[k] + slack || hi[k] > h.hi + slack || h.hi - h.lo > 1.5 * width + slack {
+            return Err(format!("{} slot {k} at {row:?}: grid [{:e}, {:e}] hull {h:?}", e.name, lo[k], hi[k]));
+        }
+    }
+    Ok(())
+}
+
+/// The hull against a brute-force search of its neighbourhood on
+/// well-conditioned random cases of functions whose inputs are few enough
+/// to search (3ⁿ points).
+#[test]
+fn the_hull_holds_the_whole_neighbourhood() {
+    for name in [
+        "half_vector",
+        "quad_mean_step",
+        "oct_encode",
+        "oct_decode",
+        "light_falloff",
+        "orthonormal_tangent",
+        "d_ggx_vec",
+        "sggx_sigma",
+    ] {
+        let e = find(name).unwrap();
+        for row in rows(e, 40).into_iter().skip(e.hard_cases.len()) {
+            if e.hulls(&row).iter().any(|h| h.ill_conditioned()) {
+                continue;
+            }
+            hull_holds_the_grid(e, &row).unwrap_or_else(|m| panic!("{m}"));
+        }
+    }
+}
+
+/// The search at peaks (GGX at n = h, the normal's and the half vector's
+/// secants level; and 4·10⁻⁷ rad off the peak of α² = 1.9·10⁻⁵, where the
+/// drops of their components add up and only the first-order enclosure's
+/// sum reaches the grid's combined drop), at a valley (σ(ω) along S's
+/// smallest axis) and
+/// on two slopes of the light's window.
+#[test]
+fn the_hull_reaches_peaks_valleys_and_curved_corners() {
+    let cases: [(&str, &[f64]); 5] = [
+        ("d_ggx_vec", &[0.25, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0]),
+        (
+            "d_ggx_vec",
+            &[
+                1.876723581517581e-5,
+                0.4111596643924713,
+                -0.9090337753295898,
+                0.06786217540502548,
+                0.4111596345901489,
+                -0.9090338349342346,
+                0.06786179542541504,
+            ],
+        ),
+        ("sggx_sigma", &[0.25, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]),
+        ("light_falloff", &[40.0, 0.1]),
+        ("light_falloff", &[0.3, 1.5]),
+    ];
+    for (name, row) in cases {
+        let e = find(name).unwrap();
+        assert!(e.hulls(row).iter().all(|h| !h.ill_conditioned()), "{name} at {row:?}");
+        hull_holds_the_grid(e, row).unwrap_or_else(|m| panic!("{m}"));
+    }
+}
+
+/// Where the steepest corners earn theirs: a mean normal of three equal
+/// components whose length lies 1.2e-7 below Toksvig's snap (1 − 2⁻²⁰). One
+/// component moved by its 2 ULP moves the length by 2 ULP/√3, short of the
+/// snap; all three together move it by √3 · 2 ULP, across it. Only the corner
+/// reaches the snapped α², so only the corner makes the case ill-conditioned.
+#[test]
+fn the_steepest_corner_reaches_a_snap_no_single_input_does() {
+    let e = find("aggregate_lobe_toksvig").unwrap();
+    let snap = 1.0 - agaa_math::toksvig::TOKSVIG_LENGTH_SLACK as f64;
+    let c = ((snap - 1.2e-7) / 3f64.sqrt()) as f32 as f64;
+    let delta = e.bound.backward * ulp_of(c);
+    let length = |x: [f64; 3]| DVec3::from(x.map(|v| v as f32 as f64)).length();
+    assert!(length([c; 3]) < snap && length([c + delta, c, c]) < snap, "one input does not reach it");
+    assert!(length([c + delta; 3]) >= snap, "all three do");
+    let a2 = 1.0e-6;
+    let hull = e.hulls(&[c, c, c, a2])[3];
+    assert!(hull.lo <= a2 * (1.0 + 1.0e-6), "the hull holds the snapped α²: {hull:?}");
+    assert!(hull.ill_conditioned(), "{hull:?}");
+}
+
+/// What the hull says of its slot: exact for a u32 slot or a reference that
+/// is not finite, a vector slot for a vector's or a matrix's components.
+#[test]
+fn the_hull_marks_exact_and_vector_slots() {
+    let exact = |name: &str, row: &[f64]| find(name).unwrap().hulls(row).iter().map(|h| h.exact).collect::<Vec<_>>();
+    let vector = |name: &str, row: &[f64]| find(name).unwrap().hulls(row).iter().map(|h| h.vector).collect::<Vec<_>>();
+    assert_eq!(exact("meta_pack", &[8.0, 255.0, 1.0, 2.0]), [true]);
+    assert_eq!(exact("pow5", &[0.5]), [false]);
+    assert_eq!(exact("pow5", &[f64::INFINITY]), [true], "a reference that is not finite");
+    assert_eq!(vector("d_ggx", &[0.25, 0.9]), [false]);
+    assert_eq!(vector("half_vector", &[0.6, 0.0, 0.8, 0.0, 0.0, 1.0]), [true; 3]);
+    let iso = [0.1, 0.4, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0];
+    assert_eq!(vector("sggx_to_ggx_aniso", &iso), [true, true, true, true, true, true, false, false]);
+    assert_eq!(vector("sggx_add", &[0.5; 13]), [true; 6], "a matrix is one group");
 }
 
 /// The groups that share a scale: a vector is one, an SGGX matrix one, a
@@ -308,4 +396,55 @@ fn slots_group_by_vector_matrix_and_field() {
     let hulls = e.hulls(&[0.6, 0.0, 0.8, 0.0, 0.0, 1.0]);
     let scale = hulls.iter().map(|h| h.reference.abs()).fold(0.0, f64::max);
     assert!(hulls.iter().all(|h| h.scale == scale), "{hulls:?}");
+}
+
+/// Hand-made functions of two scalars x, y near 1 (each moved by δ = 1 ULP
+/// of 1 = 2⁻²³ in the neighbourhood, backward 1), where the hull's parts
+/// can be told apart: a valley and a peak whose secants are level (only
+/// the first-order enclosure adds the two moves up), and steps that a
+/// joint move crosses and no single one does (only the steepest corner of
+/// each slot, with that slot's own signs, reaches them).
+#[test]
+fn the_hull_s_search_and_enclosure_on_hand_made_functions() {
+    use agaa_math::registry::{Bound, Domain, Param};
+    const D: f64 = 1.0 / 8_388_608.0;
+    const XY: &[Param] = &[
+        Param { name: "x", ty: Ty::F32, domain: Domain::Uniform(0.5, 1.5) },
+        Param { name: "y", ty: Ty::F32, domain: Domain::Uniform(0.5, 1.5) },
+    ];
+    fn bowls(x: &[f64]) -> Vec<f64> {
+        let (dx, dy) = (x[0] - 1.0, x[1] - 1.0);
+        let bowl = 1.0e14 * (dx * dx + dy * dy);
+        vec![bowl, -bowl]
+    }
+    fn steps(x: &[f64]) -> Vec<f64> {
+        let (dx, dy) = (x[0] - 1.0, x[1] - 1.0);
+        // The steps are tilted toward their jump, so their secants point there.
+        let sum = (dx + dy > 1.5 * D) as u8 as f64 + (dx + dy);
+        let difference = (dx - dy > 1.5 * D) as u8 as f64 + (dx - dy);
+        vec![sum, difference, 1.0e7 * (dx - dy)]
+    }
+    let entry = |name, output, f: fn(&[f64]) -> Vec<f64>| Entry {
+        name,
+        module: "test",
+        params: XY,
+        output,
+        cpu: f,
+        reference: f,
+        bound: Bound::ulp(1.0, 1.0, "test").backward(1.0),
+        hard_cases: &[],
+    };
+    // Separate entries: a slot's corners are evaluated for every slot.
+    let b = entry("bowls", Ty::Vec2, bowls).hulls(&[1.0, 1.0]);
+    let two = 2.0e14 * D * D;
+    assert!((b[0].lo, b[0].reference) == (0.0, 0.0) && (b[0].hi - two).abs() < 1e-9 * two, "valley: {:?}", b[0]);
+    assert!((b[1].hi, b[1].reference) == (0.0, 0.0) && (b[1].lo + two).abs() < 1e-9 * two, "peak: {:?}", b[1]);
+    let e = entry("steps", Ty::Vec3, steps);
+    let h = e.hulls(&[1.0, 1.0]);
+    assert!(h[0].hi > 1.0 && h[0].lo < 0.0, "x + y crosses only on the (+, +) corner: {:?}", h[0]);
+    assert!(h[1].hi > 1.0 && h[1].lo < 0.0, "x − y crosses only on the (+, −) corner: {:?}", h[1]);
+    assert!((h[2].hi - 2.0e7 * D).abs() < 1e-9 && (h[2].lo + 2.0e7 * D).abs() < 1e-9, "slope: {:?}", h[2]);
+    // The grid agrees.
+    let (_, hi) = grid_range(&e, &[1.0, 1.0]);
+    assert!((hi[0] - h[0].hi).abs() < 1e-12 && (hi[1] - h[1].hi).abs() < 1e-12, "{hi:?} {h:?}");
 }
