@@ -36,9 +36,9 @@
 //! 2 ULP, nearer f64 than the CPU, as from nested mul-adds evaluated with
 //! fewer roundings, which WGSL allows. llvmpipe's GLSL
 //! path rounds `length`/`normalize` and some sums in another order: a few
-//! ULP, and a share of the per-case bound where results come near 0 (a
-//! ULP of a tiny reference magnifies any absolute difference). On any
-//! other adapter only the f64 bound applies.
+//! ULP, and a share of the CPU's acceptance radius where results come
+//! near 0 (a ULP of a tiny reference magnifies any absolute difference).
+//! On any other adapter only the acceptance intervals apply.
 
 use crate::target::Target;
 
@@ -58,7 +58,7 @@ pub enum Agreement {
     /// results cross 0 or come near it (a ULP of a tiny reference makes any
     /// absolute difference huge) or whose GPU route goes through
     /// trigonometry, where a ULP count says nothing but a share of the
-    /// per-case bound still catches a drift.
+    /// per-case interval still catches a drift.
     Share(f64),
 }
 

@@ -11,7 +11,7 @@
 //! | [`gpu`] | a wgpu device on one backend, chosen by backend and name |
 //! | [`harness`] | one library function over a batch of cases on a device, through its generated compute wrapper |
 //! | [`cases`] | random and hard input rows from the registry's domains |
-//! | [`compare`] | evaluation on a target and the distance to the f64 reference |
+//! | [`compare`] | evaluation on a target and the check of every case against its acceptance interval, the robustness contract and the expectation |
 //! | [`diff`] | every function on every target, as a table |
 //! | [`expect`] | per function and GPU target: bit-identical to the Rust result, or within N ULP of it |
 //! | [`csvio`] | the CSV input and output of `eval` |

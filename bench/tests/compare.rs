@@ -104,3 +104,25 @@ fn the_table_shows_the_ill_conditioned_count() {
     let csv = csv(&[s]);
     assert!(csv.lines().nth(1).unwrap().starts_with("aggregate_lobe_toksvig,cpu,2,1,1,0,"), "{csv}");
 }
+
+/// The README's count of the expectations (`bench/src/expect.rs`): how many
+/// functions each Mesa target returns bit for bit, and how many SGGX routes
+/// lavapipe does not.
+#[test]
+fn the_readme_counts_the_expectations_the_table_holds() {
+    use agaa_bench::expect::MESA;
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md")).unwrap();
+    let text = readme.split_whitespace().collect::<Vec<_>>().join(" ");
+    let vulkan = MESA.iter().filter(|e| e.vulkan == Agreement::Exact).count();
+    let gl = MESA.iter().filter(|e| e.gl == Agreement::Exact).count();
+    let sggx = MESA.iter().filter(|e| e.vulkan != Agreement::Exact && e.function.starts_with("sggx")).count();
+    assert_eq!(MESA.len(), agaa_math::registry::registry().len());
+    let words = ["", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine"];
+    for want in [
+        format!("lavapipe returns it bit for bit on {vulkan} of the {} functions", MESA.len()),
+        format!("nor on {} SGGX routes", words[sggx]),
+        format!("llvmpipe on {gl};"),
+    ] {
+        assert!(text.contains(&want), "README.md should say `{want}`");
+    }
+}
