@@ -533,7 +533,16 @@ fn list_json_names_every_function_once() {
 fn fuzz_keeps_the_robustness_contract_on_every_function() {
     let dir = scratch("fuzz");
     let failures = dir.join("failures.csv");
-    let o = run(&["fuzz", "--cases", "100000", "--failures", failures.to_str().unwrap()]);
+    let summary = dir.join("fuzz");
+    let o = run(&[
+        "fuzz",
+        "--cases",
+        "100000",
+        "--failures",
+        failures.to_str().unwrap(),
+        "--summary",
+        summary.to_str().unwrap(),
+    ]);
     let out = String::from_utf8_lossy(&o.stdout).into_owned();
     assert!(o.status.success(), "{out}\n{}", stderr(&o));
     // One row per function, each with the cases asked for and no failure.
@@ -544,4 +553,11 @@ fn fuzz_keeps_the_robustness_contract_on_every_function() {
         assert_eq!((cells[3], cells[4]), ("0", "0"), "{row}");
     }
     assert!(!failures.exists(), "no failures, no file");
+    // The summary: the run's totals and one row per function, no timings.
+    let md = std::fs::read_to_string(summary.with_extension("md")).unwrap();
+    let cases = 100_000 * registry().len();
+    assert!(md.contains(&format!("**{cases} cases,")) && md.contains(" 0 failures, 0 panics.**"), "{md}");
+    assert_eq!(md.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| function")).count(), registry().len());
+    let csv = std::fs::read_to_string(summary.with_extension("csv")).unwrap();
+    assert_eq!(csv.lines().count(), registry().len() + 1, "{csv}");
 }

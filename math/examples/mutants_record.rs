@@ -11,7 +11,8 @@
 //! a later directory's outcome replacing an earlier one's for the same
 //! mutant (a run, then an `--iterate` run after new tests: cargo-mutants
 //! renames the first to `mutants.out.old`), and the arguments for the
-//! survivors in `math/mutants-argued.txt`; rewrites the part of
+//! survivors in `math/mutants-argued.txt` (paragraphs of the same name
+//! argue for their mutants in the order of their lines); rewrites the part of
 //! `math/MUTANTS.md` between its `mutants-record` markers: the totals per
 //! file, the share caught, every survivor with its argument, and what is
 //! missed but not argued or argued but not missed. Exit code 1 when
@@ -109,12 +110,24 @@ fn main() {
     let mut survivors = Vec::new();
     let mut unargued = Vec::new();
     let mut used = vec![0usize; arguments.len()];
-    for (line, kind) in &outcome {
+    // In source order (line and column as numbers), so that paragraphs of
+    // the same name argue for their mutants in the order of their lines.
+    let mut lines: Vec<(&String, &&str)> = outcome.iter().collect();
+    let position = |l: &str| {
+        let (file, at, _) = split(l).unwrap();
+        let (line, col) = at.split_once(':').unwrap();
+        (file, line.parse::<u32>().unwrap(), col.parse::<u32>().unwrap())
+    };
+    lines.sort_by_key(|(l, _)| position(l));
+    for (line, kind) in lines {
         let (file, at, description) = split(line).unwrap();
         let k = OUTCOMES.iter().position(|o| o == kind).unwrap();
         files.entry(file.clone()).or_default()[k] += 1;
         if *kind == "missed" {
-            match arguments.iter().position(|a| a.file == file && a.description == description) {
+            let matching = |a: &Argument| a.file == file && a.description == description;
+            let free = arguments.iter().enumerate().position(|(i, a)| matching(a) && used[i] < a.count);
+            let any = arguments.iter().rposition(matching);
+            match free.or(any) {
                 Some(i) => {
                     used[i] += 1;
                     survivors.push((file, at, description, arguments[i].why.clone()));
