@@ -15,8 +15,20 @@
 //! Measured on Mesa 22.3.6 / LLVM 15 over the mirror's rows (the default
 //! seed's 2¹⁶ random cases plus the hard cases): small ULP counts as
 //! measured, large ones rounded up to the next power of two, shares of the
-//! CPU bound rounded up to ½, 1, 1.5 or 4, never past twice the measurement
-//! (the mirror test fails on a stale one). lavapipe is bit-identical to
+//! CPU's acceptance radius rounded up to ½, 1, 1.5 or 4, never past twice
+//! the measurement (the mirror test fails on a stale one). An expectation
+//! holds on every case, ill-conditioned ones included: there it is the
+//! only check besides the robustness contract, so a GPU result on the far
+//! side of a snap the CPU did not take (`aggregate_lobe_toksvig` on
+//! llvmpipe, 1.005 of the CPU's radius) sets the share. The shares were
+//! measured again when the per-case bound became the acceptance interval
+//! (`sggx_d` on gl 1 → ½, `sggx_to_ggx_aniso` 4 → 1.5,
+//! `aggregate_lobe_toksvig` on gl 1 → 1.5), and the ULP counts when they
+//! came to be counted at the slot's scale, as the intervals count theirs (a
+//! component near 0 of a unit vector measured against the vector):
+//! `orthonormal_tangent` on gl 256 → 2, `sggx_principal` 1024 → 16,
+//! `sggx_eigenvalues` on vulkan 256 → 6, `sggx_to_ggx` 8192 → 128 on
+//! vulkan and 4096 on gl. lavapipe is bit-identical to
 //! the Rust function everywhere except where the SGGX eigen axis goes
 //! through the driver's `acos`/`cos` (and the tangent through `atan2`),
 //! whose ε-level difference from libm rotates the frame, and in
@@ -24,9 +36,9 @@
 //! 2 ULP, nearer f64 than the CPU, as from nested mul-adds evaluated with
 //! fewer roundings, which WGSL allows. llvmpipe's GLSL
 //! path rounds `length`/`normalize` and some sums in another order: a few
-//! ULP, and a share of the per-case bound where results come near 0 (a
-//! ULP of a tiny reference magnifies any absolute difference). On any
-//! other adapter only the f64 bound applies.
+//! ULP, and a share of the CPU's acceptance radius where results come
+//! near 0 (a ULP of a tiny reference magnifies any absolute difference).
+//! On any other adapter only the acceptance intervals apply.
 
 use crate::target::Target;
 
@@ -35,14 +47,18 @@ use crate::target::Target;
 pub enum Agreement {
     /// Bit-identical in every slot.
     Exact,
-    /// Within this many ULP of the CPU result (of the reference's binade).
+    /// Within this many ULP of the CPU result, at the slot's scale (the
+    /// larger of |cpu| and its output's largest |reference|:
+    /// [`crate::compare::scaled_ulps`]).
     Ulp(f64),
-    /// Within this share of the CPU's own registry bound at each case
-    /// (`|gpu − cpu| ≤ share · allowed_cpu(case)`): for functions whose
+    /// Within this share of the radius of the CPU's own acceptance interval
+    /// at each case (`|gpu − cpu| ≤ share · radius_cpu(case)`, the radius
+    /// the larger distance from the reference to an end of the interval,
+    /// [`agaa_math::registry::Acceptance::radius`]): for functions whose
     /// results cross 0 or come near it (a ULP of a tiny reference makes any
     /// absolute difference huge) or whose GPU route goes through
     /// trigonometry, where a ULP count says nothing but a share of the
-    /// per-case bound still catches a drift.
+    /// per-case interval still catches a drift.
     Share(f64),
 }
 
@@ -63,7 +79,7 @@ impl std::fmt::Display for Agreement {
         match self {
             Agreement::Exact => write!(f, "bit-identical"),
             Agreement::Ulp(n) => write!(f, "≤ {n} ULP"),
-            Agreement::Share(s) => write!(f, "≤ {s} of the CPU bound"),
+            Agreement::Share(s) => write!(f, "≤ {s} of the CPU radius"),
         }
     }
 }
@@ -101,21 +117,21 @@ pub const MESA: &[Expectation] = &[
     e("wrap_shading", Exact, Share(0.5)),
     e("pow5", Exact, Exact),
     e("normalize_or", Exact, Ulp(2.0)),
-    e("orthonormal_tangent", Exact, Ulp(256.0)),
+    e("orthonormal_tangent", Exact, Ulp(2.0)),
     e("toksvig_a2", Exact, Exact),
     e("sggx_from_normal", Exact, Exact),
     e("sggx_add", Exact, Exact),
     e("sggx_quad", Exact, Exact),
     e("sggx_sigma", Exact, Exact),
-    e("sggx_d", Share(1.0), Share(1.0)),
+    e("sggx_d", Share(1.0), Share(0.5)),
     e("sggx_d_adjugate", Exact, Exact),
-    e("sggx_principal", Ulp(1024.0), Ulp(1024.0)),
-    e("sggx_eigenvalues", Ulp(256.0), Share(1.0)),
-    e("sggx_to_ggx", Ulp(8192.0), Ulp(8192.0)),
-    e("sggx_to_ggx_aniso", Share(4.0), Share(4.0)),
+    e("sggx_principal", Ulp(16.0), Ulp(16.0)),
+    e("sggx_eigenvalues", Ulp(6.0), Share(1.0)),
+    e("sggx_to_ggx", Ulp(128.0), Ulp(4096.0)),
+    e("sggx_to_ggx_aniso", Share(1.5), Share(1.5)),
     e("sggx_specular", Share(1.0), Share(1.0)),
     e("aggregate_lobe_mean", Exact, Ulp(2.0)),
-    e("aggregate_lobe_toksvig", Exact, Share(1.0)),
+    e("aggregate_lobe_toksvig", Exact, Share(1.5)),
     e("aggregate_lobe_sggx", Exact, Share(0.5)),
     e("quad_mean_step", Exact, Exact),
     e("kaplanyan_hpp", Exact, Share(0.5)),

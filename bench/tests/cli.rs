@@ -100,15 +100,14 @@ fn eval_round_trips_every_function_on_every_target() {
                 // Bit for bit: the CSV carries the shortest round-trip form.
                 assert_eq!(got, cpu_expected, "{}: eval cpu equals the Rust function", e.name);
             } else {
-                // Within the target's bound of the f64 reference plus the
-                // CPU's (the triangle through it), at each case.
+                // Within the radii of the target's acceptance interval and
+                // the CPU's (the triangle through the reference), at each case.
                 let gpu = target != "ref";
                 for ((g, w), row) in got.iter().zip(&cpu_expected).zip(&rows) {
-                    let (reference, sens) = ((e.reference)(row), e.sensitivity(row));
-                    for (k, (a, b)) in g.iter().zip(w).enumerate() {
-                        let allowed = e.bound.allowed(gpu, reference[k], sens[k])
-                            + if gpu { e.bound.allowed(false, reference[k], sens[k]) } else { 0.0 };
-                        assert!(a == b || (a - b).abs() <= allowed, "{} on {target}: {a} vs cpu {b}", e.name);
+                    for (k, ((a, b), h)) in g.iter().zip(w).zip(e.hulls(row)).enumerate() {
+                        let allowed = e.bound.accept(&h, gpu).radius()
+                            + if gpu { e.bound.accept(&h, false).radius() } else { 0.0 };
+                        assert!(a == b || (a - b).abs() <= allowed, "{} on {target} slot {k}: {a} vs cpu {b}", e.name);
                     }
                 }
             }
@@ -530,8 +529,8 @@ fn list_json_names_every_function_once() {
         assert!(line.starts_with(&format!("{{\"name\":\"{}\",\"module\":\"{}\"", e.name, e.module)), "{line}");
         assert!(
             line.contains(&format!(
-                "\"cpu_ulp\":{},\"gpu_ulp\":{},\"cond\":{}",
-                e.bound.cpu_ulp, e.bound.gpu_ulp, e.bound.cond
+                "\"cpu_ulp\":{},\"gpu_ulp\":{},\"backward\":{}",
+                e.bound.cpu_ulp, e.bound.gpu_ulp, e.bound.backward
             )),
             "{line}"
         );
@@ -542,7 +541,16 @@ fn list_json_names_every_function_once() {
 fn fuzz_keeps_the_robustness_contract_on_every_function() {
     let dir = scratch("fuzz");
     let failures = dir.join("failures.csv");
-    let o = run(&["fuzz", "--cases", "100000", "--failures", failures.to_str().unwrap()]);
+    let summary = dir.join("fuzz");
+    let o = run(&[
+        "fuzz",
+        "--cases",
+        "100000",
+        "--failures",
+        failures.to_str().unwrap(),
+        "--summary",
+        summary.to_str().unwrap(),
+    ]);
     let out = String::from_utf8_lossy(&o.stdout).into_owned();
     assert!(o.status.success(), "{out}\n{}", stderr(&o));
     // One row per function, each with the cases asked for and no failure.
@@ -553,4 +561,11 @@ fn fuzz_keeps_the_robustness_contract_on_every_function() {
         assert_eq!((cells[3], cells[4]), ("0", "0"), "{row}");
     }
     assert!(!failures.exists(), "no failures, no file");
+    // The summary: the run's totals and one row per function, no timings.
+    let md = std::fs::read_to_string(summary.with_extension("md")).unwrap();
+    let cases = 100_000 * registry().len();
+    assert!(md.contains(&format!("**{cases} cases,")) && md.contains(" 0 failures, 0 panics.**"), "{md}");
+    assert_eq!(md.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| function")).count(), registry().len());
+    let csv = std::fs::read_to_string(summary.with_extension("csv")).unwrap();
+    assert_eq!(csv.lines().count(), registry().len() + 1, "{csv}");
 }
