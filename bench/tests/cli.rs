@@ -320,10 +320,13 @@ fn render_writes_pictures_and_a_table_that_parses() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = String::from_utf8(o.stdout).unwrap();
-    let modes = ["reference", "ssaa4", "agaa4-sggx", "ssaa8", "agaa8-sggx"];
-    for m in modes {
+    // The truth, then SSAA and the default AGAA at 4× and 8×, named as the
+    // modes name themselves.
+    let names = |n| [agaa_bench::pipeline::mode::Mode::ssaa(n).name(), agaa_bench::report::default_agaa(n).name()];
+    let modes: Vec<String> = std::iter::once("truth".to_owned()).chain(names(4)).chain(names(8)).collect();
+    for m in &modes {
         assert_eq!(png_size(&dir.join(format!("{m}.png"))), (64, 36), "{m}");
-        if m != "reference" {
+        if m != "truth" {
             assert_eq!(png_size(&dir.join(format!("{m}_flip.png"))), (64, 36), "{m} FLIP map");
         }
         for k in 0..2 {
@@ -336,13 +339,13 @@ fn render_writes_pictures_and_a_table_that_parses() {
     // The table: one row per mode, every number parses.
     let rows: Vec<&str> = text.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| mode")).collect();
     assert_eq!(rows.len(), modes.len(), "{text}");
-    for (row, m) in rows.iter().zip(modes) {
+    for (row, m) in rows.iter().zip(&modes) {
         let cells: Vec<&str> = row.trim_matches('|').split('|').map(str::trim).collect();
         assert_eq!(cells[0], m, "{row}");
         let number =
             |c: &str| c.trim_end_matches('x').trim_end_matches('%').parse::<f64>().is_ok() || c == "-" || c == "inf";
         assert!(cells[1..].iter().all(|c| number(c)), "{row}");
-        if m != "reference" {
+        if m != "truth" {
             let flip: f64 = cells[5].parse().unwrap();
             assert!(flip > 0.0 && flip < 0.5, "{row}");
         }
@@ -434,7 +437,7 @@ fn report_quick_writes_every_file_well_formed() {
     assert_eq!(rows.len(), grid.len(), "one row per mode");
     for (row, (mode, on)) in rows.iter().zip(&grid) {
         assert_eq!(row.len(), header.len(), "{row:?}");
-        let name = if *on { mode.name() } else { format!("{}-noprefilter", mode.name()) };
+        let name = if *on { mode.name() } else { format!("{}-seedfilter", mode.name()) };
         assert_eq!(row[0], name);
         for (k, cell) in row.iter().enumerate().skip(7) {
             assert!(cell.is_empty() || cell.parse::<f64>().is_ok(), "{}: {} = `{cell}`", row[0], header[k]);

@@ -76,8 +76,10 @@ const TILE: u32 = 8u;
 // What is shaded: an aggregate or a sample. Rust twin: stages ShadePoint
 struct LightPoint {
     lobe: AgaaGgxLobe,
-    // The aggregate's SGGX matrix, widened (NDF 3; zero otherwise).
+    // The aggregate's SGGX matrix, widened, and its principal frame (NDF 3;
+    // zero otherwise).
     sg: AgaaSggx,
+    frame: LightSggxFrame,
     diffuse_color: vec3<f32>,
     specular_color: vec3<f32>,
     position: vec3<f32>,
@@ -85,12 +87,42 @@ struct LightPoint {
     model: u32,
 }
 
+// The principal frame of an SGGX matrix and the matrix written in it:
+// what agaa_sggx_d builds on every call, built once per aggregate here.
+struct LightSggxFrame {
+    t: vec3<f32>,
+    b: vec3<f32>,
+    n: vec3<f32>,
+    local: AgaaSggx,
+}
+
+fn light_sggx_frame(s: AgaaSggx) -> LightSggxFrame {
+    let n = agaa_sggx_principal(s, vec3<f32>(0.0, 0.0, 1.0));
+    let t = agaa_orthonormal_tangent(n);
+    let b = cross(n, t);
+    return LightSggxFrame(t, b, n, agaa_sggx_in_frame(s, t, b, n));
+}
+
+// agaa_sggx_specular with agaa_sggx_d's frame built once per aggregate
+// (light_sggx_frame): the same operations on the same values, so the same
+// result, at an eighth of the cost per light. Rust twin: sggx_specular
+fn light_sggx_specular(s: AgaaSggx, f: LightSggxFrame, n: vec3<f32>, v: vec3<f32>, l: vec3<f32>, specular_color: vec3<f32>) -> vec3<f32> {
+    let h = agaa_half_vector(v, l);
+    let n_dot_v = saturate(dot(n, v));
+    let n_dot_l = saturate(dot(n, l));
+    let v_dot_h = saturate(dot(v, h));
+    let vis_denom = (n_dot_v + agaa_sggx_sigma(s, v)) * (n_dot_l + agaa_sggx_sigma(s, l));
+    let vis = 1.0 / max(vis_denom, AGAA_MIN_A2);
+    let d = agaa_sggx_d_adjugate(f.local, vec3<f32>(dot(h, f.t), dot(h, f.b), dot(h, f.n)));
+    return agaa_f_schlick(specular_color, v_dot_h) * min(d * vis, AGAA_MAX_SGGX_D_VIS);
+}
+
 // Radiance toward the camera of a point lit by unit illuminance from l.
 // Rust twin: math/src/stages/formulas.rs shade_model
 fn light_model(p: LightPoint, v: vec3<f32>, l: vec3<f32>) -> vec3<f32> {
     if p.model == MODEL_STANDARD && NDF == 3u {
         let n_dot_l = saturate(dot(p.lobe.normal, l));
-        return (agaa_fd_lambert(p.diffuse_color) + agaa_sggx_specular(p.sg, p.lobe.normal, v, l, p.specular_color)) * n_dot_l;
+        return (agaa_fd_lambert(p.diffuse_color) + light_sggx_specular(p.sg, p.frame, p.lobe.normal, v, l, p.specular_color)) * n_dot_l;
     }
     if p.model == MODEL_STANDARD {
         return agaa_standard_shading(p.diffuse_color, p.specular_color, p.lobe.a2_iso, p.lobe.normal, v, l);
@@ -104,7 +136,8 @@ fn light_model(p: LightPoint, v: vec3<f32>, l: vec3<f32>) -> vec3<f32> {
 // The sun, then the tile's lights in index order. Rust twin: stages shade
 fn light_shade(p: LightPoint) -> vec3<f32> {
     if !SHADE {
-        let sum = p.lobe.normal + p.diffuse_color + p.specular_color + p.position + vec3<f32>(p.lobe.a2_iso + p.shadow + f32(p.model));
+        let sum = p.lobe.normal + p.diffuse_color + p.specular_color + p.position + vec3<f32>(p.lobe.a2_iso + p.shadow + f32(p.model))
+            + p.sg.diag + p.sg.off + p.frame.n + p.frame.local.diag + p.frame.local.off;
         return sum * LIGHT_UNLIT_SCALE;
     }
     let v = agaa_normalize_or(-p.position, vec3<f32>(0.0, 0.0, 1.0));
@@ -131,7 +164,8 @@ fn light_touches(light: PassLight, lo: vec3<f32>, hi: vec3<f32>) -> bool {
 
 // One sample shaded on its own. Rust twin: stages sample_point
 fn light_sample_point(s: AgaaGSample, ndc: vec2<f32>) -> LightPoint {
-    return LightPoint(AgaaGgxLobe(s.normal, agaa_clamp_a2(s.a2_widened)), AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)),
+    let zero = AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0));
+    return LightPoint(AgaaGgxLobe(s.normal, agaa_clamp_a2(s.a2_widened)), zero, LightSggxFrame(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0), zero),
         agaa_diffuse_color(s.base_color, s.metallic),
         agaa_specular_color(s.base_color, s.metallic, s.specular), agaa_view_position(ndc, s.depth, frame.tan_half_fov),
         s.shadow, s.shading_model);
@@ -142,19 +176,21 @@ fn light_sample_point(s: AgaaGSample, ndc: vec2<f32>) -> LightPoint {
 fn light_aggregate(normal: vec3<f32>, a2: f32, sg: AgaaSggx, diffuse: vec3<f32>, f0: vec3<f32>, depth: f32, shadow: f32, model: u32, ndc: vec2<f32>) -> LightPoint {
     var lobe = agaa_aggregate_lobe_mean(normal, a2);
     var widened = sg;
+    var basis = LightSggxFrame(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0), sg);
     if NDF == 1u {
         lobe = agaa_aggregate_lobe_toksvig(normal, a2);
     } else if NDF == 2u {
         lobe = agaa_aggregate_lobe_sggx(sg, normal, a2);
     } else if NDF == 3u {
         widened = light_sggx_widened(sg, lobe);
+        basis = light_sggx_frame(widened);
     }
     let k = frame.spread_scale;
     if k != 1.0 && (NDF == 1u || NDF == 2u) {
         let mean = agaa_clamp_a2(a2);
         lobe.a2_iso = agaa_clamp_a2(mean + k * (lobe.a2_iso - mean));
     }
-    return LightPoint(lobe, widened, diffuse, f0, agaa_view_position(ndc, depth, frame.tan_half_fov), shadow, model);
+    return LightPoint(lobe, widened, basis, diffuse, f0, agaa_view_position(ndc, depth, frame.tan_half_fov), shadow, model);
 }
 
 // The aggregate's mean SGGX matrix with its spread over the mean lobe's

@@ -29,14 +29,18 @@ pub const LOBE_SPLIT_KAPPA: f32 = 0.5;
 
 /// The share of the aggregate NDF filters' widening the pipeline applies
 /// ([`crate::pipeline::frame::Pipeline::set_spread_scale`]): 0.2, what
-/// `agaa-bench calibrate` chooses against the truth (tone-mapped resolve)
-/// for the anisotropic SGGX aggregate at 4× and 8× on the default view,
-/// FLIP 0.0176 against 0.0192 unfiltered (k = 0) and 0.0217 at the
-/// filter's own widening (k = 1); the door crop 0.128 against 0.162, the
-/// pipe 0.041 against 0.039. The validation view agrees (0.0193 against
-/// 0.0205 and 0.0216). Under a linear resolve the best share is larger:
-/// the tone map compresses a widened highlight less than the samples'
-/// separate ones (`calibrate --linear`).
+/// `agaa-bench calibrate` chooses against the truth (the seed's tone-mapped
+/// resolve, samples filled as calibrated, the default split) summed over
+/// AGAA 4× and 8× on the default view. For the default anisotropic SGGX
+/// aggregate at 8×: FLIP 0.0168 against 0.0181 unwidened (k = 0) and
+/// 0.0192 at the filter's own widening (k = 1); the door crop 0.114
+/// against 0.135; the pipe 0.034 against 0.024, worse (its highlight is a
+/// line thinner than a pixel, which any widening blurs). The validation
+/// view agrees (0.0175 against 0.0183 and 0.0187). Under a linear resolve
+/// the best share is 0.5 to 1 (`calibrate --linear`): the tone map
+/// compresses the samples' separate highlights more than one widened lobe,
+/// so the physically counted spread (k = 1) overshoots what the seed's
+/// resolve shows.
 pub const AGGREGATE_SPREAD_SCALE: f32 = 0.2;
 
 /// AGAA's default NDF: the mean SGGX matrix shaded with its anisotropy,
