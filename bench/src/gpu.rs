@@ -2,6 +2,7 @@
 
 use crate::target::Target;
 use core::fmt;
+use std::sync::{Arc, Mutex, PoisonError};
 
 /// Why no device could be had.
 #[derive(Debug, Clone)]
@@ -25,6 +26,8 @@ pub struct Gpu {
     pub device: wgpu::Device,
     /// Its queue.
     pub queue: wgpu::Queue,
+    /// Device errors no error scope caught, in order ([`Gpu::uncaptured`]).
+    uncaptured: Arc<Mutex<Vec<String>>>,
 }
 
 fn install_hint(target: Target) -> &'static str {
@@ -73,7 +76,24 @@ impl Gpu {
             ..Default::default()
         }))
         .map_err(|e| DeviceError(format!("{target}: {} refused a device: {e}", info.name)))?;
-        Ok(Gpu { target, info, device, queue })
+        // wgpu's default handler panics on an error outside every error
+        // scope; this one keeps it for the command to report.
+        let uncaptured = Arc::new(Mutex::new(Vec::new()));
+        let sink = Arc::clone(&uncaptured);
+        device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
+            sink.lock().unwrap_or_else(PoisonError::into_inner).push(e.to_string());
+        }));
+        Ok(Gpu { target, info, device, queue, uncaptured })
+    }
+
+    /// The first device error no error scope caught since the last call, if
+    /// any (the rest are dropped: they follow from the first, as every use
+    /// of an invalid resource is an error too).
+    pub fn uncaptured(&self) -> Option<String> {
+        let mut errors = self.uncaptured.lock().unwrap_or_else(PoisonError::into_inner);
+        let first = errors.first().cloned();
+        errors.clear();
+        first
     }
 
     /// Whether passes can carry GPU timestamps.

@@ -41,6 +41,7 @@ pub fn run(args: CalibrateArgs, out: &mut dyn Write, log: &mut dyn Write) -> Res
         return Err(bad(format!("--lights {}: at most {}", args.lights, crate::pipeline::frame::MAX_LIGHTS)));
     }
     super::check_samples(8, args.size)?;
+    super::check_truth_budget(args.size)?;
     let dir = OutputDir::create(&args.out, args.force).map_err(bad)?;
     let start = Instant::now();
     let gpu = Gpu::open(args.target.target()).map_err(|e| environment(e.to_string()))?;
@@ -55,11 +56,12 @@ pub fn run(args: CalibrateArgs, out: &mut dyn Write, log: &mut dyn Write) -> Res
     let mut progress = |step: &str| bar.set_message(step.to_string());
     let resolve = if args.linear { Resolve::Linear } else { Resolve::Tonemapped };
     let sweeps = crate::calibrate::calibrate(&gpu, args.size, args.lights, resolve, &mut progress)
-        .map_err(|e| environment(e.to_string()))?;
+        .map_err(super::pipeline_failure)?;
     bar.finish_and_clear();
     let md = crate::calibrate::markdown(&sweeps, args.size, resolve);
     std::fs::write(dir.path("calibration.md"), &md)
         .map_err(|e| environment(format!("cannot write calibration.md: {e}")))?;
+    super::device_ok(&gpu)?;
     let target = dir.commit().map_err(environment)?;
     let _ = write!(out, "{md}");
     let _ = writeln!(out, "written to {} ({:.0} s)", target.display(), start.elapsed().as_secs_f64());

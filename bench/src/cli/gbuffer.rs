@@ -57,7 +57,7 @@ pub fn run(args: GbufferArgs, out: &mut dyn Write, log: &mut dyn Write) -> Resul
     let prefilter = args.prefilter.prefilter().for_samples(args.samples);
     let offsets = standard_pattern(args.samples).expect("checked sample count");
     let fill = GBufferFill::new(&gpu, &scene).map_err(|e| environment(e.to_string()))?;
-    let gb = GBuffer::new(&gpu, w, h, args.samples).map_err(|e| bad(e.to_string()))?;
+    let gb = GBuffer::new(&gpu, w, h, args.samples).map_err(super::pipeline_failure)?;
     let t_fill = Instant::now();
     fill.fill(&gpu, &gb, &offsets, prefilter).map_err(|e| environment(e.to_string()))?;
     let data = gb.read_back(&gpu).map_err(|e| environment(e.to_string()))?;
@@ -66,6 +66,7 @@ pub fn run(args: GbufferArgs, out: &mut dyn Write, log: &mut dyn Write) -> Resul
     for (name, img) in &images {
         img.write_png(&dir.path(&format!("{name}.png"))).map_err(environment)?;
     }
+    super::device_ok(&gpu)?;
     let target = dir.commit().map_err(environment)?;
     let _ = writeln!(
         out,

@@ -94,11 +94,23 @@ impl PrefilterArg {
 
 /// Largest image side the pipeline commands accept: 4096. The G-buffer
 /// and every per-sample buffer live in system memory on a CPU adapter, and
-/// [`MAX_GBUFFER_BYTES`] bounds them; 4096 is also every adapter's minimum
+/// [`MAX_FRAME_BYTES`] bounds them; 4096 is also every adapter's minimum
 /// texture size.
 pub const MAX_SIDE: u32 = 4096;
-/// Largest G-buffer (width × height × samples × 32 B) the commands accept: 1 GiB.
-pub const MAX_GBUFFER_BYTES: u64 = 1 << 30;
+/// Largest frame ([`frame_bytes`]) the pipeline commands allocate: 1 GiB.
+/// On a CPU adapter the frame lives in system memory beside the command's
+/// host copies of it (read-backs, display images, the FLIP maps), so a
+/// command stays within a few GiB on a small machine.
+pub const MAX_FRAME_BYTES: u64 = 1 << 30;
+
+/// Bytes one frame at `samples` per pixel allocates on the device, at
+/// most: per sample the G-buffer's 32 B and a color (4 B); per pixel two
+/// aggregate colors (8 B), the resolved image (16 B) and the metadata
+/// (at most 4 B).
+pub fn frame_bytes((w, h): (u32, u32), samples: u32) -> u64 {
+    let per_sample = crate::pipeline::gbuffer::BYTES_PER_SAMPLE as u64 + 4;
+    w as u64 * h as u64 * (samples as u64 * per_sample + 8 + 16 + 4)
+}
 
 /// Parses `WxH`.
 pub(crate) fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -119,22 +131,39 @@ pub(crate) fn parse_size(s: &str) -> Result<(u32, u32), String> {
     Ok((w, h))
 }
 
-/// Checks a sample count against the supported set and the G-buffer budget.
-pub(crate) fn check_samples(samples: u32, (w, h): (u32, u32)) -> Result<(), Failure> {
+/// Checks a sample count against the supported set and a frame of it
+/// against [`MAX_FRAME_BYTES`].
+pub(crate) fn check_samples(samples: u32, size: (u32, u32)) -> Result<(), Failure> {
     if !crate::scene::camera::STANDARD_COUNTS.contains(&samples) {
         return Err(bad(format!(
             "--samples {samples}: supported sample counts are 1, 2, 4, 8, 16 (the D3D standard patterns)"
         )));
     }
-    let bytes = w as u64 * h as u64 * samples as u64 * crate::pipeline::gbuffer::BYTES_PER_SAMPLE as u64;
-    if bytes > MAX_GBUFFER_BYTES {
+    check_budget(&format!("{samples} samples"), samples, size)
+}
+
+/// Checks that a frame of `layers` samples per pixel (`what`) fits
+/// [`MAX_FRAME_BYTES`].
+pub(crate) fn check_budget(what: &str, layers: u32, size: (u32, u32)) -> Result<(), Failure> {
+    let bytes = frame_bytes(size, layers);
+    if bytes > MAX_FRAME_BYTES {
         return Err(bad(format!(
-            "{w}x{h} at {samples} samples is a {} MiB G-buffer; the limit is {} MiB",
-            bytes >> 20,
-            MAX_GBUFFER_BYTES >> 20
+            "{}x{} at {what} needs {} MiB of device memory; the limit is {} MiB: lower --size or --samples",
+            size.0,
+            size.1,
+            bytes.div_ceil(1 << 20),
+            MAX_FRAME_BYTES >> 20
         )));
     }
     Ok(())
+}
+
+/// Checks the ground truth's batches (`SUPERSAMPLE_BATCH` samples per
+/// pass) against [`MAX_FRAME_BYTES`]: every command that computes a truth
+/// allocates one.
+pub(crate) fn check_truth_budget(size: (u32, u32)) -> Result<(), Failure> {
+    let batch = crate::pipeline::reference::SUPERSAMPLE_BATCH;
+    check_budget(&format!("the ground truth's batches of {batch} samples"), batch, size)
 }
 
 pub(crate) use crate::cases::parse_seed;
@@ -155,6 +184,22 @@ pub(crate) fn bad(message: impl Into<String>) -> Failure {
 
 pub(crate) fn environment(message: impl Into<String>) -> Failure {
     Failure { message: message.into(), code: 3 }
+}
+
+/// A pipeline's failure as the command's: a request beyond the device's or
+/// the pipeline's limits is bad input (exit 2), anything else the
+/// environment's (exit 3).
+pub(crate) fn pipeline_failure(e: crate::pipeline::PipelineError) -> Failure {
+    match e {
+        crate::pipeline::PipelineError::Limit(_) => bad(e.to_string()),
+        _ => environment(e.to_string()),
+    }
+}
+
+/// The first device error no error scope caught during the command, as
+/// its failure (exit 3), checked before the command commits its output.
+pub(crate) fn device_ok(gpu: &crate::gpu::Gpu) -> Result<(), Failure> {
+    gpu.uncaptured().map_or(Ok(()), |e| Err(environment(format!("{}: device error: {e}", gpu.target))))
 }
 
 pub(crate) fn entry(name: &str) -> Result<&'static agaa_math::registry::Entry, Failure> {

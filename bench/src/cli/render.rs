@@ -80,7 +80,7 @@ impl SplitArg {
 /// Arguments of `render`.
 #[derive(Args, Debug)]
 pub struct RenderArgs {
-    /// Image size, WIDTHxHEIGHT.
+    /// Image size, WIDTHxHEIGHT (at most 4096 per side; a frame, the ground truth's 8-sample batches included, at most 1 GiB of device memory: 36 B per sample and 28 B per pixel).
     #[arg(long, default_value = "640x360", value_parser = parse_size)]
     size: (u32, u32),
     /// Sample counts to render each method at (comma-separated: 1, 2, 4, 8, 16).
@@ -156,6 +156,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     for &n in &args.samples {
         check_samples(n, args.size)?;
     }
+    super::check_truth_budget(args.size)?;
     if args.lights > crate::pipeline::frame::MAX_LIGHTS {
         return Err(bad(format!(
             "--lights {}: at most {} (the light uniform's capacity)",
@@ -175,7 +176,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     let _ = writeln!(log, "adapter {}", gpu.describe());
     let scene = Scene::default_scene(args.lights, args.seed);
     let prefilter = args.prefilter.prefilter();
-    let pipeline = Pipeline::new(&gpu, &scene, w, h).map_err(|e| environment(e.to_string()))?;
+    let pipeline = Pipeline::new(&gpu, &scene, w, h).map_err(super::pipeline_failure)?;
     let mut modes = Vec::new();
     for &n in &args.samples {
         for &m in &args.modes {
@@ -200,7 +201,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
         indicatif::ProgressBar::hidden()
     };
     bar.set_message("ground truth");
-    let gpu_err = |e: crate::pipeline::PipelineError| environment(e.to_string());
+    let gpu_err = super::pipeline_failure;
     let (truth, source) =
         truth::truth(&gpu, &scene, &pipeline, TRUTH_SIDE, Vec2::ZERO, Resolve::Tonemapped).map_err(gpu_err)?;
     if let truth::Source::Uncached(why) = &source {
@@ -274,6 +275,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     contact_sheet(&scene, w, h, &rendered).write_png(&dir.path("contact_sheet.png")).map_err(environment)?;
     let table = table(&rendered);
     std::fs::write(dir.path("table.md"), &table).map_err(|e| environment(format!("cannot write table.md: {e}")))?;
+    super::device_ok(&gpu)?;
     let target = dir.commit().map_err(environment)?;
     let _ = write!(out, "{table}");
     let _ = writeln!(
@@ -308,7 +310,7 @@ fn temporal(
     let frames_dir = dir.path("frames");
     std::fs::create_dir_all(&frames_dir)
         .map_err(|e| environment(format!("cannot create {}: {e}", frames_dir.display())))?;
-    let gpu_err = |e: crate::pipeline::PipelineError| environment(e.to_string());
+    let gpu_err = super::pipeline_failure;
     let mut truths = Vec::new();
     for &shift in &path {
         truths.push(display(

@@ -114,6 +114,7 @@ pub fn run(args: ReportArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     for (name, img) in report.scaling_plots().map_err(environment)? {
         img.write_png(&dir.path(&name)).map_err(environment)?;
     }
+    super::device_ok(gpu)?;
     let target = dir.commit().map_err(environment)?;
     let _ = write!(out, "{}", report.headline_table());
     let _ = writeln!(

@@ -93,7 +93,7 @@ pub struct Image {
 impl Image {
     /// A black image.
     pub fn new(width: u32, height: u32) -> Image {
-        Image { width, height, rgb: vec![0; (width * height * 3) as usize] }
+        Image { width, height, rgb: vec![0; width as usize * height as usize * 3] }
     }
 
     /// An image from linear display values in `[0, 1]` per pixel, sRGB-encoded.
@@ -120,13 +120,13 @@ impl Image {
 
     /// Sets a pixel.
     pub fn set(&mut self, x: u32, y: u32, rgb: [u8; 3]) {
-        let at = ((y * self.width + x) * 3) as usize;
+        let at = (y as usize * self.width as usize + x as usize) * 3;
         self.rgb[at..at + 3].copy_from_slice(&rgb);
     }
 
     /// A pixel.
     pub fn get(&self, x: u32, y: u32) -> [u8; 3] {
-        let at = ((y * self.width + x) * 3) as usize;
+        let at = (y as usize * self.width as usize + x as usize) * 3;
         [self.rgb[at], self.rgb[at + 1], self.rgb[at + 2]]
     }
 

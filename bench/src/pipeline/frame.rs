@@ -196,13 +196,29 @@ pub struct Pipeline {
 }
 
 /// A zeroed storage buffer of `words` 32-bit words (at least one), named
-/// `label` for the device's errors.
-pub(crate) fn storage(gpu: &Gpu, label: &str, words: u64) -> wgpu::Buffer {
-    gpu.device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some(label),
-        size: words.max(1) * 4,
-        usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
+/// `label` for the device's errors. Checked against the adapter's largest
+/// buffer and storage binding first, so that a frame too large for the
+/// device is an error naming the buffer, its size and the limit, not a
+/// validation failure at the first dispatch that binds it.
+pub(crate) fn storage(gpu: &Gpu, label: &str, words: u64) -> Result<wgpu::Buffer, PipelineError> {
+    let size = words.max(1).checked_mul(4).ok_or_else(|| PipelineError::Limit(format!("{label}: {words} words")))?;
+    let limits = gpu.device.limits();
+    let limit = limits.max_buffer_size.min(limits.max_storage_buffer_binding_size);
+    if size > limit {
+        return Err(PipelineError::Limit(format!(
+            "the {label} buffer would be {} MiB; this adapter binds at most {} MiB per storage buffer \
+             (max_storage_buffer_binding_size): lower --size or --samples",
+            size.div_ceil(1 << 20),
+            limit >> 20
+        )));
+    }
+    checked(&gpu.device, label, || {
+        gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
     })
 }
 
@@ -397,19 +413,21 @@ impl Pipeline {
         let (w, h) = (self.width, self.height);
         let pixels = w as u64 * h as u64;
         let agaa = mode.is_agaa();
+        // The buffers first: each is checked against the device's limits,
+        // so a frame too large fails before the G-buffer is allocated.
+        let meta = storage(gpu, "metadata", if agaa { meta_words(w, h, n) } else { 1 })?;
+        let aggregates = mode.output == Output::Aggregates;
+        let lit = storage(gpu, "aggregate colors", if aggregates { pixels * 2 } else { 1 })?;
+        let samples =
+            storage(gpu, "sample colors", if mode.output == Output::Resolved { 1 } else { pixels * n as u64 })?;
+        let resolved = storage(gpu, "resolved", pixels * 4)?;
+        let unused = storage(gpu, "unused binding", 4)?;
         let gb = GBuffer::new(gpu, w, h, n)?;
         let split = match mode.method {
             Method::Agaa { split, .. } => split.params().split_threshold,
             Method::Ssaa => 0.0,
         };
         let uniform = self.frame_uniform(gpu, offsets, 0, split, 1.0 / n as f32);
-        let meta = storage(gpu, "metadata", if agaa { meta_words(w, h, n) } else { 1 });
-        let aggregates = mode.output == Output::Aggregates;
-        let lit = storage(gpu, "aggregate colors", if aggregates { pixels * 2 } else { 1 });
-        let samples =
-            storage(gpu, "sample colors", if mode.output == Output::Resolved { 1 } else { pixels * n as u64 });
-        let resolved = storage(gpu, "resolved", pixels * 4);
-        let unused = storage(gpu, "unused binding", 4);
         let (v0, v1) = (gb.array_view(0), gb.array_view(1));
         let light = self.passes.pipeline(gpu, Entry::Light, mode, variant)?;
         let resolve = self.passes.pipeline(gpu, Entry::Resolve, mode, Variant::FULL)?;

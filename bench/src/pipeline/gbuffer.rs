@@ -116,23 +116,22 @@ impl GBuffer {
                 view_formats: &[],
             })
         };
-        let depth = gpu.device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("gbuffer depth"),
-            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: wgpu::TextureFormat::Depth32Float,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-            view_formats: &[],
-        });
-        Ok(GBuffer {
+        super::checked(&gpu.device, "G-buffer", || GBuffer {
             width,
             height,
             layers,
             surface: array("gbuffer surface"),
             material: array("gbuffer material"),
-            depth,
+            depth: gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("gbuffer depth"),
+                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: wgpu::TextureFormat::Depth32Float,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            }),
         })
     }
 

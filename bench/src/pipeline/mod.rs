@@ -43,12 +43,23 @@ pub(crate) fn shader(device: &wgpu::Device, label: &str, c: &Composed) -> Result
     }))
 }
 
-/// Runs `f` inside a validation error scope and turns a wgpu error into a
-/// [`PipelineError`] naming `what`.
+/// Runs `f` inside error scopes for validation, out-of-memory and internal
+/// errors, and turns a wgpu error into a [`PipelineError`] naming `what`.
 pub(crate) fn checked<T>(device: &wgpu::Device, what: &str, f: impl FnOnce() -> T) -> Result<T, PipelineError> {
-    let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let scopes = [wgpu::ErrorFilter::Internal, wgpu::ErrorFilter::OutOfMemory, wgpu::ErrorFilter::Validation]
+        .map(|filter| device.push_error_scope(filter));
     let out = f();
-    match pollster::block_on(scope.pop()) {
+    // Popped innermost first; the first error found is the one reported.
+    let mut first = None;
+    for scope in scopes.into_iter().rev() {
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            first.get_or_insert(e);
+        }
+    }
+    match first {
+        Some(wgpu::Error::OutOfMemory { .. }) => {
+            Err(PipelineError::Limit(format!("{what}: the device is out of memory: lower --size or --samples")))
+        }
         Some(e) => Err(PipelineError::Gpu(format!("{what}: {e}"))),
         None => Ok(out),
     }

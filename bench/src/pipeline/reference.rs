@@ -49,10 +49,10 @@ impl Pipeline {
         }
         let (w, h) = (self.width, self.height);
         let pixels = w as u64 * h as u64;
+        let unused = storage(gpu, "unused binding", 4)?;
+        let resolved = storage(gpu, "resolved", pixels * 4)?;
         let gb = GBuffer::new(gpu, w, h, SUPERSAMPLE_BATCH)?;
         let (v0, v1) = (gb.array_view(0), gb.array_view(1));
-        let unused = storage(gpu, "unused binding", 4);
-        let resolved = storage(gpu, "resolved", pixels * 4);
         // SSAA resolving in the lighting pass: no per-sample buffer.
         let mode = Mode::ssaa(SUPERSAMPLE_BATCH).with_output(Output::Resolved).with_resolve(resolve);
         let light = self.passes.pipeline(gpu, Entry::Light, mode, Variant::FULL)?;

@@ -1,0 +1,50 @@
+//! A frame too large for the device is a typed error that names the buffer
+//! and the limit, raised before anything is allocated, on every target; and
+//! nothing reaches wgpu's uncaptured-error handler on the way.
+
+use agaa_bench::pipeline::PipelineError;
+use agaa_bench::pipeline::frame::Pipeline;
+use agaa_bench::pipeline::mode::{Mode, Resolve};
+use agaa_bench::scene::Scene;
+use agaa_bench::scene::raycast::Prefilter;
+use agaa_tests::gpu_harnesses;
+use glam::Vec2;
+
+/// Bytes per pixel of the resolved image (RGBA f32): the largest per-pixel
+/// buffer a 1-sample frame binds.
+const RESOLVED_BYTES_PER_PIXEL: u64 = 16;
+
+#[test]
+fn a_frame_past_the_storage_binding_limit_is_a_limit_error() {
+    let scene = Scene::default_scene(2, agaa_bench::scene::DEFAULT_SEED);
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let limits = gpu.device.limits();
+        let binding = limits.max_buffer_size.min(limits.max_storage_buffer_binding_size);
+        // The smallest square whose resolved image the device cannot bind.
+        let side = ((binding / RESOLVED_BYTES_PER_PIXEL) as f64).sqrt() as u32 + 1;
+        if side > limits.max_texture_dimension_2d {
+            eprintln!("{}: binds {binding} B per buffer; no frame of its textures exceeds that", gpu.target);
+            continue;
+        }
+        let pipeline = Pipeline::new(gpu, &scene, side, side).unwrap();
+        let renders = [
+            pipeline.render(gpu, Mode::ssaa(1), Prefilter::TRUTH, Vec2::ZERO),
+            pipeline.supersample(gpu, 16, Prefilter::TRUTH, Vec2::ZERO, Resolve::Tonemapped),
+        ];
+        for r in renders {
+            match r {
+                Err(PipelineError::Limit(m)) => assert!(
+                    m.contains("resolved")
+                        && m.contains("max_storage_buffer_binding_size")
+                        && m.contains("lower --size"),
+                    "{}: {m}",
+                    gpu.target
+                ),
+                Err(e) => panic!("{}: {side}x{side}: not a limit error: {e}", gpu.target),
+                Ok(_) => panic!("{}: {side}x{side} rendered past a {binding} B binding limit", gpu.target),
+            }
+        }
+        assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
+    }
+}
