@@ -7,7 +7,7 @@
 //! return the Rust result bit for bit on most functions. A drift to an
 //! equivalent-looking formula that rounds differently, or departs by a few
 //! ULP, stays inside the f64 bound; the expectation catches it (the hand
-//! mutants of `tests/wrong_twin.rs` measure that). `diff` and the tests
+//! mutants of `tests/all/wrong_twin.rs` measure that). `diff` and the tests
 //! fail when a result leaves its expectation; the mirror test also fails
 //! when an expectation is more than twice what is measured (a stale
 //! expectation hides drift).

@@ -17,7 +17,7 @@
 //! file, the share caught, every survivor with its argument, and what is
 //! missed but not argued or argued but not missed. Exit code 1 when
 //! either list is not empty (the file is written anyway), 2 on bad input.
-//! `math/tests/docs.rs` checks that the committed summary adds up.
+//! `math/tests/all/docs.rs` checks that the committed summary adds up.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

@@ -7,7 +7,7 @@
 //! WGSL's 16, so it can sit inside a larger `#[repr(C)]` struct at the offset
 //! WGSL gives it. The last word is explicit, private padding: build samples
 //! with [`GSample::new`] and the `with_*` methods. `math/tests/all/gbuffer.rs`
-//! checks the offsets; `wgsl/tests/layout.rs` compares them with naga's
+//! checks the offsets; `wgsl/tests/all/layout.rs` compares them with naga's
 //! layout of the WGSL struct.
 //!
 //! WGSL twin: `struct AgaaGSample` in `wgsl/gbuffer.wgsl`.

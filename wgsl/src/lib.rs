@@ -70,7 +70,7 @@
 //! `AgaaGSample`, `AgaaGgxLobe`, `AgaaSggx` and `AgaaGgxAniso` have the
 //! byte layout of `agaa_math::gbuffer::GSample`, `agaa_math::sggx::GgxLobe`,
 //! `agaa_math::sggx::GpuSggx` and `agaa_math::sggx::GpuGgxAniso`
-//! (`#[repr(C, align(16))]` + `Pod`); `tests/layout.rs` compares them field
+//! (`#[repr(C, align(16))]` + `Pod`); `tests/all/layout.rs` compares them field
 //! by field with naga's layout.
 
 #![cfg_attr(docsrs, feature(doc_cfg))]

@@ -55,7 +55,7 @@ pub struct Bound {
     /// Why the measured error may use less than [`STALE_SHARE`] of the
     /// CPU bound (the stale-bound test reads it); empty when it does not.
     pub slack: &'static str,
-    /// The same for the GPU bound on the Mesa targets (`tests/mirror.rs`
+    /// The same for the GPU bound on the Mesa targets (`tests/all/mirror.rs`
     /// reads it); empty when it does not.
     pub gpu_slack: &'static str,
 }

@@ -211,7 +211,7 @@ impl Entry {
 
     /// The sentence each registered function's doc ends with: the domain on
     /// which [`Entry::bound`] holds, e.g. ``The registry's error bound holds for `a2` in [1e-4, 1]
-    /// (log-uniform), `n_dot_h` in [-0.05, 1].`` (`math/tests/docs.rs`
+    /// (log-uniform), `n_dot_h` in [-0.05, 1].`` (`math/tests/all/docs.rs`
     /// checks that every function's doc has it.)
     pub fn domain_doc(&self) -> String {
         let parts: Vec<String> = self.params.iter().map(|p| p.domain.describe(p.name)).collect();

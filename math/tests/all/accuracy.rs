@@ -3,7 +3,7 @@
 //! acceptance interval (`agaa_math::registry::Entry::acceptance`), every
 //! case within the robustness contract, and no bound stale. (The GPU
 //! bounds' staleness is checked where GPU results exist, in
-//! `tests/mirror.rs`, with the same [`STALE_SHARE`].)
+//! `tests/all/mirror.rs`, with the same [`STALE_SHARE`].)
 
 use agaa_math::registry::{Entry, STALE_SHARE, contract_violation, registry, ulp_distance};
 

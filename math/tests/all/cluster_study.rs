@@ -508,15 +508,50 @@ fn study_markdown(rows: &[Row]) -> String {
         mean,
         8,
     ));
-    s.push_str(&line("the squared chord over the chord, farthest pair at threshold 0, mean", 1, FARTHEST_PAIR, None, mean, 16));
-    s.push_str(&line("threshold 1 over threshold 0 (chord) on creases, mean", 2, FARTHEST_PAIR, Some("crease"), mean, 16));
-    s.push_str(&line("`assign_clusters` (two sweeps) over the farthest pair, mean", CHOSEN, FARTHEST_PAIR, None, mean, 16));
-    s.push_str(&line("`assign_clusters` (two sweeps) over the farthest pair, p99", CHOSEN, FARTHEST_PAIR, None, p99, 16));
+    s.push_str(&line(
+        "the squared chord over the chord, farthest pair at threshold 0, mean",
+        1,
+        FARTHEST_PAIR,
+        None,
+        mean,
+        16,
+    ));
+    s.push_str(&line(
+        "threshold 1 over threshold 0 (chord) on creases, mean",
+        2,
+        FARTHEST_PAIR,
+        Some("crease"),
+        mean,
+        16,
+    ));
+    s.push_str(&line(
+        "`assign_clusters` (two sweeps) over the farthest pair, mean",
+        CHOSEN,
+        FARTHEST_PAIR,
+        None,
+        mean,
+        16,
+    ));
+    s.push_str(&line(
+        "`assign_clusters` (two sweeps) over the farthest pair, p99",
+        CHOSEN,
+        FARTHEST_PAIR,
+        None,
+        p99,
+        16,
+    ));
     s.push_str(&line("one Lloyd step over `assign_clusters`, mean", 6, CHOSEN, None, mean, 16));
     s.push_str(&line("three Lloyd steps over `assign_clusters`, mean", 7, CHOSEN, None, mean, 16));
     s.push_str(&line("three Lloyd steps over `assign_clusters`, p99", 7, CHOSEN, None, p99, 16));
     s.push_str(&line("the roughness-scaled normal term over the chord, mean", 5, FARTHEST_PAIR, None, mean, 16));
-    s.push_str(&line("the lobe criterion (κ = 0.5) over the distance threshold 1, mean", LOBE, DISTANCE, None, mean, 16));
+    s.push_str(&line(
+        "the lobe criterion (κ = 0.5) over the distance threshold 1, mean",
+        LOBE,
+        DISTANCE,
+        None,
+        mean,
+        16,
+    ));
     s
 }
 

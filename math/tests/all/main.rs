@@ -19,6 +19,7 @@ mod brdf_wrap;
 mod checker;
 mod cluster;
 mod cluster_study;
+mod docs;
 mod gbuffer;
 mod gbuffer_codec;
 mod guard;

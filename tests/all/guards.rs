@@ -1,6 +1,6 @@
 //! Every guard, saturate, snap, clamp and threshold of the mirrored
 //! functions has cases on both sides of it in the mirror's rows (the
-//! default seed's random cases plus the hard cases, as `tests/mirror.rs`
+//! default seed's random cases plus the hard cases, as `tests/all/mirror.rs`
 //! runs them), and the guarded side is reached by a hard case, so the
 //! coverage does not hang on the seed. A twin that drops a guard then
 //! differs on a row the mirror runs.

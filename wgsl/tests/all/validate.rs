@@ -1,6 +1,6 @@
 //! naga on every module: parse and validate each module with its
 //! dependencies and all together, and report broken sources with their
-//! file and line. (Translation: tests/translate.rs.)
+//! file and line. (Translation: translate.rs.)
 
 use agaa_wgsl::{Module, compose, library, validate, validate_source};
 

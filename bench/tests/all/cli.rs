@@ -289,7 +289,10 @@ fn gbuffer_refuses_bad_options_and_keeps_what_exists() {
     fails_with(
         &["gbuffer", "--size", "4096x4096", "--samples", "16", "--out", o],
         "",
-        "MiB G-buffer; the limit is 1024 MiB",
+        &format!(
+            "4096x4096 at 16 samples needs {} MiB of device memory; the limit is 1024 MiB",
+            frame_mib(4096, 4096, 16)
+        ),
     );
     fails_with(&["gbuffer", "--out", kept.to_str().unwrap()], "", "exists and is not empty");
     fails_with(&["gbuffer", "--out", "/proc/agaa/out"], "", "cannot");
@@ -371,6 +374,74 @@ fn render_refuses_bad_input_and_keeps_what_exists() {
     fails_with(&["render", "--out", "/proc/agaa/render"], "", "cannot");
     assert_eq!(std::fs::read_to_string(kept.join("reference.png")).unwrap(), "a previous run");
     assert_eq!(std::fs::read_dir(&base).unwrap().count(), 1, "nothing else written");
+}
+
+/// A frame's device memory in MiB, rounded up, from the figures `render
+/// --help` states: 36 B per sample (the G-buffer's 32 and a color) and 28 B
+/// per pixel.
+fn frame_mib(w: u64, h: u64, samples: u64) -> u64 {
+    (w * h * (36 * samples + 28)).div_ceil(1 << 20)
+}
+
+/// Runs `args` with `env` and checks the failure a user sees: exit `code`,
+/// one line on stderr (`error: …` containing `needle`), no panic, and
+/// nothing at `out`.
+fn fails_cleanly(args: &[&str], env: &[(&str, &str)], code: i32, needle: &str, out: &std::path::Path) {
+    let o = run_with_stdin(args, env, "");
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(code), "{args:?}: {err}");
+    let lines: Vec<&str> = err.lines().filter(|l| !l.contains("XDG_RUNTIME_DIR")).collect();
+    assert!(lines.len() == 1 && lines[0].starts_with("error: "), "{args:?}: not one error line: {err}");
+    assert!(err.contains(needle), "{args:?}: `{needle}` not in: {err}");
+    assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
+    assert!(!out.exists(), "{args:?}: left {}", out.display());
+}
+
+/// `render` at the limits: the smallest frames and a frame that is not a
+/// multiple of the 8×8 tile render; every size and sample count past the
+/// memory budget (the ground truth's batches included), too many lights, an
+/// `--out` that is a file or cannot be created, and a missing backend are
+/// each one line and a documented exit code, leaving nothing behind.
+#[test]
+fn render_at_its_limits_succeeds_or_fails_in_one_line() {
+    let base = scratch("render-limits");
+    if !agaa_bench::Target::skipped_by_env().unwrap().contains(&agaa_bench::Target::Vulkan) {
+        for (size, lights, wh) in [("1x1", "2", (1, 1)), ("7x3", "2", (7, 3)), ("16x9", "0", (16, 9))] {
+            let out = base.join(format!("ok-{size}-{lights}"));
+            let args = ["render", "--size", size, "--lights", lights, "--runs", "1", "--out", out.to_str().unwrap()];
+            let o = run(&args);
+            assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+            assert_eq!(png_size(&out.join("truth.png")), wh, "{args:?}");
+            assert_eq!(png_size(&out.join(format!("{}.png", agaa_bench::report::default_agaa(8).name()))), wh);
+        }
+    }
+    let out = base.join("refused");
+    let o = out.to_str().unwrap();
+    // 4096² at 1 sample fits the budget; the truth's 8-sample batches do not.
+    for n in [1u64, 2, 4, 8, 16] {
+        let what = if n == 1 {
+            format!("the ground truth's batches of 8 samples needs {} MiB", frame_mib(4096, 4096, 8))
+        } else {
+            format!("{n} samples needs {} MiB", frame_mib(4096, 4096, n))
+        };
+        let samples = n.to_string();
+        let args = ["render", "--size", "4096x4096", "--samples", &samples, "--out", o];
+        fails_cleanly(&args, &[], 2, &format!("4096x4096 at {what} of device memory; the limit is 1024 MiB"), &out);
+    }
+    let needs = format!("1920x1080 at 16 samples needs {} MiB", frame_mib(1920, 1080, 16));
+    fails_cleanly(&["render", "--size", "1920x1080", "--samples", "16", "--out", o], &[], 2, &needs, &out);
+    fails_cleanly(&["render", "--lights", "257", "--out", o], &[], 2, "--lights 257: at most 256", &out);
+    let file = base.join("a-file");
+    std::fs::write(&file, "not a folder").unwrap();
+    fails_cleanly(&["render", "--out", file.to_str().unwrap()], &[], 2, "exists and is not a folder", &out);
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "not a folder");
+    let unwritable = std::path::Path::new("/proc/agaa/render");
+    fails_cleanly(&["render", "--out", unwritable.to_str().unwrap()], &[], 2, "cannot", unwritable);
+    // No adapter of the requested backend: the loaders pointed at no driver.
+    for (target, env) in [("gl", "__EGL_VENDOR_LIBRARY_FILENAMES"), ("vulkan", "VK_ICD_FILENAMES")] {
+        let args = ["render", "--target", target, "--size", "16x9", "--out", o];
+        fails_cleanly(&args, &[(env, "/nonexistent/driver.json")], 3, &format!("no {target} adapter"), &out);
+    }
 }
 
 #[test]

@@ -1,0 +1,5 @@
+//! The bench's integration tests, one binary: the command line as a user
+//! runs it, and the checker's verdicts.
+
+mod cli;
+mod compare;

@@ -1,0 +1,9 @@
+//! The cross-target integration tests, one binary (each test binary links
+//! wgpu and naga on its own: one link instead of six).
+
+mod gbuffer;
+mod guards;
+mod limits;
+mod mirror;
+mod passes;
+mod wrong_twin;
