@@ -90,7 +90,7 @@ pub struct RenderArgs {
     #[arg(long, value_enum, value_delimiter = ',', default_values_t = [MethodArg::Ssaa, MethodArg::Agaa])]
     modes: Vec<MethodArg>,
     /// AGAA's normal distribution per aggregate.
-    #[arg(long, value_enum, default_value_t = NdfArg::SggxAniso)]
+    #[arg(long, value_enum, default_value_t = NdfArg::Sggx)]
     ndf: NdfArg,
     /// When AGAA lights a pixel as two aggregates: always (the I3D paper's), or adaptively by distance or by lobe width.
     #[arg(long, value_enum, default_value_t = SplitArg::Lobe)]
