@@ -51,7 +51,10 @@ pub const AGGREGATE_SPREAD_SCALE: f32 = 0.2;
 /// 80.9 ms, 0.0180; none 70.9 ms, 0.0181. On the validation view 70.1 ms,
 /// 0.0184 (1.29) against 75.7 ms, 0.0175 (1.32). The anisotropic lobe errs
 /// 7% less for 15% more shading: `--ndf sggx-aniso` when error matters more
-/// than time.
+/// than time. The next run (`bench/docs/report.md`) put the distance split
+/// first by 1.5% (63.0 ms, 0.0192: 1.21 against 68.1 ms, 0.0180: 1.23),
+/// inside the runs' quartiles (±10% here): among the modes that close, the
+/// default is the one that errs least.
 pub const DEFAULT_NDF: NdfMode = NdfMode::Sggx;
 
 /// AGAA's default split rule: by lobe width ([`LOBE_SPLIT_KAPPA`]).
