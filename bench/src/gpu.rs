@@ -26,8 +26,8 @@ pub struct Gpu {
     pub device: wgpu::Device,
     /// Its queue.
     pub queue: wgpu::Queue,
-    /// Device errors no error scope caught, in order ([`Gpu::uncaptured`]).
-    uncaptured: Arc<Mutex<Vec<String>>>,
+    /// The first device error no error scope caught ([`Gpu::uncaptured`]).
+    uncaptured: Arc<Mutex<Option<String>>>,
 }
 
 fn install_hint(target: Target) -> &'static str {
@@ -78,10 +78,10 @@ impl Gpu {
         .map_err(|e| DeviceError(format!("{target}: {} refused a device: {e}", info.name)))?;
         // wgpu's default handler panics on an error outside every error
         // scope; this one keeps it for the command to report.
-        let uncaptured = Arc::new(Mutex::new(Vec::new()));
+        let uncaptured = Arc::new(Mutex::new(None));
         let sink = Arc::clone(&uncaptured);
         device.on_uncaptured_error(Arc::new(move |e: wgpu::Error| {
-            sink.lock().unwrap_or_else(PoisonError::into_inner).push(e.to_string());
+            sink.lock().unwrap_or_else(PoisonError::into_inner).get_or_insert_with(|| e.to_string());
         }));
         Ok(Gpu { target, info, device, queue, uncaptured })
     }
@@ -90,10 +90,7 @@ impl Gpu {
     /// any (the rest are dropped: they follow from the first, as every use
     /// of an invalid resource is an error too).
     pub fn uncaptured(&self) -> Option<String> {
-        let mut errors = self.uncaptured.lock().unwrap_or_else(PoisonError::into_inner);
-        let first = errors.first().cloned();
-        errors.clear();
-        first
+        self.uncaptured.lock().unwrap_or_else(PoisonError::into_inner).take()
     }
 
     /// Whether passes can carry GPU timestamps.

@@ -55,8 +55,7 @@ pub fn run(args: CalibrateArgs, out: &mut dyn Write, log: &mut dyn Write) -> Res
     };
     let mut progress = |step: &str| bar.set_message(step.to_string());
     let resolve = if args.linear { Resolve::Linear } else { Resolve::Tonemapped };
-    let sweeps = crate::calibrate::calibrate(&gpu, args.size, args.lights, resolve, &mut progress)
-        .map_err(super::pipeline_failure)?;
+    let sweeps = crate::calibrate::calibrate(&gpu, args.size, args.lights, resolve, &mut progress)?;
     bar.finish_and_clear();
     let md = crate::calibrate::markdown(&sweeps, args.size, resolve);
     std::fs::write(dir.path("calibration.md"), &md)

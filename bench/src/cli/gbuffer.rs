@@ -56,11 +56,11 @@ pub fn run(args: GbufferArgs, out: &mut dyn Write, log: &mut dyn Write) -> Resul
     let scene = Scene::default_scene(DEFAULT_LIGHTS, args.seed);
     let prefilter = args.prefilter.prefilter().for_samples(args.samples);
     let offsets = standard_pattern(args.samples).expect("checked sample count");
-    let fill = GBufferFill::new(&gpu, &scene).map_err(|e| environment(e.to_string()))?;
-    let gb = GBuffer::new(&gpu, w, h, args.samples).map_err(super::pipeline_failure)?;
+    let fill = GBufferFill::new(&gpu, &scene)?;
+    let gb = GBuffer::new(&gpu, w, h, args.samples)?;
     let t_fill = Instant::now();
-    fill.fill(&gpu, &gb, &offsets, prefilter).map_err(|e| environment(e.to_string()))?;
-    let data = gb.read_back(&gpu).map_err(|e| environment(e.to_string()))?;
+    fill.fill(&gpu, &gb, &offsets, prefilter)?;
+    let data = gb.read_back(&gpu)?;
     let fill_ms = t_fill.elapsed().as_secs_f64() * 1e3;
     let images = attribute_images(&data);
     for (name, img) in &images {

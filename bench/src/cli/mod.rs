@@ -103,15 +103,6 @@ pub const MAX_SIDE: u32 = 4096;
 /// command stays within a few GiB on a small machine.
 pub const MAX_FRAME_BYTES: u64 = 1 << 30;
 
-/// Bytes one frame at `samples` per pixel allocates on the device, at
-/// most: per sample the G-buffer's 32 B and a color (4 B); per pixel two
-/// aggregate colors (8 B), the resolved image (16 B) and the metadata
-/// (at most 4 B).
-pub fn frame_bytes((w, h): (u32, u32), samples: u32) -> u64 {
-    let per_sample = crate::pipeline::gbuffer::BYTES_PER_SAMPLE as u64 + 4;
-    w as u64 * h as u64 * (samples as u64 * per_sample + 8 + 16 + 4)
-}
-
 /// Parses `WxH`.
 pub(crate) fn parse_size(s: &str) -> Result<(u32, u32), String> {
     let (w, h) = s
@@ -145,7 +136,7 @@ pub(crate) fn check_samples(samples: u32, size: (u32, u32)) -> Result<(), Failur
 /// Checks that a frame of `layers` samples per pixel (`what`) fits
 /// [`MAX_FRAME_BYTES`].
 pub(crate) fn check_budget(what: &str, layers: u32, size: (u32, u32)) -> Result<(), Failure> {
-    let bytes = frame_bytes(size, layers);
+    let bytes = frame_bytes(size.0, size.1, layers);
     if bytes > MAX_FRAME_BYTES {
         return Err(bad(format!(
             "{}x{} at {what} needs {} MiB of device memory; the limit is {} MiB: lower --size or --samples",
@@ -167,6 +158,7 @@ pub(crate) fn check_truth_budget(size: (u32, u32)) -> Result<(), Failure> {
 }
 
 pub(crate) use crate::cases::parse_seed;
+use crate::pipeline::frame::frame_bytes;
 
 /// A command's failure: the message and the exit code.
 #[derive(Debug)]
@@ -189,10 +181,12 @@ pub(crate) fn environment(message: impl Into<String>) -> Failure {
 /// A pipeline's failure as the command's: a request beyond the device's or
 /// the pipeline's limits is bad input (exit 2), anything else the
 /// environment's (exit 3).
-pub(crate) fn pipeline_failure(e: crate::pipeline::PipelineError) -> Failure {
-    match e {
-        crate::pipeline::PipelineError::Limit(_) => bad(e.to_string()),
-        _ => environment(e.to_string()),
+impl From<crate::pipeline::PipelineError> for Failure {
+    fn from(e: crate::pipeline::PipelineError) -> Failure {
+        match e {
+            crate::pipeline::PipelineError::Limit(_) => bad(e.to_string()),
+            _ => environment(e.to_string()),
+        }
     }
 }
 

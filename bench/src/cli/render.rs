@@ -176,7 +176,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     let _ = writeln!(log, "adapter {}", gpu.describe());
     let scene = Scene::default_scene(args.lights, args.seed);
     let prefilter = args.prefilter.prefilter();
-    let pipeline = Pipeline::new(&gpu, &scene, w, h).map_err(super::pipeline_failure)?;
+    let pipeline = Pipeline::new(&gpu, &scene, w, h)?;
     let mut modes = Vec::new();
     for &n in &args.samples {
         for &m in &args.modes {
@@ -201,9 +201,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
         indicatif::ProgressBar::hidden()
     };
     bar.set_message("ground truth");
-    let gpu_err = super::pipeline_failure;
-    let (truth, source) =
-        truth::truth(&gpu, &scene, &pipeline, TRUTH_SIDE, Vec2::ZERO, Resolve::Tonemapped).map_err(gpu_err)?;
+    let (truth, source) = truth::truth(&gpu, &scene, &pipeline, TRUTH_SIDE, Vec2::ZERO, Resolve::Tonemapped)?;
     if let truth::Source::Uncached(why) = &source {
         let _ = writeln!(log, "warning: the ground truth is not cached ({why})");
     }
@@ -234,14 +232,14 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     let mut frames = Vec::with_capacity(modes.len());
     for &mode in &modes {
         bar.set_message(format!("warm-up {}", mode.name()));
-        frames.push(pipeline.render(&gpu, mode, prefilter, Vec2::ZERO).map_err(gpu_err)?);
+        frames.push(pipeline.render(&gpu, mode, prefilter, Vec2::ZERO)?);
         bar.inc(1);
     }
     let mut times: Vec<(Vec<f64>, Vec<f64>)> = vec![(Vec::new(), Vec::new()); modes.len()];
     for _ in 0..args.runs {
         for (k, &mode) in modes.iter().enumerate() {
             bar.set_message(mode.name());
-            let f = pipeline.render(&gpu, mode, prefilter, Vec2::ZERO).map_err(gpu_err)?;
+            let f = pipeline.render(&gpu, mode, prefilter, Vec2::ZERO)?;
             times[k].0.push(f.shading_ms());
             times[k].1.push(f.ms("light"));
             bar.inc(1);
@@ -310,12 +308,9 @@ fn temporal(
     let frames_dir = dir.path("frames");
     std::fs::create_dir_all(&frames_dir)
         .map_err(|e| environment(format!("cannot create {}: {e}", frames_dir.display())))?;
-    let gpu_err = super::pipeline_failure;
     let mut truths = Vec::new();
     for &shift in &path {
-        truths.push(display(
-            &truth::truth(gpu, scene, pipeline, TRUTH_SIDE, shift, Resolve::Tonemapped).map_err(gpu_err)?.0,
-        ));
+        truths.push(display(&truth::truth(gpu, scene, pipeline, TRUTH_SIDE, shift, Resolve::Tonemapped)?.0));
     }
     let mut maps = Vec::new();
     for r in rendered.iter_mut() {
@@ -323,7 +318,7 @@ fn temporal(
         for (k, &shift) in path.iter().enumerate() {
             let d = match r.mode {
                 None => truths[k].clone(),
-                Some(m) => display(&pipeline.render(gpu, m, prefilter, shift).map_err(gpu_err)?.image),
+                Some(m) => display(&pipeline.render(gpu, m, prefilter, shift)?.image),
             };
             Image::from_display(w, h, |x, y| d[(y * w + x) as usize])
                 .write_png(&frames_dir.join(format!("{}_{k:02}.png", r.name)))

@@ -85,7 +85,7 @@ pub fn run(args: ReportArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
         indicatif::ProgressBar::hidden()
     };
     let mut progress = |step: &str| bar.set_message(step.to_string());
-    let report = measure(gpu, &options, &mut progress).map_err(|e| environment(e.to_string()))?;
+    let report = measure(gpu, &options, &mut progress)?;
     let command = std::env::args().collect::<Vec<_>>().join(" ");
     let mut md = report.markdown(&command, &machine(), &commit());
     if args.kernels {

@@ -195,6 +195,15 @@ pub struct Pipeline {
     spread_scale: f32,
 }
 
+/// Bytes a `w`×`h` frame at `samples` per pixel allocates on the device, at
+/// most: per sample the G-buffer's [`BYTES_PER_SAMPLE`] and a color (4 B);
+/// per pixel two aggregate colors (8 B), the resolved image (16 B) and the
+/// metadata (at most 4 B), as [`Pipeline::render`] allocates them.
+pub fn frame_bytes(w: u32, h: u32, samples: u32) -> u64 {
+    let per_sample = BYTES_PER_SAMPLE as u64 + 4;
+    w as u64 * h as u64 * (samples as u64 * per_sample + 8 + 16 + 4)
+}
+
 /// A zeroed storage buffer of `words` 32-bit words (at least one), named
 /// `label` for the device's errors. Checked against the adapter's largest
 /// buffer and storage binding first, so that a frame too large for the

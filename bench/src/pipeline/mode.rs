@@ -46,8 +46,9 @@ pub const AGGREGATE_SPREAD_SCALE: f32 = 0.2;
 /// AGAA's default NDF: the mean SGGX matrix read back as an isotropic lobe,
 /// the mode with the smallest FLIP × shading ms at 8× (the report's goal
 /// "the default AGAA mode is the best per shading ms"). In an idle
-/// `report --kernels` of commit 6099849 (2026-12-20), default view: SGGX 64.7 ms, FLIP 0.0180 (1.17); shaded with its
-/// anisotropy ([`NdfMode::SggxAniso`]) 74.4 ms, 0.0168 (1.25); Toksvig
+/// `report --kernels` of commit 6099849 (2026-12-20), default view: SGGX
+/// 64.7 ms, FLIP 0.0180 (1.17); shaded with its anisotropy
+/// ([`NdfMode::SggxAniso`]) 74.4 ms, 0.0168 (1.25); Toksvig
 /// 80.9 ms, 0.0180; none 70.9 ms, 0.0181. On the validation view 70.1 ms,
 /// 0.0184 (1.29) against 75.7 ms, 0.0175 (1.32). The anisotropic lobe errs
 /// 7% less for 15% more shading: `--ndf sggx-aniso` when error matters more

@@ -144,12 +144,18 @@ fn run_with_stdin(args: &[&str], env: &[(&str, &str)], stdin: &str) -> Output {
     child.wait_with_output().unwrap()
 }
 
-fn fails_with(args: &[&str], stdin: &str, needle: &str) {
-    let o = run_with_stdin(args, &[], stdin);
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+/// Checks that `o` (the run of `args`) exited `code` with `needle` on
+/// stderr and did not panic; returns stderr.
+fn failed(o: &Output, args: &[&str], code: i32, needle: &str) -> String {
+    let err = stderr(o);
+    assert_eq!(o.status.code(), Some(code), "{args:?}: {err}");
     assert!(err.contains(needle), "{args:?}: `{needle}` not in: {err}");
     assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
+    err
+}
+
+fn fails_with(args: &[&str], stdin: &str, needle: &str) {
+    failed(&run_with_stdin(args, &[], stdin), args, 2, needle);
 }
 
 #[test]
@@ -387,13 +393,9 @@ fn frame_mib(w: u64, h: u64, samples: u64) -> u64 {
 /// one line on stderr (`error: …` containing `needle`), no panic, and
 /// nothing at `out`.
 fn fails_cleanly(args: &[&str], env: &[(&str, &str)], code: i32, needle: &str, out: &std::path::Path) {
-    let o = run_with_stdin(args, env, "");
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(code), "{args:?}: {err}");
+    let err = failed(&run_with_stdin(args, env, ""), args, code, needle);
     let lines: Vec<&str> = err.lines().filter(|l| !l.contains("XDG_RUNTIME_DIR")).collect();
     assert!(lines.len() == 1 && lines[0].starts_with("error: "), "{args:?}: not one error line: {err}");
-    assert!(err.contains(needle), "{args:?}: `{needle}` not in: {err}");
-    assert!(!err.contains("panicked"), "{args:?} panicked: {err}");
     assert!(!out.exists(), "{args:?}: left {}", out.display());
 }
 
