@@ -16,14 +16,14 @@
 use crate::gpu::Gpu;
 use crate::measure::truth::truth;
 use crate::measure::{display, flip};
-use crate::pipeline::PipelineError;
 use crate::pipeline::frame::Pipeline;
-use crate::pipeline::mode::{DEFAULT_SPLIT, Mode, Resolve};
 use crate::pipeline::reference::TRUTH_SIDE;
 use crate::report::{crop_rect, default_agaa};
 use crate::scene::Scene;
 use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
+use agaa_wgpu::Error;
+use agaa_wgpu::mode::{DEFAULT_SPLIT, Mode, Resolve};
 use glam::{Vec2, Vec3};
 
 /// One setting's errors: FLIP over the frame, the door and the pipe, on the
@@ -71,14 +71,14 @@ struct View {
 }
 
 impl View {
-    fn new(gpu: &Gpu, scene: Scene, size: (u32, u32), resolve: Resolve) -> Result<View, PipelineError> {
+    fn new(gpu: &Gpu, scene: Scene, size: (u32, u32), resolve: Resolve) -> Result<View, Error> {
         let pipeline = Pipeline::new(gpu, &scene, size.0, size.1)?;
         let truth = display(&truth(gpu, &scene, &pipeline, TRUTH_SIDE, Vec2::ZERO, resolve)?.0);
         Ok(View { scene, pipeline, truth, resolve })
     }
 
     /// FLIP over the frame, the door and the pipe.
-    fn error(&self, gpu: &Gpu, mode: Mode, prefilter: Prefilter) -> Result<[f64; 3], PipelineError> {
+    fn error(&self, gpu: &Gpu, mode: Mode, prefilter: Prefilter) -> Result<[f64; 3], Error> {
         let (w, h) = (self.pipeline.width, self.pipeline.height);
         let mode = mode.with_resolve(self.resolve);
         let image = display(&self.pipeline.render(gpu, mode, prefilter, Vec2::ZERO)?.image);
@@ -103,7 +103,7 @@ pub fn calibrate(
     lights: usize,
     resolve: Resolve,
     progress: &mut dyn FnMut(&str),
-) -> Result<Vec<Sweep>, PipelineError> {
+) -> Result<Vec<Sweep>, Error> {
     progress("ground truths");
     let mut views = [
         View::new(gpu, Scene::default_scene(lights, crate::scene::DEFAULT_SEED), size, resolve)?,
@@ -121,7 +121,7 @@ pub fn calibrate(
             calibration: views[0].error(gpu, mode, prefilter)?,
             validation: views[1].error(gpu, mode, prefilter)?,
         };
-        Ok::<_, PipelineError>(row)
+        Ok::<_, Error>(row)
     };
     let mut sweeps = Vec::new();
     let on = Prefilter::SEED;

@@ -316,19 +316,19 @@ impl Harness {
         let max = device.limits().max_compute_workgroups_per_dimension.max(1);
         let (gx, gy) = (groups.min(max), groups.div_ceil(max));
         let mut enc = device.create_command_encoder(&Default::default());
-        let mut timer =
-            crate::pipeline::timer::Timer::new(&self.gpu, timed).map_err(|e| HarnessError::Gpu(e.to_string()))?;
-        let query = timer.begin("kernel", &mut enc);
+        let gpu_err = |e: agaa_wgpu::Error| HarnessError::Gpu(e.to_string());
+        let mut timer = agaa_wgpu::Timestamps::new(device, 1, timed);
         {
-            let timestamp_writes = query.compute_pass_timestamp_writes();
+            let timestamp_writes = timer.compute_pass("kernel").map_err(gpu_err)?;
             let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: None, timestamp_writes });
             pass.set_pipeline(&p.pipeline);
             pass.set_bind_group(0, &bind, &[]);
             pass.dispatch_workgroups(gx, gy, 1);
         }
-        timer.end(query);
+        timer.resolve(&mut enc);
         enc.copy_buffer_to_buffer(&out_buf, 0, &read, 0, (out_len.max(1) * 4) as u64);
-        let ms = timer.submit(&self.gpu, enc).map_err(|e| HarnessError::Gpu(e.to_string()))?.get("kernel").copied();
+        self.gpu.queue.submit([enc.finish()]);
+        let ms = timer.read(device, &self.gpu.queue).map_err(gpu_err)?.get("kernel").copied();
         let slice = read.slice(..);
         let (tx, rx) = std::sync::mpsc::channel();
         slice.map_async(wgpu::MapMode::Read, move |r| {

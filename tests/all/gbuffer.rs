@@ -3,13 +3,14 @@
 //! position, disagreements classified by cause and bounded; the sample
 //! layout read back bit for bit; pre-filtering switches.
 
-use agaa_bench::pipeline::gbuffer::{GBuffer, GBufferData, GBufferFill};
+use agaa_bench::pipeline::gbuffer::GBufferFill;
 use agaa_bench::scene::Scene;
 use agaa_bench::scene::agreement::{A2_TOL, compare};
-use agaa_bench::scene::camera::standard_pattern;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_math::gbuffer::{GSample, GTexels, gbuffer_decode, gbuffer_encode};
 use agaa_tests::gpu_harnesses;
+use agaa_wgpu::standard_pattern;
+use agaa_wgpu::{GBuffer, GBufferData};
 use glam::Vec2;
 
 const W: u32 = 160;
@@ -22,9 +23,9 @@ fn fill(h: &agaa_bench::Harness, scene: &Scene, n: u32, prefilter: Prefilter) ->
     let prefilter = prefilter.for_samples(n);
     let offsets = standard_pattern(n).unwrap();
     let fill = GBufferFill::new(gpu, scene).unwrap_or_else(|e| panic!("{}: {e}", gpu.target));
-    let gb = GBuffer::new(gpu, W, H, n).unwrap();
+    let gb = GBuffer::new(&gpu.device, W, H, n).unwrap();
     fill.fill(gpu, &gb, &offsets, prefilter).unwrap();
-    (gb.read_back(gpu).unwrap(), offsets)
+    (gb.read_back(&gpu.device, &gpu.queue).unwrap(), offsets)
 }
 
 #[test]

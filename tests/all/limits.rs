@@ -2,12 +2,11 @@
 //! and the limit, raised before anything is allocated, on every target; and
 //! nothing reaches wgpu's uncaptured-error handler on the way.
 
-use agaa_bench::pipeline::PipelineError;
 use agaa_bench::pipeline::frame::Pipeline;
-use agaa_bench::pipeline::mode::{Mode, Resolve};
 use agaa_bench::scene::Scene;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_tests::gpu_harnesses;
+use agaa_wgpu::mode::{Mode, Resolve};
 use glam::Vec2;
 
 /// Bytes per pixel of the resolved image (RGBA f32): the largest per-pixel
@@ -34,13 +33,12 @@ fn a_frame_past_the_storage_binding_limit_is_a_limit_error() {
         ];
         for r in renders {
             match r {
-                Err(PipelineError::Limit(m)) => assert!(
-                    m.contains("resolved")
-                        && m.contains("max_storage_buffer_binding_size")
-                        && m.contains("lower --size"),
-                    "{}: {m}",
-                    gpu.target
-                ),
+                Err(e @ agaa_wgpu::Error::BufferTooLarge { buffer, bytes, limit }) => {
+                    assert_eq!(buffer, "resolved", "{}: {e}", gpu.target);
+                    assert_eq!(bytes, side as u64 * side as u64 * RESOLVED_BYTES_PER_PIXEL, "{}", gpu.target);
+                    assert_eq!(limit, binding, "{}", gpu.target);
+                    assert!(e.is_limit() && e.to_string().contains("max_storage_buffer_binding_size"), "{e}");
+                }
                 Err(e) => panic!("{}: {side}x{side}: not a limit error: {e}", gpu.target),
                 Ok(_) => panic!("{}: {side}x{side} rendered past a {binding} B binding limit", gpu.target),
             }

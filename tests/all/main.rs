@@ -3,6 +3,7 @@
 
 mod gbuffer;
 mod guards;
+mod library;
 mod limits;
 mod mirror;
 mod passes;

@@ -6,11 +6,11 @@
 
 use agaa_bench::pipeline::check::{TwinInputs, check_frame, twin_frame};
 use agaa_bench::pipeline::frame::Pipeline;
-use agaa_bench::pipeline::mode::{Mode, Output, Resolve, Split};
 use agaa_bench::scene::Scene;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
 use agaa_tests::gpu_harnesses;
+use agaa_wgpu::mode::{Mode, Output, Resolve, Split};
 use glam::Vec2;
 
 const W: u32 = 160;

@@ -1,6 +1,6 @@
 // What every pass of a frame shares: the frame's uniforms, the lights, and
 // the G-buffer sample loads. Bound by each pass at @group(0).
-// Rust twin: bench/src/pipeline/frame.rs (GpuFrame, GpuLight).
+// Rust twin: wgsl/wgpu/src/frame.rs (GpuFrame), wgsl/wgpu/src/lights.rs (GpuLight).
 
 // Capacity of the light uniform (and the tile's light bitmask: 8 × 32 bits).
 const FRAME_MAX_LIGHTS: u32 = 256u;
@@ -61,7 +61,7 @@ const WRAP: f32 = 0.5;
 // The metadata word of pixel `xy` for N ≤ 8: two pixels of a row per u32
 // (rows padded to an even width; GL cannot store to R16Uint textures, and
 // one layout serves both targets), the even pixel in the low half.
-// Rust twin: bench/src/pipeline/frame.rs meta_word
+// Rust twin: wgsl/wgpu/src/outputs.rs meta_word
 fn frame_meta_word(frame: Frame, xy: vec2<u32>) -> u32 {
     return xy.y * ((frame.size.x + 1u) / 2u) + xy.x / 2u;
 }

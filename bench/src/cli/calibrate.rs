@@ -5,8 +5,8 @@
 use super::{Failure, GpuTarget, bad, environment, parse_size};
 use crate::gpu::Gpu;
 use crate::output::OutputDir;
-use crate::pipeline::mode::Resolve;
 use crate::scene::DEFAULT_LIGHTS;
+use agaa_wgpu::mode::Resolve;
 use clap::Args;
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
@@ -37,8 +37,8 @@ pub struct CalibrateArgs {
 
 /// Runs `calibrate`.
 pub fn run(args: CalibrateArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Failure> {
-    if args.lights > crate::pipeline::frame::MAX_LIGHTS {
-        return Err(bad(format!("--lights {}: at most {}", args.lights, crate::pipeline::frame::MAX_LIGHTS)));
+    if args.lights > agaa_wgpu::MAX_LIGHTS {
+        return Err(bad(format!("--lights {}: at most {}", args.lights, agaa_wgpu::MAX_LIGHTS)));
     }
     super::check_samples(8, args.size)?;
     super::check_truth_budget(args.size)?;

@@ -4,12 +4,13 @@
 use super::{Failure, GpuTarget, PrefilterArg, bad, check_samples, environment, parse_size};
 use crate::gpu::Gpu;
 use crate::output::{Image, OutputDir};
-use crate::pipeline::gbuffer::{GBuffer, GBufferData, GBufferFill};
+use crate::pipeline::gbuffer::GBufferFill;
 use crate::scene::agreement::compare;
-use crate::scene::camera::standard_pattern;
 use crate::scene::{DEFAULT_LIGHTS, DEFAULT_SEED, Scene};
 use agaa_math::gbuffer::GSample;
 use agaa_math::tonemap::tonemap_karis;
+use agaa_wgpu::standard_pattern;
+use agaa_wgpu::{GBuffer, GBufferData};
 use clap::Args;
 use glam::Vec3;
 use std::io::Write;
@@ -57,10 +58,10 @@ pub fn run(args: GbufferArgs, out: &mut dyn Write, log: &mut dyn Write) -> Resul
     let prefilter = args.prefilter.prefilter().for_samples(args.samples);
     let offsets = standard_pattern(args.samples).expect("checked sample count");
     let fill = GBufferFill::new(&gpu, &scene)?;
-    let gb = GBuffer::new(&gpu, w, h, args.samples)?;
+    let gb = GBuffer::new(&gpu.device, w, h, args.samples)?;
     let t_fill = Instant::now();
     fill.fill(&gpu, &gb, &offsets, prefilter)?;
-    let data = gb.read_back(&gpu)?;
+    let data = gb.read_back(&gpu.device, &gpu.queue)?;
     let fill_ms = t_fill.elapsed().as_secs_f64() * 1e3;
     let images = attribute_images(&data);
     for (name, img) in &images {
@@ -72,7 +73,7 @@ pub fn run(args: GbufferArgs, out: &mut dyn Write, log: &mut dyn Write) -> Resul
         out,
         "{w}x{h}, {} samples per pixel ({} B each, {:.1} MiB): filled and read back in {fill_ms:.0} ms; {} PNGs in {} ({:.1} s in all)",
         args.samples,
-        crate::pipeline::gbuffer::BYTES_PER_SAMPLE,
+        agaa_wgpu::BYTES_PER_SAMPLE,
         gb.bytes() as f64 / (1 << 20) as f64,
         images.len(),
         target.display(),

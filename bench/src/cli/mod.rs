@@ -125,7 +125,7 @@ pub(crate) fn parse_size(s: &str) -> Result<(u32, u32), String> {
 /// Checks a sample count against the supported set and a frame of it
 /// against [`MAX_FRAME_BYTES`].
 pub(crate) fn check_samples(samples: u32, size: (u32, u32)) -> Result<(), Failure> {
-    if !crate::scene::camera::STANDARD_COUNTS.contains(&samples) {
+    if !agaa_wgpu::STANDARD_COUNTS.contains(&samples) {
         return Err(bad(format!(
             "--samples {samples}: supported sample counts are 1, 2, 4, 8, 16 (the D3D standard patterns)"
         )));
@@ -158,7 +158,7 @@ pub(crate) fn check_truth_budget(size: (u32, u32)) -> Result<(), Failure> {
 }
 
 pub(crate) use crate::cases::parse_seed;
-use crate::pipeline::frame::frame_bytes;
+use agaa_wgpu::frame_bytes;
 
 /// A command's failure: the message and the exit code.
 #[derive(Debug)]
@@ -179,12 +179,16 @@ pub(crate) fn environment(message: impl Into<String>) -> Failure {
 }
 
 /// A pipeline's failure as the command's: a request beyond the device's or
-/// the pipeline's limits is bad input (exit 2), anything else the
-/// environment's (exit 3).
-impl From<crate::pipeline::PipelineError> for Failure {
-    fn from(e: crate::pipeline::PipelineError) -> Failure {
+/// the library's limits is bad input (exit 2), with what to change where a
+/// smaller frame would fit; anything else the environment's (exit 3).
+impl From<agaa_wgpu::Error> for Failure {
+    fn from(e: agaa_wgpu::Error) -> Failure {
+        use agaa_wgpu::Error;
         match e {
-            crate::pipeline::PipelineError::Limit(_) => bad(e.to_string()),
+            Error::BufferTooLarge { .. } | Error::TextureTooLarge { .. } | Error::OutOfMemory { .. } => {
+                bad(format!("{e}: lower --size or --samples"))
+            }
+            _ if e.is_limit() => bad(e.to_string()),
             _ => environment(e.to_string()),
         }
     }

@@ -11,12 +11,12 @@ use crate::measure::{display, flicker, flip, psnr, temporal_std, truth};
 use crate::output::font::{HEIGHT, text_width};
 use crate::output::{Image, OutputDir};
 use crate::pipeline::frame::{Frame, Pipeline};
-use crate::pipeline::mode::{Method, Mode, Output, Resolve, Split};
 use crate::pipeline::reference::TRUTH_SIDE;
 use crate::scene::camera::subpixel_path;
 use crate::scene::raycast::Prefilter;
 use crate::scene::{DEFAULT_LIGHTS, DEFAULT_SEED, Scene};
 use agaa_math::aggregate::NdfMode;
+use agaa_wgpu::mode::{Method, Mode, Output, Resolve, Split};
 use clap::{Args, ValueEnum};
 use glam::{Vec2, Vec3};
 use std::io::{IsTerminal, Write};
@@ -80,7 +80,7 @@ impl SplitArg {
 /// Arguments of `render`.
 #[derive(Args, Debug)]
 pub struct RenderArgs {
-    /// Image size, WIDTHxHEIGHT (at most 4096 per side; a frame, the ground truth's 8-sample batches included, at most 1 GiB of device memory: 36 B per sample and 28 B per pixel).
+    /// Image size, WIDTHxHEIGHT (at most 4096 per side; a frame, the ground truth's 8-sample batches included, at most 1 GiB of device memory: 36 B per sample, the G-buffer's 32 of them twice at one sample, and 28 B per pixel).
     #[arg(long, default_value = "640x360", value_parser = parse_size)]
     size: (u32, u32),
     /// Sample counts to render each method at (comma-separated: 1, 2, 4, 8, 16).
@@ -157,11 +157,11 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
         check_samples(n, args.size)?;
     }
     super::check_truth_budget(args.size)?;
-    if args.lights > crate::pipeline::frame::MAX_LIGHTS {
+    if args.lights > agaa_wgpu::MAX_LIGHTS {
         return Err(bad(format!(
             "--lights {}: at most {} (the light uniform's capacity)",
             args.lights,
-            crate::pipeline::frame::MAX_LIGHTS
+            agaa_wgpu::MAX_LIGHTS
         )));
     }
     if args.runs == 0 {

@@ -7,10 +7,10 @@
 //! written whole or not at all (a temporary renamed into place).
 
 use crate::gpu::Gpu;
-use crate::pipeline::PipelineError;
 use crate::pipeline::frame::Pipeline;
-use crate::pipeline::mode::Resolve;
 use crate::scene::Scene;
+use agaa_wgpu::Error;
+use agaa_wgpu::mode::Resolve;
 use agaa_wgsl::passes::Pass;
 use glam::{Vec2, Vec3};
 use std::path::PathBuf;
@@ -86,7 +86,7 @@ pub fn truth(
     side: u32,
     shift: Vec2,
     resolve: Resolve,
-) -> Result<(Vec<Vec3>, Source), PipelineError> {
+) -> Result<(Vec<Vec3>, Source), Error> {
     let path = PathBuf::from(TRUTH_DIR).join(format!("{:016x}.bin", key(gpu, scene, pipeline, side, shift, resolve)));
     let pixels = pipeline.width as usize * pipeline.height as usize;
     if let Some(image) = read(&path, pixels) {

@@ -11,16 +11,15 @@
 //! difference is a failure, printed as a replayable case (the pixel's
 //! texels in hex, the twin's and the GPU's results).
 
-use super::frame::{FrameBuffers, TILE, ViewLights};
-use super::gbuffer::GBufferData;
-use super::mode::{Method, Mode, Output, Resolve, Split};
-use crate::pipeline::frame::Frame;
+use super::frame::{Frame, FrameBuffers, ViewLights};
 use agaa_math::cluster::{assign_clusters_with_margin, meta_aggregate, meta_model};
 use agaa_math::gbuffer::{GSample, gbuffer_encode};
 use agaa_math::packing::{pack_r11g11b10, unpack_r11g11b10};
 use agaa_math::stages::{
     MODEL_UNLIT, StageSample, StageSun, aggregate_samples, resolve_colors, resolve_colors_linear, sample_point, shade,
 };
+use agaa_wgpu::mode::{Method, Mode, Output, Resolve, Split};
+use agaa_wgpu::{GBufferData, TILE};
 use glam::{Vec2, Vec3};
 
 /// Relative decision margin below which GPU and twin may cluster a pixel

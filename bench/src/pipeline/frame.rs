@@ -1,6 +1,7 @@
-//! The AGAA pipeline a renderer calls: built once for a device, a scene and
-//! a size, then `render(mode)` → a resolved [`Frame`] with GPU timestamps per
-//! pass.
+//! The bench's frame: built once for a device, a scene and a size, then
+//! `render(mode)` → a resolved [`Frame`] with GPU timestamps per pass. It
+//! fills the scene's G-buffer ([`GBufferFill`]) and records the AGAA passes
+//! through the renderer-facing [`Agaa::record`], as a renderer would.
 //!
 //! Passes, in order (`wgsl/passes/`): G-buffer fill (N jittered layers) →
 //! tiled lighting (AGAA: clustering, at most two aggregates per pixel, each
@@ -13,27 +14,20 @@
 //! reference (`reference.rs`) is SSAA over a stratified 8×8 pattern, 8 layers
 //! at a time.
 
-use super::gbuffer::{BYTES_PER_SAMPLE, GBuffer, GBufferData, GBufferFill};
-use super::mode::{Method, Mode, Output, Resolve, Split};
-use super::passes::{Entry, LightBinding, Passes, Variant};
-use super::timer::Timer;
-use super::{PipelineError, checked, read_buffer};
+use super::gbuffer::GBufferFill;
 use crate::gpu::Gpu;
 use crate::scene::Scene;
-use crate::scene::camera::standard_pattern;
 use crate::scene::raycast::Prefilter;
-use bytemuck::{Pod, Zeroable};
+use agaa_wgpu::mode::{Method, Mode, Output, Resolve, Split};
+use agaa_wgpu::{
+    Agaa, Camera, Error, FrameInputs, GBuffer, GBufferData, GpuLight, LightBinding, Lights, MAX_LIGHTS, Outputs, Sun,
+    Timestamps, Variant, checked, meta_word, read_buffer,
+};
 use glam::{Vec2, Vec3};
 use std::collections::BTreeMap;
-use wgpu::util::DeviceExt;
 
-/// Point lights the light uniform holds (`FRAME_MAX_LIGHTS`).
-pub const MAX_LIGHTS: usize = 256;
-/// Tile side of the lighting pass (its workgroup is one tile).
-pub const TILE: u32 = 8;
-/// Bit of [`GpuFrame`]'s flags: the resolve adds to the resolved image
-/// instead of replacing it (a reference's batches after the first).
-pub(crate) const FLAG_ACCUMULATE: u32 = 16;
+/// Passes a frame's timestamps hold: 16 fill layers, light, merge, resolve.
+pub(crate) const TIMED_PASSES: u32 = 19;
 
 /// A resolved frame and what it cost.
 #[derive(Debug, Clone)]
@@ -92,20 +86,6 @@ pub struct FrameBuffers {
     pub samples: Vec<u32>,
 }
 
-/// The metadata word of pixel `(x, y)` in a `width`-wide frame and the
-/// shift of its 16 bits: for N ≤ 8 two pixels of a row per `u32` (rows
-/// padded to an even width; GL cannot store to `R16Uint` textures), for
-/// N = 16 a word per pixel. WGSL twin: `frame_meta_word` in
-/// `wgsl/passes/frame.wgsl`.
-pub fn meta_word(width: u32, samples: u32, x: u32, y: u32) -> (usize, u32) {
-    if samples > 8 { ((y * width + x) as usize, 0) } else { ((y * width.div_ceil(2) + x / 2) as usize, 16 * (x & 1)) }
-}
-
-/// Words of AGAA metadata a `width × height` frame of `samples` allocates.
-pub fn meta_words(width: u32, height: u32, samples: u32) -> u64 {
-    if samples > 8 { width as u64 * height as u64 } else { width.div_ceil(2) as u64 * height as u64 }
-}
-
 impl FrameBuffers {
     /// The metadata of pixel `(x, y)`.
     pub fn meta_of(&self, x: u32, y: u32) -> u32 {
@@ -113,35 +93,6 @@ impl FrameBuffers {
         let (word, shift) = meta_word(self.gbuffer.width, n, x, y);
         if n > 8 { self.meta[word] } else { (self.meta[word] >> shift) & 0xffff }
     }
-}
-
-/// The uniforms every pass of a frame reads (`Frame` in `wgsl/passes/frame.wgsl`).
-#[repr(C)]
-#[derive(Debug, Clone, Copy, Pod, Zeroable)]
-pub struct GpuFrame {
-    size: [u32; 2],
-    samples: u32,
-    light_count: u32,
-    ndc_scale: [f32; 2],
-    tan_half_fov: [f32; 2],
-    sun_direction: [f32; 3],
-    split_threshold: f32,
-    sun_illuminance: [f32; 3],
-    flags: u32,
-    resolve_scale: f32,
-    spread_scale: f32,
-    pad: [f32; 2],
-    offsets: [[f32; 4]; 16],
-}
-
-/// A point light as the light uniform holds it (`PassLight`, 32 bytes).
-#[repr(C)]
-#[derive(Debug, Clone, Copy, Pod, Zeroable)]
-pub struct GpuLight {
-    position: [f32; 3],
-    inv_radius: f32,
-    intensity: [f32; 3],
-    radius: f32,
 }
 
 /// The scene's lights as both the passes and their twins read them: view
@@ -186,55 +137,18 @@ pub struct Pipeline {
     /// Height in pixels.
     pub height: u32,
     pub(crate) fill: GBufferFill,
-    pub(crate) passes: Passes,
-    pub(crate) lights: wgpu::Buffer,
+    pub(crate) agaa: Agaa,
+    pub(crate) lights: Lights,
     view_lights: ViewLights,
-    tan_half_fov: Vec2,
+    pub(crate) camera: Camera,
     pub(crate) seed: u64,
-    light_count: u32,
     spread_scale: f32,
-}
-
-/// Bytes a `w`×`h` frame at `samples` per pixel allocates on the device, at
-/// most: per sample the G-buffer's [`BYTES_PER_SAMPLE`] and a color (4 B);
-/// per pixel two aggregate colors (8 B), the resolved image (16 B) and the
-/// metadata (at most 4 B), as [`Pipeline::render`] allocates them.
-pub fn frame_bytes(w: u32, h: u32, samples: u32) -> u64 {
-    let per_sample = BYTES_PER_SAMPLE as u64 + 4;
-    w as u64 * h as u64 * (samples as u64 * per_sample + 8 + 16 + 4)
-}
-
-/// A zeroed storage buffer of `words` 32-bit words (at least one), named
-/// `label` for the device's errors. Checked against the adapter's largest
-/// buffer and storage binding first, so that a frame too large for the
-/// device is an error naming the buffer, its size and the limit, not a
-/// validation failure at the first dispatch that binds it.
-pub(crate) fn storage(gpu: &Gpu, label: &str, words: u64) -> Result<wgpu::Buffer, PipelineError> {
-    let size = words.max(1).checked_mul(4).ok_or_else(|| PipelineError::Limit(format!("{label}: {words} words")))?;
-    let limits = gpu.device.limits();
-    let limit = limits.max_buffer_size.min(limits.max_storage_buffer_binding_size);
-    if size > limit {
-        return Err(PipelineError::Limit(format!(
-            "the {label} buffer would be {} MiB; this adapter binds at most {} MiB per storage buffer \
-             (max_storage_buffer_binding_size): lower --size or --samples",
-            size.div_ceil(1 << 20),
-            limit >> 20
-        )));
-    }
-    checked(&gpu.device, label, || {
-        gpu.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some(label),
-            size,
-            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        })
-    })
 }
 
 impl Pipeline {
     /// Builds every pass and uploads `scene` for `width × height`, the point
     /// lights in a uniform buffer.
-    pub fn new(gpu: &Gpu, scene: &Scene, width: u32, height: u32) -> Result<Pipeline, PipelineError> {
+    pub fn new(gpu: &Gpu, scene: &Scene, width: u32, height: u32) -> Result<Pipeline, Error> {
         Pipeline::with_light_binding(gpu, scene, width, height, LightBinding::Uniform)
     }
 
@@ -245,41 +159,40 @@ impl Pipeline {
         width: u32,
         height: u32,
         binding: LightBinding,
-    ) -> Result<Pipeline, PipelineError> {
+    ) -> Result<Pipeline, Error> {
         if scene.lights.len() > MAX_LIGHTS {
-            return Err(PipelineError::Limit(format!(
+            return Err(Error::Invalid(format!(
                 "{} point lights; the light uniform holds {MAX_LIGHTS}",
                 scene.lights.len()
             )));
         }
         let fill = GBufferFill::new(gpu, scene)?;
-        let passes = Passes::new(gpu, binding)?;
+        let agaa = Agaa::with_light_binding(&gpu.device, binding)?;
         let view_lights = ViewLights::of(scene);
-        let mut items = vec![GpuLight::zeroed(); MAX_LIGHTS];
-        for (k, (l, r)) in view_lights.points.iter().zip(&view_lights.radii).enumerate() {
-            items[k] = GpuLight {
+        let points: Vec<GpuLight> = view_lights
+            .points
+            .iter()
+            .zip(&view_lights.radii)
+            .map(|(l, r)| GpuLight {
                 position: l.position.to_array(),
                 inv_radius: l.inv_radius,
                 intensity: l.intensity.to_array(),
                 radius: *r,
-            };
-        }
-        let lights = gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("lights"),
-            contents: bytemuck::cast_slice(&items),
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::STORAGE,
-        });
+            })
+            .collect();
+        let mut lights = Lights::new(&gpu.device);
+        let sun = Sun { direction: view_lights.sun_direction, illuminance: view_lights.sun_illuminance };
+        lights.set(&gpu.queue, sun, &points)?;
         Ok(Pipeline {
             width,
             height,
             fill,
-            passes,
+            agaa,
             lights,
-            tan_half_fov: scene.camera.tan_half_fov(width, height),
-            light_count: view_lights.points.len() as u32,
+            camera: Camera { tan_half_fov: scene.camera.tan_half_fov(width, height) },
             view_lights,
             seed: crate::scene::DEFAULT_SEED,
-            spread_scale: super::mode::AGGREGATE_SPREAD_SCALE,
+            spread_scale: agaa_wgpu::mode::AGGREGATE_SPREAD_SCALE,
         })
     }
 
@@ -292,14 +205,13 @@ impl Pipeline {
     /// scene's count) from now on: the scaling measurements vary the light
     /// count without rebuilding the scene. Returns the count in use.
     pub fn use_lights(&mut self, k: usize) -> u32 {
-        self.light_count = k.min(self.view_lights.points.len()) as u32;
-        self.light_count
+        self.lights.use_first(k)
     }
 
     /// Scales the aggregate NDF filters' widening from now on: `α² = ᾱ² + k
     /// (α²_filter − ᾱ²)` (1: the filter's own; the SGGX anisotropic
     /// aggregate scales its matrix's spread alike; the default is the
-    /// calibrated [`super::mode::AGGREGATE_SPREAD_SCALE`]).
+    /// calibrated [`agaa_wgpu::mode::AGGREGATE_SPREAD_SCALE`]).
     pub fn set_spread_scale(&mut self, k: f32) {
         self.spread_scale = k;
     }
@@ -311,46 +223,17 @@ impl Pipeline {
 
     /// `(tan(fov_x/2), tan(fov_y/2))` of the camera at this size.
     pub fn tan_half_fov(&self) -> Vec2 {
-        self.tan_half_fov
+        self.camera.tan_half_fov
     }
 
-    pub(crate) fn frame_uniform(
-        &self,
-        gpu: &Gpu,
-        offsets: &[Vec2],
-        flags: u32,
-        split_threshold: f32,
-        resolve_scale: f32,
-    ) -> wgpu::Buffer {
-        let mut o = [[0.0f32; 4]; 16];
-        for (k, v) in offsets.iter().enumerate().take(16) {
-            o[k] = [v.x, v.y, 0.0, 0.0];
-        }
-        let frame = GpuFrame {
-            size: [self.width, self.height],
-            samples: offsets.len() as u32,
-            light_count: self.light_count,
-            ndc_scale: [2.0 / self.width as f32, 2.0 / self.height as f32],
-            tan_half_fov: self.tan_half_fov.to_array(),
-            sun_direction: self.view_lights.sun_direction.to_array(),
-            split_threshold,
-            sun_illuminance: self.view_lights.sun_illuminance.to_array(),
-            flags,
-            resolve_scale,
-            spread_scale: self.spread_scale,
-            pad: [0.0; 2],
-            offsets: o,
-        };
-        gpu.device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("frame"),
-            contents: bytemuck::bytes_of(&frame),
-            usage: wgpu::BufferUsages::UNIFORM,
-        })
+    /// The inputs of a frame filled into `gbuffer` at `offsets`.
+    pub(crate) fn inputs<'a>(&'a self, gbuffer: &'a GBuffer, offsets: &'a [Vec2]) -> FrameInputs<'a> {
+        FrameInputs { spread_scale: self.spread_scale, ..FrameInputs::new(gbuffer, &self.lights, self.camera, offsets) }
     }
 
     /// Renders `mode`, every sample shifted by `shift` pixels (a frame of the
     /// sub-pixel camera path; zero for a still frame).
-    pub fn render(&self, gpu: &Gpu, mode: Mode, prefilter: Prefilter, shift: Vec2) -> Result<Frame, PipelineError> {
+    pub fn render(&self, gpu: &Gpu, mode: Mode, prefilter: Prefilter, shift: Vec2) -> Result<Frame, Error> {
         let offsets = Self::pattern(mode, shift)?;
         self.run(gpu, mode, prefilter, &offsets, Variant::FULL, false).map(|(f, _)| f)
     }
@@ -366,7 +249,7 @@ impl Pipeline {
         mode: Mode,
         prefilter: Prefilter,
         variant: Variant,
-    ) -> Result<Frame, PipelineError> {
+    ) -> Result<Frame, Error> {
         let offsets = Self::pattern(mode, Vec2::ZERO)?;
         self.run(gpu, mode, prefilter, &offsets, variant, false).map(|(f, _)| f)
     }
@@ -378,32 +261,26 @@ impl Pipeline {
         mode: Mode,
         prefilter: Prefilter,
         shift: Vec2,
-    ) -> Result<(Frame, FrameBuffers), PipelineError> {
+    ) -> Result<(Frame, FrameBuffers), Error> {
         let offsets = Self::pattern(mode, shift)?;
         let (frame, buffers) = self.run(gpu, mode, prefilter, &offsets, Variant::FULL, true)?;
-        let buffers = buffers.ok_or_else(|| PipelineError::Gpu("the frame's buffers were not read back".into()))?;
+        let buffers = buffers.ok_or_else(|| Error::Invalid("the frame's buffers were not read back".into()))?;
         Ok((frame, buffers))
     }
 
     /// [`Pipeline::render`] with the layers at `offsets` (one per sample)
     /// instead of the standard pattern: for tests and custom patterns.
-    pub fn render_at(
-        &self,
-        gpu: &Gpu,
-        mode: Mode,
-        prefilter: Prefilter,
-        offsets: &[Vec2],
-    ) -> Result<Frame, PipelineError> {
+    pub fn render_at(&self, gpu: &Gpu, mode: Mode, prefilter: Prefilter, offsets: &[Vec2]) -> Result<Frame, Error> {
         if offsets.len() as u32 != mode.samples {
-            return Err(PipelineError::Limit(format!("{} offsets for {} samples", offsets.len(), mode.samples)));
+            return Err(Error::Invalid(format!("{} offsets for {} samples", offsets.len(), mode.samples)));
         }
         self.run(gpu, mode, prefilter, offsets, Variant::FULL, false).map(|(f, _)| f)
     }
 
-    fn pattern(mode: Mode, shift: Vec2) -> Result<Vec<Vec2>, PipelineError> {
+    fn pattern(mode: Mode, shift: Vec2) -> Result<Vec<Vec2>, Error> {
         let n = mode.samples;
-        Ok(standard_pattern(n)
-            .ok_or_else(|| PipelineError::Limit(format!("{n} samples: supported 1, 2, 4, 8, 16")))?
+        Ok(agaa_wgpu::standard_pattern(n)
+            .ok_or_else(|| Error::Invalid(format!("{n} samples: supported 1, 2, 4, 8, 16")))?
             .into_iter()
             .map(|o| o + shift)
             .collect())
@@ -417,54 +294,30 @@ impl Pipeline {
         offsets: &[Vec2],
         variant: Variant,
         keep: bool,
-    ) -> Result<(Frame, Option<FrameBuffers>), PipelineError> {
+    ) -> Result<(Frame, Option<FrameBuffers>), Error> {
         let n = mode.samples;
         let (w, h) = (self.width, self.height);
         let pixels = w as u64 * h as u64;
         let agaa = mode.is_agaa();
         // The buffers first: each is checked against the device's limits,
         // so a frame too large fails before the G-buffer is allocated.
-        let meta = storage(gpu, "metadata", if agaa { meta_words(w, h, n) } else { 1 })?;
-        let aggregates = mode.output == Output::Aggregates;
-        let lit = storage(gpu, "aggregate colors", if aggregates { pixels * 2 } else { 1 })?;
-        let samples =
-            storage(gpu, "sample colors", if mode.output == Output::Resolved { 1 } else { pixels * n as u64 })?;
-        let resolved = storage(gpu, "resolved", pixels * 4)?;
-        let unused = storage(gpu, "unused binding", 4)?;
-        let gb = GBuffer::new(gpu, w, h, n)?;
-        let split = match mode.method {
-            Method::Agaa { split, .. } => split.params().split_threshold,
-            Method::Ssaa => 0.0,
-        };
-        let uniform = self.frame_uniform(gpu, offsets, 0, split, 1.0 / n as f32);
-        let (v0, v1) = (gb.array_view(0), gb.array_view(1));
-        let light = self.passes.pipeline(gpu, Entry::Light, mode, variant)?;
-        let resolve = self.passes.pipeline(gpu, Entry::Resolve, mode, Variant::FULL)?;
-        let mut timer = Timer::new(gpu, true)?;
+        let outputs = Outputs::new(&gpu.device, w, h, n, mode.output)?;
+        let gb = GBuffer::new(&gpu.device, w, h, n)?;
+        let mut timer = Timestamps::new(&gpu.device, TIMED_PASSES, true);
         let mut enc = gpu.device.create_command_encoder(&Default::default());
-        checked(&gpu.device, "frame", || -> Result<(), PipelineError> {
-            self.fill.record(gpu, &mut enc, &gb, offsets, prefilter.for_samples(n), &mut timer)?;
-            let groups = (w.div_ceil(TILE), h.div_ceil(TILE));
-            let out = if aggregates { &lit } else { &samples };
-            let l = [res(&uniform), res(&self.lights), tex(&v0), tex(&v1), res(&meta), res(out), res(&resolved)];
-            light.dispatch(gpu, &mut enc, &l, groups, &mut timer, "light");
-            if aggregates {
-                let m = [res(&uniform), tex(&v1), res(&meta), res(&lit), res(&samples), res(&unused)];
-                let merge = self.passes.pipeline(gpu, Entry::Merge, mode, Variant::FULL)?;
-                merge.dispatch(gpu, &mut enc, &m, groups, &mut timer, "merge");
-            }
-            if mode.output != Output::Resolved {
-                let r = [res(&uniform), tex(&v1), res(&unused), res(&unused), res(&samples), res(&resolved)];
-                resolve.dispatch(gpu, &mut enc, &r, groups, &mut timer, "resolve");
-            }
-            Ok(())
+        checked(&gpu.device, "frame", || -> Result<(), Error> {
+            self.fill.record(gpu, &mut enc, &gb, offsets, prefilter.for_samples(n), Some(&mut timer))?;
+            let inputs = FrameInputs { variant, ..self.inputs(&gb, offsets) };
+            self.agaa.record(&gpu.device, &mut enc, &inputs, &outputs, mode, Some(&mut timer))
         })??;
-        let pass_ms = timer.submit(gpu, enc)?;
-        let image = read_image(gpu, &resolved, pixels, mode.resolve)?;
-        let words = |b: &wgpu::Buffer, count: u64| -> Result<Vec<u32>, PipelineError> {
+        timer.resolve(&mut enc);
+        gpu.queue.submit([enc.finish()]);
+        let pass_ms = timer.read(&gpu.device, &gpu.queue)?;
+        let image = read_image(gpu, outputs.resolved(), pixels, mode.resolve)?;
+        let words = |b: &wgpu::Buffer, count: u64| -> Result<Vec<u32>, Error> {
             Ok(bytemuck::pod_collect_to_vec(&read_buffer(&gpu.device, &gpu.queue, b, count.max(1) * 4)?))
         };
-        let meta_words = if agaa { words(&meta, meta_words(w, h, n))? } else { Vec::new() };
+        let meta_words = if agaa { words(outputs.metadata(), agaa_wgpu::meta_words(w, h, n))? } else { Vec::new() };
         let (points_lit, pixels_lit_once) = match mode.method {
             Method::Ssaa => (pixels * n as u64, if n == 1 { pixels } else { 0 }),
             Method::Agaa { split: Split::Always, .. } => (pixels * 2, 0),
@@ -487,22 +340,22 @@ impl Pipeline {
             return Ok((frame, None));
         }
         let buffers = FrameBuffers {
-            gbuffer: gb.read_back(gpu)?,
+            gbuffer: gb.read_back(&gpu.device, &gpu.queue)?,
             offsets: offsets.to_vec(),
             meta: meta_words,
-            aggregates: if aggregates { words(&lit, pixels * 2)? } else { Vec::new() },
-            samples: if mode.output == Output::Resolved { Vec::new() } else { words(&samples, pixels * n as u64)? },
+            aggregates: if mode.output == Output::Aggregates {
+                words(outputs.aggregates(), pixels * 2)?
+            } else {
+                Vec::new()
+            },
+            samples: if mode.output == Output::Resolved {
+                Vec::new()
+            } else {
+                words(outputs.sample_colors(), pixels * n as u64)?
+            },
         };
         Ok((frame, Some(buffers)))
     }
-}
-
-pub(crate) fn res(b: &wgpu::Buffer) -> wgpu::BindingResource<'_> {
-    b.as_entire_binding()
-}
-
-pub(crate) fn tex(v: &wgpu::TextureView) -> wgpu::BindingResource<'_> {
-    wgpu::BindingResource::TextureView(v)
 }
 
 /// The resolved image read back; a linear resolve's means tone-mapped here,
@@ -512,14 +365,9 @@ pub(crate) fn read_image(
     resolved: &wgpu::Buffer,
     pixels: u64,
     resolve: Resolve,
-) -> Result<Vec<Vec3>, PipelineError> {
+) -> Result<Vec<Vec3>, Error> {
     let data = read_buffer(&gpu.device, &gpu.queue, resolved, pixels * 16)?;
     let v: &[[f32; 4]] = bytemuck::cast_slice(&data);
     let map = |c: Vec3| if resolve == Resolve::Linear { agaa_math::tonemap::tonemap_karis(c) } else { c };
     Ok(v.iter().map(|p| map(Vec3::new(p[0], p[1], p[2]))).collect())
-}
-
-/// Bytes of the G-buffer per pixel at `samples`.
-pub fn gbuffer_bytes_per_pixel(samples: u32) -> u32 {
-    samples * BYTES_PER_SAMPLE as u32
 }

@@ -1,29 +1,21 @@
-//! The supersampled G-buffer: the sun's shadow map, then one jittered
-//! 1-sample render pass per layer into two `Rgba32Uint` texture arrays, and
-//! the read-back into [`GSample`]s.
-//!
-//! Why layers and not MSAA: lavapipe offers 1 and 4 samples only, and
-//! llvmpipe (GL) renders nothing at 4×, so every N is N jittered passes,
-//! which is portable and takes any sample pattern (measured, wgpu 30, Mesa
-//! 22.3). Layout per sample: [`agaa_math::gbuffer::GTexels`], 32 bytes.
+//! The scene's G-buffer fill, as a renderer's own fill writes an
+//! [`agaa_wgpu::GBuffer`]: the sun's shadow map, then one jittered
+//! 1-sample render pass per layer into its two `Rgba32Uint` arrays
+//! (measured, wgpu 30, Mesa 22.3: lavapipe offers 1 and 4 samples only and
+//! llvmpipe renders nothing at 4×, so every N is N jittered passes).
 //! Shaders: `wgsl/passes/shadow_depth.wgsl`, `wgsl/passes/gbuffer_fill.wgsl`.
 
-use super::timer::Timer;
-use super::{PipelineError, checked, map_read, shader};
 use crate::gpu::Gpu;
 use crate::scene::geometry::Vertex;
 use crate::scene::raycast::{Prefilter, SKY, SKY_OBJECT};
 use crate::scene::{SHADOW_MAP_SIZE, Scene, model};
-use agaa_math::gbuffer::{GSample, GTexels, gbuffer_decode, gbuffer_encode, gbuffer_object};
+use agaa_math::gbuffer::{GSample, gbuffer_encode};
+use agaa_wgpu::{Error, GBUFFER_FORMAT, GBuffer, Timestamps, checked, shader_module};
 use agaa_wgsl::passes::Pass;
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, UVec4, Vec2, Vec3};
 use wgpu::util::DeviceExt;
 
-/// Bytes one sample occupies in the G-buffer.
-pub const BYTES_PER_SAMPLE: usize = core::mem::size_of::<GTexels>();
-/// Texel format of both G-buffer arrays.
-pub const GBUFFER_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba32Uint;
 /// Uniform stride per layer (wgpu's minimum uniform offset alignment).
 const UNIFORM_STRIDE: u64 = 256;
 
@@ -67,176 +59,6 @@ struct FillUniforms {
 /// offset of 1.5 texels does the rest.
 const SHADOW_DEPTH_BIAS: f32 = 1.0e-4;
 
-/// The G-buffer of one frame: `layers` samples per pixel.
-pub struct GBuffer {
-    /// Width in pixels.
-    pub width: u32,
-    /// Height in pixels.
-    pub height: u32,
-    /// Samples (layers) per pixel.
-    pub layers: u32,
-    /// The `surface` texels of every sample (`Rgba32Uint`, one layer per sample).
-    pub surface: wgpu::Texture,
-    /// The `material` texels.
-    pub material: wgpu::Texture,
-    depth: wgpu::Texture,
-}
-
-impl GBuffer {
-    /// Allocates a G-buffer of `layers` samples per pixel.
-    pub fn new(gpu: &Gpu, width: u32, height: u32, layers: u32) -> Result<GBuffer, PipelineError> {
-        let limits = gpu.device.limits();
-        if width == 0 || height == 0 || layers == 0 {
-            return Err(PipelineError::Limit(format!("a {width}×{height} G-buffer of {layers} layers is empty")));
-        }
-        if width > limits.max_texture_dimension_2d || height > limits.max_texture_dimension_2d {
-            return Err(PipelineError::Limit(format!(
-                "{width}×{height} exceeds the adapter's {} texels per side",
-                limits.max_texture_dimension_2d
-            )));
-        }
-        if layers > limits.max_texture_array_layers {
-            return Err(PipelineError::Limit(format!(
-                "{layers} layers exceed the adapter's {} array layers",
-                limits.max_texture_array_layers
-            )));
-        }
-        let array = |label: &str| {
-            gpu.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some(label),
-                size: wgpu::Extent3d { width, height, depth_or_array_layers: layers },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: GBUFFER_FORMAT,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT
-                    | wgpu::TextureUsages::TEXTURE_BINDING
-                    | wgpu::TextureUsages::COPY_SRC
-                    | wgpu::TextureUsages::COPY_DST,
-                view_formats: &[],
-            })
-        };
-        super::checked(&gpu.device, "G-buffer", || GBuffer {
-            width,
-            height,
-            layers,
-            surface: array("gbuffer surface"),
-            material: array("gbuffer material"),
-            depth: gpu.device.create_texture(&wgpu::TextureDescriptor {
-                label: Some("gbuffer depth"),
-                size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: wgpu::TextureDimension::D2,
-                format: wgpu::TextureFormat::Depth32Float,
-                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-                view_formats: &[],
-            }),
-        })
-    }
-
-    /// Bytes of the G-buffer's sample data (the two arrays).
-    pub fn bytes(&self) -> u64 {
-        self.width as u64 * self.height as u64 * self.layers as u64 * BYTES_PER_SAMPLE as u64
-    }
-
-    /// A view of one array, all layers, for a pass to read.
-    pub fn array_view(&self, which: u32) -> wgpu::TextureView {
-        let t = if which == 0 { &self.surface } else { &self.material };
-        t.create_view(&wgpu::TextureViewDescriptor {
-            dimension: Some(wgpu::TextureViewDimension::D2Array),
-            ..Default::default()
-        })
-    }
-
-    fn layer_view(t: &wgpu::Texture, layer: u32) -> wgpu::TextureView {
-        t.create_view(&wgpu::TextureViewDescriptor {
-            dimension: Some(wgpu::TextureViewDimension::D2),
-            base_array_layer: layer,
-            array_layer_count: Some(1),
-            ..Default::default()
-        })
-    }
-
-    /// Reads every sample back: pixel-major (`samples[(y·W + x)·N + i]`).
-    pub fn read_back(&self, gpu: &Gpu) -> Result<GBufferData, PipelineError> {
-        let row = (self.width as u64 * 16).div_ceil(256) * 256;
-        let layer_bytes = row * self.height as u64;
-        let size = layer_bytes * self.layers as u64;
-        let staging = |label: &str| {
-            gpu.device.create_buffer(&wgpu::BufferDescriptor {
-                label: Some(label),
-                size,
-                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-                mapped_at_creation: false,
-            })
-        };
-        let (b0, b1) = (staging("gbuffer surface read-back"), staging("gbuffer material read-back"));
-        let mut enc = gpu.device.create_command_encoder(&Default::default());
-        for (t, b) in [(&self.surface, &b0), (&self.material, &b1)] {
-            enc.copy_texture_to_buffer(
-                wgpu::TexelCopyTextureInfo {
-                    texture: t,
-                    mip_level: 0,
-                    origin: wgpu::Origin3d::ZERO,
-                    aspect: wgpu::TextureAspect::All,
-                },
-                wgpu::TexelCopyBufferInfo {
-                    buffer: b,
-                    layout: wgpu::TexelCopyBufferLayout {
-                        offset: 0,
-                        bytes_per_row: Some(row as u32),
-                        rows_per_image: Some(self.height),
-                    },
-                },
-                wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: self.layers },
-            );
-        }
-        gpu.queue.submit([enc.finish()]);
-        let (d0, d1) = (map_read(&gpu.device, &b0)?, map_read(&gpu.device, &b1)?);
-        let texel = |d: &[u8], x: u32, y: u32, l: u32| {
-            let at = (l as u64 * layer_bytes + y as u64 * row + x as u64 * 16) as usize;
-            UVec4::from_array(bytemuck::pod_read_unaligned::<[u32; 4]>(&d[at..at + 16]))
-        };
-        let n = (self.width * self.height * self.layers) as usize;
-        let (mut samples, mut objects) = (Vec::with_capacity(n), Vec::with_capacity(n));
-        for y in 0..self.height {
-            for x in 0..self.width {
-                for l in 0..self.layers {
-                    let (t0, t1) = (texel(&d0, x, y, l), texel(&d1, x, y, l));
-                    samples.push(gbuffer_decode(t0, t1));
-                    objects.push(gbuffer_object(t1));
-                }
-            }
-        }
-        Ok(GBufferData { width: self.width, height: self.height, layers: self.layers, samples, objects })
-    }
-}
-
-/// A G-buffer read back to the host.
-#[derive(Debug, Clone, PartialEq)]
-pub struct GBufferData {
-    /// Width in pixels.
-    pub width: u32,
-    /// Height in pixels.
-    pub height: u32,
-    /// Samples per pixel.
-    pub layers: u32,
-    /// Pixel-major samples: `samples[(y·W + x)·N + i]`.
-    pub samples: Vec<GSample>,
-    /// The object id of each sample ([`SKY_OBJECT`] for the sky).
-    pub objects: Vec<u32>,
-}
-
-impl GBufferData {
-    /// The samples of pixel `(x, y)`.
-    pub fn pixel(&self, x: u32, y: u32) -> &[GSample] {
-        let n = self.layers as usize;
-        let at = (y * self.width + x) as usize * n;
-        &self.samples[at..at + n]
-    }
-}
-
 /// The sample a pixel holds where no geometry covers it: the sky, unlit.
 pub fn sky_sample() -> GSample {
     GSample::new(Vec3::Z, crate::scene::camera::FAR, 1.0, model::UNLIT).with_emissive(SKY)
@@ -274,7 +96,7 @@ fn vertex_layout(attributes: &[wgpu::VertexAttribute]) -> wgpu::VertexBufferLayo
 
 impl GBufferFill {
     /// Uploads `scene` and renders its shadow map.
-    pub fn new(gpu: &Gpu, scene: &Scene) -> Result<GBufferFill, PipelineError> {
+    pub fn new(gpu: &Gpu, scene: &Scene) -> Result<GBufferFill, Error> {
         let device = &gpu.device;
         let verts = scene.vertices();
         let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -323,7 +145,7 @@ impl GBufferFill {
             compare: Some(wgpu::CompareFunction::LessEqual),
             ..Default::default()
         });
-        let module = shader(device, "gbuffer fill", &Pass::GbufferFill.composed())?;
+        let module = shader_module(device, "gbuffer fill", &Pass::GbufferFill.composed())?;
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("gbuffer fill"),
             entries: &[
@@ -442,13 +264,13 @@ impl GBufferFill {
         target: &GBuffer,
         offsets: &[Vec2],
         prefilter: Prefilter,
-        timer: &mut Timer,
-    ) -> Result<(), PipelineError> {
-        if offsets.len() as u32 > target.layers {
-            return Err(PipelineError::Limit(format!("{} offsets for {} layers", offsets.len(), target.layers)));
+        mut timer: Option<&mut Timestamps>,
+    ) -> Result<(), Error> {
+        if offsets.len() as u32 > target.layers() {
+            return Err(Error::Invalid(format!("{} offsets for {} layers", offsets.len(), target.layers())));
         }
         let device = &gpu.device;
-        let (w, h) = (target.width, target.height);
+        let (w, h) = (target.width(), target.height());
         let flags = prefilter.toksvig as u32
             | (prefilter.kaplanyan as u32) << 1
             | (prefilter.kaplanyan_on_roughness as u32) << 2
@@ -502,10 +324,21 @@ impl GBufferFill {
         });
         let sky = gbuffer_encode(sky_sample(), SKY_OBJECT);
         let clear = |t: UVec4| wgpu::Color { r: t.x as f64, g: t.y as f64, b: t.z as f64, a: t.w as f64 };
-        let depth_view = target.depth.create_view(&Default::default());
+        let depth = checked(device, "gbuffer depth", || {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: Some("gbuffer depth"),
+                size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format: wgpu::TextureFormat::Depth32Float,
+                usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+                view_formats: &[],
+            })
+        })?;
+        let depth_view = depth.create_view(&Default::default());
         for (i, _) in offsets.iter().enumerate() {
-            let (v0, v1) =
-                (GBuffer::layer_view(&target.surface, i as u32), GBuffer::layer_view(&target.material, i as u32));
+            let (v0, v1) = (target.layer_view(0, i as u32), target.layer_view(1, i as u32));
             let attach = |view, c| {
                 Some(wgpu::RenderPassColorAttachment {
                     view,
@@ -514,7 +347,10 @@ impl GBufferFill {
                     ops: wgpu::Operations { load: wgpu::LoadOp::Clear(c), store: wgpu::StoreOp::Store },
                 })
             };
-            let query = timer.begin("fill", encoder);
+            let timestamp_writes = match timer.as_deref_mut() {
+                Some(t) => t.render_pass("fill")?,
+                None => None,
+            };
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("gbuffer fill"),
                 color_attachments: &[attach(&v0, clear(sky.surface)), attach(&v1, clear(sky.material))],
@@ -523,7 +359,7 @@ impl GBufferFill {
                     depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
                     stencil_ops: None,
                 }),
-                timestamp_writes: query.render_pass_timestamp_writes(),
+                timestamp_writes,
                 occlusion_query_set: None,
                 multiview_mask: None,
             });
@@ -531,24 +367,19 @@ impl GBufferFill {
             pass.set_bind_group(0, &bind, &[(i as u64 * UNIFORM_STRIDE) as u32]);
             pass.set_vertex_buffer(0, self.vertices.slice(..));
             pass.draw(0..self.vertex_count, 0..1);
-            drop(pass);
-            timer.end(query);
         }
         Ok(())
     }
 
     /// Fills `target` (layer `i` at `offsets[i]`) and waits for the device.
-    pub fn fill(
-        &self,
-        gpu: &Gpu,
-        target: &GBuffer,
-        offsets: &[Vec2],
-        prefilter: Prefilter,
-    ) -> Result<(), PipelineError> {
+    pub fn fill(&self, gpu: &Gpu, target: &GBuffer, offsets: &[Vec2], prefilter: Prefilter) -> Result<(), Error> {
         let mut enc = gpu.device.create_command_encoder(&Default::default());
-        let mut timer = Timer::new(gpu, false)?;
-        checked(&gpu.device, "gbuffer fill", || self.record(gpu, &mut enc, target, offsets, prefilter, &mut timer))??;
-        timer.submit(gpu, enc).map(|_| ())
+        checked(&gpu.device, "gbuffer fill", || self.record(gpu, &mut enc, target, offsets, prefilter, None))??;
+        gpu.queue.submit([enc.finish()]);
+        gpu.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| Error::Device { what: "gbuffer fill".into(), message: e.to_string() })?;
+        Ok(())
     }
 }
 
@@ -587,7 +418,7 @@ fn render_shadow_map(
     vertices: &wgpu::Buffer,
     count: u32,
     view_proj: Mat4,
-) -> Result<wgpu::TextureView, PipelineError> {
+) -> Result<wgpu::TextureView, Error> {
     let device = &gpu.device;
     let tex = device.create_texture(&wgpu::TextureDescriptor {
         label: Some("shadow map"),
@@ -600,7 +431,7 @@ fn render_shadow_map(
         view_formats: &[],
     });
     let view = tex.create_view(&Default::default());
-    let module = shader(device, "shadow depth", &Pass::ShadowDepth.composed())?;
+    let module = shader_module(device, "shadow depth", &Pass::ShadowDepth.composed())?;
     let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("shadow view_proj"),
         contents: bytemuck::bytes_of(&view_proj.to_cols_array_2d()),

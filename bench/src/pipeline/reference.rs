@@ -4,15 +4,12 @@
 //! ([`Pipeline::ground_truth`]): no sample-level pre-filtering, the normal
 //! map at its finest level, [`TRUTH_SIDE`]² samples per pixel.
 
-use super::frame::{FLAG_ACCUMULATE, Frame, Pipeline, TILE, read_image, res, storage, tex};
-use super::gbuffer::GBuffer;
-use super::mode::{Mode, Output, Resolve};
-use super::passes::{Entry, Variant};
-use super::timer::Timer;
-use super::{PipelineError, checked};
+use super::frame::{Frame, Pipeline, TIMED_PASSES, read_image};
 use crate::gpu::Gpu;
 use crate::scene::camera::stratified_pattern;
 use crate::scene::raycast::Prefilter;
+use agaa_wgpu::mode::{Mode, Output, Resolve};
+use agaa_wgpu::{Error, FrameInputs, GBuffer, Outputs, Timestamps, checked};
 use glam::Vec2;
 use std::collections::BTreeMap;
 
@@ -39,42 +36,37 @@ impl Pipeline {
         prefilter: Prefilter,
         shift: Vec2,
         resolve: Resolve,
-    ) -> Result<Frame, PipelineError> {
+    ) -> Result<Frame, Error> {
         let pattern: Vec<Vec2> = stratified_pattern(side, self.seed).into_iter().map(|o| o + shift).collect();
         let total = pattern.len() as u32;
         if total == 0 || !total.is_multiple_of(SUPERSAMPLE_BATCH) {
-            return Err(PipelineError::Limit(format!(
+            return Err(Error::Invalid(format!(
                 "{side}² samples: a supersampled frame takes a multiple of {SUPERSAMPLE_BATCH}"
             )));
         }
         let (w, h) = (self.width, self.height);
         let pixels = w as u64 * h as u64;
-        let unused = storage(gpu, "unused binding", 4)?;
-        let resolved = storage(gpu, "resolved", pixels * 4)?;
-        let gb = GBuffer::new(gpu, w, h, SUPERSAMPLE_BATCH)?;
-        let (v0, v1) = (gb.array_view(0), gb.array_view(1));
         // SSAA resolving in the lighting pass: no per-sample buffer.
         let mode = Mode::ssaa(SUPERSAMPLE_BATCH).with_output(Output::Resolved).with_resolve(resolve);
-        let light = self.passes.pipeline(gpu, Entry::Light, mode, Variant::FULL)?;
+        let outputs = Outputs::new(&gpu.device, w, h, SUPERSAMPLE_BATCH, Output::Resolved)?;
+        let gb = GBuffer::new(&gpu.device, w, h, SUPERSAMPLE_BATCH)?;
         let mut pass_ms = BTreeMap::new();
         for (b, batch) in pattern.chunks(SUPERSAMPLE_BATCH as usize).enumerate() {
-            let flags = if b > 0 { FLAG_ACCUMULATE } else { 0 };
-            let uniform = self.frame_uniform(gpu, batch, flags, 0.0, 1.0 / total as f32);
-            let mut timer = Timer::new(gpu, true)?;
+            let mut timer = Timestamps::new(&gpu.device, TIMED_PASSES, true);
             let mut enc = gpu.device.create_command_encoder(&Default::default());
-            checked(&gpu.device, "supersampled batch", || -> Result<(), PipelineError> {
-                self.fill.record(gpu, &mut enc, &gb, batch, prefilter.for_samples(total), &mut timer)?;
-                let groups = (w.div_ceil(TILE), h.div_ceil(TILE));
-                let l =
-                    [res(&uniform), res(&self.lights), tex(&v0), tex(&v1), res(&unused), res(&unused), res(&resolved)];
-                light.dispatch(gpu, &mut enc, &l, groups, &mut timer, "light");
-                Ok(())
+            checked(&gpu.device, "supersampled batch", || -> Result<(), Error> {
+                self.fill.record(gpu, &mut enc, &gb, batch, prefilter.for_samples(total), Some(&mut timer))?;
+                let inputs =
+                    FrameInputs { weight: Some(1.0 / total as f32), accumulate: b > 0, ..self.inputs(&gb, batch) };
+                self.agaa.record(&gpu.device, &mut enc, &inputs, &outputs, mode, Some(&mut timer))
             })??;
-            for (k, v) in timer.submit(gpu, enc)? {
+            timer.resolve(&mut enc);
+            gpu.queue.submit([enc.finish()]);
+            for (k, v) in timer.read(&gpu.device, &gpu.queue)? {
                 *pass_ms.entry(k).or_insert(0.0) += v;
             }
         }
-        let image = read_image(gpu, &resolved, pixels, resolve)?;
+        let image = read_image(gpu, outputs.resolved(), pixels, resolve)?;
         Ok(Frame { width: w, height: h, image, pass_ms, points_lit: pixels * total as u64, pixels_lit_once: 0 })
     }
 
@@ -82,7 +74,7 @@ impl Pipeline {
     /// default [`TRUTH_SIDE`]) with [`Prefilter::TRUTH`], no sample-level
     /// pre-filtering and the normal map's finest level, so that it carries
     /// none of the filters it judges. `measure::truth` caches it.
-    pub fn ground_truth(&self, gpu: &Gpu, side: u32, shift: Vec2, resolve: Resolve) -> Result<Frame, PipelineError> {
+    pub fn ground_truth(&self, gpu: &Gpu, side: u32, shift: Vec2, resolve: Resolve) -> Result<Frame, Error> {
         self.supersample(gpu, side, Prefilter::TRUTH, shift, resolve)
     }
 }

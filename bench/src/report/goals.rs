@@ -3,8 +3,8 @@
 //! against the ground truth and on the validation view (issue 17's).
 
 use super::{ModeRow, Report, default_agaa};
-use crate::pipeline::mode::{DEFAULT_SPLIT, Method, Mode, Output};
 use agaa_math::aggregate::NdfMode;
+use agaa_wgpu::mode::{DEFAULT_SPLIT, Method, Mode, Output};
 
 /// FLIP of SSAA's line (log-log, through SSAA's points) at `ms`; `None`
 /// outside its range.

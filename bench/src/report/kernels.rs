@@ -11,12 +11,12 @@ use crate::expect::expected;
 use crate::gpu::Gpu;
 use crate::harness::Harness;
 use crate::pipeline::frame::Pipeline;
-use crate::pipeline::mode::{Mode, Split};
-use crate::pipeline::passes::LightBinding;
 use crate::scene::Scene;
 use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
 use agaa_math::registry::{Entry, find, registry};
+use agaa_wgpu::LightBinding;
+use agaa_wgpu::mode::{Mode, Split};
 use glam::{DVec3, Vec2};
 
 /// One timed kernel.
@@ -252,7 +252,7 @@ pub fn lighting(
     seed: u64,
     progress: &mut dyn FnMut(&str),
 ) -> Result<Vec<LightKernel>, String> {
-    let most = counts.iter().copied().max().unwrap_or(1).min(crate::pipeline::frame::MAX_LIGHTS);
+    let most = counts.iter().copied().max().unwrap_or(1).min(agaa_wgpu::MAX_LIGHTS);
     let scene = Scene::default_scene(most, seed);
     let mut out = Vec::new();
     for binding in [LightBinding::Uniform, LightBinding::Storage] {

@@ -27,16 +27,16 @@ pub mod plot;
 use crate::gpu::Gpu;
 use crate::measure::truth::truth;
 use crate::measure::{ErrorSplit, display, error_split, flicker, flip, psnr};
-use crate::pipeline::PipelineError;
 use crate::pipeline::check::{TwinInputs, tile_light_counts};
 use crate::pipeline::frame::{Frame, Pipeline};
-use crate::pipeline::mode::{DEFAULT_NDF, DEFAULT_SPLIT, Mode, Output, Resolve, Split};
-use crate::pipeline::passes::Variant;
 use crate::pipeline::reference::{CONVERGENCE_SIDE, TRUTH_SIDE};
 use crate::scene::Scene;
 use crate::scene::camera::subpixel_path;
 use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
+use agaa_wgpu::Error;
+use agaa_wgpu::Variant;
+use agaa_wgpu::mode::{DEFAULT_NDF, DEFAULT_SPLIT, Mode, Output, Resolve, Split};
 use glam::{Vec2, Vec3};
 use plot::fit_line;
 use std::collections::BTreeMap;
@@ -298,7 +298,7 @@ fn time_modes(
     runs: u32,
     label: &str,
     progress: &mut dyn FnMut(&str),
-) -> Result<Vec<(Frame, Timings)>, PipelineError> {
+) -> Result<Vec<(Frame, Timings)>, Error> {
     let mut first = Vec::with_capacity(modes.len());
     for &(mode, on) in modes {
         progress(&format!("{label}warm-up {}", mode.name()));
@@ -339,7 +339,7 @@ fn truths(
     shifts: &[Vec2],
     label: &str,
     progress: &mut dyn FnMut(&str),
-) -> Result<Vec<Vec<Vec3>>, PipelineError> {
+) -> Result<Vec<Vec<Vec3>>, Error> {
     let mut out = Vec::with_capacity(shifts.len());
     for (i, &s) in shifts.iter().enumerate() {
         progress(&format!("{label}ground truth {}/{}", i + 1, shifts.len()));
@@ -356,7 +356,7 @@ fn mode_flicker(
     on: bool,
     path: &[Vec2],
     truths: &[Vec<Vec3>],
-) -> Result<f64, PipelineError> {
+) -> Result<f64, Error> {
     let seq: Vec<Vec<Vec3>> = path
         .iter()
         .map(|&s| pipeline.render(gpu, mode, prefilter(on), s).map(|f| display(&f.image)))
@@ -365,7 +365,7 @@ fn mode_flicker(
 }
 
 /// Runs every measurement. `progress` is told each step's name.
-pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str)) -> Result<Report, PipelineError> {
+pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str)) -> Result<Report, Error> {
     let (w, h) = options.size;
     let scene = Scene::default_scene(options.lights, options.seed);
     let pipeline = Pipeline::new(gpu, &scene, w, h)?;
@@ -432,7 +432,7 @@ fn validate(
     o: &ReportOptions,
     path: &[Vec2],
     progress: &mut dyn FnMut(&str),
-) -> Result<Vec<ValidationRow>, PipelineError> {
+) -> Result<Vec<ValidationRow>, Error> {
     let (w, h) = o.size;
     let scene = Scene::validation(o.lights);
     let pipeline = Pipeline::new(gpu, &scene, w, h)?;
@@ -460,7 +460,7 @@ fn validate(
 }
 
 /// The lights-heavy scene: SSAA and the default AGAA at the headline counts.
-fn heavy(gpu: &Gpu, o: &ReportOptions, progress: &mut dyn FnMut(&str)) -> Result<Heavy, PipelineError> {
+fn heavy(gpu: &Gpu, o: &ReportOptions, progress: &mut dyn FnMut(&str)) -> Result<Heavy, Error> {
     let scene = Scene::lights_heavy(o.seed);
     let (w, h) = o.size;
     let pipeline = Pipeline::new(gpu, &scene, w, h)?;
@@ -541,7 +541,7 @@ fn scale(
     scene: &Scene,
     rows: &[ModeRow],
     progress: &mut dyn FnMut(&str),
-) -> Result<Vec<Scaling>, PipelineError> {
+) -> Result<Vec<Scaling>, Error> {
     let ms_of = |mode: Mode| rows.iter().find(|r| r.mode == mode && r.prefilter).map(|r| r.time.shading_ms[0]);
     let fit = |name: &str, pts: Vec<(f64, f64)>| {
         let f = fit_line(&pts);
@@ -556,7 +556,7 @@ fn scale(
     let modes = [(Mode::ssaa(n), true), (default_agaa(n), true)];
     let runs = o.runs.div_ceil(2).max(1);
     // Lights: a scene with the most lights, lit by its first k.
-    let most = o.light_counts.iter().copied().max().unwrap_or(1).min(crate::pipeline::frame::MAX_LIGHTS);
+    let most = o.light_counts.iter().copied().max().unwrap_or(1).min(agaa_wgpu::MAX_LIGHTS);
     let (w, h) = o.size;
     let mut p = Pipeline::new(gpu, &Scene::default_scene(most, o.seed), w, h)?;
     let (mut sl, mut al) = (Vec::new(), Vec::new());

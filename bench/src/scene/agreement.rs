@@ -25,7 +25,7 @@
 use super::Scene;
 use super::geometry::Shape;
 use super::raycast::{Prefilter, sample, sunlit, trace};
-use crate::pipeline::gbuffer::GBufferData;
+use agaa_wgpu::GBufferData;
 use glam::{UVec2, Vec2, Vec3};
 use std::collections::BTreeMap;
 

@@ -331,7 +331,7 @@ fn render_writes_pictures_and_a_table_that_parses() {
     let text = String::from_utf8(o.stdout).unwrap();
     // The truth, then SSAA and the default AGAA at 4× and 8×, named as the
     // modes name themselves.
-    let names = |n| [agaa_bench::pipeline::mode::Mode::ssaa(n).name(), agaa_bench::report::default_agaa(n).name()];
+    let names = |n| [agaa_wgpu::mode::Mode::ssaa(n).name(), agaa_bench::report::default_agaa(n).name()];
     let modes: Vec<String> = std::iter::once("truth".to_owned()).chain(names(4)).chain(names(8)).collect();
     for m in &modes {
         assert_eq!(png_size(&dir.join(format!("{m}.png"))), (64, 36), "{m}");
@@ -383,10 +383,10 @@ fn render_refuses_bad_input_and_keeps_what_exists() {
 }
 
 /// A frame's device memory in MiB, rounded up, from the figures `render
-/// --help` states: 36 B per sample (the G-buffer's 32 and a color) and 28 B
-/// per pixel.
+/// --help` states: 36 B per sample (the G-buffer's 32 and a color; the
+/// G-buffer has two layers at one sample) and 28 B per pixel.
 fn frame_mib(w: u64, h: u64, samples: u64) -> u64 {
-    (w * h * (36 * samples + 28)).div_ceil(1 << 20)
+    (w * h * (32 * samples.max(2) + 4 * samples + 28)).div_ceil(1 << 20)
 }
 
 /// Runs `args` with `env` and checks the failure a user sees: exit `code`,
@@ -419,17 +419,17 @@ fn render_at_its_limits_succeeds_or_fails_in_one_line() {
     }
     let out = base.join("refused");
     let o = out.to_str().unwrap();
-    // 4096² at 1 sample fits the budget; the truth's 8-sample batches do not.
     for n in [1u64, 2, 4, 8, 16] {
-        let what = if n == 1 {
-            format!("the ground truth's batches of 8 samples needs {} MiB", frame_mib(4096, 4096, 8))
-        } else {
-            format!("{n} samples needs {} MiB", frame_mib(4096, 4096, n))
-        };
+        let what = format!("{n} samples needs {} MiB", frame_mib(4096, 4096, n));
         let samples = n.to_string();
         let args = ["render", "--size", "4096x4096", "--samples", &samples, "--out", o];
         fails_cleanly(&args, &[], 2, &format!("4096x4096 at {what} of device memory; the limit is 1024 MiB"), &out);
     }
+    // 2800² at 1 sample fits the budget (718 MiB); the truth's 8-sample batches do not.
+    assert!(frame_mib(2800, 2800, 1) < 1024);
+    let what = format!("the ground truth's batches of 8 samples needs {} MiB", frame_mib(2800, 2800, 8));
+    let args = ["render", "--size", "2800x2800", "--samples", "1", "--out", o];
+    fails_cleanly(&args, &[], 2, &format!("2800x2800 at {what} of device memory; the limit is 1024 MiB"), &out);
     let needs = format!("1920x1080 at 16 samples needs {} MiB", frame_mib(1920, 1080, 16));
     fails_cleanly(&["render", "--size", "1920x1080", "--samples", "16", "--out", o], &[], 2, &needs, &out);
     fails_cleanly(&["render", "--lights", "257", "--out", o], &[], 2, "--lights 257: at most 256", &out);

@@ -28,7 +28,7 @@ pub const ADAPTIVE_SPLIT_THRESHOLD: f32 = 1.0;
 pub const LOBE_SPLIT_KAPPA: f32 = 0.5;
 
 /// The share of the aggregate NDF filters' widening the pipeline applies
-/// ([`crate::pipeline::frame::Pipeline::set_spread_scale`]): 0.2, what
+/// ([`crate::FrameInputs::spread_scale`]): 0.2, what
 /// `agaa-bench calibrate` chooses against the truth (the seed's tone-mapped
 /// resolve, samples filled as calibrated, the default split) summed over
 /// AGAA 4× and 8× on the default view. For the default anisotropic SGGX

@@ -9,10 +9,8 @@
 //! and keeps the per-sample arrays in registers; with the count in a
 //! uniform, lavapipe kept them in memory indexed at run time.
 
-use super::mode::{Method, Mode, Output, Resolve, Split};
-use super::timer::Timer;
-use super::{PipelineError, checked, shader};
-use crate::gpu::Gpu;
+use crate::mode::{Method, Mode, Output, Resolve, Split};
+use crate::{Error, Timestamps, checked, shader_module};
 use agaa_math::aggregate::NdfMode;
 use agaa_wgsl::passes::Pass;
 use std::collections::HashMap;
@@ -50,7 +48,7 @@ impl Variant {
 
 /// A compute entry point of the frame's passes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Entry {
+pub(crate) enum Entry {
     /// `light_main`: clustering, aggregation, lighting and merge (AGAA) or
     /// per-sample lighting (SSAA), and the resolve when the output is resolved.
     Light,
@@ -85,6 +83,7 @@ const LIGHT_SLOTS: [Slot; 7] =
 const RESOLVE_SLOTS: [Slot; 6] = [Slot::Uniform, Slot::Texels, Slot::Read, Slot::Read, Slot::Write, Slot::Write];
 
 /// One pass's module and layouts.
+#[derive(Debug)]
 struct Module {
     module: wgpu::ShaderModule,
     bind_layout: wgpu::BindGroupLayout,
@@ -92,15 +91,15 @@ struct Module {
 }
 
 /// The frame's compute passes on one device.
-pub struct Passes {
+#[derive(Debug)]
+pub(crate) struct Passes {
     light: Module,
     resolve: Module,
     pipelines: Mutex<HashMap<(Entry, Mode, Variant), wgpu::ComputePipeline>>,
 }
 
-fn module(gpu: &Gpu, label: &str, source: &agaa_wgsl::Composed, slots: &[Slot]) -> Result<Module, PipelineError> {
-    let device = &gpu.device;
-    let module = shader(device, label, source)?;
+fn module(device: &wgpu::Device, label: &str, source: &agaa_wgsl::Composed, slots: &[Slot]) -> Result<Module, Error> {
+    let module = shader_module(device, label, source)?;
     let entries: Vec<wgpu::BindGroupLayoutEntry> = slots
         .iter()
         .enumerate()
@@ -139,41 +138,45 @@ fn module(gpu: &Gpu, label: &str, source: &agaa_wgsl::Composed, slots: &[Slot]) 
 
 impl Passes {
     /// Validates and loads the passes, the point lights bound as `binding`.
-    pub fn new(gpu: &Gpu, binding: LightBinding) -> Result<Passes, PipelineError> {
+    pub(crate) fn new(device: &wgpu::Device, binding: LightBinding) -> Result<Passes, Error> {
         let light = match binding {
-            LightBinding::Uniform => module(gpu, "light", &Pass::Light.composed(), &LIGHT_SLOTS)?,
+            LightBinding::Uniform => module(device, "light", &Pass::Light.composed(), &LIGHT_SLOTS)?,
             LightBinding::Storage => {
                 let uniform = "@group(0) @binding(1) var<uniform> lights: Lights;";
                 let storage = "@group(0) @binding(1) var<storage, read> lights: Lights;";
                 if !Pass::Light.source().contains(uniform) {
-                    return Err(PipelineError::Limit(
-                        "the light pass no longer declares its lights as expected".into(),
-                    ));
+                    return Err(Error::Invalid("the light pass no longer declares its lights as expected".into()));
                 }
                 let source = agaa_wgsl::compose(Pass::Light.modules())
                     .with(agaa_wgsl::passes::FRAME_PATH, agaa_wgsl::passes::FRAME_SOURCE)
                     .with(Pass::Light.path(), &Pass::Light.source().replace(uniform, storage));
                 let mut slots = LIGHT_SLOTS;
                 slots[1] = Slot::Read;
-                module(gpu, "light", &source, &slots)?
+                module(device, "light", &source, &slots)?
             }
         };
-        let resolve = module(gpu, "resolve", &Pass::Resolve.composed(), &RESOLVE_SLOTS)?;
+        let resolve = module(device, "resolve", &Pass::Resolve.composed(), &RESOLVE_SLOTS)?;
         Ok(Passes { light, resolve, pipelines: Mutex::new(HashMap::new()) })
     }
 
     /// The pipeline of `entry` for `mode` (the resolve pass's entries read
     /// only its sample count and resolve); the lighting pass as `variant`.
-    pub fn pipeline(&self, gpu: &Gpu, entry: Entry, mode: Mode, variant: Variant) -> Result<Pipeline, PipelineError> {
+    pub(crate) fn pipeline(
+        &self,
+        device: &wgpu::Device,
+        entry: Entry,
+        mode: Mode,
+        variant: Variant,
+    ) -> Result<PassPipeline, Error> {
         let light = entry == Entry::Light;
         if !mode.is_agaa() && mode.output == Output::Aggregates {
-            return Err(PipelineError::Limit(format!("{}: SSAA has no aggregates to write", mode.name())));
+            return Err(Error::Invalid(format!("{}: SSAA has no aggregates to write", mode.name())));
         }
         let key = if light { (entry, mode, variant) } else { (entry, mode.baseline(), Variant::FULL) };
         let module = if light { &self.light } else { &self.resolve };
-        let mut cache = self.pipelines.lock().map_err(|_| PipelineError::Gpu("pipeline cache poisoned".into()))?;
+        let mut cache = self.pipelines.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         if let Some(p) = cache.get(&key) {
-            return Ok(Pipeline { pipeline: p.clone(), layout: module.bind_layout.clone() });
+            return Ok(PassPipeline { pipeline: p.clone(), layout: module.bind_layout.clone() });
         }
         let mut constants =
             vec![("SAMPLES", mode.samples as f64), ("TONEMAP", (mode.resolve == Resolve::Tonemapped) as u8 as f64)];
@@ -206,8 +209,8 @@ impl Passes {
             ]);
         }
         let name = entry.name();
-        let pipeline = checked(&gpu.device, name, || {
-            gpu.device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+        let pipeline = checked(device, name, || {
+            device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
                 label: Some(name),
                 layout: Some(&module.layout),
                 module: &module.module,
@@ -220,49 +223,49 @@ impl Passes {
             })
         })?;
         cache.insert(key, pipeline.clone());
-        Ok(Pipeline { pipeline, layout: module.bind_layout.clone() })
+        Ok(PassPipeline { pipeline, layout: module.bind_layout.clone() })
     }
 }
 
 /// A compute pipeline and the layout of its one bind group.
 #[derive(Debug, Clone)]
-pub struct Pipeline {
+pub(crate) struct PassPipeline {
     /// The pipeline.
-    pub pipeline: wgpu::ComputePipeline,
+    pipeline: wgpu::ComputePipeline,
     /// Its bind group's layout (binding `i` is resource `i`).
-    pub layout: wgpu::BindGroupLayout,
+    layout: wgpu::BindGroupLayout,
 }
 
-impl Pipeline {
+impl PassPipeline {
     /// Binds `resources` in order and records one dispatch of `groups`
     /// workgroups, timed by `timer` under `label`.
-    pub fn dispatch(
+    pub(crate) fn dispatch(
         &self,
-        gpu: &Gpu,
+        device: &wgpu::Device,
         enc: &mut wgpu::CommandEncoder,
         resources: &[wgpu::BindingResource<'_>],
         groups: (u32, u32),
-        timer: &mut Timer,
+        timer: Option<&mut Timestamps>,
         label: &'static str,
-    ) {
+    ) -> Result<(), Error> {
         let entries: Vec<wgpu::BindGroupEntry<'_>> = resources
             .iter()
             .enumerate()
             .map(|(i, r)| wgpu::BindGroupEntry { binding: i as u32, resource: r.clone() })
             .collect();
-        let bind = gpu.device.create_bind_group(&wgpu::BindGroupDescriptor {
+        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: None,
             layout: &self.layout,
             entries: &entries,
         });
-        let query = timer.begin(label, enc);
-        {
-            let timestamp_writes = query.compute_pass_timestamp_writes();
-            let mut c = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some(label), timestamp_writes });
-            c.set_pipeline(&self.pipeline);
-            c.set_bind_group(0, &bind, &[]);
-            c.dispatch_workgroups(groups.0, groups.1, 1);
-        }
-        timer.end(query);
+        let timestamp_writes = match timer {
+            Some(t) => t.compute_pass(label)?,
+            None => None,
+        };
+        let mut c = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some(label), timestamp_writes });
+        c.set_pipeline(&self.pipeline);
+        c.set_bind_group(0, &bind, &[]);
+        c.dispatch_workgroups(groups.0, groups.1, 1);
+        Ok(())
     }
 }

@@ -1,0 +1,241 @@
+//! The renderer-facing API (`agaa_wgpu`) on a G-buffer the test writes
+//! itself, into textures it owns: frames whose resolved colors follow in
+//! closed form from the samples (emissive only, or a wrapped-diffuse plane
+//! facing the sun), on every target and for every output; and every
+//! mismatched input an error that records nothing.
+
+use agaa_math::gbuffer::{GSample, gbuffer_encode};
+use agaa_tests::gpu_harnesses;
+use agaa_wgpu::wgpu;
+use agaa_wgpu::{
+    Agaa, Camera, Error, FrameInputs, GBUFFER_FORMAT, GBuffer, GpuLight, Lights, MAX_LIGHTS, Mode, Output, Outputs,
+    Sun, Timestamps, read_buffer, standard_pattern,
+};
+use glam::{Vec2, Vec3};
+
+const W: u32 = 16;
+const H: u32 = 8;
+const N: u32 = 4;
+/// Shading models (`agaa_math::stages`): wrapped diffuse, unlit.
+const WRAPPED: u32 = 1;
+const UNLIT: u32 = 2;
+
+/// Karis' tone map, written out here: `c / (1 + max(c))`.
+fn karis(c: Vec3) -> Vec3 {
+    c / (1.0 + c.max_element())
+}
+
+/// A G-buffer in textures the test owns (only the usages a renderer's
+/// fill-by-copy needs), every sample `sample(x, y, layer)`.
+fn gbuffer(gpu: &agaa_bench::gpu::Gpu, sample: impl Fn(u32, u32, u32) -> GSample) -> GBuffer {
+    let texture = |label| {
+        gpu.device.create_texture(&wgpu::TextureDescriptor {
+            label: Some(label),
+            size: wgpu::Extent3d { width: W, height: H, depth_or_array_layers: N },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: GBUFFER_FORMAT,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        })
+    };
+    let (surface, material) = (texture("test surface"), texture("test material"));
+    let (mut s, mut m) = (Vec::new(), Vec::new());
+    for l in 0..N {
+        for y in 0..H {
+            for x in 0..W {
+                let t = gbuffer_encode(sample(x, y, l), 1);
+                s.push(t.surface.to_array());
+                m.push(t.material.to_array());
+            }
+        }
+    }
+    for (t, data) in [(&surface, &s), (&material, &m)] {
+        gpu.queue.write_texture(
+            t.as_image_copy(),
+            bytemuck::cast_slice(data),
+            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(W * 16), rows_per_image: Some(H) },
+            t.size(),
+        );
+    }
+    GBuffer::from_textures(surface, material).expect("the test's textures are a G-buffer")
+}
+
+/// Renders `mode` from `gbuffer` lit by `lights` and returns the resolved RGB.
+fn render(gpu: &agaa_bench::gpu::Gpu, gbuffer: &GBuffer, lights: &Lights, mode: Mode) -> Vec<Vec3> {
+    let agaa = Agaa::new(&gpu.device).unwrap();
+    let outputs = Outputs::new(&gpu.device, W, H, N, mode.output).unwrap();
+    let offsets = standard_pattern(N).unwrap();
+    let inputs = FrameInputs::new(gbuffer, lights, Camera::perspective(1.0, W, H), &offsets);
+    let mut encoder = gpu.device.create_command_encoder(&Default::default());
+    agaa.record(&gpu.device, &mut encoder, &inputs, &outputs, mode, None).unwrap();
+    gpu.queue.submit([encoder.finish()]);
+    let bytes = read_buffer(&gpu.device, &gpu.queue, outputs.resolved(), W as u64 * H as u64 * 16).unwrap();
+    bytemuck::cast_slice::<u8, [f32; 4]>(&bytes).iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect()
+}
+
+/// Every mode's writing of the resolved image, and SSAA's.
+fn modes() -> Vec<Mode> {
+    let agaa = Mode::default_agaa(N);
+    let mut out = vec![Mode::ssaa(N), Mode::ssaa(N).with_output(Output::Resolved)];
+    out.extend([Output::Samples, Output::Aggregates, Output::Resolved].map(|o| agaa.with_output(o)));
+    out
+}
+
+fn assert_close(got: &[Vec3], want: impl Fn(u32, u32) -> Vec3, tol: f32, what: &str) {
+    for y in 0..H {
+        for x in 0..W {
+            let (g, w) = (got[(y * W + x) as usize], want(x, y));
+            assert!((g - w).abs().max_element() <= tol, "{what}: pixel ({x}, {y}): {g} against {w}");
+        }
+    }
+}
+
+#[test]
+fn emissive_samples_resolve_to_the_mean_of_their_tone_mapped_emissive() {
+    // Powers of two: exact in the G-buffer's f16 and the colors' R11G11B10F.
+    let (e1, e2) = (Vec3::new(2.0, 1.0, 0.5), Vec3::new(0.25, 0.5, 1.0));
+    // Left half: every sample e1; right half: two samples each (two
+    // aggregates under AGAA, each sample keeping its own emissive).
+    let emissive = |x: u32, l: u32| if x < W / 2 || l < 2 { e1 } else { e2 };
+    let want = |x: u32, _y: u32| if x < W / 2 { karis(e1) } else { (karis(e1) + karis(e2)) * 0.5 };
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let g = gbuffer(gpu, |x, _, l| GSample::new(Vec3::Z, 5.0, 0.25, UNLIT).with_emissive(emissive(x, l)));
+        let lights = Lights::new(&gpu.device);
+        for mode in modes() {
+            let got = render(gpu, &g, &lights, mode);
+            assert_close(&got, want, 1.0e-6, &format!("{} {}", gpu.target, mode.name()));
+        }
+        assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
+    }
+}
+
+#[test]
+fn a_wrapped_plane_facing_the_sun_resolves_to_its_tone_mapped_albedo() {
+    // Wrapped diffuse (c/π) saturate((n·l + w)/(1 + w)) with n = l = +Z
+    // (view space) is c/π per unit illuminance: under π it is c. The base
+    // color is stored as 8-bit unorm: k/255 round-trips.
+    let c = Vec3::new(204.0, 102.0, 51.0) / 255.0;
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let g = gbuffer(gpu, |_, _, _| GSample::new(Vec3::Z, 5.0, 0.25, WRAPPED).with_material(c, 0.0, 0.5));
+        let mut lights = Lights::new(&gpu.device);
+        let sun = Sun { direction: Vec3::Z, illuminance: Vec3::splat(core::f32::consts::PI) };
+        lights.set(&gpu.queue, sun, &[]).unwrap();
+        // The fused resolve: no R11G11B10F rounding between light and resolve.
+        for mode in [Mode::ssaa(N), Mode::default_agaa(N)].map(|m| m.with_output(Output::Resolved)) {
+            let got = render(gpu, &g, &lights, mode);
+            assert_close(&got, |_, _| karis(c), 1.0e-6, &format!("{} {}", gpu.target, mode.name()));
+        }
+        // Turned away from the sun past the wrap (n·l = −1): black.
+        let g = gbuffer(gpu, |_, _, _| GSample::new(-Vec3::Z, 5.0, 0.25, WRAPPED).with_material(c, 0.0, 0.5));
+        let got = render(gpu, &g, &lights, Mode::default_agaa(N).with_output(Output::Resolved));
+        assert_close(&got, |_, _| Vec3::ZERO, 0.0, &format!("{} facing away", gpu.target));
+        assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
+    }
+}
+
+fn invalid<T: core::fmt::Debug>(r: Result<T, Error>, what: &str) {
+    match r {
+        Err(e @ Error::Invalid(_)) => assert!(e.is_limit(), "{what}: {e}"),
+        other => panic!("{what}: not an invalid-input error: {other:?}"),
+    }
+}
+
+#[test]
+fn mismatched_inputs_are_errors_that_record_nothing() {
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let device = &gpu.device;
+        let agaa = Agaa::new(device).unwrap();
+        let lights = Lights::new(device);
+        let g = GBuffer::new(device, W, H, N).unwrap();
+        let outputs = Outputs::new(device, W, H, N, Output::Samples).unwrap();
+        let offsets = standard_pattern(N).unwrap();
+        let camera = Camera::perspective(1.0, W, H);
+        let inputs = FrameInputs::new(&g, &lights, camera, &offsets);
+        let mut encoder = device.create_command_encoder(&Default::default());
+        let mut record = |inputs: &FrameInputs<'_>, outputs: &Outputs, mode: Mode| {
+            agaa.record(device, &mut encoder, inputs, outputs, mode, None)
+        };
+        invalid(record(&inputs, &outputs, Mode::default_agaa(8)), "8 samples on outputs of 4");
+        invalid(record(&inputs, &outputs, Mode::default_agaa(N).with_output(Output::Aggregates)), "no aggregates");
+        let three = &offsets[..3];
+        invalid(record(&FrameInputs { offsets: three, ..inputs }, &outputs, Mode::ssaa(N)), "3 offsets");
+        let small = Outputs::new(device, W / 2, H, N, Output::Samples).unwrap();
+        invalid(record(&inputs, &small, Mode::ssaa(N)), "a G-buffer of another size");
+        let nan = Camera { tan_half_fov: Vec2::new(f32::NAN, 1.0) };
+        invalid(record(&FrameInputs { camera: nan, ..inputs }, &outputs, Mode::ssaa(N)), "a NaN camera");
+        let aggregates = Outputs::new(device, W, H, N, Output::Aggregates).unwrap();
+        invalid(record(&inputs, &aggregates, Mode::ssaa(N).with_output(Output::Aggregates)), "SSAA aggregates");
+        // One pass of room for a frame of two passes: refused before recording.
+        let mut one = Timestamps::new(device, 1, true);
+        if one.is_timed() {
+            let r = agaa.record(device, &mut encoder, &inputs, &outputs, Mode::ssaa(N), Some(&mut one));
+            invalid(r, "timestamps for one pass");
+        }
+        gpu.queue.submit([encoder.finish()]);
+
+        invalid(Outputs::new(device, W, H, 3, Output::Samples), "3 samples");
+        let other = |format, layers| {
+            device.create_texture(&wgpu::TextureDescriptor {
+                label: None,
+                size: wgpu::Extent3d { width: W, height: H, depth_or_array_layers: layers },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: wgpu::TextureDimension::D2,
+                format,
+                usage: wgpu::TextureUsages::TEXTURE_BINDING,
+                view_formats: &[],
+            })
+        };
+        let rgba8 = wgpu::TextureFormat::Rgba8Unorm;
+        invalid(GBuffer::from_textures(other(rgba8, N), other(GBUFFER_FORMAT, N)), "an Rgba8Unorm surface");
+        invalid(GBuffer::from_textures(other(GBUFFER_FORMAT, N - 1), g.material.clone()), "arrays of other layers");
+        let mut lights = Lights::new(device);
+        let sun = Sun { direction: Vec3::Z, illuminance: Vec3::ONE };
+        let light = GpuLight::new(Vec3::ZERO, Vec3::ONE, 1.0);
+        invalid(lights.set(&gpu.queue, sun, &vec![light; MAX_LIGHTS + 1]), "257 lights");
+        invalid(lights.set(&gpu.queue, sun, &[GpuLight::new(Vec3::ZERO, Vec3::ONE, 0.0)]), "a light of radius 0");
+        lights.set(&gpu.queue, sun, &vec![light; MAX_LIGHTS]).unwrap();
+        assert_eq!((lights.use_first(300), lights.use_first(3)), (MAX_LIGHTS as u32, 3));
+        assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
+    }
+}
+
+#[test]
+fn timestamps_time_each_pass_a_frame_records() {
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let device = &gpu.device;
+        if !gpu.has_timestamps() {
+            eprintln!("{}: no timestamp queries; nothing to time", gpu.target);
+            continue;
+        }
+        let agaa = Agaa::new(device).unwrap();
+        let lights = Lights::new(device);
+        let g = GBuffer::new(device, W, H, N).unwrap();
+        let outputs = Outputs::new(device, W, H, N, Output::Aggregates).unwrap();
+        let offsets = standard_pattern(N).unwrap();
+        let inputs = FrameInputs::new(&g, &lights, Camera::perspective(1.0, W, H), &offsets);
+        let cases: [(Mode, bool, &[&str]); 4] = [
+            (Mode::ssaa(N), true, &["light", "resolve"]),
+            (Mode::default_agaa(N).with_output(Output::Aggregates), true, &["light", "merge", "resolve"]),
+            (Mode::default_agaa(N).with_output(Output::Resolved), true, &["light"]),
+            (Mode::default_agaa(N), false, &[]),
+        ];
+        for (mode, timed, labels) in cases {
+            let mut t = Timestamps::new(device, 3, timed);
+            let mut encoder = device.create_command_encoder(&Default::default());
+            agaa.record(device, &mut encoder, &inputs, &outputs, mode, Some(&mut t)).unwrap();
+            t.resolve(&mut encoder);
+            gpu.queue.submit([encoder.finish()]);
+            let ms = t.read(device, &gpu.queue).unwrap();
+            assert_eq!(ms.keys().copied().collect::<Vec<_>>(), labels, "{} {}", gpu.target, mode.name());
+            assert!(ms.values().all(|&v| v > 0.0 && v < 1.0e4), "{} {}: {ms:?}", gpu.target, mode.name());
+        }
+        assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
+    }
+}

@@ -1,0 +1,146 @@
+//! What the passes write after the G-buffer, per size, sample count and
+//! output: AGAA's metadata, its two lit colors per pixel (the seed's merge
+//! layout), the per-sample colors and the resolved image.
+
+use crate::gbuffer::{BYTES_PER_SAMPLE, MIN_LAYERS};
+use crate::mode::{Mode, Output};
+use crate::{Error, checked};
+
+/// The metadata word of pixel `(x, y)` in a `width`-wide frame and the
+/// shift of its 16 bits: for N ≤ 8 two pixels of a row per `u32` (rows
+/// padded to an even width; GL cannot store to `R16Uint` textures), for
+/// N = 16 a word per pixel. The 16 bits: bit `i` set when sample `i` is in
+/// the second aggregate (`agaa_math::cluster::meta_aggregate`), the
+/// pixel's shading models above (`meta_model`). WGSL twin:
+/// `frame_meta_word` in `wgsl/passes/frame.wgsl`.
+pub fn meta_word(width: u32, samples: u32, x: u32, y: u32) -> (usize, u32) {
+    let (x, y, width) = (x as usize, y as usize, width as usize);
+    if samples > 8 { (y * width + x, 0) } else { (y * width.div_ceil(2) + x / 2, 16 * (x as u32 & 1)) }
+}
+
+/// Words of AGAA metadata a `width × height` frame of `samples` allocates.
+pub fn meta_words(width: u32, height: u32, samples: u32) -> u64 {
+    if samples > 8 { width as u64 * height as u64 } else { width.div_ceil(2) as u64 * height as u64 }
+}
+
+/// Bytes a `w`×`h` frame at `samples` per pixel allocates on the device, at
+/// most: per sample the G-buffer's [`BYTES_PER_SAMPLE`] (at least
+/// [`MIN_LAYERS`] layers of it) and a color (4 B); per pixel two aggregate
+/// colors (8 B), the resolved image (16 B) and the metadata (at most 4 B):
+/// a [`crate::GBuffer`] and [`Outputs`] for [`Output::Aggregates`].
+pub fn frame_bytes(w: u32, h: u32, samples: u32) -> u64 {
+    let gbuffer = samples.max(MIN_LAYERS) as u64 * BYTES_PER_SAMPLE as u64;
+    w as u64 * h as u64 * (gbuffer + samples as u64 * 4 + 8 + 16 + 4)
+}
+
+/// A zeroed storage buffer of `words` 32-bit words (at least one), named
+/// `label` for the device's errors. Checked against the device's largest
+/// buffer and storage binding first, so that a frame too large for the
+/// device is an error naming the buffer, its size and the limit, not a
+/// validation failure at the first dispatch that binds it.
+pub(crate) fn storage(device: &wgpu::Device, label: &'static str, words: u64) -> Result<wgpu::Buffer, Error> {
+    let limits = device.limits();
+    let limit = limits.max_buffer_size.min(limits.max_storage_buffer_binding_size);
+    let bytes = words.max(1).saturating_mul(4);
+    if bytes > limit {
+        return Err(Error::BufferTooLarge { buffer: label, bytes, limit });
+    }
+    checked(device, label, || {
+        device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some(label),
+            size: bytes,
+            usage: wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
+            mapped_at_creation: false,
+        })
+    })
+}
+
+/// The buffers a frame's passes write, for one size, sample count and
+/// [`Output`]: built once and reused by every frame and mode they serve
+/// ([`Outputs::serves`]). A buffer the output does not use is one word.
+#[derive(Debug)]
+pub struct Outputs {
+    width: u32,
+    height: u32,
+    samples: u32,
+    output: Output,
+    meta: wgpu::Buffer,
+    aggregates: wgpu::Buffer,
+    sample_colors: wgpu::Buffer,
+    resolved: wgpu::Buffer,
+    unused: wgpu::Buffer,
+}
+
+impl Outputs {
+    /// Allocates the buffers of `output` for `width × height` at `samples`
+    /// per pixel, each checked against the device's limits first.
+    pub fn new(device: &wgpu::Device, width: u32, height: u32, samples: u32, output: Output) -> Result<Outputs, Error> {
+        if !matches!(samples, 1 | 2 | 4 | 8 | 16) {
+            return Err(Error::Invalid(format!("{samples} samples: supported 1, 2, 4, 8, 16")));
+        }
+        let pixels = width as u64 * height as u64;
+        let per_sample = if output == Output::Resolved { 1 } else { pixels * samples as u64 };
+        Ok(Outputs {
+            width,
+            height,
+            samples,
+            output,
+            meta: storage(device, "metadata", meta_words(width, height, samples))?,
+            aggregates: storage(device, "aggregate colors", if output == Output::Aggregates { pixels * 2 } else { 1 })?,
+            sample_colors: storage(device, "sample colors", per_sample)?,
+            resolved: storage(device, "resolved", pixels * 4)?,
+            unused: storage(device, "unused binding", 4)?,
+        })
+    }
+
+    /// `(width, height)` in pixels.
+    pub fn size(&self) -> (u32, u32) {
+        (self.width, self.height)
+    }
+
+    /// Samples per pixel.
+    pub fn samples(&self) -> u32 {
+        self.samples
+    }
+
+    /// Whether a frame of `mode` can write these buffers: the same sample
+    /// count, and every buffer its output writes (aggregates serve every
+    /// output, per-sample colors serve themselves and the resolved image).
+    pub fn serves(&self, mode: Mode) -> bool {
+        let output_ok = match mode.output {
+            Output::Aggregates => self.output == Output::Aggregates,
+            Output::Samples => self.output != Output::Resolved,
+            Output::Resolved => true,
+        };
+        mode.samples == self.samples && output_ok
+    }
+
+    /// AGAA's metadata: [`meta_words`] words, laid out by [`meta_word`].
+    pub fn metadata(&self) -> &wgpu::Buffer {
+        &self.meta
+    }
+
+    /// AGAA's two lit colors per pixel ([`Output::Aggregates`]):
+    /// `u32` R11G11B10F (`agaa_math::packing::pack_r11g11b10`), pixel-major.
+    pub fn aggregates(&self) -> &wgpu::Buffer {
+        &self.aggregates
+    }
+
+    /// The per-sample colors: each sample's lit color plus its emissive,
+    /// linear, `u32` R11G11B10F, `[(y·W + x)·N + i]`: for sample-rate
+    /// post-processing (one word unless the output is per-sample).
+    pub fn sample_colors(&self) -> &wgpu::Buffer {
+        &self.sample_colors
+    }
+
+    /// The resolved image: `vec4<f32>` per pixel, row-major, RGB the mean
+    /// of the tone-mapped samples (display-linear, in `[0, 1)`), or under
+    /// [`crate::mode::Resolve::Linear`] the mean of the linear samples.
+    pub fn resolved(&self) -> &wgpu::Buffer {
+        &self.resolved
+    }
+
+    pub(crate) fn unused(&self) -> &wgpu::Buffer {
+        &self.unused
+    }
+}
