@@ -20,7 +20,9 @@ use glam::Vec3;
 #[repr(C, align(16))]
 #[derive(Debug, Clone, Copy, PartialEq, Default, Pod, Zeroable)]
 pub struct GSample {
-    /// Unit world-space shading normal (normal map applied). Offset 0.
+    /// Unit shading normal (normal map applied) in view space, the space
+    /// of the positions the passes rebuild from depth and of their
+    /// lights. Offset 0.
     pub normal: Vec3,
     /// Positive view-space depth. Offset 12.
     pub depth: f32,

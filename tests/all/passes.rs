@@ -88,3 +88,43 @@ fn agaa_of_identical_samples_is_ssaa() {
         assert!(worst <= FRAME_TOL, "{}: SGGX of identical samples differs by {worst}", gpu.target);
     }
 }
+
+/// Relative difference allowed between two views of one point's color:
+/// the fused resolve rounds nothing to R11G11B10F, so what differs is the
+/// point rebuilt from another depth and pixel position (a few ULP each)
+/// and the shadow map read at it: measured 1.1·10⁻⁷ on both targets.
+/// 10⁻⁴ leaves room for that and is 200 times below what a normal in the
+/// wrong space costs here (2.1%, world-space normals lit by view-space
+/// lights, the fault this test was written against).
+const VIEW_TOL: f32 = 1.0e-4;
+
+/// An independent oracle for the spaces the passes shade in: a wrapped
+/// diffuse surface's color (the rug: no view vector in its model) is the
+/// same from every camera that sees it. Two cameras at one place, looking
+/// 13° apart, sample the same rug point (a one-sample pattern whose offset
+/// puts the sample on its projection) and must agree.
+#[test]
+fn a_diffuse_point_has_one_color_from_every_camera() {
+    let base = Scene::default_scene(16, agaa_bench::scene::DEFAULT_SEED);
+    let point = glam::Vec3::new(-0.7, 0.002, 1.0);
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let mut colors = Vec::new();
+        for turn in [glam::Vec3::ZERO, glam::Vec3::new(1.5, -0.5, 0.0)] {
+            let mut scene = base.clone();
+            scene.camera.target += turn;
+            let pipeline = Pipeline::new(gpu, &scene, W, H).unwrap();
+            let at = scene.camera.project(W, H, point);
+            let pixel = at.floor();
+            let offset = at - pixel - Vec2::splat(0.5);
+            let mode = Mode::ssaa(1).with_output(Output::Resolved);
+            let frame = pipeline.render_at(gpu, mode, Prefilter::SEED, &[offset]).unwrap();
+            colors.push(frame.pixel(pixel.x as u32, pixel.y as u32));
+        }
+        let (a, b) = (colors[0], colors[1]);
+        assert!(a.min_element() > 0.01, "{}: the rug point is dark: {a}", gpu.target);
+        let worst = ((a - b).abs() / a.max(b)).max_element();
+        assert!(worst <= VIEW_TOL, "{}: {a} from one camera, {b} from the other ({worst:.4})", gpu.target);
+        eprintln!("{}: the rug point from two cameras {a} and {b}: {worst:.2e} apart", gpu.target);
+    }
+}

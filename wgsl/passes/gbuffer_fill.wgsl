@@ -3,6 +3,8 @@
 // pre-filtering as the seed does it: Toksvig from the normal map's mip chain
 // (the hardware filter returns the unnormalized mean, whose length is |N̄| at
 // the mip it picks), Kaplanyan from fine derivatives of the geometric normal.
+// The shading normal is written in view space, the space of the lights and
+// of the positions the passes rebuild from depth.
 // Rust twin: bench/src/scene/raycast.rs (the analytic ray caster).
 
 struct FillUniforms {
@@ -137,7 +139,8 @@ fn fill_fs(in: FillVertex) -> FillTexels {
         a2 = agaa_clamp_a2(r * r);
     }
     let depth = -(fill.view * vec4<f32>(in.world, 1.0)).z;
-    let s = AgaaGSample(normal, depth, m.base_color, m.metallic, m.emissive, m.specular, a2, fill_shadow(in.world, n_geo), m.shading_model, 0u);
+    let view_normal = agaa_normalize_or((fill.view * vec4<f32>(normal, 0.0)).xyz, normal);
+    let s = AgaaGSample(view_normal, depth, m.base_color, m.metallic, m.emissive, m.specular, a2, fill_shadow(in.world, n_geo), m.shading_model, 0u);
     let texels = agaa_gbuffer_encode(s, in.object);
     return FillTexels(texels.surface, texels.material);
 }

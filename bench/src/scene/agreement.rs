@@ -181,7 +181,7 @@ pub fn compare(scene: &Scene, data: &GBufferData, offsets: &[Vec2], prefilter: P
     out
 }
 
-/// Whether a GPU sample's depth and normal match the ray's hit on `object`'s tessellation: depth within 10⁻⁴, and a normal
+/// Whether a GPU sample's depth and normal (view space) match the ray's hit on `object`'s tessellation: depth within 10⁻⁴, and a normal
 /// within [`NORMAL_TOL_DEG`] of the faceted one (the normal map and
 /// filtering aside, cylinders carry none).
 fn matches_facets(scene: &Scene, w: u32, h: u32, p: Vec2, object: u32, depth: f32, normal: Vec3) -> bool {
@@ -190,7 +190,8 @@ fn matches_facets(scene: &Scene, w: u32, h: u32, p: Vec2, object: u32, depth: f3
     o.shape.faceted_hit(origin, dir, 0.0).is_some_and(|hit| {
         let d = scene.camera.view_depth(hit.position);
         ((depth - d) / d).abs() <= 1.0e-4
-            && normal.dot(hit.normal).clamp(-1.0, 1.0).acos().to_degrees() <= NORMAL_TOL_DEG
+            && normal.dot(scene.camera.view().transform_vector3(hit.normal)).clamp(-1.0, 1.0).acos().to_degrees()
+                <= NORMAL_TOL_DEG
     })
 }
 

@@ -177,7 +177,9 @@ pub fn sample(
         a2 = kaplanyan_lanes(&quad_hits, lane, [x0, y0], a2, prefilter);
     }
     let shadow = if sunlit(scene, hit.position, n_geo) { 1.0 } else { 0.0 };
-    let s = GSample::new(normal, cam.view_depth(hit.position), a2, m.model)
+    // View space, as the passes shade (the lights' and positions' space).
+    let view_normal = cam.view().transform_vector3(normal).normalize_or(normal);
+    let s = GSample::new(view_normal, cam.view_depth(hit.position), a2, m.model)
         .with_material(m.base_color, m.metallic, m.specular)
         .with_emissive(m.emissive)
         .with_shadow(shadow);
