@@ -72,7 +72,7 @@ fn render(gpu: &agaa_bench::gpu::Gpu, gbuffer: &GBuffer, lights: &Lights, mode: 
     agaa.record(&gpu.device, &mut encoder, &inputs, &outputs, mode, None).unwrap();
     gpu.queue.submit([encoder.finish()]);
     let bytes = read_buffer(&gpu.device, &gpu.queue, outputs.resolved(), W as u64 * H as u64 * 16).unwrap();
-    bytemuck::cast_slice::<u8, [f32; 4]>(&bytes).iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect()
+    bytemuck::pod_collect_to_vec::<u8, [f32; 4]>(&bytes).iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect()
 }
 
 /// Every mode's writing of the resolved image, and SSAA's.

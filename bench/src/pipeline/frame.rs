@@ -367,7 +367,7 @@ pub(crate) fn read_image(
     resolve: Resolve,
 ) -> Result<Vec<Vec3>, Error> {
     let data = read_buffer(&gpu.device, &gpu.queue, resolved, pixels * 16)?;
-    let v: &[[f32; 4]] = bytemuck::cast_slice(&data);
+    let v: Vec<[f32; 4]> = bytemuck::pod_collect_to_vec(&data);
     let map = |c: Vec3| if resolve == Resolve::Linear { agaa_math::tonemap::tonemap_karis(c) } else { c };
     Ok(v.iter().map(|p| map(Vec3::new(p[0], p[1], p[2]))).collect())
 }

@@ -86,7 +86,7 @@ pub struct GBufferFill {
 const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x2, 4 => Uint32];
 
-fn vertex_layout(attributes: &[wgpu::VertexAttribute]) -> wgpu::VertexBufferLayout<'_> {
+pub(super) fn vertex_layout(attributes: &[wgpu::VertexAttribute]) -> wgpu::VertexBufferLayout<'_> {
     wgpu::VertexBufferLayout {
         array_stride: core::mem::size_of::<Vertex>() as u64,
         step_mode: wgpu::VertexStepMode::Vertex,
@@ -137,7 +137,7 @@ impl GBufferFill {
             ..Default::default()
         });
         let (light_view_proj, shadow_texel_world) = scene.shadow_view_proj();
-        let shadow_view = render_shadow_map(gpu, &vertices, verts.len() as u32, light_view_proj)?;
+        let shadow_view = super::shadow::render_shadow_map(gpu, &vertices, verts.len() as u32, light_view_proj)?;
         let shadow_sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("shadow map"),
             mag_filter: wgpu::FilterMode::Linear,
@@ -410,83 +410,4 @@ fn upload_normal_map(gpu: &Gpu, scene: &Scene) -> wgpu::TextureView {
         );
     }
     tex.create_view(&Default::default())
-}
-
-/// Renders the sun's shadow map (`Depth32Float`, [`SHADOW_MAP_SIZE`]²).
-fn render_shadow_map(
-    gpu: &Gpu,
-    vertices: &wgpu::Buffer,
-    count: u32,
-    view_proj: Mat4,
-) -> Result<wgpu::TextureView, Error> {
-    let device = &gpu.device;
-    let tex = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("shadow map"),
-        size: wgpu::Extent3d { width: SHADOW_MAP_SIZE, height: SHADOW_MAP_SIZE, depth_or_array_layers: 1 },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: wgpu::TextureFormat::Depth32Float,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::TEXTURE_BINDING,
-        view_formats: &[],
-    });
-    let view = tex.create_view(&Default::default());
-    let module = shader_module(device, "shadow depth", &Pass::ShadowDepth.composed())?;
-    let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-        label: Some("shadow view_proj"),
-        contents: bytemuck::bytes_of(&view_proj.to_cols_array_2d()),
-        usage: wgpu::BufferUsages::UNIFORM,
-    });
-    let position_only =
-        [wgpu::VertexAttribute { format: wgpu::VertexFormat::Float32x3, offset: 0, shader_location: 0 }];
-    let pipeline = checked(device, "shadow pipeline", || {
-        device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("shadow depth"),
-            layout: None,
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("shadow_vs"),
-                buffers: &[Some(vertex_layout(&position_only))],
-                compilation_options: Default::default(),
-            },
-            primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: wgpu::TextureFormat::Depth32Float,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: Default::default(),
-            fragment: None,
-            multiview_mask: None,
-            cache: None,
-        })
-    })?;
-    let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-        label: Some("shadow"),
-        layout: &pipeline.get_bind_group_layout(0),
-        entries: &[wgpu::BindGroupEntry { binding: 0, resource: uniform.as_entire_binding() }],
-    });
-    let mut enc = device.create_command_encoder(&Default::default());
-    {
-        let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("shadow depth"),
-            color_attachments: &[],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &view,
-                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Store }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        pass.set_pipeline(&pipeline);
-        pass.set_bind_group(0, &bind, &[]);
-        pass.set_vertex_buffer(0, vertices.slice(..));
-        pass.draw(0..count, 0..1);
-    }
-    gpu.queue.submit([enc.finish()]);
-    Ok(view)
 }

@@ -1,13 +1,15 @@
 //! The bench's frame on the renderer-facing API ([`agaa_wgpu`]): its
-//! scene's G-buffer fill (`gbuffer.rs`), a [`frame::Pipeline`] that fills,
-//! records the AGAA passes through [`agaa_wgpu::Agaa`] and reads the frame
-//! back, the supersampled reference (`reference.rs`) and the pass-level
-//! checks against the Rust twins (`check.rs`).
+//! scene's G-buffer fill (`gbuffer.rs`) and shadow map (`shadow.rs`), a
+//! [`frame::Pipeline`] that fills, records the AGAA passes through
+//! [`agaa_wgpu::Agaa`] and reads the frame back, the supersampled reference
+//! (`reference.rs`) and the pass-level checks against the Rust twins
+//! (`check.rs`).
 
 pub mod check;
 pub mod frame;
 pub mod gbuffer;
 pub mod reference;
+mod shadow;
 
 use agaa_wgpu::{Error, checked, read_buffer, shader_module};
 use agaa_wgsl::Composed;

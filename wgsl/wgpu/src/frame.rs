@@ -181,10 +181,11 @@ impl Agaa {
             || inputs.camera.tan_half_fov.cmple(Vec2::ZERO).any()
             || !inputs.offsets.iter().all(|&o| finite(o))
             || !inputs.spread_scale.is_finite()
+            || !inputs.weight.is_none_or(f32::is_finite)
         {
             return Err(Error::Invalid(format!(
-                "the camera {:?}, offsets and spread scale {} must be finite, the field of view positive",
-                inputs.camera, inputs.spread_scale
+                "the camera {:?}, offsets, spread scale {} and weight {:?} must be finite, the field of view positive",
+                inputs.camera, inputs.spread_scale, inputs.weight
             )));
         }
         let (light, merge, resolve) = self.pipelines(device, mode, inputs.variant)?;

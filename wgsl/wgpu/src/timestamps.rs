@@ -120,8 +120,8 @@ impl Timestamps {
         if self.labels.is_empty() {
             return Ok(out);
         }
-        let data = map_read(device, &q.staging)?;
-        let ticks: &[u64] = bytemuck::cast_slice(&data);
+        // Copied out, not cast: a byte vector need not be aligned for u64.
+        let ticks: Vec<u64> = bytemuck::pod_collect_to_vec(&map_read(device, &q.staging)?);
         let ns_per_tick = queue.get_timestamp_period() as f64;
         for (k, label) in self.labels.iter().enumerate() {
             let (start, end) = (ticks[2 * k], ticks[2 * k + 1]);
