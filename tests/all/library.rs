@@ -168,6 +168,10 @@ fn mismatched_inputs_are_errors_that_record_nothing() {
         invalid(record(&inputs, &small, Mode::ssaa(N)), "a G-buffer of another size");
         let nan = Camera { tan_half_fov: Vec2::new(f32::NAN, 1.0) };
         invalid(record(&FrameInputs { camera: nan, ..inputs }, &outputs, Mode::ssaa(N)), "a NaN camera");
+        invalid(
+            record(&FrameInputs { weight: Some(f32::INFINITY), ..inputs }, &outputs, Mode::ssaa(N)),
+            "an infinite weight",
+        );
         let aggregates = Outputs::new(device, W, H, N, Output::Aggregates).unwrap();
         invalid(record(&inputs, &aggregates, Mode::ssaa(N).with_output(Output::Aggregates)), "SSAA aggregates");
         // One pass of room for a frame of two passes: refused before recording.
