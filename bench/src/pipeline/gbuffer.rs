@@ -94,6 +94,17 @@ pub(super) fn vertex_layout(attributes: &[wgpu::VertexAttribute]) -> wgpu::Verte
     }
 }
 
+/// The depth test both of the scene's raster passes use: nearest wins, written.
+pub(super) fn depth_less() -> wgpu::DepthStencilState {
+    wgpu::DepthStencilState {
+        format: wgpu::TextureFormat::Depth32Float,
+        depth_write_enabled: Some(true),
+        depth_compare: Some(wgpu::CompareFunction::Less),
+        stencil: Default::default(),
+        bias: Default::default(),
+    }
+}
+
 impl GBufferFill {
     /// Uploads `scene` and renders its shadow map.
     pub fn new(gpu: &Gpu, scene: &Scene) -> Result<GBufferFill, Error> {
@@ -219,13 +230,7 @@ impl GBufferFill {
                     compilation_options: Default::default(),
                 },
                 primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: wgpu::TextureFormat::Depth32Float,
-                    depth_write_enabled: Some(true),
-                    depth_compare: Some(wgpu::CompareFunction::Less),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
+                depth_stencil: Some(depth_less()),
                 multisample: Default::default(),
                 fragment: Some(wgpu::FragmentState {
                     module: &module,

@@ -2,7 +2,7 @@
 //! the light (`wgsl/passes/shadow_depth.wgsl`), rendered once per scene and
 //! read by the G-buffer fill's filtered shadow test.
 
-use super::gbuffer::vertex_layout;
+use super::gbuffer::{depth_less, vertex_layout};
 use crate::gpu::Gpu;
 use crate::scene::SHADOW_MAP_SIZE;
 use agaa_wgpu::{Error, checked, shader_module};
@@ -48,13 +48,7 @@ pub(super) fn render_shadow_map(
                 compilation_options: Default::default(),
             },
             primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: wgpu::TextureFormat::Depth32Float,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
+            depth_stencil: Some(depth_less()),
             multisample: Default::default(),
             fragment: None,
             multiview_mask: None,
