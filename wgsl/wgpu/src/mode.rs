@@ -31,31 +31,39 @@ pub const LOBE_SPLIT_KAPPA: f32 = 0.5;
 /// ([`crate::FrameInputs::spread_scale`]): 0.2, what
 /// `agaa-bench calibrate` chooses against the truth (the seed's tone-mapped
 /// resolve, samples filled as calibrated, the default split) summed over
-/// AGAA 4× and 8× on the default view. For the default anisotropic SGGX
-/// aggregate at 8×: FLIP 0.0168 against 0.0181 unwidened (k = 0) and
-/// 0.0192 at the filter's own widening (k = 1); the door crop 0.114
-/// against 0.135; the pipe 0.034 against 0.024, worse (its highlight is a
+/// AGAA 4× and 8× on the default view (re-run at commit 0549678, the
+/// G-buffer's normals in view space: still 0.2). For the anisotropic SGGX
+/// aggregate at 8×: FLIP 0.0164 against 0.0174 unwidened (k = 0) and
+/// 0.0189 at the filter's own widening (k = 1); the door crop 0.123
+/// against 0.137; the pipe 0.037 against 0.029, worse (its highlight is a
 /// line thinner than a pixel, which any widening blurs). The validation
-/// view agrees (0.0175 against 0.0183 and 0.0187). Under a linear resolve
-/// the best share is 0.5 to 1 (`calibrate --linear`): the tone map
+/// view agrees (0.0172 against 0.0192 and 0.0212). Under a linear resolve
+/// the best share is 0.5 (`calibrate --linear`; the anisotropic lobe's
+/// door crop errs least at 1): the tone map
 /// compresses the samples' separate highlights more than one widened lobe,
 /// so the physically counted spread (k = 1) overshoots what the seed's
 /// resolve shows.
 pub const AGGREGATE_SPREAD_SCALE: f32 = 0.2;
 
 /// AGAA's default NDF: the mean SGGX matrix read back as an isotropic lobe,
-/// the mode with the smallest FLIP × shading ms at 8× (the report's goal
-/// "the default AGAA mode is the best per shading ms"). In an idle
-/// `report --kernels` of commit 6099849 (2026-12-20), default view: SGGX
+/// chosen as the mode with the smallest FLIP × shading ms at 8× (the
+/// report's goal "the default AGAA mode is the best per shading ms") in an
+/// idle `report --kernels` of commit 6099849 (2026-12-20), default view: SGGX
 /// 64.7 ms, FLIP 0.0180 (1.17); shaded with its anisotropy
 /// ([`NdfMode::SggxAniso`]) 74.4 ms, 0.0168 (1.25); Toksvig
 /// 80.9 ms, 0.0180; none 70.9 ms, 0.0181. On the validation view 70.1 ms,
 /// 0.0184 (1.29) against 75.7 ms, 0.0175 (1.32). The anisotropic lobe errs
 /// 7% less for 15% more shading: `--ndf sggx-aniso` when error matters more
-/// than time. The next run (`bench/docs/report.md`) put the distance split
-/// first by 1.5% (63.0 ms, 0.0192: 1.21 against 68.1 ms, 0.0180: 1.23),
-/// inside the runs' quartiles (±10% here): among the modes that close, the
-/// default is the one that errs least.
+/// than time. A later run put the distance split first by 1.5% (63.0 ms,
+/// 0.0192: 1.21 against 68.1 ms, 0.0180: 1.23). The run of commit 0549678
+/// (`bench/docs/report.md`, the G-buffer's normals in view space) put
+/// Toksvig first by 8% (66.0 ms, 0.0175: 1.16 against 71.4 ms, 0.0175:
+/// 1.25; none 68.1 ms, 0.0174: 1.19): the three NDFs err alike at 8× on
+/// the default view, and their times differ inside the runs' quartiles
+/// (±10% here). On the validation view SGGX and Toksvig err alike
+/// (0.0182) and none more (0.0192). The default stays the SGGX lobe: no
+/// run separates it from Toksvig beyond the quartiles, and it keeps the
+/// matrix [`NdfMode::SggxAniso`] shades with, one switch away.
 pub const DEFAULT_NDF: NdfMode = NdfMode::Sggx;
 
 /// AGAA's default split rule: by lobe width ([`LOBE_SPLIT_KAPPA`]).
