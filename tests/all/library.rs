@@ -1,15 +1,18 @@
 //! The renderer-facing API (`agaa_wgpu`) on a G-buffer the test writes
 //! itself, into textures it owns: frames whose resolved colors follow in
-//! closed form from the samples (emissive only, or a wrapped-diffuse plane
-//! facing the sun), on every target and for every output; and every
-//! mismatched input an error that records nothing.
+//! closed form from the samples (emissive only, a wrapped-diffuse plane
+//! facing the sun, the same wall lit by point lights where the camera puts
+//! each sample), on every target and for every output; every mismatched
+//! input an error that records nothing; a shader error as such.
 
 use agaa_math::gbuffer::{GSample, gbuffer_encode};
+use agaa_math::light::light_falloff;
+use agaa_math::stages::WRAP;
 use agaa_tests::gpu_harnesses;
 use agaa_wgpu::wgpu;
 use agaa_wgpu::{
     Agaa, Camera, Error, FrameInputs, GBUFFER_FORMAT, GBuffer, GpuLight, Lights, MAX_LIGHTS, Mode, Output, Outputs,
-    Sun, Timestamps, read_buffer, standard_pattern,
+    Sun, Timestamps, read_buffer, shader_module, standard_pattern,
 };
 use glam::{Vec2, Vec3};
 
@@ -137,6 +140,75 @@ fn a_wrapped_plane_facing_the_sun_resolves_to_its_tone_mapped_albedo() {
     }
 }
 
+#[test]
+fn point_lights_light_each_sample_where_the_camera_puts_it() {
+    // A wrapped-diffuse wall facing the camera at view depth 4 (exact in
+    // f16) and two point lights in front of it: each sample's color
+    // depends on its position, rebuilt here from the pixel, the layer's
+    // offset and the field of view alone, so a wrong aspect, pixel scale
+    // or light count moves the image.
+    let c = Vec3::new(204.0, 153.0, 102.0) / 255.0;
+    let (depth, fov_y) = (4.0f32, 1.2f32);
+    let points = [
+        GpuLight::new(Vec3::new(0.6, -0.3, -3.0), Vec3::new(3.0, 2.0, 1.0), 4.0),
+        GpuLight::new(Vec3::new(-1.5, 0.8, -3.5), Vec3::new(0.5, 1.0, 2.0), 3.0),
+    ];
+    let t = (0.5 * fov_y).tan();
+    let tan_half_fov = Vec2::new(t * W as f32 / H as f32, t);
+    let offsets = standard_pattern(N).unwrap();
+    // Wrapped diffuse (c/π) saturate((n·l + w)/(1 + w)), n = +Z, and the
+    // library's falloff of each light.
+    let lit = |x: u32, y: u32, o: Vec2| -> Vec3 {
+        let pixel = Vec2::new(x as f32 + 0.5 + o.x, y as f32 + 0.5 + o.y);
+        let ndc = Vec2::new(2.0 * pixel.x / W as f32 - 1.0, 1.0 - 2.0 * pixel.y / H as f32);
+        let p = (ndc * tan_half_fov * depth).extend(-depth);
+        let mut sum = Vec3::ZERO;
+        for l in &points {
+            let d = Vec3::from(l.position) - p;
+            let wrap = ((d.normalize().z + WRAP) / (1.0 + WRAP)).clamp(0.0, 1.0);
+            sum += c / core::f32::consts::PI * wrap * Vec3::from(l.intensity) * light_falloff(d.dot(d), l.inv_radius);
+        }
+        sum
+    };
+    let want = |x, y| offsets.iter().map(|&o| karis(lit(x, y, o))).sum::<Vec3>() / N as f32;
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let g = gbuffer(gpu, |_, _, _| GSample::new(Vec3::Z, depth, 0.25, WRAPPED).with_material(c, 0.0, 0.5));
+        let mut lights = Lights::new(&gpu.device);
+        lights.set(&gpu.queue, Sun { direction: Vec3::Z, illuminance: Vec3::ZERO }, &points).unwrap();
+        let agaa = Agaa::new(&gpu.device).unwrap();
+        let mode = Mode::ssaa(N).with_output(Output::Resolved);
+        let outputs = Outputs::new(&gpu.device, W, H, N, mode.output).unwrap();
+        let inputs = FrameInputs::new(&g, &lights, Camera::perspective(fov_y, W, H), &offsets);
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        agaa.record(&gpu.device, &mut encoder, &inputs, &outputs, mode, None).unwrap();
+        gpu.queue.submit([encoder.finish()]);
+        let bytes = read_buffer(&gpu.device, &gpu.queue, outputs.resolved(), W as u64 * H as u64 * 16).unwrap();
+        let got: Vec<Vec3> =
+            bytemuck::pod_collect_to_vec::<u8, [f32; 4]>(&bytes).iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect();
+        // f32 arithmetic in another order on both sides, colors about 0.1:
+        // a few ulps of 1, far below what a moved sample changes (> 1e-3).
+        assert_close(&got, want, 2.0e-6, &format!("{} two point lights", gpu.target));
+        assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
+    }
+}
+
+#[test]
+fn a_shader_error_is_not_a_limit_and_names_its_file() {
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let broken = agaa_wgsl::compose(&[agaa_wgsl::Module::Gbuffer]).with("tests/broken.wgsl", "fn broken( {");
+        match shader_module(&gpu.device, "broken", &broken) {
+            Err(e @ Error::Shader(_)) => {
+                assert!(!e.is_limit(), "{e}");
+                let source = std::error::Error::source(&e).expect("a shader error has its source");
+                assert!(source.to_string().contains("tests/broken.wgsl"), "{source}");
+            }
+            other => panic!("{}: not a shader error: {other:?}", gpu.target),
+        }
+    }
+}
+
 fn invalid<T: core::fmt::Debug>(r: Result<T, Error>, what: &str) {
     match r {
         Err(e @ Error::Invalid(_)) => assert!(e.is_limit(), "{what}: {e}"),
@@ -166,6 +238,11 @@ fn mismatched_inputs_are_errors_that_record_nothing() {
         invalid(record(&FrameInputs { offsets: three, ..inputs }, &outputs, Mode::ssaa(N)), "3 offsets");
         let small = Outputs::new(device, W / 2, H, N, Output::Samples).unwrap();
         invalid(record(&inputs, &small, Mode::ssaa(N)), "a G-buffer of another size");
+        let two = GBuffer::new(device, W, H, 2).unwrap();
+        invalid(record(&FrameInputs { gbuffer: &two, ..inputs }, &outputs, Mode::ssaa(N)), "2 layers for 4 samples");
+        let far = [Vec2::new(f32::NAN, 0.0); N as usize];
+        invalid(record(&FrameInputs { offsets: &far, ..inputs }, &outputs, Mode::ssaa(N)), "a NaN offset");
+        invalid(record(&FrameInputs { spread_scale: f32::NAN, ..inputs }, &outputs, Mode::ssaa(N)), "a NaN spread");
         let nan = Camera { tan_half_fov: Vec2::new(f32::NAN, 1.0) };
         invalid(record(&FrameInputs { camera: nan, ..inputs }, &outputs, Mode::ssaa(N)), "a NaN camera");
         invalid(
@@ -174,11 +251,18 @@ fn mismatched_inputs_are_errors_that_record_nothing() {
         );
         let aggregates = Outputs::new(device, W, H, N, Output::Aggregates).unwrap();
         invalid(record(&inputs, &aggregates, Mode::ssaa(N).with_output(Output::Aggregates)), "SSAA aggregates");
-        // One pass of room for a frame of two passes: refused before recording.
-        let mut one = Timestamps::new(device, 1, true);
-        if one.is_timed() {
-            let r = agaa.record(device, &mut encoder, &inputs, &outputs, Mode::ssaa(N), Some(&mut one));
-            invalid(r, "timestamps for one pass");
+        invalid(agaa.prepare(device, Mode::ssaa(N).with_output(Output::Aggregates)), "preparing SSAA aggregates");
+        // Too little room for the frame's passes (SSAA: light and resolve;
+        // AGAA's aggregates: light, merge and resolve): refused before
+        // any pass takes a timestamp.
+        let merged = Mode::default_agaa(N).with_output(Output::Aggregates);
+        for (room, outputs, mode) in [(1, &outputs, Mode::ssaa(N)), (2, &aggregates, merged)] {
+            let mut t = Timestamps::new(device, room, true);
+            if t.is_timed() {
+                let r = agaa.record(device, &mut encoder, &inputs, outputs, mode, Some(&mut t));
+                invalid(r, &format!("timestamps for {room} passes, {}", mode.name()));
+                assert_eq!(t.room(), room, "{}: a refused frame took timestamps", mode.name());
+            }
         }
         gpu.queue.submit([encoder.finish()]);
 
@@ -203,6 +287,9 @@ fn mismatched_inputs_are_errors_that_record_nothing() {
         let light = GpuLight::new(Vec3::ZERO, Vec3::ONE, 1.0);
         invalid(lights.set(&gpu.queue, sun, &vec![light; MAX_LIGHTS + 1]), "257 lights");
         invalid(lights.set(&gpu.queue, sun, &[GpuLight::new(Vec3::ZERO, Vec3::ONE, 0.0)]), "a light of radius 0");
+        let nan = Vec3::new(f32::NAN, 0.0, 1.0);
+        invalid(lights.set(&gpu.queue, Sun { direction: nan, ..sun }, &[]), "a NaN sun direction");
+        invalid(lights.set(&gpu.queue, Sun { illuminance: nan, ..sun }, &[]), "a NaN sun illuminance");
         lights.set(&gpu.queue, sun, &vec![light; MAX_LIGHTS]).unwrap();
         assert_eq!((lights.use_first(300), lights.use_first(3)), (MAX_LIGHTS as u32, 3));
         assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
