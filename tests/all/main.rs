@@ -3,6 +3,7 @@
 
 mod gbuffer;
 mod guards;
+mod layout;
 mod library;
 mod limits;
 mod mirror;

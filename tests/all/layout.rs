@@ -1,0 +1,293 @@
+//! What the renderer-facing API promises about layout and memory, checked
+//! against what the device allocates and what the docs state: the sample
+//! patterns, the metadata words, the bytes a frame and a mode allocate, the
+//! G-buffer's read-back and layer views, and the timestamps of a renderer's
+//! own render pass.
+
+use agaa_math::aggregate::NdfMode;
+use agaa_math::gbuffer::{GSample, gbuffer_decode, gbuffer_encode};
+use agaa_tests::gpu_harnesses;
+use agaa_wgpu::mode::{Resolve, Split};
+use agaa_wgpu::wgpu;
+use agaa_wgpu::{
+    GBUFFER_FORMAT, GBuffer, GBufferData, MIN_LAYERS, Mode, Output, Outputs, STANDARD_COUNTS, Timestamps, frame_bytes,
+    meta_word, meta_words, standard_pattern,
+};
+use glam::{UVec4, Vec3};
+use std::collections::BTreeSet;
+
+#[test]
+fn standard_patterns_are_n_rooks_on_the_sixteenth_pixel_grid() {
+    // The D3D standard patterns put every sample in its own column and
+    // row of the pixel's 16 × 16 grid, inside [−8, 7]/16: a sample moved
+    // or mirrored (a sign dropped) lands on another's row or column, or
+    // outside.
+    for n in STANDARD_COUNTS {
+        let p = standard_pattern(n).unwrap_or_else(|| panic!("{n} is a standard count"));
+        assert_eq!(p.len(), n as usize);
+        let grid: Vec<[i32; 2]> = p.iter().map(|o| [(o.x * 16.0) as i32, (o.y * 16.0) as i32]).collect();
+        for (o, g) in p.iter().zip(&grid) {
+            assert_eq!(o.x * 16.0, g[0] as f32, "{n}: {o} is off the 1/16 grid");
+            assert_eq!(o.y * 16.0, g[1] as f32, "{n}: {o} is off the 1/16 grid");
+            assert!(g.iter().all(|c| (-8..=7).contains(c)), "{n}: {o} is outside the pixel");
+        }
+        if n > 1 {
+            for axis in 0..2 {
+                let distinct: BTreeSet<i32> = grid.iter().map(|g| g[axis]).collect();
+                assert_eq!(distinct.len(), n as usize, "{n}: two samples share a grid line on axis {axis}: {grid:?}");
+            }
+        }
+    }
+    assert_eq!(standard_pattern(1).unwrap(), [glam::Vec2::ZERO], "one sample: the centre");
+    for n in [0, 3, 5, 32] {
+        assert_eq!(standard_pattern(n), None, "{n} samples");
+    }
+}
+
+#[test]
+fn metadata_words_hold_every_pixel_once() {
+    // Documented layout: N ≤ 8, 16 bits per pixel, two pixels of a row per
+    // word, rows padded to an even width; N = 16, a word per pixel.
+    for (w, h) in [(5, 3), (6, 2), (1, 1)] {
+        for n in STANDARD_COUNTS {
+            let words = meta_words(w, h, n);
+            let per_word = if n > 8 { 1 } else { 2 };
+            assert_eq!(words, (w as u64).div_ceil(per_word) * h as u64, "{w}×{h} at {n}");
+            let mut seen = BTreeSet::new();
+            for y in 0..h {
+                for x in 0..w {
+                    let (word, shift) = meta_word(w, n, x, y);
+                    assert!((word as u64) < words, "{w}×{h} at {n}: ({x}, {y}) in word {word} of {words}");
+                    assert!(shift == 0 || (n <= 8 && shift == 16), "{n}: shift {shift}");
+                    assert!(seen.insert((word, shift)), "{w}×{h} at {n}: ({x}, {y}) shares a slot");
+                }
+            }
+        }
+    }
+    // A 5-wide row takes 3 words; pixel (1, 0) is the high half of word 0,
+    // (4, 0) the low half of word 2, (0, 1) the first of the next row.
+    assert_eq!([meta_word(5, 4, 1, 0), meta_word(5, 4, 4, 0), meta_word(5, 4, 0, 1)], [(0, 16), (2, 0), (3, 0)]);
+    assert_eq!([meta_word(5, 16, 4, 0), meta_word(5, 16, 0, 1)], [(4, 0), (5, 0)]);
+}
+
+#[test]
+fn modes_account_their_bytes_as_the_seed_does() {
+    // The seed's table at 4×: 2 B of metadata, 8 of aggregate colors and
+    // 16 of merged per-sample colors, 26 B per pixel. The same items at 8×
+    // (2 + 8 + 32) and at 16×, where the metadata is a 32-bit word.
+    for (n, seed, extra, merge_extra) in [(2, 18, 2, 10), (4, 26, 2, 10), (8, 42, 2, 10), (16, 76, 4, 12)] {
+        let agaa = Mode::default_agaa(n);
+        assert_eq!(agaa.seed_bytes(), Some(seed), "{n}");
+        assert_eq!(agaa.extra_bytes(), extra, "{n}: metadata only");
+        assert_eq!(agaa.with_output(Output::Aggregates).extra_bytes(), merge_extra, "{n}: metadata and aggregates");
+        assert_eq!(agaa.with_output(Output::Resolved).extra_bytes(), extra, "{n}: fused");
+        let total: u32 = agaa.with_output(Output::Aggregates).allocation().iter().map(|(_, b)| b).sum();
+        assert_eq!(total, extra as u32 + 8 + 4 * n, "{n}: metadata, aggregates, sample colors");
+        assert_eq!(Mode::ssaa(n).allocation(), [("sample colors", 4 * n)], "{n}");
+        assert!(Mode::ssaa(n).with_output(Output::Resolved).allocation().is_empty(), "{n}: fused SSAA");
+        assert_eq!((Mode::ssaa(n).seed_bytes(), Mode::ssaa(n).extra_bytes()), (None, 0), "{n}");
+    }
+    let fused_linear = Mode::default_agaa(8).with_output(Output::Resolved).with_resolve(Resolve::Linear);
+    assert_eq!(fused_linear.baseline(), Mode::ssaa(8).with_output(Output::Resolved).with_resolve(Resolve::Linear));
+    assert_eq!(Mode::default_agaa(8).with_output(Output::Aggregates).baseline(), Mode::ssaa(8));
+}
+
+#[test]
+fn mode_names_read_as_documented() {
+    let names = [
+        (Mode::ssaa(4), "ssaa4"),
+        (Mode::agaa(4, NdfMode::Sggx, Split::Distance), "agaa4-sggx"),
+        (Mode::agaa(8, NdfMode::Toksvig, Split::Always), "agaa8-toksvig-fixed"),
+        (Mode::agaa(8, NdfMode::None, Split::Lobe), "agaa8-none-lobe"),
+        (Mode::agaa(16, NdfMode::SggxAniso, Split::Lobe), "agaa16-sggx-aniso-lobe"),
+        (Mode::default_agaa(4).with_output(Output::Aggregates), "agaa4-sggx-lobe-merge"),
+        (Mode::ssaa(8).with_output(Output::Resolved), "ssaa8-fused"),
+        (Mode::ssaa(2).with_resolve(Resolve::Linear), "ssaa2-linear"),
+    ];
+    for (mode, name) in names {
+        assert_eq!(mode.name(), name);
+    }
+}
+
+/// A sample telling its pixel, layer and frame apart in every field the
+/// read-back decodes.
+fn probe(x: u32, y: u32, l: u32) -> GSample {
+    let k = (y * 8 + x) * 4 + l;
+    GSample::new(Vec3::new(0.6, -0.0, 0.8), 1.0 + k as f32, 0.25, l % 3).with_material(
+        Vec3::splat(k as f32 / 255.0),
+        0.0,
+        0.5,
+    )
+}
+
+#[test]
+fn a_gbuffer_reads_back_the_samples_written_to_each_layer() {
+    // 5 texels of 16 B per row: 80 B, padded to 256 in the copy.
+    let (w, h, n) = (5, 3, 3);
+    for hs in gpu_harnesses() {
+        let gpu = hs.gpu();
+        let g = GBuffer::new(&gpu.device, w, h, n).unwrap();
+        assert_eq!(g.bytes(), w as u64 * h as u64 * n as u64 * 32, "two arrays of 16-byte texels");
+        for (t, half) in [(&g.surface, 0), (&g.material, 1)] {
+            let mut texels = Vec::new();
+            for l in 0..n {
+                for y in 0..h {
+                    for x in 0..w {
+                        let e = gbuffer_encode(probe(x, y, l), 7 + l);
+                        texels.push(if half == 0 { e.surface } else { e.material }.to_array());
+                    }
+                }
+            }
+            gpu.queue.write_texture(
+                t.as_image_copy(),
+                bytemuck::cast_slice(&texels),
+                wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(w * 16), rows_per_image: Some(h) },
+                t.size(),
+            );
+        }
+        let data = g.read_back(&gpu.device, &gpu.queue).unwrap();
+        assert_eq!((data.width, data.height, data.layers), (w, h, n));
+        for y in 0..h {
+            for x in 0..w {
+                let want: Vec<GSample> = (0..n)
+                    .map(|l| {
+                        let e = gbuffer_encode(probe(x, y, l), 7 + l);
+                        gbuffer_decode(e.surface, e.material)
+                    })
+                    .collect();
+                assert_eq!(data.pixel(x, y), want, "{}: pixel ({x}, {y})", gpu.target);
+                let at = ((y * w + x) * n) as usize;
+                assert_eq!(data.objects[at..at + n as usize], [7, 8, 9], "{}: pixel ({x}, {y})", gpu.target);
+            }
+        }
+        assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
+    }
+}
+
+#[test]
+fn gbuffer_data_pixels_are_pixel_major() {
+    let (w, h, n) = (3, 2, 2);
+    let samples: Vec<GSample> = (0..w * h * n).map(|k| GSample::new(Vec3::Z, 1.0 + k as f32, 0.25, 0)).collect();
+    let data = GBufferData { width: w, height: h, layers: n, samples, objects: vec![0; (w * h * n) as usize] };
+    for y in 0..h {
+        for x in 0..w {
+            let depths: Vec<f32> = data.pixel(x, y).iter().map(|s| s.depth).collect();
+            let first = 1.0 + ((y * w + x) * n) as f32;
+            assert_eq!(depths, [first, first + 1.0], "pixel ({x}, {y})");
+        }
+    }
+}
+
+#[test]
+fn a_frame_allocates_what_frame_bytes_counts() {
+    // frame_bytes is a bound: the G-buffer's textures, the aggregate,
+    // per-sample and resolved colors, and the metadata counted at its
+    // largest, 4 B per pixel.
+    let (w, h) = (6, 4);
+    let pixels = (w * h) as u64;
+    for hs in gpu_harnesses() {
+        let gpu = hs.gpu();
+        for n in STANDARD_COUNTS {
+            let g = GBuffer::new(&gpu.device, w, h, n).unwrap();
+            let o = Outputs::new(&gpu.device, w, h, n, Output::Aggregates).unwrap();
+            assert_eq!((o.size(), o.samples()), ((w, h), n));
+            let texels: u64 = [&g.surface, &g.material]
+                .iter()
+                .map(|t| t.width() as u64 * t.height() as u64 * t.depth_or_array_layers() as u64 * 16)
+                .sum();
+            assert_eq!(g.surface.depth_or_array_layers(), n.max(MIN_LAYERS), "{n}");
+            assert!(o.metadata().size() <= 4 * pixels, "{n}: metadata {} B", o.metadata().size());
+            let counted = texels + o.aggregates().size() + o.sample_colors().size() + o.resolved().size() + 4 * pixels;
+            assert_eq!(frame_bytes(w, h, n), counted, "{} at {n}", gpu.target);
+        }
+    }
+}
+
+#[test]
+fn a_gbuffer_of_the_renderers_textures_is_refused_unless_it_is_one() {
+    for hs in gpu_harnesses() {
+        let gpu = hs.gpu();
+        let texture = |dimension, layers, mips, usage| {
+            gpu.device.create_texture(&wgpu::TextureDescriptor {
+                label: None,
+                size: wgpu::Extent3d { width: 8, height: 8, depth_or_array_layers: layers },
+                mip_level_count: mips,
+                sample_count: 1,
+                dimension,
+                format: GBUFFER_FORMAT,
+                usage,
+                view_formats: &[],
+            })
+        };
+        let (d2, binding) = (wgpu::TextureDimension::D2, wgpu::TextureUsages::TEXTURE_BINDING);
+        let good = || texture(d2, 2, 1, binding);
+        let cases = [
+            (texture(wgpu::TextureDimension::D3, 2, 1, binding), "a 3D texture"),
+            (texture(d2, 2, 2, binding), "two mips"),
+            (texture(d2, 1, 1, binding), "one layer"),
+            (texture(d2, 2, 1, wgpu::TextureUsages::COPY_DST), "no texture binding"),
+        ];
+        for (bad, what) in cases {
+            for (surface, material) in [(bad.clone(), good()), (good(), bad)] {
+                match GBuffer::from_textures(surface, material) {
+                    Err(agaa_wgpu::Error::Invalid(_)) => {}
+                    other => panic!("{}: {what}: {other:?}", gpu.target),
+                }
+            }
+        }
+        assert!(GBuffer::from_textures(good(), good()).is_ok(), "{}", gpu.target);
+        assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
+    }
+}
+
+#[test]
+fn a_renderers_fill_pass_writes_one_layer_and_is_timed() {
+    // The renderer's fill: a render pass into layer 1 of 3 of the surface
+    // array (its layer view), timed by the library's timestamps.
+    let value = gbuffer_encode(probe(1, 0, 1), 7).surface;
+    for hs in gpu_harnesses() {
+        let gpu = hs.gpu();
+        let device = &gpu.device;
+        let g = GBuffer::new(device, 4, 2, 3).unwrap();
+        let mut t = Timestamps::new(device, 2, true);
+        assert_eq!(t.is_timed(), gpu.has_timestamps(), "{}", gpu.target);
+        assert!(!Timestamps::new(device, 2, false).is_timed());
+        let mut encoder = device.create_command_encoder(&Default::default());
+        {
+            let view = g.layer_view(0, 1);
+            let c = value.as_dvec4();
+            let _pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("test fill"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color { r: c.x, g: c.y, b: c.z, a: c.w }),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: t.render_pass("fill").unwrap(),
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+        }
+        t.resolve(&mut encoder);
+        gpu.queue.submit([encoder.finish()]);
+        let data = g.read_back(device, &gpu.queue).unwrap();
+        let (cleared, untouched) = (gbuffer_decode(value, UVec4::ZERO), gbuffer_decode(UVec4::ZERO, UVec4::ZERO));
+        assert_ne!(cleared, untouched);
+        for (k, s) in data.samples.iter().enumerate() {
+            let want = if k % 3 == 1 { cleared } else { untouched };
+            assert_eq!(*s, want, "{}: sample {k}, layer {}", gpu.target, k % 3);
+        }
+        if t.is_timed() {
+            assert_eq!(t.room(), 1, "{}: one of two passes taken", gpu.target);
+            let ms = t.read(device, &gpu.queue).unwrap();
+            assert_eq!(ms.keys().copied().collect::<Vec<_>>(), ["fill"], "{}", gpu.target);
+            assert!(ms["fill"] > 0.0 && ms["fill"] < 1.0e4, "{}: {ms:?}", gpu.target);
+        }
+        assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
+    }
+}
