@@ -287,6 +287,18 @@ fn a_renderers_fill_pass_writes_one_layer_and_is_timed() {
             let ms = t.read(device, &gpu.queue).unwrap();
             assert_eq!(ms.keys().copied().collect::<Vec<_>>(), ["fill"], "{}", gpu.target);
             assert!(ms["fill"] > 0.0 && ms["fill"] < 1.0e4, "{}: {ms:?}", gpu.target);
+            // Reset, the set is whole again and times the next frame alone.
+            t.reset();
+            assert_eq!(t.room(), 2, "{}", gpu.target);
+            let mut encoder = device.create_command_encoder(&Default::default());
+            drop(encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                label: Some("test second frame"),
+                timestamp_writes: t.compute_pass("second").unwrap(),
+            }));
+            t.resolve(&mut encoder);
+            gpu.queue.submit([encoder.finish()]);
+            let ms = t.read(device, &gpu.queue).unwrap();
+            assert_eq!(ms.keys().copied().collect::<Vec<_>>(), ["second"], "{}", gpu.target);
         }
         assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
     }

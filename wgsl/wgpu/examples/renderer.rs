@@ -120,6 +120,8 @@ fn run() -> Result<(), Failure> {
     };
     lights.set(&queue, sun, &point_lights(camera_view))?;
     let agaa = Agaa::new(&device)?;
+    // One query set for every frame, reset before each.
+    let mut timestamps = Timestamps::new(&device, 3, true);
     std::fs::create_dir_all(&out).map_err(|e| Failure::Run(format!("{}: {e}", out.display())))?;
 
     println!("| mode | light + resolve ms | mean | mean |Δ| to SSAA |");
@@ -136,7 +138,7 @@ fn run() -> Result<(), Failure> {
         let inputs = FrameInputs::new(&gbuffer, &lights, Camera::perspective(fov_y, w, h), &offsets);
         let mut ssaa = Vec::new();
         for mode in [Mode::ssaa(n), Mode::default_agaa(n)] {
-            let mut timestamps = Timestamps::new(&device, 3, true);
+            timestamps.reset();
             let mut encoder = device.create_command_encoder(&Default::default());
             agaa.record(&device, &mut encoder, &inputs, &outputs, mode, Some(&mut timestamps))?;
             timestamps.resolve(&mut encoder);

@@ -70,6 +70,13 @@ impl Timestamps {
         self.queries.is_some()
     }
 
+    /// Forgets the timed passes, so that the next frame reuses the query
+    /// set and its buffers: call it after [`Timestamps::read`] (or before
+    /// recording a frame whose timings are not wanted).
+    pub fn reset(&mut self) {
+        self.labels.clear();
+    }
+
     fn next(&mut self, label: &'static str) -> Result<Option<(&wgpu::QuerySet, u32)>, Error> {
         let Some(q) = &self.queries else { return Ok(None) };
         let k = self.labels.len() as u32;
