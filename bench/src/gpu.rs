@@ -43,6 +43,15 @@ impl Gpu {
     /// the backend is what tells them apart. Fails, saying what to install,
     /// when there is none.
     pub fn open(target: Target) -> Result<Gpu, DeviceError> {
+        Gpu::open_with_limits(target, |limits| limits)
+    }
+
+    /// [`Gpu::open`] with the device's limits `limits(the adapter's)`: lower
+    /// ones, to test what a smaller device refuses.
+    pub fn open_with_limits(
+        target: Target,
+        limits: impl FnOnce(wgpu::Limits) -> wgpu::Limits,
+    ) -> Result<Gpu, DeviceError> {
         let backends = match target {
             Target::Vulkan => wgpu::Backends::VULKAN,
             Target::Gl => wgpu::Backends::GL,
@@ -66,7 +75,7 @@ impl Gpu {
                 ))
             })?;
         let info = adapter.get_info();
-        let limits = adapter.limits();
+        let limits = limits(adapter.limits());
         // Pass timestamps where the adapter has them (both Mesa adapters do).
         let features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {

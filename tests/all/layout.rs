@@ -228,7 +228,9 @@ fn a_gbuffer_of_the_renderers_textures_is_refused_unless_it_is_one() {
             (texture(d2, 2, 1, wgpu::TextureUsages::COPY_DST), "no texture binding"),
         ];
         for (bad, what) in cases {
-            for (surface, material) in [(bad.clone(), good()), (good(), bad)] {
+            // Both bad too: then the sizes agree and only the check of each
+            // texture can refuse them.
+            for (surface, material) in [(bad.clone(), good()), (good(), bad.clone()), (bad.clone(), bad)] {
                 match GBuffer::from_textures(surface, material) {
                     Err(agaa_wgpu::Error::Invalid(_)) => {}
                     other => panic!("{}: {what}: {other:?}", gpu.target),

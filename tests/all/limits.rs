@@ -2,11 +2,13 @@
 //! and the limit, raised before anything is allocated, on every target; and
 //! nothing reaches wgpu's uncaptured-error handler on the way.
 
+use agaa_bench::gpu::Gpu;
 use agaa_bench::pipeline::frame::Pipeline;
 use agaa_bench::scene::Scene;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_tests::gpu_harnesses;
-use agaa_wgpu::mode::{Mode, Resolve};
+use agaa_wgpu::mode::{Mode, Output, Resolve};
+use agaa_wgpu::{Outputs, wgpu};
 use glam::Vec2;
 
 /// Bytes per pixel of the resolved image (RGBA f32): the largest per-pixel
@@ -44,5 +46,29 @@ fn a_frame_past_the_storage_binding_limit_is_a_limit_error() {
             }
         }
         assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
+    }
+}
+
+#[test]
+fn a_buffer_of_exactly_the_binding_limit_is_allowed_and_one_pixel_more_is_not() {
+    // A device whose storage bindings hold 2^20 B: a resolved image of
+    // 2^16 pixels (16 B each) fits exactly, one pixel more does not.
+    const BINDING: u32 = 1 << 20;
+    let pixels = BINDING / RESOLVED_BYTES_PER_PIXEL as u32;
+    for h in gpu_harnesses() {
+        let target = h.gpu().target;
+        let gpu =
+            Gpu::open_with_limits(target, |l| wgpu::Limits { max_storage_buffer_binding_size: BINDING as u64, ..l })
+                .unwrap();
+        let device = &gpu.device;
+        let o = Outputs::new(device, pixels, 1, 1, Output::Resolved).unwrap();
+        assert_eq!(o.resolved().size(), BINDING as u64, "{target}");
+        match Outputs::new(device, pixels + 1, 1, 1, Output::Resolved) {
+            Err(agaa_wgpu::Error::BufferTooLarge { buffer: "resolved", bytes, limit }) => {
+                assert_eq!((bytes, limit), (BINDING as u64 + RESOLVED_BYTES_PER_PIXEL, BINDING as u64), "{target}")
+            }
+            other => panic!("{target}: {other:?}"),
+        }
+        assert_eq!(gpu.uncaptured(), None, "{target}");
     }
 }

@@ -202,8 +202,7 @@ impl GBuffer {
             let at = (l as u64 * layer_bytes + y as u64 * row + x as u64 * 16) as usize;
             UVec4::from_array(bytemuck::pod_read_unaligned::<[u32; 4]>(&d[at..at + 16]))
         };
-        let n = width as usize * height as usize * layers as usize;
-        let (mut samples, mut objects) = (Vec::with_capacity(n), Vec::with_capacity(n));
+        let (mut samples, mut objects) = (Vec::new(), Vec::new());
         for y in 0..height {
             for x in 0..width {
                 for l in 0..layers {

@@ -132,8 +132,25 @@ impl Timestamps {
         let ns_per_tick = queue.get_timestamp_period() as f64;
         for (k, label) in self.labels.iter().enumerate() {
             let (start, end) = (ticks[2 * k], ticks[2 * k + 1]);
-            *out.entry(*label).or_insert(0.0) += end.saturating_sub(start) as f64 * ns_per_tick * 1.0e-6;
+            *out.entry(*label).or_insert(0.0) += milliseconds(start, end, ns_per_tick);
         }
         Ok(out)
+    }
+}
+
+/// The milliseconds from tick `start` to tick `end` of a clock of
+/// `ns_per_tick` nanoseconds (`Queue::get_timestamp_period`, which
+/// differs between devices); 0 if the clock went backwards.
+fn milliseconds(start: u64, end: u64, ns_per_tick: f64) -> f64 {
+    end.saturating_sub(start) as f64 * ns_per_tick * 1.0e-6
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn ticks_scale_by_the_period_into_milliseconds() {
+        // 3·10^6 ticks of 2.5 ns are 7.5 ms; a clock that went back, none.
+        assert!((super::milliseconds(1_000_000, 4_000_000, 2.5) - 7.5).abs() < 1.0e-12);
+        assert_eq!(super::milliseconds(4, 3, 2.5), 0.0);
     }
 }
