@@ -9,10 +9,11 @@ use agaa_math::gbuffer::{GSample, gbuffer_encode};
 use agaa_math::light::light_falloff;
 use agaa_math::stages::WRAP;
 use agaa_tests::gpu_harnesses;
+use agaa_wgpu::mode::Split;
 use agaa_wgpu::wgpu;
 use agaa_wgpu::{
     Agaa, Camera, Error, FrameInputs, GBUFFER_FORMAT, GBuffer, GpuLight, Lights, MAX_LIGHTS, Mode, Output, Outputs,
-    Sun, Timestamps, read_buffer, shader_module, standard_pattern,
+    Sun, Timestamps, meta_word, meta_words, read_buffer, shader_module, standard_pattern,
 };
 use glam::{Vec2, Vec3};
 
@@ -141,6 +142,41 @@ fn a_wrapped_plane_facing_the_sun_resolves_to_its_tone_mapped_albedo() {
 }
 
 #[test]
+fn only_the_always_split_parts_samples_a_third_of_a_unit_apart() {
+    // Sample i at depth 4 (1 + 0.001 i), one normal: the farthest pair is
+    // 0.3% apart, 0.3 units of cluster distance (a unit is 1% of depth).
+    // The distance split (above 1 unit) and the lobe split (1% of depth
+    // or half a lobe width) keep one aggregate; always splitting parts
+    // them: some samples, not all, in the second (the metadata's mask).
+    let mask_bits = (1u32 << N) - 1;
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let device = &gpu.device;
+        let g = gbuffer(gpu, |_, _, i| GSample::new(Vec3::Z, 4.0 * (1.0 + 0.001 * i as f32), 0.25, WRAPPED));
+        let lights = Lights::new(device);
+        let agaa = Agaa::new(device).unwrap();
+        let outputs = Outputs::new(device, W, H, N, Output::Samples).unwrap();
+        let offsets = standard_pattern(N).unwrap();
+        let inputs = FrameInputs::new(&g, &lights, Camera::perspective(1.0, W, H), &offsets);
+        for split in [Split::Always, Split::Distance, Split::Lobe] {
+            let mode = Mode::agaa(N, agaa_wgpu::mode::DEFAULT_NDF, split);
+            let mut encoder = device.create_command_encoder(&Default::default());
+            agaa.record(device, &mut encoder, &inputs, &outputs, mode, None).unwrap();
+            gpu.queue.submit([encoder.finish()]);
+            let words = read_buffer(device, &gpu.queue, outputs.metadata(), 4 * meta_words(W, H, N)).unwrap();
+            let words: Vec<u32> = bytemuck::pod_collect_to_vec(&words);
+            for (x, y) in (0..H).flat_map(|y| (0..W).map(move |x| (x, y))) {
+                let (k, shift) = meta_word(W, N, x, y);
+                let mask = (words[k] >> shift) & mask_bits;
+                let parted = mask != 0 && mask != mask_bits;
+                assert_eq!(parted, split == Split::Always, "{} {}: ({x}, {y}) mask {mask:#b}", gpu.target, mode.name());
+            }
+        }
+        assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
+    }
+}
+
+#[test]
 fn point_lights_light_each_sample_where_the_camera_puts_it() {
     // A wrapped-diffuse wall facing the camera at view depth 4 (exact in
     // f16) and two point lights in front of it: each sample's color
@@ -262,6 +298,8 @@ fn mismatched_inputs_are_errors_that_record_nothing() {
                 let r = agaa.record(device, &mut encoder, &inputs, outputs, mode, Some(&mut t));
                 invalid(r, &format!("timestamps for {room} passes, {}", mode.name()));
                 assert_eq!(t.room(), room, "{}: a refused frame took timestamps", mode.name());
+                // Resolving none is a valid (empty) command.
+                t.resolve(&mut encoder);
             }
         }
         gpu.queue.submit([encoder.finish()]);

@@ -193,7 +193,7 @@ impl GBuffer {
                         rows_per_image: Some(height),
                     },
                 },
-                wgpu::Extent3d { depth_or_array_layers: layers, ..self.surface.size() },
+                self.surface.size(),
             );
         }
         queue.submit([enc.finish()]);

@@ -111,11 +111,10 @@ impl Timestamps {
     /// its last timed pass.
     pub fn resolve(&self, encoder: &mut wgpu::CommandEncoder) {
         let Some(q) = &self.queries else { return };
+        // None timed is an empty resolve and copy: valid commands.
         let count = 2 * self.labels.len() as u32;
-        if count > 0 {
-            encoder.resolve_query_set(&q.set, 0..count, &q.resolve, 0);
-            encoder.copy_buffer_to_buffer(&q.resolve, 0, &q.staging, 0, count as u64 * wgpu::QUERY_SIZE as u64);
-        }
+        encoder.resolve_query_set(&q.set, 0..count, &q.resolve, 0);
+        encoder.copy_buffer_to_buffer(&q.resolve, 0, &q.staging, 0, count as u64 * wgpu::QUERY_SIZE as u64);
     }
 
     /// After the encoder [`Timestamps::resolve`] recorded into has been
