@@ -122,42 +122,49 @@ fn probe(x: u32, y: u32, l: u32) -> GSample {
 
 #[test]
 fn a_gbuffer_reads_back_the_samples_written_to_each_layer() {
-    // 5 texels of 16 B per row: 80 B, padded to 256 in the copy.
-    let (w, h, n) = (5, 3, 3);
+    // 5 texels of 16 B per row: 80 B, padded to 256 in the copy. One
+    // sample per pixel has two layers (MIN_LAYERS), of which one is read.
+    let (w, h) = (5, 3);
     for hs in gpu_harnesses() {
         let gpu = hs.gpu();
-        let g = GBuffer::new(&gpu.device, w, h, n).unwrap();
-        assert_eq!(g.bytes(), w as u64 * h as u64 * n as u64 * 32, "two arrays of 16-byte texels");
-        for (t, half) in [(&g.surface, 0), (&g.material, 1)] {
-            let mut texels = Vec::new();
-            for l in 0..n {
-                for y in 0..h {
-                    for x in 0..w {
-                        let e = gbuffer_encode(probe(x, y, l), 7 + l);
-                        texels.push(if half == 0 { e.surface } else { e.material }.to_array());
+        for n in [3, 1] {
+            let g = GBuffer::new(&gpu.device, w, h, n).unwrap();
+            let layers = n.max(MIN_LAYERS);
+            assert_eq!(g.surface.depth_or_array_layers(), layers);
+            assert_eq!(g.bytes(), w as u64 * h as u64 * layers as u64 * 32, "two arrays of 16-byte texels");
+            for (t, half) in [(&g.surface, 0), (&g.material, 1)] {
+                let mut texels = Vec::new();
+                for l in 0..layers {
+                    for y in 0..h {
+                        for x in 0..w {
+                            let e = gbuffer_encode(probe(x, y, l), 7 + l);
+                            texels.push(if half == 0 { e.surface } else { e.material }.to_array());
+                        }
                     }
                 }
+                gpu.queue.write_texture(
+                    t.as_image_copy(),
+                    bytemuck::cast_slice(&texels),
+                    wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(w * 16), rows_per_image: Some(h) },
+                    t.size(),
+                );
             }
-            gpu.queue.write_texture(
-                t.as_image_copy(),
-                bytemuck::cast_slice(&texels),
-                wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(w * 16), rows_per_image: Some(h) },
-                t.size(),
-            );
-        }
-        let data = g.read_back(&gpu.device, &gpu.queue).unwrap();
-        assert_eq!((data.width, data.height, data.layers), (w, h, n));
-        for y in 0..h {
-            for x in 0..w {
-                let want: Vec<GSample> = (0..n)
-                    .map(|l| {
-                        let e = gbuffer_encode(probe(x, y, l), 7 + l);
-                        gbuffer_decode(e.surface, e.material)
-                    })
-                    .collect();
-                assert_eq!(data.pixel(x, y), want, "{}: pixel ({x}, {y})", gpu.target);
-                let at = ((y * w + x) * n) as usize;
-                assert_eq!(data.objects[at..at + n as usize], [7, 8, 9], "{}: pixel ({x}, {y})", gpu.target);
+            let data = g.read_back(&gpu.device, &gpu.queue).unwrap();
+            assert_eq!((data.width, data.height, data.layers), (w, h, n));
+            assert_eq!(data.samples.len(), (w * h * n) as usize, "{}: {n} samples", gpu.target);
+            for y in 0..h {
+                for x in 0..w {
+                    let want: Vec<GSample> = (0..n)
+                        .map(|l| {
+                            let e = gbuffer_encode(probe(x, y, l), 7 + l);
+                            gbuffer_decode(e.surface, e.material)
+                        })
+                        .collect();
+                    assert_eq!(data.pixel(x, y), want, "{}: pixel ({x}, {y}), {n} samples", gpu.target);
+                    let at = ((y * w + x) * n) as usize;
+                    let objects: Vec<u32> = (7..7 + n).collect();
+                    assert_eq!(data.objects[at..at + n as usize], objects, "{}: pixel ({x}, {y})", gpu.target);
+                }
             }
         }
         assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);

@@ -193,7 +193,8 @@ impl GBuffer {
                         rows_per_image: Some(height),
                     },
                 },
-                self.surface.size(),
+                // The G-buffer's layers, not the texture's: one sample has two.
+                wgpu::Extent3d { depth_or_array_layers: layers, ..self.surface.size() },
             );
         }
         queue.submit([enc.finish()]);
