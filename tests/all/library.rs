@@ -13,7 +13,7 @@ use agaa_wgpu::mode::Split;
 use agaa_wgpu::wgpu;
 use agaa_wgpu::{
     Agaa, Camera, Error, FrameInputs, GBUFFER_FORMAT, GBuffer, GpuLight, Lights, MAX_LIGHTS, Mode, Output, Outputs,
-    Sun, Timestamps, meta_word, meta_words, read_buffer, shader_module, standard_pattern,
+    Sun, Timestamps, meta_of, meta_words, read_buffer, shader_module, standard_pattern,
 };
 use glam::{Vec2, Vec3};
 
@@ -166,8 +166,7 @@ fn only_the_always_split_parts_samples_a_third_of_a_unit_apart() {
             let words = read_buffer(device, &gpu.queue, outputs.metadata(), 4 * meta_words(W, H, N)).unwrap();
             let words: Vec<u32> = bytemuck::pod_collect_to_vec(&words);
             for (x, y) in (0..H).flat_map(|y| (0..W).map(move |x| (x, y))) {
-                let (k, shift) = meta_word(W, N, x, y);
-                let mask = (words[k] >> shift) & mask_bits;
+                let mask = meta_of(&words, W, N, x, y) & mask_bits;
                 let parted = mask != 0 && mask != mask_bits;
                 assert_eq!(parted, split == Split::Always, "{} {}: ({x}, {y}) mask {mask:#b}", gpu.target, mode.name());
             }

@@ -58,12 +58,16 @@ const MODEL_WRAPPED: u32 = 1u;
 const MODEL_UNLIT: u32 = 2u;
 const WRAP: f32 = 0.5;
 
-// The metadata word of pixel `xy` for N ≤ 8: two pixels of a row per u32
-// (rows padded to an even width; GL cannot store to R16Uint textures, and
-// one layout serves both targets), the even pixel in the low half.
+// The metadata word of pixel `xy` at `samples` per pixel and the shift of
+// its bits: for N ≤ 8 two pixels of a row per u32 (rows padded to an even
+// width; GL cannot store to R16Uint textures, and one layout serves both
+// targets), the even pixel in the low half; for N = 16 a word per pixel.
 // Rust twin: wgsl/wgpu/src/outputs.rs meta_word
-fn frame_meta_word(frame: Frame, xy: vec2<u32>) -> u32 {
-    return xy.y * ((frame.size.x + 1u) / 2u) + xy.x / 2u;
+fn frame_meta_word(frame: Frame, samples: u32, xy: vec2<u32>) -> vec2<u32> {
+    if samples > 8u {
+        return vec2<u32>(xy.y * frame.size.x + xy.x, 0u);
+    }
+    return vec2<u32>(xy.y * ((frame.size.x + 1u) / 2u) + xy.x / 2u, 16u * (xy.x & 1u));
 }
 
 // A sample's color as the resolve sums it: tone-mapped (Karis) or linear.

@@ -443,11 +443,12 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
         // The metadata: a word per pixel for N = 16; for N ≤ 8 two pixels
         // of a row per word (rows padded to an even width), written by the
         // even one.
+        let at = frame_meta_word(frame, SAMPLES, xy).x;
         if SAMPLES > 8u {
-            meta_words[xy.y * frame.size.x + xy.x] = packed;
+            meta_words[at] = packed;
         } else if (xy.x & 1u) == 0u {
             let right = select(0u, tile_meta[lid + 1u], xy.x + 1u < frame.size.x);
-            meta_words[frame_meta_word(frame, xy)] = tile_meta[lid] | (right << 16u);
+            meta_words[at] = tile_meta[lid] | (right << 16u);
         }
     }
     workgroupBarrier();

@@ -30,10 +30,11 @@ fn resolve_merge(xy: vec2<u32>, i: u32, colors: array<vec3<f32>, 2>, packed: u32
 fn resolve_aggregates(xy: vec2<u32>, pixel: u32, colors: ptr<function, array<vec3<f32>, 2>>) -> u32 {
     (*colors)[0] = agaa_unpack_r11g11b10(lit[pixel * 2u]);
     (*colors)[1] = agaa_unpack_r11g11b10(lit[pixel * 2u + 1u]);
+    let at = frame_meta_word(frame, SAMPLES, xy);
     if SAMPLES > 8u {
-        return meta_words[pixel];
+        return meta_words[at.x];
     }
-    return (meta_words[frame_meta_word(frame, xy)] >> (16u * (xy.x & 1u))) & 0xffffu;
+    return (meta_words[at.x] >> at.y) & 0xffffu;
 }
 
 fn resolve_store(pixel: u32, sum: vec3<f32>) {

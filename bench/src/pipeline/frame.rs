@@ -21,7 +21,7 @@ use crate::scene::raycast::Prefilter;
 use agaa_wgpu::mode::{Method, Mode, Output, Resolve, Split};
 use agaa_wgpu::{
     Agaa, Camera, Error, FrameInputs, GBuffer, GBufferData, GpuLight, LightBinding, Lights, MAX_LIGHTS, Outputs, Sun,
-    Timestamps, Variant, checked, meta_word, read_buffer,
+    Timestamps, Variant, checked, meta_of, read_buffer,
 };
 use glam::{Vec2, Vec3};
 use std::collections::BTreeMap;
@@ -76,7 +76,7 @@ pub struct FrameBuffers {
     pub gbuffer: GBufferData,
     /// Offsets the layers were filled at (pixels).
     pub offsets: Vec<Vec2>,
-    /// Packed metadata words ([`meta_word`]); empty for SSAA.
+    /// Packed metadata words ([`agaa_wgpu::meta_word`]); empty for SSAA.
     pub meta: Vec<u32>,
     /// AGAA's two lit colors per pixel, R11G11B10F ([`Output::Aggregates`]
     /// only; empty otherwise).
@@ -89,9 +89,7 @@ pub struct FrameBuffers {
 impl FrameBuffers {
     /// The metadata of pixel `(x, y)`.
     pub fn meta_of(&self, x: u32, y: u32) -> u32 {
-        let n = self.gbuffer.layers;
-        let (word, shift) = meta_word(self.gbuffer.width, n, x, y);
-        if n > 8 { self.meta[word] } else { (self.meta[word] >> shift) & 0xffff }
+        meta_of(&self.meta, self.gbuffer.width, self.gbuffer.layers, x, y)
     }
 }
 
@@ -326,9 +324,8 @@ impl Pipeline {
                 let mut once = 0;
                 for y in 0..h {
                     for x in 0..w {
-                        let (word, shift) = meta_word(w, n, x, y);
-                        let m = if n > 8 { meta_words[word] } else { (meta_words[word] >> shift) & 0xffff };
-                        let mask = m & all & if n > 8 { 0xffff } else { 0xff };
+                        // The mask's bits, below the shading models.
+                        let mask = meta_of(&meta_words, w, n, x, y) & all;
                         once += (mask == 0 || mask == all) as u64;
                     }
                 }

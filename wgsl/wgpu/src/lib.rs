@@ -127,7 +127,7 @@ pub use frame::{Agaa, Camera, FrameInputs, TILE};
 pub use gbuffer::{BYTES_PER_SAMPLE, GBUFFER_FORMAT, GBUFFER_USAGES, GBuffer, GBufferData, MIN_LAYERS};
 pub use lights::{GpuLight, Lights, MAX_LIGHTS, Sun};
 pub use mode::{Method, Mode, Output, Resolve, Split};
-pub use outputs::{Outputs, frame_bytes, meta_word, meta_words};
+pub use outputs::{Outputs, frame_bytes, meta_of, meta_word, meta_words};
 pub use passes::{LightBinding, Variant};
 pub use pattern::{STANDARD_COUNTS, standard_pattern};
 pub use read::{map_read, read_buffer};

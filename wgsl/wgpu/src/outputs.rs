@@ -18,6 +18,14 @@ pub fn meta_word(width: u32, samples: u32, x: u32, y: u32) -> (usize, u32) {
     if samples > 8 { (y * width + x, 0) } else { (y * width.div_ceil(2) + x / 2, 16 * (x as u32 & 1)) }
 }
 
+/// The metadata of pixel `(x, y)` in `words`, [`Outputs::metadata`] read
+/// back: its 16 bits for N ≤ 8, its word for N = 16 (read as the resolve
+/// pass reads it, `resolve_aggregates` in `wgsl/passes/resolve.wgsl`).
+pub fn meta_of(words: &[u32], width: u32, samples: u32, x: u32, y: u32) -> u32 {
+    let (word, shift) = meta_word(width, samples, x, y);
+    if samples > 8 { words[word] } else { (words[word] >> shift) & 0xffff }
+}
+
 /// Words of AGAA metadata a `width × height` frame of `samples` allocates.
 pub fn meta_words(width: u32, height: u32, samples: u32) -> u64 {
     if samples > 8 { width as u64 * height as u64 } else { width.div_ceil(2) as u64 * height as u64 }
