@@ -6,7 +6,7 @@ use agaa_bench::gpu::Gpu;
 use agaa_bench::pipeline::frame::Pipeline;
 use agaa_bench::scene::Scene;
 use agaa_bench::scene::raycast::Prefilter;
-use agaa_tests::gpu_harnesses;
+use agaa_tests::{gpu_harnesses, gpu_targets};
 use agaa_wgpu::mode::{Mode, Output, Resolve};
 use agaa_wgpu::{Outputs, wgpu};
 use glam::Vec2;
@@ -55,8 +55,7 @@ fn a_buffer_of_exactly_the_binding_limit_is_allowed_and_one_pixel_more_is_not() 
     // 2^16 pixels (16 B each) fits exactly, one pixel more does not.
     const BINDING: u32 = 1 << 20;
     let pixels = BINDING / RESOLVED_BYTES_PER_PIXEL as u32;
-    for h in gpu_harnesses() {
-        let target = h.gpu().target;
+    for target in gpu_targets() {
         let gpu =
             Gpu::open_with_limits(target, |l| wgpu::Limits { max_storage_buffer_binding_size: BINDING as u64, ..l })
                 .unwrap();
