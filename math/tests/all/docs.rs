@@ -40,47 +40,113 @@ fn every_function_doc_states_its_bound_domain() {
     assert!(problems.is_empty(), "{} functions:\n{}", problems.len(), problems.join("\n"));
 }
 
-/// The mutation record in `math/MUTANTS.md` (written by `cargo run -p
-/// agaa-math --example mutants_record`) adds up: every file's row sums to
-/// its mutants, the rows to the total, the share to the counts, and there
-/// is one survivor row per missed mutant.
+/// The mutation records, `math/MUTANTS.md` and `wgsl/wgpu/MUTANTS.md`
+/// (written by `cargo run -p agaa-math --example mutants_record`), add up:
+/// every file's row sums to its mutants, the rows to the total, the share
+/// to the counts, its Wilson interval to the share (found here by
+/// bisection on the score test's definition, not by the writer's closed
+/// form), each shard run's size to what a round-robin shard of its list
+/// holds, the runs' decided mutants to the total, and there is one survivor
+/// row per missed mutant.
 #[test]
-fn the_mutation_record_adds_up() {
-    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/MUTANTS.md")).unwrap();
-    let begin = text.find("<!-- BEGIN mutants-record").expect("the record's begin marker");
-    let end = text.find("<!-- END mutants-record -->").expect("the record's end marker");
+fn the_mutation_records_add_up() {
+    for record in ["MUTANTS.md", "../wgsl/wgpu/MUTANTS.md"] {
+        let text = std::fs::read_to_string(format!("{}/{record}", env!("CARGO_MANIFEST_DIR"))).unwrap();
+        if let Err(e) = check_record(&text) {
+            panic!("{record}: {e}");
+        }
+    }
+}
+
+/// The p whose score statistic (p̂ − p)² n / (p (1 − p)) equals z², on the
+/// side of p̂ that `upper` names: the ends of Wilson's interval by
+/// definition.
+fn score_bound(k: usize, n: usize, upper: bool) -> f64 {
+    let (p_hat, n) = (k as f64 / n as f64, n as f64);
+    let z = 1.959_963_984_540_054;
+    let outside = |p: f64| (p_hat - p).powi(2) * n > z * z * p * (1.0 - p);
+    let (mut inside, mut out) = if upper { (p_hat, 1.0) } else { (p_hat, 0.0) };
+    if !outside(out) {
+        return out;
+    }
+    for _ in 0..60 {
+        let mid = 0.5 * (inside + out);
+        if outside(mid) { out = mid } else { inside = mid }
+    }
+    0.5 * (inside + out)
+}
+
+fn check_record(text: &str) -> Result<(), String> {
+    let begin = text.find("<!-- BEGIN mutants-record").ok_or("no begin marker")?;
+    let end = text.find("<!-- END mutants-record -->").ok_or("no end marker")?;
     let record = &text[begin..end];
     let cells =
         |line: &str| -> Vec<String> { line.trim_matches('|').split(" | ").map(|c| c.trim().to_string()).collect() };
-    let numbers = |c: &[String]| -> Vec<usize> { c[1..].iter().map(|x| x.parse().unwrap()).collect() };
-    let mut sum = [0usize; 5];
-    let mut total = None;
-    for line in record.lines().filter(|l| l.starts_with("| `math/") || l.starts_with("| total |")) {
+    let number = |c: &str| c.parse::<usize>().map_err(|e| format!("`{c}`: {e}"));
+    let (mut sum, mut total, mut decided) = ([0usize; 5], None, 0usize);
+    for line in record.lines().filter(|l| l.starts_with("| `") || l.starts_with("| total |")) {
         let c = cells(line);
-        if c.len() != 6 {
-            continue; // a survivor row
-        }
-        let n = numbers(&c);
-        assert_eq!(n[0], n[1..].iter().sum::<usize>(), "{line}: mutants = caught + timeout + missed + unviable");
-        if c[0] == "total" {
-            total = Some(n);
-        } else {
-            (0..5).for_each(|k| sum[k] += n[k]);
+        if c.len() == 8 {
+            // A run: name, commit, tool, drawn, mutants, stale, decides, seconds.
+            let (mutants, stale, decides) = (number(&c[4])?, number(&c[5])?, number(&c[6])?);
+            if stale + decides > mutants {
+                return Err(format!("{line}: more stale and decided than run"));
+            }
+            decided += decides;
+            if let Some(shard) = c[3].strip_prefix("shard ") {
+                let parse = || -> Option<(usize, usize, usize)> {
+                    let (kn, of) = shard.split_once(" of ")?;
+                    let (k, n) = kn.split_once('/')?;
+                    Some((k.parse().ok()?, n.parse().ok()?, of.parse().ok()?))
+                };
+                let (k, n, of) = parse().ok_or(format!("{line}: `{}`", c[3]))?;
+                let drawn = (k..of).step_by(n).count();
+                if mutants != drawn {
+                    return Err(format!("{line}: shard {k}/{n} of {of} holds {drawn} mutants"));
+                }
+            }
+        } else if c.len() == 6 {
+            let n: Vec<usize> = c[1..].iter().map(|x| number(x)).collect::<Result<_, _>>()?;
+            if n[0] != n[1..].iter().sum::<usize>() {
+                return Err(format!("{line}: mutants ≠ caught + timeout + missed + unviable"));
+            }
+            if c[0] == "total" {
+                total = Some(n);
+            } else {
+                (0..5).for_each(|k| sum[k] += n[k]);
+            }
         }
     }
     let Some(total) = total else {
-        assert!(!record.contains("| total |"), "unparsed record");
-        return; // no run recorded yet
+        // No run recorded yet: the block is empty.
+        return if record.lines().count() <= 2 { Ok(()) } else { Err("no total row".into()) };
     };
-    assert_eq!(total, sum, "the file rows add up to the total");
+    if total.to_vec() != sum.to_vec() {
+        return Err(format!("the file rows add up to {sum:?}, the total says {total:?}"));
+    }
+    if decided != total[0] {
+        return Err(format!("the runs decide {decided} mutants, the total is {}", total[0]));
+    }
+    let (caught, viable) = (total[1] + total[2], total[0] - total[4]);
+    let (lo, hi) = (score_bound(caught, viable, false), score_bound(caught, viable, true));
     let share = format!(
-        "**{} of {}, {:.1}%**",
-        total[1] + total[2],
-        total[0] - total[4],
-        100.0 * (total[1] + total[2]) as f64 / (total[0] - total[4]) as f64
+        "**{caught} of {viable}, {:.1}%**, 95% Wilson interval **{:.1}–{:.1}%** (half-width {:.1} points)",
+        100.0 * caught as f64 / viable as f64,
+        100.0 * lo,
+        100.0 * hi,
+        50.0 * (hi - lo)
     );
-    assert!(record.contains(&share), "the record says {share}");
-    let survivors = record.lines().filter(|l| l.starts_with("| `math/") && cells(l).len() == 3).count();
+    if !record.contains(&share) {
+        return Err(format!("the record does not say {share}"));
+    }
+    let sample = format!(": **{} mutants**, drawn as ", total[0]);
+    if !record.contains(&sample) {
+        return Err(format!("the record does not say what its {} mutants are and how they were drawn", total[0]));
+    }
+    let survivors = record.lines().filter(|l| l.starts_with("| `") && cells(l).len() == 3).count();
     let unargued = record.lines().filter(|l| l.starts_with("- missed: `")).count();
-    assert_eq!(survivors + unargued, total[3], "one row per missed mutant");
+    if survivors + unargued != total[3] {
+        return Err(format!("{survivors} survivor rows and {unargued} unargued for {} missed", total[3]));
+    }
+    Ok(())
 }
