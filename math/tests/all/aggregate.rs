@@ -371,6 +371,32 @@ fn the_spread_scale_interpolates_between_the_mean_and_the_filter() {
     }
 }
 
+/// At k = 1 the aggregate's lobe is the filter's own, bit for bit, over
+/// spreads from 3° to 57° and lobes from α² = 10⁻⁴ to 0.25: the widening
+/// formula is not applied at k = 1, where ᾱ² + 1·(α² − ᾱ²) would round to
+/// another value than α² in about 2% of f32 pairs.
+#[test]
+fn at_a_spread_scale_of_one_the_lobe_is_the_filters_bit_for_bit() {
+    use agaa_math::stages::{StageSample, aggregate_samples};
+    for a2 in [1.0e-4f32, 0.003, 0.01, 0.05, 0.25] {
+        for step in 1..=20 {
+            let half = 0.025 * step as f32;
+            let tilt = |a: f32| GSample::new(Vec3::new(a.sin(), 0.0, a.cos()), 2.0, a2, 0);
+            let px = [tilt(-half), tilt(half), tilt(-half), tilt(half)];
+            let stage: Vec<StageSample> = px.iter().map(StageSample::from).collect();
+            let mean_n = px.iter().map(|s| s.normal).sum::<Vec3>() / 4.0;
+            let s = px.iter().fold(Sggx::default(), |acc, p| sggx_add(acc, sggx_from_normal(p.normal, a2), 0.25));
+            for (mode, filtered) in [
+                (NdfMode::Toksvig, aggregate_lobe_toksvig(mean_n, a2).a2_iso),
+                (NdfMode::Sggx, aggregate_lobe_sggx(s, mean_n, a2).a2_iso),
+            ] {
+                let p = aggregate_samples(&stage, 0, 0, 0, mode, 1.0, CENTRE.ndc, CENTRE.tan_half_fov).unwrap();
+                assert_eq!(p.lobe.a2_iso, filtered, "{mode:?} α² {a2}, ±{half} rad");
+            }
+        }
+    }
+}
+
 /// The anisotropic SGGX aggregate: of identical samples its matrix is the
 /// sample's own surface-like one, whatever k, and it shades as UE4's
 /// standard model (the DESIGN identity D_SGGX = D_GGX, σ = Vis_Smith's);

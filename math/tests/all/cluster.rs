@@ -471,6 +471,20 @@ fn the_lobe_criterion_splits_at_kappa_lobe_widths() {
     assert_eq!(assign_clusters(&rough, lobe(0.5)).unwrap().mask, 0);
     let behind = at(40f32.to_radians(), 2.0 / (1.0 - 0.015), 0.64);
     assert_eq!(assign_clusters(&behind, lobe(0.5)).unwrap().mask, 0b10);
-    // A negative threshold always splits, as the distance criterion's does.
-    assert_eq!(assign_clusters(&at(0.01, 2.0, 0.25), lobe(-1.0)).unwrap().mask, 0b10);
+    // A negative threshold always splits, as the distance criterion's does,
+    // whatever the samples: no rounding can change that decision, so its
+    // margin is infinite.
+    let (c, margin) = assign_clusters_with_margin(&at(0.01, 2.0, 0.25), lobe(-1.0)).unwrap();
+    assert_eq!((c.mask, margin), (0b10, f32::INFINITY));
+    // The normal test is strict: opposite normals (chord |2z|/2 = 1) of α = 1
+    // at κ = 1 (width 1·(1 + 1)/2 = 1, all exact in f32) are one lobe.
+    let opposite = [GSample::new(Vec3::Z, 2.0, 1.0, 0), GSample::new(-Vec3::Z, 2.0, 1.0, 0)];
+    assert_eq!(assign_clusters(&opposite, lobe(1.0)).unwrap().mask, 0);
+    // Identical normals half a tolerance apart in depth: the depth test is
+    // the nearer, |0.5% − 1%| / 1% = 0.5, against the normal test's
+    // κα / CLUSTER_NORMAL_TOL = 0.25 / 0.2236 ≈ 1.12.
+    let near = [GSample::new(Vec3::Z, 2.0, 0.25, 0), GSample::new(Vec3::Z, 2.0 / (1.0 - 0.005), 0.25, 0)];
+    let (c, margin) = assign_clusters_with_margin(&near, lobe(0.5)).unwrap();
+    assert_eq!(c.mask, 0);
+    assert!((margin - 0.5).abs() <= 1e-4, "margin {margin}, want 0.5");
 }

@@ -32,8 +32,8 @@ fn stage_samples_carry_every_field_at_both_precisions() {
 
 use agaa_math::sggx::GgxLobe;
 use agaa_math::stages::{
-    MODEL_STANDARD, MODEL_UNLIT, MODEL_WRAPPED, ShadePoint, StageLight, StageSun, resolve_colors, sample_point, shade,
-    shade_model,
+    MODEL_STANDARD, MODEL_UNLIT, MODEL_WRAPPED, ShadePoint, StageLight, StageSun, resolve_colors,
+    resolve_colors_linear, sample_point, shade, shade_model,
 };
 use glam::Vec2;
 
@@ -149,6 +149,15 @@ fn the_resolve_is_the_mean_of_the_tone_mapped_samples() {
     let want = [(0.5 + 0.75) / 4.0, (0.25 + 0.25) / 4.0, 0.5 / 4.0];
     close(resolve_colors(&colors), want, "resolve");
     assert_eq!(resolve_colors(&[]), Vec3::ZERO);
+}
+
+#[test]
+fn the_linear_resolve_tone_maps_the_mean_of_the_samples() {
+    // The same samples' mean is (1, 0.375, 0.25), whose max is 1: T = mean / 2.
+    let colors =
+        [Vec3::new(1.0, 0.0, 0.0), Vec3::new(3.0, 1.0, 0.0), Vec3::new(0.0, 0.0, 0.0), Vec3::new(0.0, 0.5, 1.0)];
+    close(resolve_colors_linear(&colors), [0.5, 0.1875, 0.125], "linear resolve");
+    assert_eq!(resolve_colors_linear(&[]), Vec3::ZERO);
 }
 
 #[test]
