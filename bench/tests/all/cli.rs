@@ -394,9 +394,31 @@ fn frame_mib(w: u64, h: u64, samples: u64) -> u64 {
 /// nothing at `out`.
 fn fails_cleanly(args: &[&str], env: &[(&str, &str)], code: i32, needle: &str, out: &std::path::Path) {
     let err = failed(&run_with_stdin(args, env, ""), args, code, needle);
-    let lines: Vec<&str> = err.lines().filter(|l| !l.contains("XDG_RUNTIME_DIR")).collect();
+    let lines: Vec<&str> = err.lines().collect();
     assert!(lines.len() == 1 && lines[0].starts_with("error: "), "{args:?}: not one error line: {err}");
     assert!(!out.exists(), "{args:?}: left {}", out.display());
+}
+
+/// The main job on a headless machine (no display, no `XDG_RUNTIME_DIR`)
+/// prints no `error:` line: Mesa's device-selection layer used to print
+/// libwayland's complaint about the runtime dir twice on every run.
+#[test]
+fn a_headless_render_prints_no_error_line() {
+    if agaa_bench::Target::skipped_by_env().unwrap().contains(&agaa_bench::Target::Vulkan) {
+        return;
+    }
+    let out = scratch("headless");
+    let o = bench()
+        .args(["render", "--size", "16x9", "--runs", "1", "--out", out.to_str().unwrap()])
+        .env_remove("XDG_RUNTIME_DIR")
+        .env_remove("WAYLAND_DISPLAY")
+        .env_remove("DISPLAY")
+        .env_remove("NODEVICE_SELECT")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", stderr(&o));
+    let errors: Vec<String> = stderr(&o).lines().filter(|l| l.contains("error:")).map(str::to_string).collect();
+    assert!(errors.is_empty(), "a successful run printed {errors:?}");
 }
 
 /// `render` at the limits: the smallest frames and a frame that is not a

@@ -74,7 +74,6 @@ pub struct Written {
 }
 
 pub fn write(merged: &Merged, arguments: &[Argument], begin: &str, end: &str) -> Written {
-    let runs: Vec<&Run> = merged.rows.iter().map(|r| r.run).collect();
     // Per file: counts in OUTCOMES order.
     let mut files: BTreeMap<String, [usize; 4]> = BTreeMap::new();
     let (mut survivors, mut unargued) = (Vec::new(), Vec::new());
@@ -137,10 +136,6 @@ pub fn write(merged: &Merged, arguments: &[Argument], begin: &str, end: &str) ->
             r.decides
         ));
     }
-    let seconds = median(runs.iter().flat_map(|r| r.lines.iter().filter_map(|l| l.seconds)).collect());
-    if let Some(s) = seconds {
-        md.push_str(&format!("\nMedian seconds per mutant (build and test) over every run: **{s:.1}**.\n"));
-    }
     md.push_str("\n| file | mutants | caught | timeout | missed | unviable |\n|---|---:|---:|---:|---:|---:|\n");
     for (file, c) in &files {
         md.push_str(&format!(
@@ -191,8 +186,18 @@ fn sample_sentence(merged: &Merged, all: usize) -> String {
         })
         .collect();
     let reruns = merged.rows.iter().filter(|r| r.run.drawn == Drawn::Rerun).count();
-    let listed: Vec<String> =
-        shards.iter().map(|(k, n, of, c)| format!("shard {k} of {n} of the {of} mutants at `{}`", short(c))).collect();
+    // One phrase per shard, with every commit it ran on.
+    let mut by_shard: BTreeMap<(usize, usize, usize), Vec<&str>> = BTreeMap::new();
+    for (k, n, of, c) in shards {
+        by_shard.entry((k, n, of)).or_default().push(short(c));
+    }
+    let listed: Vec<String> = by_shard
+        .iter()
+        .map(|((k, n, of), commits)| {
+            let at = commits.iter().map(|c| format!("`{c}`")).collect::<Vec<_>>().join(", then ");
+            format!("shard {k} of {n} of the {of} mutants (run at {at})")
+        })
+        .collect();
     let what = if merged.full { "The whole set" } else { "A sample" };
     let mut s = format!(
         "{what}: **{all} mutants**, drawn as {} (cargo-mutants' `--shard k/n --sharding round-robin`: \
