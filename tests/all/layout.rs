@@ -68,10 +68,14 @@ fn metadata_words_hold_every_pixel_once() {
     // (4, 0) the low half of word 2, (0, 1) the first of the next row.
     assert_eq!([meta_word(5, 4, 1, 0), meta_word(5, 4, 4, 0), meta_word(5, 4, 0, 1)], [(0, 16), (2, 0), (3, 0)]);
     assert_eq!([meta_word(5, 16, 4, 0), meta_word(5, 16, 0, 1)], [(4, 0), (5, 0)]);
-    // Read back: a pixel's 16 bits for N ≤ 8, its whole word for N = 16.
+    // Read back: a pixel's 16 bits for N ≤ 8 (N = 8, the largest, included),
+    // its whole word for N = 16.
     let words = [0xbbbb_aaaa, 0x0000_cccc, 0x1234_5678];
-    let n4: Vec<u32> = [(0, 0), (1, 0), (2, 0), (0, 1)].iter().map(|&(x, y)| meta_of(&words, 3, 4, x, y)).collect();
-    assert_eq!(n4, [0xaaaa, 0xbbbb, 0xcccc, 0x5678]);
+    for n in [4, 8] {
+        let got: Vec<u32> =
+            [(0, 0), (1, 0), (2, 0), (0, 1)].iter().map(|&(x, y)| meta_of(&words, 3, n, x, y)).collect();
+        assert_eq!(got, [0xaaaa, 0xbbbb, 0xcccc, 0x5678], "{n} samples");
+    }
     assert_eq!([meta_of(&words, 1, 16, 0, 0), meta_of(&words, 1, 16, 0, 2)], [0xbbbb_aaaa, 0x1234_5678]);
 }
 

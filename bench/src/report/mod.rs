@@ -244,7 +244,8 @@ pub struct Report {
 pub const HEADLINE_SAMPLES: [u32; 3] = [4, 8, 16];
 
 /// The report's default AGAA mode at `n` samples ([`Mode::default_agaa`]):
-/// anisotropic SGGX, split by lobe width, per-sample colors.
+/// the SGGX aggregate read back as an isotropic lobe ([`DEFAULT_NDF`]),
+/// split by lobe width, per-sample colors.
 pub fn default_agaa(n: u32) -> Mode {
     Mode::default_agaa(n)
 }

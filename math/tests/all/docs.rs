@@ -117,10 +117,7 @@ fn check_record(text: &str) -> Result<(), String> {
             }
         }
     }
-    let Some(total) = total else {
-        // No run recorded yet: the block is empty.
-        return if record.lines().count() <= 2 { Ok(()) } else { Err("no total row".into()) };
-    };
+    let total = total.ok_or("no total row: no run recorded")?;
     if total.to_vec() != sum.to_vec() {
         return Err(format!("the file rows add up to {sum:?}, the total says {total:?}"));
     }
