@@ -195,7 +195,7 @@ fn sample_sentence(merged: &Merged, all: usize) -> String {
         .iter()
         .map(|((k, n, of), commits)| {
             let at = commits.iter().map(|c| format!("`{c}`")).collect::<Vec<_>>().join(", then ");
-            format!("shard {k} of {n} of the {of} mutants (run at {at})")
+            format!("shard {k} of {n} of the {of} mutants, run at {at}")
         })
         .collect();
     let what = if merged.full { "The whole set" } else { "A sample" };
