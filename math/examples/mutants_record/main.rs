@@ -179,7 +179,15 @@ fn read_arguments(path: &Path) -> Vec<Argument> {
         let lines: Vec<&str> = block.lines().filter(|l| !l.starts_with('#')).collect();
         let Some((head, rest)) = lines.split_first() else { continue };
         let Some((file, description)) = head.split_once(": ") else {
-            fail(format!("{}: `{head}` is not `file: description [×N]`", path.display()))
+            fail(format!("{}: `{head}` is not `file[:line]: description [×N]`", path.display()))
+        };
+        // `file:line` pins the paragraph to one of several mutants of the
+        // same name, where a sample may hold any of them.
+        let (file, line) = match file.rsplit_once(':') {
+            Some((f, l)) => {
+                (f, Some(l.parse().unwrap_or_else(|_| fail(format!("{}: `{head}`: line `{l}`", path.display())))))
+            }
+            None => (file, None),
         };
         let (description, count) = match description.rsplit_once(" ×") {
             Some((d, n)) => (d, n.parse().unwrap_or_else(|_| fail(format!("{}: `{head}`: ×{n}", path.display())))),
@@ -189,7 +197,7 @@ fn read_arguments(path: &Path) -> Vec<Argument> {
         if why.is_empty() {
             fail(format!("{}: `{head}` has no argument", path.display()));
         }
-        out.push(Argument { file: file.to_string(), description: description.to_string(), count, why });
+        out.push(Argument { file: file.to_string(), line, description: description.to_string(), count, why });
     }
     out
 }

@@ -27,6 +27,8 @@ pub fn wilson(k: usize, n: usize, z: f64) -> (f64, f64) {
 /// many mutants of that name it argues for, and why.
 pub struct Argument {
     pub file: String,
+    /// The line of the one mutant it argues for, where several share a name.
+    pub line: Option<u32>,
     pub description: String,
     pub count: usize,
     pub why: String,
@@ -91,9 +93,11 @@ pub fn write(merged: &Merged, arguments: &[Argument], begin: &str, end: &str) ->
         let k = OUTCOMES.iter().position(|o| *o == kind).unwrap();
         files.entry(file.to_string()).or_default()[k] += 1;
         if kind == "missed" {
-            let matching = |a: &Argument| a.file == file && a.description == description;
+            let matching =
+                |a: &Argument| a.file == file && a.description == description && a.line.is_none_or(|l| l == line);
+            let pinned = arguments.iter().position(|a| matching(a) && a.line.is_some());
             let free = arguments.iter().enumerate().position(|(i, a)| matching(a) && used[i] < a.count);
-            match free.or_else(|| arguments.iter().rposition(matching)) {
+            match pinned.or(free).or_else(|| arguments.iter().rposition(matching)) {
                 Some(i) => {
                     used[i] += 1;
                     survivors.push((file, format!("{line}:{col}"), description, arguments[i].why.clone()));

@@ -439,6 +439,14 @@ fn the_anisotropic_aggregate_keeps_the_spread_as_a_matrix() {
     let want = Vec3::new(a2, a2 + 2.0 * s2 * (1.0 - a2), 1.0 - 2.0 * s2 * (1.0 - a2));
     let got = p.sggx.unwrap();
     assert!(got.diag.abs_diff_eq(want, 2e-6), "{:?} vs {want:?}", got.diag);
+    // k = 1/2 keeps the mean matrix itself: S' = S₀ + 1·(S − S₀) = S =
+    // diag(a2, a2 cos² + sin², a2 sin² + cos²).
+    let half =
+        aggregate_samples(&stage, 0, 0, MODEL_STANDARD, NdfMode::SggxAniso, 0.5, CENTRE.ndc, CENTRE.tan_half_fov)
+            .unwrap();
+    let c2 = t.cos() * t.cos();
+    let mean = Vec3::new(a2, a2 * c2 + s2, a2 * s2 + c2);
+    assert!(half.sggx.unwrap().diag.abs_diff_eq(mean, 2e-6), "{:?} vs {mean:?}", half.sggx.unwrap().diag);
     assert!(got.off.abs_diff_eq(Vec3::ZERO, 1e-6), "{:?}", got.off);
     assert_eq!(
         got,

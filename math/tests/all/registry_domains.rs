@@ -349,6 +349,10 @@ fn hostile_values_hold_the_classes_they_promise() {
             [0.0; 3],
             [1.0e-40, 0.0, 0.0],
             [0.0, 0.99999994, 0.0],
+            // An off-axis unit vector exact in f32 and its antipode: the
+            // hemisphere flips see both signs of every component.
+            [0.6, 0.0, 0.8],
+            [-0.6, 0.0, -0.8],
         ] {
             assert!(has(&u, &axis), "{d:?}: {axis:?}");
         }
