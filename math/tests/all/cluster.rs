@@ -487,4 +487,9 @@ fn the_lobe_criterion_splits_at_kappa_lobe_widths() {
     let (c, margin) = assign_clusters_with_margin(&near, lobe(0.5)).unwrap();
     assert_eq!(c.mask, 0);
     assert!((margin - 0.5).abs() <= 1e-4, "margin {margin}, want 0.5");
+    // κ = 0 is not a negative threshold: a lobe of no width splits any two
+    // normals apart, but identical normals within the depth tolerance stay
+    // one aggregate.
+    assert_eq!(assign_clusters(&near, lobe(0.0)).unwrap().mask, 0);
+    assert_eq!(assign_clusters(&at(0.01, 2.0, 0.25), lobe(0.0)).unwrap().mask, 0b10);
 }

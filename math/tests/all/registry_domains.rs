@@ -253,6 +253,16 @@ fn check(name: &str, domain: Domain, ty: Ty, vals: &[Vec<f64>], rows: &[Vec<f64>
                     break;
                 }
             }
+            // Each of the three binary16 fields is drawn over [0, 1000], its
+            // range reached near both ends.
+            let fields = [|v: &Vec<f64>| v[2] as u32, |v: &Vec<f64>| v[2] as u32 >> 16, |v: &Vec<f64>| v[3] as u32];
+            for (i, field) in fields.iter().enumerate() {
+                let xs: Vec<f64> =
+                    vals.iter().map(|v| agaa_math::packing::f16_value(field(v) & 0xffff) as f64).collect();
+                if below(&xs, 50.0) == 0.0 || below(&xs, 950.0) == 1.0 {
+                    fail(format!("binary16 field {i} does not reach both ends of [0, 1000]"));
+                }
+            }
             let models: Vec<u32> = vals.iter().map(|v| (v[3] as u32 >> 16) & 3).collect();
             if (0..4).any(|m| !models.contains(&m)) {
                 fail("a shading model never drawn".into());
@@ -383,3 +393,28 @@ fn hostile_values_hold_the_classes_they_promise() {
 
 const SGGX_TY: Ty = agaa_math::registry::SGGX;
 const GSAMPLE_TY: Ty = agaa_math::registry::GSAMPLE;
+
+/// A lobe's draws near its axis are uniform in azimuth about it: about +Z,
+/// the draws within 1 − cos θ ≤ 0.2 (every near draw, and a tenth of the
+/// uniform half) fall in each quadrant of the xy-plane a quarter of the
+/// time (±4 points; the quadrant counts' standard deviation is about 1 point).
+#[test]
+fn lobe_draws_are_uniform_in_azimuth_about_their_axis() {
+    let lobe = Domain::Lobe { axis: "n", at: 0, lo: 1.0e-4, hi: 0.1 };
+    let mut rng = SplitMix(7);
+    let mut quadrants = [0usize; 4];
+    for _ in 0..DRAWS {
+        let mut row = vec![0.0, 0.0, 1.0];
+        lobe.sample(Ty::Vec3, &mut || rng.uniform(), &mut row);
+        let (x, y, z) = (row[3], row[4], row[5]);
+        if z >= 0.8 {
+            let q = (y.atan2(x) + core::f64::consts::PI) / core::f64::consts::FRAC_PI_2;
+            quadrants[(q as usize).min(3)] += 1;
+        }
+    }
+    let n: usize = quadrants.iter().sum();
+    assert!(n > DRAWS / 2, "{n} draws near the axis");
+    for (i, &c) in quadrants.iter().enumerate() {
+        assert!((c as f64 / n as f64 - 0.25).abs() <= 0.04, "quadrant {i}: {c} of {n} ({quadrants:?})");
+    }
+}
