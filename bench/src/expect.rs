@@ -28,7 +28,11 @@
 //! component near 0 of a unit vector measured against the vector):
 //! `orthonormal_tangent` on gl 256 → 2, `sggx_principal` 1024 → 16,
 //! `sggx_eigenvalues` on vulkan 256 → 6, `sggx_to_ggx` 8192 → 128 on
-//! vulkan and 4096 on gl. lavapipe is bit-identical to
+//! vulkan and 4096 on gl. `sggx_to_ggx` is a share since a random batch
+//! of the mirror test found 132 ULP on vulkan, past the default seed's 71:
+//! its GPU route is the trigonometric eigen axis, whose ULP tail no fixed
+//! seed bounds; measured 1.05 (vulkan) and 1.09 (gl) of the CPU's radius,
+//! so 1.5 on both. lavapipe is bit-identical to
 //! the Rust function everywhere except where the SGGX eigen axis goes
 //! through the driver's `acos`/`cos` (and the tangent through `atan2`),
 //! whose ε-level difference from libm rotates the frame, and in
@@ -127,7 +131,7 @@ pub const MESA: &[Expectation] = &[
     e("sggx_d_adjugate", Exact, Exact),
     e("sggx_principal", Ulp(16.0), Ulp(16.0)),
     e("sggx_eigenvalues", Ulp(6.0), Share(1.0)),
-    e("sggx_to_ggx", Ulp(128.0), Ulp(4096.0)),
+    e("sggx_to_ggx", Share(1.5), Share(1.5)),
     e("sggx_to_ggx_aniso", Share(1.5), Share(1.5)),
     e("sggx_specular", Share(1.0), Share(1.0)),
     e("aggregate_lobe_mean", Exact, Ulp(2.0)),
