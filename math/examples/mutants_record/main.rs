@@ -28,9 +28,8 @@ mod runs;
 mod summary;
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-use runs::{Drawn, Run, changed_since, git};
+use runs::{Drawn, Run, changed_since};
 use summary::{Argument, Merged, RunRow};
 
 /// One record: where its files are and which mutants its list holds.
@@ -92,16 +91,7 @@ fn main() {
 }
 
 fn cargo_mutants(root: &Path, args: &[&str]) -> String {
-    let out = Command::new("cargo")
-        .current_dir(root)
-        .arg("mutants")
-        .args(args)
-        .output()
-        .unwrap_or_else(|e| fail(format!("cargo mutants: {e}")));
-    if !out.status.success() {
-        fail(format!("cargo mutants {}: {}", args.join(" "), String::from_utf8_lossy(&out.stderr).trim()));
-    }
-    String::from_utf8_lossy(&out.stdout).into_owned()
+    runs::output(root, "cargo", &[&["mutants"], args].concat())
 }
 
 /// Takes one cargo-mutants output directory in as a run file: checks that
@@ -134,7 +124,7 @@ fn import(root: &Path, record: &Record, args: &[String]) {
         }
         _ => fail(USAGE.into()),
     };
-    let commit = git(root, &["rev-parse", "HEAD"]);
+    let commit = runs::output(root, "git", &["rev-parse", "HEAD"]).trim().to_string();
     let mut files: Vec<&str> = lines.iter().filter_map(|l| runs::split(&l.mutant).map(|s| s.0)).collect();
     files.dedup();
     if let Some(f) = files.iter().find(|f| changed_since(root, &commit, f)) {
@@ -232,14 +222,15 @@ fn merge<'a>(root: &Path, runs: &'a [Run]) -> Merged<'a> {
         })
         .collect();
     let shard_stale: usize = (0..runs.len()).filter(|&i| runs[i].drawn != Drawn::Rerun).map(|i| stale[i]).sum();
-    let full = shard_stale == 0
-        && runs.iter().any(|r| match r.drawn {
-            Drawn::Shard { n, of, .. } => (0..n).all(|k| {
-                runs.iter()
-                    .any(|s| matches!(s.drawn, Drawn::Shard { k: k2, n: n2, of: o2 } if k2 == k && n2 == n && o2 == of))
-            }),
-            Drawn::Rerun => false,
-        });
+    // The whole set: every k of some n, on lists of one length.
+    let shards: std::collections::BTreeSet<(usize, usize, usize)> = runs
+        .iter()
+        .filter_map(|r| match r.drawn {
+            Drawn::Shard { k, n, of } => Some((n, of, k)),
+            Drawn::Rerun => None,
+        })
+        .collect();
+    let full = shard_stale == 0 && shards.iter().any(|&(n, of, _)| (0..n).all(|k| shards.contains(&(n, of, k))));
     Merged { rows, outcome, full }
 }
 
@@ -257,10 +248,7 @@ fn write(root: &Path, record: &Record) {
         fail(format!("{} has no `{BEGIN}` … `{END}` markers", record.markdown))
     };
     let text = format!("{}{}{}", &text[..a], written.markdown, &text[b + END.len()..]);
-    let tmp = path.with_extension("md.tmp");
-    std::fs::write(&tmp, text)
-        .and_then(|()| std::fs::rename(&tmp, &path))
-        .unwrap_or_else(|e| fail(format!("{}: {e}", record.markdown)));
+    runs::write_whole(&path, &text);
     println!(
         "{}: {} of {} viable caught ({:.1}%), {} not argued, {} stale arguments",
         record.markdown,

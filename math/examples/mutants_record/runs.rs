@@ -145,15 +145,21 @@ impl Run {
             text.push_str(&format!("{} {s} {}\n", l.outcome, l.mutant));
         }
         // Whole or not at all: a half-written run file would be read as a smaller sample.
-        let tmp = self.path.with_extension("txt.tmp");
-        std::fs::write(&tmp, text)
-            .and_then(|()| std::fs::rename(&tmp, &self.path))
-            .unwrap_or_else(|e| fail(format!("{}: {e}", self.path.display())));
+        write_whole(&self.path, &text);
     }
 }
 
+/// Writes `text` to `path` whole or not at all (a sibling file, renamed
+/// over it), or exits.
+pub fn write_whole(path: &Path, text: &str) {
+    let tmp = path.with_extension("tmp");
+    std::fs::write(&tmp, text)
+        .and_then(|()| std::fs::rename(&tmp, path))
+        .unwrap_or_else(|e| fail(format!("{}: {e}", path.display())));
+}
+
 /// One cargo-mutants output directory's outcomes, with each mutant's
-/// seconds from its log where the log gives them.
+/// seconds from its `outcomes.json` where it gives them.
 pub fn outcomes_of(dir: &Path) -> Vec<Line> {
     if !dir.join("caught.txt").is_file() && !dir.join("missed.txt").is_file() {
         fail(format!("{} is not a cargo-mutants output directory", dir.display()));
@@ -204,17 +210,16 @@ fn number(text: &str) -> Option<f64> {
     t[..end].parse().ok()
 }
 
-/// Runs `git` in `root` and returns its trimmed output, or exits.
-pub fn git(root: &Path, args: &[&str]) -> String {
-    let out = Command::new("git")
-        .current_dir(root)
-        .args(args)
-        .output()
-        .unwrap_or_else(|e| fail(format!("git {}: {e}", args.join(" "))));
+/// Runs `program args` in `root` and returns its stdout, or exits with
+/// its stderr.
+pub fn output(root: &Path, program: &str, args: &[&str]) -> String {
+    let what = format!("{program} {}", args.join(" "));
+    let out =
+        Command::new(program).current_dir(root).args(args).output().unwrap_or_else(|e| fail(format!("{what}: {e}")));
     if !out.status.success() {
-        fail(format!("git {}: {}", args.join(" "), String::from_utf8_lossy(&out.stderr).trim()));
+        fail(format!("{what}: {}", String::from_utf8_lossy(&out.stderr).trim()));
     }
-    String::from_utf8_lossy(&out.stdout).trim().to_string()
+    String::from_utf8_lossy(&out.stdout).into_owned()
 }
 
 /// Whether `file` now differs from what `commit` held (the work tree

@@ -181,19 +181,13 @@ pub fn write(merged: &Merged, arguments: &[Argument], begin: &str, end: &str) ->
 /// What the sample is, in words: the shards, the list they divide, the
 /// share of it, and what reruns replaced.
 fn sample_sentence(merged: &Merged, all: usize) -> String {
-    let shards: Vec<(usize, usize, usize, &str)> = merged
-        .rows
-        .iter()
-        .filter_map(|r| match r.run.drawn {
-            Drawn::Shard { k, n, of } => Some((k, n, of, r.run.commit.as_str())),
-            Drawn::Rerun => None,
-        })
-        .collect();
     let reruns = merged.rows.iter().filter(|r| r.run.drawn == Drawn::Rerun).count();
     // One phrase per shard, with every commit it ran on.
     let mut by_shard: BTreeMap<(usize, usize, usize), Vec<&str>> = BTreeMap::new();
-    for (k, n, of, c) in shards {
-        by_shard.entry((k, n, of)).or_default().push(short(c));
+    for r in &merged.rows {
+        if let Drawn::Shard { k, n, of } = r.run.drawn {
+            by_shard.entry((k, n, of)).or_default().push(short(&r.run.commit));
+        }
     }
     let listed: Vec<String> = by_shard
         .iter()
