@@ -8,4 +8,5 @@ mod library;
 mod limits;
 mod mirror;
 mod passes;
+mod view;
 mod wrong_twin;

@@ -2,9 +2,65 @@
 //!
 //! Aggregate G-buffer anti-aliasing (Crassin et al. 2015; the UE4 version
 //! of Bavoil and Crassin, SIGGRAPH 2016) as passes a wgpu renderer records
-//! into its own command encoder, from its own supersampled G-buffer. It
-//! owns no window, no surface and no queue submission: [`Agaa::record`]
-//! records, the renderer submits.
+//! into its own command encoder, from its own supersampled G-buffer.
+//!
+//! **What it takes over:** the deferred lighting of UE4's standard shading
+//! model (Lambert + GGX, wrapped diffuse, unlit) from an N-sample G-buffer
+//! to a resolved, tone-mapped image: each pixel's samples clustered into at
+//! most two aggregates whose normal distributions are filtered, each
+//! aggregate lit once by a sun and up to [`MAX_LIGHTS`] point lights (or
+//! every sample lit: SSAA, the same passes), the samples' emissive merged,
+//! the mean resolved into a texture of the renderer's.
+//!
+//! **What it leaves to the renderer:** the device, queue, encoder and
+//! submission; the G-buffer fill (its geometry and materials, one jittered
+//! pass per sample layer, written with `agaa_gbuffer_encode`); shadows;
+//! post-processing and presentation of the texture it resolved into.
+//!
+//! A [`View`] is what one view draws with: built per size and sample
+//! count, it owns the G-buffer, the outputs, the lights, the frame's
+//! uniform and its bind groups, so that a frame allocates nothing. [`Agaa`]
+//! holds the passes of one device, shared by every view.
+//!
+//! ```
+//! use agaa_wgpu::glam::Vec3;
+//! use agaa_wgpu::{Agaa, Camera, FrameParams, GpuLight, Mode, Output, Sun, View, standard_pattern, wgpu};
+//!
+//! fn main() -> Result<(), Box<dyn std::error::Error>> {
+//!     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
+//!     let adapter = pollster::block_on(instance.request_adapter(&Default::default()))?;
+//!     let (device, queue) = pollster::block_on(adapter.request_device(&Default::default()))?;
+//!     let (size, n) = ((320, 180), 8);
+//!
+//!     // Once per device, then once per view size and sample count.
+//!     let agaa = Agaa::new(&device)?;
+//!     let mut view = View::new(&device, &agaa, size, n, Output::Samples)?;
+//!     let sun = Sun { direction: Vec3::new(0.3, 0.9, 0.3).normalize(), illuminance: Vec3::splat(2.0) };
+//!     let lamp = GpuLight::new(Vec3::new(0.0, 1.0, -4.0), Vec3::splat(5.0), 3.0);
+//!     view.lights_mut().set(&queue, sun, &[lamp])?;
+//!     let target = device.create_texture(&wgpu::TextureDescriptor {
+//!         label: Some("resolved"),
+//!         size: wgpu::Extent3d { width: size.0, height: size.1, depth_or_array_layers: 1 },
+//!         mip_level_count: 1,
+//!         sample_count: 1,
+//!         dimension: wgpu::TextureDimension::D2,
+//!         format: wgpu::TextureFormat::Rgba8Unorm, // one of agaa_wgpu::TARGET_FORMATS
+//!         usage: wgpu::TextureUsages::STORAGE_BINDING | wgpu::TextureUsages::TEXTURE_BINDING,
+//!         view_formats: &[],
+//!     });
+//!     let target = target.create_view(&Default::default());
+//!     let offsets = standard_pattern(n).expect("8 is a standard count");
+//!     let camera = Camera::perspective(60f32.to_radians(), size.0, size.1);
+//!
+//!     // Every frame.
+//!     let mut encoder = device.create_command_encoder(&Default::default());
+//!     // ... the renderer's fill: layer i of view.gbuffer(), jittered by offsets[i] ...
+//!     view.render(&device, &queue, &mut encoder, &FrameParams::new(Mode::default_agaa(n), camera, &offsets), &target)?;
+//!     queue.submit([encoder.finish()]);
+//!     // ... the renderer's post-processing of `target`, its presentation ...
+//!     Ok(())
+//! }
+//! ```
 //!
 //! ## A frame's data flow
 //!
@@ -17,6 +73,8 @@
 //!                                             aggregate's color + its own
 //!                                             emissive → Outputs::sample_colors
 //!                                             SSAA: light every sample
+//!
+//! Outputs::resolved ──► present (View::present) ──► the renderer's texture
 //! ```
 //!
 //! 1. **G-buffer** ([`GBuffer`]): the renderer fills layer `i` of two
@@ -40,9 +98,11 @@
 //! 3. **Camera** ([`Camera`]): the fill's symmetric perspective, as
 //!    `tan(fov/2)` per axis; with the offsets, the passes rebuild each
 //!    sample's view-space position from its depth.
-//! 4. **Outputs** ([`Outputs`]): the per-sample colors (R11G11B10F, for
-//!    post-processing at sample rate), the resolved image (`vec4<f32>` per
-//!    pixel), AGAA's metadata; storage buffers the renderer binds next.
+//! 4. **Outputs** ([`Outputs`], [`View::outputs`]): the per-sample colors
+//!    (R11G11B10F, for post-processing at sample rate), the resolved image
+//!    (`vec4<f32>` per pixel), AGAA's metadata; storage buffers the
+//!    renderer may bind next. [`View::present`] writes the resolved image
+//!    into the renderer's texture.
 //!
 //! ## Memory per pixel
 //!
@@ -62,42 +122,23 @@
 //!
 //! [`Agaa::new`] validates and loads the passes once per device; a mode's
 //! pipelines compile at its first frame (or [`Agaa::prepare`]) and are
-//! kept. [`GBuffer`] and [`Outputs`] are per size and sample count:
-//! resizing or changing N rebuilds those two only; changing the mode at
-//! the same N rebuilds nothing. [`Lights::set`] writes the lights in place.
+//! kept, as is the present pass of each target format. [`View::new`] and
+//! [`View::resize`] allocate the G-buffer, the outputs and the bind
+//! groups; changing the mode at the same sample count rebuilds nothing.
+//! A frame ([`View::record`], [`View::present`], [`View::render`]) writes
+//! its uniform with `Queue::write_buffer` and creates nothing; a target's
+//! bind group is built the first time it is presented into and kept
+//! ([`TARGETS_KEPT`]). [`Lights::set`] writes the lights in place.
 //!
-//! ## A frame
+//! [`Agaa::record`] draws a frame from buffers the caller holds
+//! ([`GBuffer`], [`Outputs`], [`Lights`]), creating its uniform and bind
+//! groups each call: for frames that change their buffers every call (the
+//! bench's reference, accumulated over batches).
 //!
-//! ```no_run
-//! use agaa_wgpu::glam::{Vec2, Vec3};
-//! use agaa_wgpu::{Agaa, Camera, FrameInputs, GBuffer, GpuLight, Lights, Mode, Output, Outputs, Sun, Timestamps};
-//!
-//! fn frame(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<(), agaa_wgpu::Error> {
-//!     let (w, h, n) = (1280, 720, 8);
-//!     let agaa = Agaa::new(device)?;
-//!     let gbuffer = GBuffer::new(device, w, h, n)?;
-//!     let outputs = Outputs::new(device, w, h, n, Output::Samples)?;
-//!     let mut lights = Lights::new(device);
-//!     let sun = Sun { direction: Vec3::new(0.3, 0.9, 0.3).normalize(), illuminance: Vec3::splat(2.0) };
-//!     lights.set(queue, sun, &[GpuLight::new(Vec3::new(0.0, 1.0, -4.0), Vec3::splat(5.0), 3.0)])?;
-//!     let offsets: Vec<Vec2> = agaa_wgpu::standard_pattern(n).expect("8 is a standard count");
-//!     let mut encoder = device.create_command_encoder(&Default::default());
-//!     // ... the renderer's fill: layer i of gbuffer.layer_view(0 | 1, i), jittered by offsets[i] ...
-//!     let camera = Camera::perspective(60f32.to_radians(), w, h);
-//!     let inputs = FrameInputs::new(&gbuffer, &lights, camera, &offsets);
-//!     let mut timestamps = Timestamps::new(device, 4, true);
-//!     agaa.record(device, &mut encoder, &inputs, &outputs, Mode::default_agaa(n), Some(&mut timestamps))?;
-//!     timestamps.resolve(&mut encoder);
-//!     queue.submit([encoder.finish()]);
-//!     // outputs.sample_colors(): post-process at sample rate; outputs.resolved(): the image.
-//!     println!("{:?}", timestamps.read(device, queue)?);
-//!     Ok(())
-//! }
-//! ```
-//!
-//! This crate's `examples/renderer.rs` is a complete one: its own
+//! This crate's `examples/renderer.rs` is a complete renderer: its own
 //! geometry, normal-mapped material and fill pass, a few hundred lights,
-//! SSAA and AGAA at 4× and 8×, written as PNGs.
+//! SSAA and AGAA at 4× and 8× presented into its own texture, written as
+//! PNGs.
 //!
 //! ## Errors
 //!
@@ -114,8 +155,10 @@ pub mod mode;
 mod outputs;
 mod passes;
 mod pattern;
+mod present;
 mod read;
 mod timestamps;
+mod view;
 
 pub use agaa_math;
 pub use agaa_wgsl;
@@ -123,12 +166,14 @@ pub use glam;
 pub use wgpu;
 
 pub use error::{Error, checked, shader_module};
-pub use frame::{Agaa, Camera, FrameInputs, TILE};
+pub use frame::{Agaa, Camera, FrameInputs, FrameParams, TILE};
 pub use gbuffer::{BYTES_PER_SAMPLE, GBUFFER_FORMAT, GBUFFER_USAGES, GBuffer, GBufferData, MIN_LAYERS};
 pub use lights::{GpuLight, Lights, MAX_LIGHTS, Sun};
 pub use mode::{Method, Mode, Output, Resolve, Split};
 pub use outputs::{Outputs, frame_bytes, meta_of, meta_word, meta_words};
 pub use passes::{LightBinding, Variant};
 pub use pattern::{STANDARD_COUNTS, standard_pattern};
+pub use present::{TARGET_FORMATS, srgb_encode};
 pub use read::{map_read, read_buffer};
 pub use timestamps::Timestamps;
+pub use view::{TARGETS_KEPT, View};

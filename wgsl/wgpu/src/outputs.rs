@@ -148,6 +148,16 @@ impl Outputs {
         &self.resolved
     }
 
+    /// Whether these are [`Output::Aggregates`]'s buffers.
+    pub(crate) fn has_aggregates(&self) -> bool {
+        self.output == Output::Aggregates
+    }
+
+    /// What the output was built for.
+    pub fn output(&self) -> Output {
+        self.output
+    }
+
     pub(crate) fn unused(&self) -> &wgpu::Buffer {
         &self.unused
     }

@@ -176,7 +176,7 @@ impl Passes {
         let module = if light { &self.light } else { &self.resolve };
         let mut cache = self.pipelines.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         if let Some(p) = cache.get(&key) {
-            return Ok(PassPipeline { pipeline: p.clone(), layout: module.bind_layout.clone() });
+            return Ok(PassPipeline { pipeline: p.clone() });
         }
         let mut constants =
             vec![("SAMPLES", mode.samples as f64), ("TONEMAP", (mode.resolve == Resolve::Tonemapped) as u8 as f64)];
@@ -223,48 +223,56 @@ impl Passes {
             })
         })?;
         cache.insert(key, pipeline.clone());
-        Ok(PassPipeline { pipeline, layout: module.bind_layout.clone() })
+        Ok(PassPipeline { pipeline })
     }
-}
 
-/// A compute pipeline and the layout of its one bind group.
-#[derive(Debug, Clone)]
-pub(crate) struct PassPipeline {
-    /// The pipeline.
-    pipeline: wgpu::ComputePipeline,
-    /// Its bind group's layout (binding `i` is resource `i`).
-    layout: wgpu::BindGroupLayout,
-}
-
-impl PassPipeline {
-    /// Binds `resources` in order and records one dispatch of `groups`
-    /// workgroups, timed by `timer` under `label`.
-    pub(crate) fn dispatch(
+    /// The bind group of `entry`'s pass binding `resources` in order
+    /// (binding `i` is resource `i`; the merge and the resolve share one
+    /// layout).
+    pub(crate) fn bind_group(
         &self,
         device: &wgpu::Device,
-        enc: &mut wgpu::CommandEncoder,
+        entry: Entry,
         resources: &[wgpu::BindingResource<'_>],
-        groups: (u32, u32),
-        timer: Option<&mut Timestamps>,
-        label: &'static str,
-    ) -> Result<(), Error> {
+    ) -> wgpu::BindGroup {
+        let module = if entry == Entry::Light { &self.light } else { &self.resolve };
         let entries: Vec<wgpu::BindGroupEntry<'_>> = resources
             .iter()
             .enumerate()
             .map(|(i, r)| wgpu::BindGroupEntry { binding: i as u32, resource: r.clone() })
             .collect();
-        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: None,
-            layout: &self.layout,
+        device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(entry.name()),
+            layout: &module.bind_layout,
             entries: &entries,
-        });
+        })
+    }
+}
+
+/// A compute pipeline of the frame's passes.
+#[derive(Debug, Clone)]
+pub(crate) struct PassPipeline {
+    pipeline: wgpu::ComputePipeline,
+}
+
+impl PassPipeline {
+    /// Records one dispatch of `groups` workgroups with `bind` as its bind
+    /// group, timed by `timer` under `label`.
+    pub(crate) fn dispatch(
+        &self,
+        enc: &mut wgpu::CommandEncoder,
+        bind: &wgpu::BindGroup,
+        groups: (u32, u32),
+        timer: Option<&mut Timestamps>,
+        label: &'static str,
+    ) -> Result<(), Error> {
         let timestamp_writes = match timer {
             Some(t) => t.compute_pass(label)?,
             None => None,
         };
         let mut c = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some(label), timestamp_writes });
         c.set_pipeline(&self.pipeline);
-        c.set_bind_group(0, &bind, &[]);
+        c.set_bind_group(0, bind, &[]);
         c.dispatch_workgroups(groups.0, groups.1, 1);
         Ok(())
     }

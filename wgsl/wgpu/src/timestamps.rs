@@ -5,7 +5,10 @@
 //!
 //! On a CPU device (lavapipe, llvmpipe) they measure the CPU time spent in
 //! the pass, so they carry the machine's noise: take medians of repeated
-//! frames.
+//! frames. On llvmpipe, record the fill in the same submission as the
+//! passes it feeds: a light pass whose G-buffer was filled in an earlier
+//! submission was timed at nearly nothing of its wall-clock time
+//! (`examples/renderer.rs` says by how much).
 
 use crate::{Error, map_read};
 use std::collections::BTreeMap;
