@@ -142,8 +142,6 @@ impl Image {
     }
 }
 
-/// The sRGB transfer function of a linear value clamped to `[0, 1]`.
-pub fn srgb_encode(c: f32) -> f32 {
-    let c = c.clamp(0.0, 1.0);
-    if c <= 0.003_130_8 { 12.92 * c } else { 1.055 * c.powf(1.0 / 2.4) - 0.055 }
-}
+/// The sRGB transfer function of a linear value clamped to `[0, 1]` (the
+/// present pass's, so that the bench's PNGs and a view's 8-bit target agree).
+pub use agaa_wgpu::srgb_encode;

@@ -1,7 +1,7 @@
 //! The bench's frame: built once for a device, a scene and a size, then
 //! `render(mode)` → a resolved [`Frame`] with GPU timestamps per pass. It
 //! fills the scene's G-buffer ([`GBufferFill`]) and records the AGAA passes
-//! through the renderer-facing [`Agaa::record`], as a renderer would.
+//! through the renderer-facing [`View`], as a renderer would.
 //!
 //! Passes, in order (`wgsl/passes/`): G-buffer fill (N jittered layers) →
 //! tiled lighting (AGAA: clustering, at most two aggregates per pixel, each
@@ -20,8 +20,8 @@ use crate::scene::Scene;
 use crate::scene::raycast::Prefilter;
 use agaa_wgpu::mode::{Method, Mode, Output, Resolve, Split};
 use agaa_wgpu::{
-    Agaa, Camera, Error, FrameInputs, GBuffer, GBufferData, GpuLight, LightBinding, Lights, MAX_LIGHTS, Outputs, Sun,
-    Timestamps, Variant, checked, meta_of, read_buffer,
+    Agaa, Camera, Error, FrameInputs, FrameParams, GBuffer, GBufferData, GpuLight, LightBinding, Lights, MAX_LIGHTS,
+    Sun, Timestamps, Variant, View, checked, meta_of, read_buffer,
 };
 use glam::{Vec2, Vec3};
 use std::collections::BTreeMap;
@@ -137,6 +137,8 @@ pub struct Pipeline {
     pub(crate) fill: GBufferFill,
     pub(crate) agaa: Agaa,
     pub(crate) lights: Lights,
+    /// The point lights [`Pipeline::lights`] holds, for each frame's view.
+    points: Vec<GpuLight>,
     view_lights: ViewLights,
     pub(crate) camera: Camera,
     pub(crate) seed: u64,
@@ -187,6 +189,7 @@ impl Pipeline {
             fill,
             agaa,
             lights,
+            points,
             camera: Camera { tan_half_fov: scene.camera.tan_half_fov(width, height) },
             view_lights,
             seed: crate::scene::DEFAULT_SEED,
@@ -297,17 +300,23 @@ impl Pipeline {
         let (w, h) = (self.width, self.height);
         let pixels = w as u64 * h as u64;
         let agaa = mode.is_agaa();
-        // The buffers first: each is checked against the device's limits,
-        // so a frame too large fails before the G-buffer is allocated.
-        let outputs = Outputs::new(&gpu.device, w, h, n, mode.output)?;
-        let gb = GBuffer::new(&gpu.device, w, h, n)?;
+        // A view per frame: the bench renders one frame of each mode, through
+        // what a renderer draws every frame with.
+        let mut view = View::new(&gpu.device, &self.agaa, (w, h), n, mode.output)?;
+        view.lights_mut().set(&gpu.queue, self.lights.sun(), &self.points)?;
+        view.lights_mut().use_first(self.lights.count() as usize);
         let mut timer = Timestamps::new(&gpu.device, TIMED_PASSES, true);
         let mut enc = gpu.device.create_command_encoder(&Default::default());
         checked(&gpu.device, "frame", || -> Result<(), Error> {
-            self.fill.record(gpu, &mut enc, &gb, offsets, prefilter.for_samples(n), Some(&mut timer))?;
-            let inputs = FrameInputs { variant, ..self.inputs(&gb, offsets) };
-            self.agaa.record(&gpu.device, &mut enc, &inputs, &outputs, mode, Some(&mut timer))
+            self.fill.record(gpu, &mut enc, view.gbuffer(), offsets, prefilter.for_samples(n), Some(&mut timer))?;
+            let params = FrameParams {
+                spread_scale: self.spread_scale,
+                variant,
+                ..FrameParams::new(mode, self.camera, offsets)
+            };
+            view.record(&gpu.device, &gpu.queue, &mut enc, &params, Some(&mut timer))
         })??;
+        let (gb, outputs) = (view.gbuffer(), view.outputs());
         timer.resolve(&mut enc);
         gpu.queue.submit([enc.finish()]);
         let pass_ms = timer.read(&gpu.device, &gpu.queue)?;

@@ -3,7 +3,8 @@
 //! pass (Toksvig from its normal map's mips, Kaplanyan from its
 //! derivatives, written with `agaa_gbuffer_encode`), 240 point lights and a
 //! sun; SSAA and AGAA at 4× and 8× lit from the same G-buffer, written as
-//! PNGs, with their pass times and their distance from SSAA.
+//! PNGs presented from the renderer's own texture, with their pass times
+//! and their distance from SSAA.
 //!
 //! ```text
 //! cargo run --release -p agaa-wgpu --example renderer -- [--size 640x360] [--out DIR]
@@ -17,8 +18,8 @@ use agaa_wgpu::agaa_wgsl::{Module, compose};
 use agaa_wgpu::glam::{Mat4, Vec2, Vec3};
 use agaa_wgpu::wgpu::{self, util::DeviceExt};
 use agaa_wgpu::{
-    Agaa, Camera, Error, FrameInputs, GBUFFER_FORMAT, GBuffer, GpuLight, Lights, Mode, Output, Outputs, Sun,
-    Timestamps, read_buffer, standard_pattern,
+    Agaa, Camera, Error, FrameParams, GBUFFER_FORMAT, GBuffer, GpuLight, Mode, Output, Sun, Timestamps, View,
+    read_buffer, standard_pattern,
 };
 use bytemuck::{Pod, Zeroable};
 use std::path::{Path, PathBuf};
@@ -113,13 +114,25 @@ fn run() -> Result<(), Failure> {
     let camera_view =
         agaa_wgpu::glam::camera::rh::view::look_at_mat4(Vec3::new(0.0, 2.2, 7.5), Vec3::new(0.0, 0.6, 0.0), Vec3::Y);
     let fov_y = 45f32.to_radians();
-    let mut lights = Lights::new(&device);
     let sun = Sun {
         direction: camera_view.transform_vector3(Vec3::new(0.4, 0.8, 0.45).normalize()),
         illuminance: Vec3::new(0.9, 0.85, 0.8),
     };
-    lights.set(&queue, sun, &point_lights(camera_view))?;
+    let points = point_lights(camera_view);
     let agaa = Agaa::new(&device)?;
+    // The renderer's own texture, presented into by every frame (8-bit:
+    // the view writes it sRGB-encoded) and copied out as the PNG.
+    let target = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("renderer target"),
+        size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format: wgpu::TextureFormat::Rgba8Unorm,
+        usage: wgpu::TextureUsages::STORAGE_BINDING | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let target_view = target.create_view(&Default::default());
     // One query set for every frame, reset before each.
     let mut timestamps = Timestamps::new(&device, 3, true);
     std::fs::create_dir_all(&out).map_err(|e| Failure::Run(format!("{}: {e}", out.display())))?;
@@ -127,29 +140,30 @@ fn run() -> Result<(), Failure> {
     println!("| mode | light + resolve ms | mean | mean |Δ| to SSAA |");
     println!("|---|---:|---:|---:|");
     for n in [4, 8] {
-        // Per sample count: the G-buffer, its fill and the outputs; the
-        // two modes share all three.
-        let gbuffer = GBuffer::new(&device, w, h, n)?;
-        let outputs = Outputs::new(&device, w, h, n, Output::Samples)?;
+        // Per sample count a view: its G-buffer, outputs and lights.
+        let mut view = View::new(&device, &agaa, (w, h), n, Output::Samples)?;
+        view.lights_mut().set(&queue, sun, &points)?;
         let offsets = standard_pattern(n).ok_or_else(|| Failure::Run(format!("no pattern of {n}")))?;
-        let mut encoder = device.create_command_encoder(&Default::default());
-        scene.fill(&device, &mut encoder, &gbuffer, camera_view, fov_y, &offsets);
-        queue.submit([encoder.finish()]);
-        let inputs = FrameInputs::new(&gbuffer, &lights, Camera::perspective(fov_y, w, h), &offsets);
         let mut ssaa = Vec::new();
         for mode in [Mode::ssaa(n), Mode::default_agaa(n)] {
+            let params = FrameParams::new(mode, Camera::perspective(fov_y, w, h), &offsets);
             timestamps.reset();
+            // A frame, one submission: the fill, AGAA's passes, the present.
+            // (With the fill in an earlier submission, llvmpipe timed the
+            // light pass at 0.02–0.3 ms of a 29 ms wall-clock frame.)
             let mut encoder = device.create_command_encoder(&Default::default());
-            agaa.record(&device, &mut encoder, &inputs, &outputs, mode, Some(&mut timestamps))?;
+            scene.fill(&device, &mut encoder, view.gbuffer(), camera_view, fov_y, &offsets);
+            view.record(&device, &queue, &mut encoder, &params, Some(&mut timestamps))?;
+            view.present(&device, &mut encoder, &target_view)?;
             timestamps.resolve(&mut encoder);
             queue.submit([encoder.finish()]);
             let ms: f64 = timestamps.read(&device, &queue)?.values().sum();
-            let bytes = read_buffer(&device, &queue, outputs.resolved(), w as u64 * h as u64 * 16)?;
+            let bytes = read_buffer(&device, &queue, view.outputs().resolved(), w as u64 * h as u64 * 16)?;
             let image: Vec<[f32; 4]> = bytemuck::pod_collect_to_vec(&bytes);
             let difference = if ssaa.is_empty() { 0.0 } else { mean_difference(&image, &ssaa) };
             let lit = image.iter().map(|p| p[0] + p[1] + p[2]).sum::<f32>() / (3 * image.len()) as f32;
             println!("| {} | {ms:.1} | {lit:.3} | {difference:.4} |", mode.name());
-            write_png(&out.join(format!("{}.png", mode.name())), w, h, &image)?;
+            write_png(&out.join(format!("{}.png", mode.name())), &read_target(&device, &queue, &target)?)?;
             if !mode.is_agaa() {
                 if lit.is_nan() || lit <= MIN_MEAN {
                     return Err(Failure::Run(format!("{}: the image is black (mean {lit})", mode.name())));
@@ -206,22 +220,49 @@ fn mean_difference(a: &[[f32; 4]], b: &[[f32; 4]]) -> f32 {
     sum / (3 * a.len()) as f32
 }
 
-/// Writes the resolved image (display-linear) as an sRGB PNG, whole or not
-/// at all (a temporary file renamed into place).
-fn write_png(path: &Path, w: u32, h: u32, image: &[[f32; 4]]) -> Result<(), Failure> {
-    let srgb = |v: f32| {
-        let v = v.clamp(0.0, 1.0);
-        let s = if v <= 0.003_130_8 { 12.92 * v } else { 1.055 * v.powf(1.0 / 2.4) - 0.055 };
-        (s * 255.0 + 0.5) as u8
-    };
-    let data: Vec<u8> = image.iter().flat_map(|p| [srgb(p[0]), srgb(p[1]), srgb(p[2])]).collect();
+/// An 8-bit RGBA texture, row by row (each row copied out padded to
+/// wgpu's 256-byte alignment).
+struct Rgba8 {
+    width: u32,
+    height: u32,
+    rgba: Vec<u8>,
+}
+
+/// The renderer's target as the view presented it (sRGB-encoded).
+fn read_target(device: &wgpu::Device, queue: &wgpu::Queue, target: &wgpu::Texture) -> Result<Rgba8, Failure> {
+    let (w, h) = (target.width(), target.height());
+    let row = (w * 4).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("renderer read-back"),
+        size: (row * h) as u64,
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    encoder.copy_texture_to_buffer(
+        target.as_image_copy(),
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(row), rows_per_image: Some(h) },
+        },
+        target.size(),
+    );
+    queue.submit([encoder.finish()]);
+    let padded = read_buffer(device, queue, &buffer, (row * h) as u64)?;
+    let rgba = padded.chunks(row as usize).flat_map(|r| &r[..(w * 4) as usize]).copied().collect();
+    Ok(Rgba8 { width: w, height: h, rgba })
+}
+
+/// Writes `image` as a PNG, whole or not at all (a temporary file renamed
+/// into place).
+fn write_png(path: &Path, image: &Rgba8) -> Result<(), Failure> {
     let tmp = path.with_extension("png.tmp");
     let fail = |e: &dyn std::fmt::Display| Failure::Run(format!("{}: {e}", path.display()));
     let file = std::fs::File::create(&tmp).map_err(|e| fail(&e))?;
-    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), w, h);
-    encoder.set_color(png::ColorType::Rgb);
+    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), image.width, image.height);
+    encoder.set_color(png::ColorType::Rgba);
     let mut writer = encoder.write_header().map_err(|e| fail(&e))?;
-    writer.write_image_data(&data).map_err(|e| fail(&e))?;
+    writer.write_image_data(&image.rgba).map_err(|e| fail(&e))?;
     writer.finish().map_err(|e| fail(&e))?;
     std::fs::rename(&tmp, path).map_err(|e| fail(&e))
 }
