@@ -23,7 +23,7 @@ use crate::scene::Scene;
 use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
 use agaa_wgpu::Error;
-use agaa_wgpu::mode::{DEFAULT_SPLIT, Mode, Resolve};
+use agaa_wgpu::{DEFAULT_SPLIT, Mode, Resolve};
 use glam::{Vec2, Vec3};
 
 /// One setting's errors: FLIP over the frame, the door and the pipe, on the

@@ -82,7 +82,7 @@
 //!
 //! WGSL twin: `wgsl/cluster.wgsl` (the metric and the metadata); the
 //! assignment is the first phase of the lighting pass,
-//! `wgsl/passes/light.wgsl`.
+//! `wgsl/wgpu/src/light.wgsl`.
 
 use crate::brdf::clamp_a2;
 use crate::gbuffer::GSample;

@@ -1,14 +1,14 @@
 //! The pipeline's stages over one pixel: the Rust twins of the AGAA passes.
 //!
-//! Each pass in `wgsl/passes/` has a twin here, written once for f32 and f64
+//! Each pass (`wgsl/passes/`, and the AGAA passes in `wgsl/wgpu/src/`) has a twin here, written once for f32 and f64
 //! (`stages/formulas.rs` and its `reference` copy), over the pixel's samples:
 //!
 //! | pass | twin |
 //! |---|---|
-//! | clustering, AGAA (the start of `wgsl/passes/light.wgsl`) | [`crate::cluster::assign_clusters_with_margin`] |
+//! | clustering, AGAA (the start of `wgsl/wgpu/src/light.wgsl`) | [`crate::cluster::assign_clusters_with_margin`] |
 //! | aggregation + lighting, AGAA (the same pass) | [`aggregate_samples`] then [`shade`] per aggregate |
 //! | lighting, SSAA (the same pass) | [`sample_point`] then [`shade`] per sample, plus its emissive |
-//! | merge, AGAA (`wgsl/passes/resolve.wgsl`) | [`crate::packing::unpack_r11g11b10`] of the aggregate's color + the sample's emissive |
+//! | merge, AGAA (`wgsl/wgpu/src/resolve.wgsl`) | [`crate::packing::unpack_r11g11b10`] of the aggregate's color + the sample's emissive |
 //! | resolve (the same file) | [`resolve_colors`] |
 //!
 //! Lighting is in view space (the camera at the origin looking down −Z):

@@ -7,12 +7,12 @@
 use agaa_math::aggregate::NdfMode;
 use agaa_math::gbuffer::{GSample, gbuffer_decode, gbuffer_encode};
 use agaa_tests::gpu_harnesses;
-use agaa_wgpu::mode::{Resolve, Split};
 use agaa_wgpu::wgpu;
 use agaa_wgpu::{
     GBUFFER_FORMAT, GBuffer, GBufferData, MIN_LAYERS, Mode, Output, Outputs, STANDARD_COUNTS, Timestamps, frame_bytes,
     meta_of, meta_word, meta_words, standard_pattern,
 };
+use agaa_wgpu::{Resolve, Split};
 use glam::{UVec4, Vec3};
 use std::collections::BTreeSet;
 
@@ -139,9 +139,9 @@ fn a_gbuffer_reads_back_the_samples_written_to_each_layer() {
         for n in [3, 1] {
             let g = GBuffer::new(&gpu.device, w, h, n).unwrap();
             let layers = n.max(MIN_LAYERS);
-            assert_eq!(g.surface.depth_or_array_layers(), layers);
+            assert_eq!(g.surface().depth_or_array_layers(), layers);
             assert_eq!(g.bytes(), w as u64 * h as u64 * layers as u64 * 32, "two arrays of 16-byte texels");
-            for (t, half) in [(&g.surface, 0), (&g.material, 1)] {
+            for (t, half) in [(g.surface(), 0), (g.material(), 1)] {
                 let mut texels = Vec::new();
                 for l in 0..layers {
                     for y in 0..h {
@@ -207,11 +207,11 @@ fn a_frame_allocates_what_frame_bytes_counts() {
             let g = GBuffer::new(&gpu.device, w, h, n).unwrap();
             let o = Outputs::new(&gpu.device, w, h, n, Output::Aggregates).unwrap();
             assert_eq!((o.size(), o.samples()), ((w, h), n));
-            let texels: u64 = [&g.surface, &g.material]
+            let texels: u64 = [g.surface(), g.material()]
                 .iter()
                 .map(|t| t.width() as u64 * t.height() as u64 * t.depth_or_array_layers() as u64 * 16)
                 .sum();
-            assert_eq!(g.surface.depth_or_array_layers(), n.max(MIN_LAYERS), "{n}");
+            assert_eq!(g.surface().depth_or_array_layers(), n.max(MIN_LAYERS), "{n}");
             assert!(o.metadata().size() <= 4 * pixels, "{n}: metadata {} B", o.metadata().size());
             let counted = texels + o.aggregates().size() + o.sample_colors().size() + o.resolved().size() + 4 * pixels;
             assert_eq!(frame_bytes(w, h, n), counted, "{} at {n}", gpu.target);
@@ -248,7 +248,7 @@ fn a_gbuffer_of_the_renderers_textures_is_refused_unless_it_is_one() {
             // texture can refuse them.
             for (surface, material) in [(bad.clone(), good()), (good(), bad.clone()), (bad.clone(), bad)] {
                 match GBuffer::from_textures(surface, material) {
-                    Err(agaa_wgpu::Error::Invalid(_)) => {}
+                    Err(agaa_wgpu::Error::BadInput(_)) => {}
                     other => panic!("{}: {what}: {other:?}", gpu.target),
                 }
             }
@@ -319,5 +319,75 @@ fn a_renderers_fill_pass_writes_one_layer_and_is_timed() {
             assert_eq!(ms.keys().copied().collect::<Vec<_>>(), ["second"], "{}", gpu.target);
         }
         assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
+    }
+}
+
+/// The value of the `const` named `name` in `module` (a literal, as naga
+/// evaluates it).
+fn constant(module: &naga::Module, name: &str) -> Option<f64> {
+    let (_, c) = module.constants.iter().find(|(_, c)| c.name.as_deref() == Some(name))?;
+    match module.global_expressions[c.init] {
+        naga::Expression::Literal(naga::Literal::U32(v)) => Some(v as f64),
+        naga::Expression::Literal(naga::Literal::F32(v)) => Some(v as f64),
+        _ => None,
+    }
+}
+
+#[test]
+fn the_passes_see_rusts_constants_and_write_none_of_their_own() {
+    use agaa_math::stages::{MODEL_STANDARD, MODEL_UNLIT, MODEL_WRAPPED, WRAP};
+    // Rust's values, named here rather than read from the prelude's writer.
+    let rust = [
+        ("TILE", agaa_wgpu::TILE as f64),
+        ("FRAME_MAX_LIGHTS", agaa_wgpu::MAX_LIGHTS as f64),
+        ("MODEL_STANDARD", MODEL_STANDARD as f64),
+        ("MODEL_WRAPPED", MODEL_WRAPPED as f64),
+        ("MODEL_UNLIT", MODEL_UNLIT as f64),
+        ("WRAP", WRAP as f64),
+    ];
+    let families = [
+        vec!["NDF_NONE", "NDF_TOKSVIG", "NDF_SGGX", "NDF_SGGX_ANISO"],
+        vec!["OUTPUT_SAMPLES", "OUTPUT_AGGREGATES", "OUTPUT_RESOLVED"],
+    ];
+    for (path, source) in agaa_wgpu::composed_sources() {
+        let module = naga::front::wgsl::parse_str(&source).unwrap_or_else(|e| panic!("{path}: {e}"));
+        for (name, want) in rust {
+            assert_eq!(constant(&module, name), Some(want), "{path}: {name}");
+        }
+        // One flag bit, and each family's ids distinct.
+        let flag = constant(&module, "FRAME_ACCUMULATE").expect("FRAME_ACCUMULATE") as u32;
+        assert_eq!(flag.count_ones(), 1, "{path}: FRAME_ACCUMULATE {flag}");
+        for family in &families {
+            let ids: BTreeSet<u32> =
+                family.iter().map(|n| constant(&module, n).unwrap_or_else(|| panic!("{path}: {n}")) as u32).collect();
+            assert_eq!(ids.len(), family.len(), "{path}: {family:?} are not distinct");
+        }
+    }
+    // The prelude is their only source: no pass file declares one, compares
+    // an override's id as a number, or sizes its workgroup by hand.
+    let names: Vec<&str> = agaa_wgpu::shared_constants().iter().map(|(name, _, _)| *name).collect();
+    for name in rust.iter().map(|(n, _)| *n).chain(["FRAME_ACCUMULATE"]).chain(families.concat()) {
+        assert!(names.contains(&name), "the prelude lacks {name}");
+    }
+    for (path, source) in agaa_wgpu::pass_sources() {
+        let code: Vec<&str> = source.lines().map(|l| l.split("//").next().unwrap_or("")).collect();
+        for line in &code {
+            for name in &names {
+                assert!(!line.contains(&format!("const {name}:")), "{path} declares {name}: {line}");
+            }
+            for id in ["NDF", "OUTPUT"] {
+                for op in ["==", "!=", ">=", "<=", ">", "<"] {
+                    if let Some(rest) = line.split(&format!("{id} {op} ")).nth(1) {
+                        assert!(
+                            !rest.starts_with(|c: char| c.is_ascii_digit()),
+                            "{path}: {id} compared as a number: {line}"
+                        );
+                    }
+                }
+            }
+            if line.contains("@workgroup_size(") {
+                assert!(line.contains("@workgroup_size(TILE, TILE)"), "{path}: {line}");
+            }
+        }
     }
 }

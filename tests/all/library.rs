@@ -9,11 +9,11 @@ use agaa_math::gbuffer::{GSample, gbuffer_encode};
 use agaa_math::light::light_falloff;
 use agaa_math::stages::WRAP;
 use agaa_tests::gpu_harnesses;
-use agaa_wgpu::mode::Split;
+use agaa_wgpu::Split;
 use agaa_wgpu::wgpu;
 use agaa_wgpu::{
     Agaa, Camera, Error, FrameInputs, GBUFFER_FORMAT, GBuffer, GpuLight, Lights, MAX_LIGHTS, Mode, Output, Outputs,
-    Sun, Timestamps, meta_of, meta_words, read_buffer, shader_module, standard_pattern,
+    Sun, Timestamps, Variant, meta_of, meta_words, read_buffer, shader_module, standard_pattern,
 };
 use glam::{Vec2, Vec3};
 
@@ -133,6 +133,27 @@ fn a_wrapped_plane_facing_the_sun_resolves_to_its_tone_mapped_albedo() {
             let got = render(gpu, &g, &lights, mode);
             assert_close(&got, |_, _| karis(c), 1.0e-6, &format!("{} {}", gpu.target, mode.name()));
         }
+        // The unlit variant (the report's accounting of what a mode costs
+        // before any light) scales the light by LIGHT_UNLIT_SCALE (7.9e-31):
+        // the same plane, black to 1e-20 where it is lit to karis(c).
+        let agaa = Agaa::new(&gpu.device).unwrap();
+        let outputs = Outputs::new(&gpu.device, W, H, N, Output::Resolved).unwrap();
+        let offsets = standard_pattern(N).unwrap();
+        for mode in [Mode::ssaa(N), Mode::default_agaa(N)].map(|m| m.with_output(Output::Resolved)) {
+            let inputs = FrameInputs {
+                variant: Variant::UNLIT,
+                ..FrameInputs::new(&g, &lights, Camera::perspective(1.0, W, H), &offsets)
+            };
+            let mut encoder = gpu.device.create_command_encoder(&Default::default());
+            agaa.record(&gpu.device, &mut encoder, &inputs, &outputs, mode, None).unwrap();
+            gpu.queue.submit([encoder.finish()]);
+            let bytes = read_buffer(&gpu.device, &gpu.queue, outputs.resolved(), W as u64 * H as u64 * 16).unwrap();
+            let got: Vec<Vec3> = bytemuck::pod_collect_to_vec::<u8, [f32; 4]>(&bytes)
+                .iter()
+                .map(|p| Vec3::new(p[0], p[1], p[2]))
+                .collect();
+            assert_close(&got, |_, _| Vec3::ZERO, 1.0e-20, &format!("{} {} unlit", gpu.target, mode.name()));
+        }
         // Turned away from the sun past the wrap (n·l = −1): black.
         let g = gbuffer(gpu, |_, _, _| GSample::new(-Vec3::Z, 5.0, 0.25, WRAPPED).with_material(c, 0.0, 0.5));
         let got = render(gpu, &g, &lights, Mode::default_agaa(N).with_output(Output::Resolved));
@@ -159,7 +180,7 @@ fn only_the_always_split_parts_samples_a_third_of_a_unit_apart() {
         let offsets = standard_pattern(N).unwrap();
         let inputs = FrameInputs::new(&g, &lights, Camera::perspective(1.0, W, H), &offsets);
         for split in [Split::Always, Split::Distance, Split::Lobe] {
-            let mode = Mode::agaa(N, agaa_wgpu::mode::DEFAULT_NDF, split);
+            let mode = Mode::agaa(N, agaa_wgpu::DEFAULT_NDF, split);
             let mut encoder = device.create_command_encoder(&Default::default());
             agaa.record(device, &mut encoder, &inputs, &outputs, mode, None).unwrap();
             gpu.queue.submit([encoder.finish()]);
@@ -246,7 +267,7 @@ fn a_shader_error_is_not_a_limit_and_names_its_file() {
 
 fn invalid<T: core::fmt::Debug>(r: Result<T, Error>, what: &str) {
     match r {
-        Err(e @ Error::Invalid(_)) => assert!(e.is_limit(), "{what}: {e}"),
+        Err(e @ Error::BadInput(_)) => assert!(e.is_bad_input() && !e.is_limit(), "{what}: {e}"),
         other => panic!("{what}: not an invalid-input error: {other:?}"),
     }
 }
@@ -318,7 +339,7 @@ fn mismatched_inputs_are_errors_that_record_nothing() {
         };
         let rgba8 = wgpu::TextureFormat::Rgba8Unorm;
         invalid(GBuffer::from_textures(other(rgba8, N), other(GBUFFER_FORMAT, N)), "an Rgba8Unorm surface");
-        invalid(GBuffer::from_textures(other(GBUFFER_FORMAT, N - 1), g.material.clone()), "arrays of other layers");
+        invalid(GBuffer::from_textures(other(GBUFFER_FORMAT, N - 1), g.material().clone()), "arrays of other layers");
         let mut lights = Lights::new(device);
         let sun = Sun { direction: Vec3::Z, illuminance: Vec3::ONE };
         let light = GpuLight::new(Vec3::ZERO, Vec3::ONE, 1.0);

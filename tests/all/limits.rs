@@ -7,7 +7,7 @@ use agaa_bench::pipeline::frame::Pipeline;
 use agaa_bench::scene::Scene;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_tests::{gpu_harnesses, gpu_targets};
-use agaa_wgpu::mode::{Mode, Output, Resolve};
+use agaa_wgpu::{Mode, Output, Resolve};
 use agaa_wgpu::{Outputs, wgpu};
 use glam::Vec2;
 

@@ -10,7 +10,7 @@ use agaa_bench::scene::Scene;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
 use agaa_tests::gpu_harnesses;
-use agaa_wgpu::mode::{Mode, Output, Resolve, Split};
+use agaa_wgpu::{Mode, Output, Resolve, Split};
 use glam::Vec2;
 
 const W: u32 = 160;

@@ -40,7 +40,7 @@ fn want(x: u32, y: u32) -> Vec3 {
 fn fill(gpu: &Gpu, gbuffer: &GBuffer) {
     let (w, h) = (gbuffer.width(), gbuffer.height());
     let (mut s, mut m) = (Vec::new(), Vec::new());
-    for _ in 0..gbuffer.surface.depth_or_array_layers() {
+    for _ in 0..gbuffer.surface().depth_or_array_layers() {
         for y in 0..h {
             for x in 0..w {
                 let t = gbuffer_encode(GSample::new(Vec3::Z, 5.0, 0.25, UNLIT).with_emissive(emissive(x, y)), 1);
@@ -49,7 +49,7 @@ fn fill(gpu: &Gpu, gbuffer: &GBuffer) {
             }
         }
     }
-    for (t, data) in [(&gbuffer.surface, &s), (&gbuffer.material, &m)] {
+    for (t, data) in [(gbuffer.surface(), &s), (gbuffer.material(), &m)] {
         gpu.queue.write_texture(
             t.as_image_copy(),
             bytemuck::cast_slice(data),
@@ -191,6 +191,16 @@ fn a_hundred_frames_after_the_first_create_no_device_object() {
         let gpu = h.gpu();
         let device = &gpu.device;
         let agaa = Agaa::new(device).unwrap();
+        // A view builds its bind groups once: the lighting pass's and the
+        // resolve's, and for the seed's layout the lighting pass's into the
+        // aggregates and the merge's.
+        let bind_groups = || device.get_internal_counters().hal.bind_groups.read();
+        for (output, groups) in [(Output::Samples, 2), (Output::Aggregates, 4)] {
+            let start = bind_groups();
+            let view = View::new(device, &agaa, (W, H), N, output).unwrap();
+            assert_eq!(bind_groups() - start, groups, "{}: a {output:?} view", gpu.target);
+            drop(view);
+        }
         let mut view = View::new(device, &agaa, (W, H), N, Output::Samples).unwrap();
         fill(gpu, view.gbuffer());
         let texture = target(gpu, wgpu::TextureFormat::Rgba8Unorm, (W, H), TARGET_USAGES);
@@ -308,7 +318,7 @@ fn a_target_or_frame_the_view_cannot_draw_is_an_error_that_records_nothing() {
             gpu.queue.submit([encoder.finish()]);
         }
         for (what, e) in bad {
-            assert!(matches!(e, Error::Invalid(_)), "{}: {what}: {e:?}", gpu.target);
+            assert!(matches!(e, Error::BadInput(_)), "{}: {what}: {e:?}", gpu.target);
         }
         // A frame drawn from the filled G-buffer would have written its emissive.
         let image = resolved(gpu, &view);

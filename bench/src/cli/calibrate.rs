@@ -6,7 +6,7 @@ use super::{Failure, GpuTarget, bad, environment, parse_size};
 use crate::gpu::Gpu;
 use crate::output::OutputDir;
 use crate::scene::DEFAULT_LIGHTS;
-use agaa_wgpu::mode::Resolve;
+use agaa_wgpu::Resolve;
 use clap::Args;
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;

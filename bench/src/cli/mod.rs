@@ -188,7 +188,7 @@ impl From<agaa_wgpu::Error> for Failure {
             Error::BufferTooLarge { .. } | Error::TextureTooLarge { .. } | Error::OutOfMemory { .. } => {
                 bad(format!("{e}: lower --size or --samples"))
             }
-            _ if e.is_limit() => bad(e.to_string()),
+            Error::BadInput(_) => bad(e.to_string()),
             _ => environment(e.to_string()),
         }
     }

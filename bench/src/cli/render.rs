@@ -16,7 +16,7 @@ use crate::scene::camera::subpixel_path;
 use crate::scene::raycast::Prefilter;
 use crate::scene::{DEFAULT_LIGHTS, DEFAULT_SEED, Scene};
 use agaa_math::aggregate::NdfMode;
-use agaa_wgpu::mode::{Method, Mode, Output, Resolve, Split};
+use agaa_wgpu::{Method, Mode, Output, Resolve, Split};
 use clap::{Args, ValueEnum};
 use glam::{Vec2, Vec3};
 use std::io::{IsTerminal, Write};

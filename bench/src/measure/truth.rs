@@ -10,7 +10,7 @@ use crate::gpu::Gpu;
 use crate::pipeline::frame::Pipeline;
 use crate::scene::Scene;
 use agaa_wgpu::Error;
-use agaa_wgpu::mode::Resolve;
+use agaa_wgpu::Resolve;
 use agaa_wgsl::passes::Pass;
 use glam::{Vec2, Vec3};
 use std::path::PathBuf;
@@ -29,8 +29,8 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 
 /// The cache key of a truth: a hash of everything it depends on.
 pub fn key(gpu: &Gpu, scene: &Scene, pipeline: &Pipeline, side: u32, shift: Vec2, resolve: Resolve) -> u64 {
-    let sources: String =
-        [Pass::GbufferFill, Pass::Light].iter().map(|p| p.composed().source().to_string()).collect::<Vec<_>>().concat();
+    let passes: Vec<String> = agaa_wgpu::composed_sources().into_iter().map(|(_, source)| source).collect();
+    let sources = format!("{}{}", Pass::GbufferFill.composed().source(), passes.concat());
     let text = format!(
         "{scene:?}|{}x{}|{side}|{:08x},{:08x}|{resolve:?}|{}|{}|{:?}|{}|{sources}",
         pipeline.width,

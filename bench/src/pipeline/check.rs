@@ -18,8 +18,8 @@ use agaa_math::packing::{pack_r11g11b10, unpack_r11g11b10};
 use agaa_math::stages::{
     MODEL_UNLIT, StageSample, StageSun, aggregate_samples, resolve_colors, resolve_colors_linear, sample_point, shade,
 };
-use agaa_wgpu::mode::{Method, Mode, Output, Resolve, Split};
 use agaa_wgpu::{GBufferData, TILE};
+use agaa_wgpu::{Method, Mode, Output, Resolve, Split};
 use glam::{Vec2, Vec3};
 
 /// Relative decision margin below which GPU and twin may cluster a pixel

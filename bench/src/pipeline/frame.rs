@@ -3,7 +3,7 @@
 //! fills the scene's G-buffer ([`GBufferFill`]) and records the AGAA passes
 //! through the renderer-facing [`View`], as a renderer would.
 //!
-//! Passes, in order (`wgsl/passes/`): G-buffer fill (N jittered layers) →
+//! Passes, in order (`wgsl/passes/`, then `wgsl/wgpu/src/`): G-buffer fill (N jittered layers) →
 //! tiled lighting (AGAA: clustering, at most two aggregates per pixel, each
 //! lit once, the metadata, and the merge: each sample's aggregate color plus
 //! its own emissive; SSAA: every sample lit, its emissive added), writing
@@ -18,11 +18,11 @@ use super::gbuffer::GBufferFill;
 use crate::gpu::Gpu;
 use crate::scene::Scene;
 use crate::scene::raycast::Prefilter;
-use agaa_wgpu::mode::{Method, Mode, Output, Resolve, Split};
 use agaa_wgpu::{
     Agaa, Camera, Error, FrameInputs, FrameParams, GBuffer, GBufferData, GpuLight, LightBinding, Lights, MAX_LIGHTS,
     Sun, Timestamps, Variant, View, checked, meta_of, read_buffer,
 };
+use agaa_wgpu::{Method, Mode, Output, Resolve, Split};
 use glam::{Vec2, Vec3};
 use std::collections::BTreeMap;
 
@@ -161,7 +161,7 @@ impl Pipeline {
         binding: LightBinding,
     ) -> Result<Pipeline, Error> {
         if scene.lights.len() > MAX_LIGHTS {
-            return Err(Error::Invalid(format!(
+            return Err(Error::BadInput(format!(
                 "{} point lights; the light uniform holds {MAX_LIGHTS}",
                 scene.lights.len()
             )));
@@ -193,7 +193,7 @@ impl Pipeline {
             camera: Camera { tan_half_fov: scene.camera.tan_half_fov(width, height) },
             view_lights,
             seed: crate::scene::DEFAULT_SEED,
-            spread_scale: agaa_wgpu::mode::AGGREGATE_SPREAD_SCALE,
+            spread_scale: agaa_wgpu::AGGREGATE_SPREAD_SCALE,
         })
     }
 
@@ -212,7 +212,7 @@ impl Pipeline {
     /// Scales the aggregate NDF filters' widening from now on: `α² = ᾱ² + k
     /// (α²_filter − ᾱ²)` (1: the filter's own; the SGGX anisotropic
     /// aggregate scales its matrix's spread alike; the default is the
-    /// calibrated [`agaa_wgpu::mode::AGGREGATE_SPREAD_SCALE`]).
+    /// calibrated [`agaa_wgpu::AGGREGATE_SPREAD_SCALE`]).
     pub fn set_spread_scale(&mut self, k: f32) {
         self.spread_scale = k;
     }
@@ -265,7 +265,7 @@ impl Pipeline {
     ) -> Result<(Frame, FrameBuffers), Error> {
         let offsets = Self::pattern(mode, shift)?;
         let (frame, buffers) = self.run(gpu, mode, prefilter, &offsets, Variant::FULL, true)?;
-        let buffers = buffers.ok_or_else(|| Error::Invalid("the frame's buffers were not read back".into()))?;
+        let buffers = buffers.ok_or_else(|| Error::BadInput("the frame's buffers were not read back".into()))?;
         Ok((frame, buffers))
     }
 
@@ -273,7 +273,7 @@ impl Pipeline {
     /// instead of the standard pattern: for tests and custom patterns.
     pub fn render_at(&self, gpu: &Gpu, mode: Mode, prefilter: Prefilter, offsets: &[Vec2]) -> Result<Frame, Error> {
         if offsets.len() as u32 != mode.samples {
-            return Err(Error::Invalid(format!("{} offsets for {} samples", offsets.len(), mode.samples)));
+            return Err(Error::BadInput(format!("{} offsets for {} samples", offsets.len(), mode.samples)));
         }
         self.run(gpu, mode, prefilter, offsets, Variant::FULL, false).map(|(f, _)| f)
     }
@@ -281,7 +281,7 @@ impl Pipeline {
     fn pattern(mode: Mode, shift: Vec2) -> Result<Vec<Vec2>, Error> {
         let n = mode.samples;
         Ok(agaa_wgpu::standard_pattern(n)
-            .ok_or_else(|| Error::Invalid(format!("{n} samples: supported 1, 2, 4, 8, 16")))?
+            .ok_or_else(|| Error::BadInput(format!("{n} samples: supported 1, 2, 4, 8, 16")))?
             .into_iter()
             .map(|o| o + shift)
             .collect())

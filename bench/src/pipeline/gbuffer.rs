@@ -272,7 +272,7 @@ impl GBufferFill {
         mut timer: Option<&mut Timestamps>,
     ) -> Result<(), Error> {
         if offsets.len() as u32 > target.layers() {
-            return Err(Error::Invalid(format!("{} offsets for {} layers", offsets.len(), target.layers())));
+            return Err(Error::BadInput(format!("{} offsets for {} layers", offsets.len(), target.layers())));
         }
         let device = &gpu.device;
         let (w, h) = (target.width(), target.height());

@@ -8,8 +8,8 @@ use super::frame::{Frame, Pipeline, TIMED_PASSES, read_image};
 use crate::gpu::Gpu;
 use crate::scene::camera::stratified_pattern;
 use crate::scene::raycast::Prefilter;
-use agaa_wgpu::mode::{Mode, Output, Resolve};
 use agaa_wgpu::{Error, FrameInputs, GBuffer, Outputs, Timestamps, checked};
+use agaa_wgpu::{Mode, Output, Resolve};
 use glam::Vec2;
 use std::collections::BTreeMap;
 
@@ -40,7 +40,7 @@ impl Pipeline {
         let pattern: Vec<Vec2> = stratified_pattern(side, self.seed).into_iter().map(|o| o + shift).collect();
         let total = pattern.len() as u32;
         if total == 0 || !total.is_multiple_of(SUPERSAMPLE_BATCH) {
-            return Err(Error::Invalid(format!(
+            return Err(Error::BadInput(format!(
                 "{side}² samples: a supersampled frame takes a multiple of {SUPERSAMPLE_BATCH}"
             )));
         }

@@ -4,7 +4,7 @@
 use super::Report;
 use super::plot::{Marker, Plot, Series};
 use crate::output::Image;
-use agaa_wgpu::mode::{Method, Mode, Output, Split};
+use agaa_wgpu::{Method, Mode, Output, Split};
 
 const RED: [u8; 3] = [200, 50, 40];
 const BLUE: [u8; 3] = [40, 90, 200];

@@ -4,7 +4,7 @@
 
 use super::{ModeRow, Report, default_agaa};
 use agaa_math::aggregate::NdfMode;
-use agaa_wgpu::mode::{DEFAULT_SPLIT, Method, Mode, Output};
+use agaa_wgpu::{DEFAULT_SPLIT, Method, Mode, Output};
 
 /// FLIP of SSAA's line (log-log, through SSAA's points) at `ms`; `None`
 /// outside its range.

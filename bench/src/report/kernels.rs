@@ -16,7 +16,7 @@ use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
 use agaa_math::registry::{Entry, find, registry};
 use agaa_wgpu::LightBinding;
-use agaa_wgpu::mode::{Mode, Split};
+use agaa_wgpu::{Mode, Split};
 use glam::{DVec3, Vec2};
 
 /// One timed kernel.

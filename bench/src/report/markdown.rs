@@ -4,7 +4,7 @@
 
 use super::{HEADLINE_SAMPLES, ModeRow, Report, Timings, headline};
 use crate::pipeline::frame::SHADING_PASSES;
-use agaa_wgpu::mode::{Method, Mode, Output};
+use agaa_wgpu::{Method, Mode, Output};
 
 fn ratio_cell(v: Option<f64>) -> String {
     v.map_or("-".into(), |v| format!("{v:.2}x"))

@@ -36,7 +36,7 @@ use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
 use agaa_wgpu::Error;
 use agaa_wgpu::Variant;
-use agaa_wgpu::mode::{DEFAULT_NDF, DEFAULT_SPLIT, Mode, Output, Resolve, Split};
+use agaa_wgpu::{DEFAULT_NDF, DEFAULT_SPLIT, Mode, Output, Resolve, Split};
 use glam::{Vec2, Vec3};
 use plot::fit_line;
 use std::collections::BTreeMap;

@@ -28,18 +28,19 @@ use normal_map::NormalMap;
 /// Side of the sun's shadow map in texels (≈ 9 mm per texel over the room).
 pub const SHADOW_MAP_SIZE: u32 = 2048;
 
-/// Shading model ids.
+/// Shading model ids: the library's (`agaa_math::stages`), which the
+/// passes see through agaa-wgpu's prelude.
 pub mod model {
     /// UE4's standard model: Lambert + GGX (`agaa_math::brdf::standard_shading`).
-    pub const STANDARD: u32 = 0;
+    pub const STANDARD: u32 = agaa_math::stages::MODEL_STANDARD;
     /// Wrapped diffuse (`agaa_math::brdf::wrap_shading`).
-    pub const WRAPPED: u32 = 1;
+    pub const WRAPPED: u32 = agaa_math::stages::MODEL_WRAPPED;
     /// Unlit: emissive only (the sky, should a ray escape).
-    pub const UNLIT: u32 = 2;
+    pub const UNLIT: u32 = agaa_math::stages::MODEL_UNLIT;
 }
 
-/// Wrap of the wrapped-diffuse model (id 1).
-pub const WRAP: f32 = 0.5;
+/// Wrap of the wrapped-diffuse model (`agaa_math::stages::WRAP`).
+pub const WRAP: f32 = agaa_math::stages::WRAP;
 
 /// A surface's material, in the metallic workflow (UE4's G-buffer inputs).
 #[derive(Debug, Clone, Copy, PartialEq)]

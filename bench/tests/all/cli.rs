@@ -331,7 +331,7 @@ fn render_writes_pictures_and_a_table_that_parses() {
     let text = String::from_utf8(o.stdout).unwrap();
     // The truth, then SSAA and the default AGAA at 4× and 8×, named as the
     // modes name themselves.
-    let names = |n| [agaa_wgpu::mode::Mode::ssaa(n).name(), agaa_bench::report::default_agaa(n).name()];
+    let names = |n| [agaa_wgpu::Mode::ssaa(n).name(), agaa_bench::report::default_agaa(n).name()];
     let modes: Vec<String> = std::iter::once("truth".to_owned()).chain(names(4)).chain(names(8)).collect();
     for m in &modes {
         assert_eq!(png_size(&dir.join(format!("{m}.png"))), (64, 36), "{m}");

@@ -87,7 +87,7 @@ pub struct ShadePoint {
 /// when empty.
 ///
 /// The same sums, in the same order, as the aggregation of
-/// `wgsl/passes/light.wgsl`; [`crate::aggregate::aggregate`] is this over
+/// `wgsl/wgpu/src/light.wgsl`; [`crate::aggregate::aggregate`] is this over
 /// `GSample`s.
 #[allow(clippy::too_many_arguments)]
 pub fn aggregate_samples(
@@ -159,7 +159,7 @@ pub fn aggregate_samples(
 /// variance σ² enters the mean matrix once, while a lobe's α² holds 2σ²),
 /// kept here in matrix form so that the anisotropic aggregate with `k = 1`
 /// has the isotropic one's trace. WGSL twin: `light_sggx_widened` in
-/// `wgsl/passes/light.wgsl`.
+/// `wgsl/wgpu/src/light.wgsl`.
 pub fn sggx_widened(s: Sggx, mean: GgxLobe, spread_scale: F) -> Sggx {
     let s0 = sggx_from_normal(mean.normal, mean.a2_iso);
     let k = 2.0 * spread_scale;

@@ -19,7 +19,7 @@ use agaa_wgpu::glam::{Mat4, Vec2, Vec3};
 use agaa_wgpu::wgpu::{self, util::DeviceExt};
 use agaa_wgpu::{
     Agaa, Camera, Error, FrameParams, GBUFFER_FORMAT, GBuffer, GpuLight, Mode, Output, Sun, Timestamps, View,
-    read_buffer, standard_pattern,
+    standard_pattern,
 };
 use bytemuck::{Pod, Zeroable};
 use std::path::{Path, PathBuf};
@@ -158,7 +158,7 @@ fn run() -> Result<(), Failure> {
             timestamps.resolve(&mut encoder);
             queue.submit([encoder.finish()]);
             let ms: f64 = timestamps.read(&device, &queue)?.values().sum();
-            let bytes = read_buffer(&device, &queue, view.outputs().resolved(), w as u64 * h as u64 * 16)?;
+            let bytes = read_back(&device, &queue, view.outputs().resolved())?;
             let image: Vec<[f32; 4]> = bytemuck::pod_collect_to_vec(&bytes);
             let difference = if ssaa.is_empty() { 0.0 } else { mean_difference(&image, &ssaa) };
             let lit = image.iter().map(|p| p[0] + p[1] + p[2]).sum::<f32>() / (3 * image.len()) as f32;
@@ -228,6 +228,28 @@ struct Rgba8 {
     rgba: Vec<u8>,
 }
 
+/// The bytes of `buffer` (a `COPY_SRC` buffer), copied into a mappable
+/// one and mapped: blocks until the device is done.
+fn read_back(device: &wgpu::Device, queue: &wgpu::Queue, buffer: &wgpu::Buffer) -> Result<Vec<u8>, Failure> {
+    let staging = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("renderer staging"),
+        size: buffer.size(),
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    encoder.copy_buffer_to_buffer(buffer, 0, &staging, 0, buffer.size());
+    queue.submit([encoder.finish()]);
+    let (tx, rx) = std::sync::mpsc::channel();
+    staging.slice(..).map_async(wgpu::MapMode::Read, move |r| drop(tx.send(r)));
+    device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| Failure::Run(format!("read-back: {e}")))?;
+    rx.recv()
+        .map_err(|e| Failure::Run(format!("read-back: {e}")))?
+        .map_err(|e| Failure::Run(format!("read-back: {e}")))?;
+    let bytes = staging.slice(..).get_mapped_range().map_err(|e| Failure::Run(format!("read-back: {e}")))?.to_vec();
+    Ok(bytes)
+}
+
 /// The renderer's target as the view presented it (sRGB-encoded).
 fn read_target(device: &wgpu::Device, queue: &wgpu::Queue, target: &wgpu::Texture) -> Result<Rgba8, Failure> {
     let (w, h) = (target.width(), target.height());
@@ -248,7 +270,7 @@ fn read_target(device: &wgpu::Device, queue: &wgpu::Queue, target: &wgpu::Textur
         target.size(),
     );
     queue.submit([encoder.finish()]);
-    let padded = read_buffer(device, queue, &buffer, (row * h) as u64)?;
+    let padded = read_back(device, queue, &buffer)?;
     let rgba = padded.chunks(row as usize).flat_map(|r| &r[..(w * 4) as usize]).copied().collect();
     Ok(Rgba8 { width: w, height: h, rgba })
 }
@@ -340,39 +362,41 @@ impl Scene {
         });
         let attributes =
             wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x2, 4 => Uint32];
-        let pipeline = agaa_wgpu::checked(device, "fill pipeline", || {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("fill"),
-                layout: Some(&pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some("vs"),
-                    buffers: &[Some(wgpu::VertexBufferLayout {
-                        array_stride: size_of::<Vertex>() as u64,
-                        step_mode: wgpu::VertexStepMode::Vertex,
-                        attributes: &attributes,
-                    })],
-                    compilation_options: Default::default(),
-                },
-                primitive: Default::default(),
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: wgpu::TextureFormat::Depth32Float,
-                    depth_write_enabled: Some(true),
-                    depth_compare: Some(wgpu::CompareFunction::Less),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some("fs"),
-                    targets: &[Some(GBUFFER_FORMAT.into()), Some(GBUFFER_FORMAT.into())],
-                    compilation_options: Default::default(),
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        })?;
+        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+            label: Some("fill"),
+            layout: Some(&pipeline_layout),
+            vertex: wgpu::VertexState {
+                module: &module,
+                entry_point: Some("vs"),
+                buffers: &[Some(wgpu::VertexBufferLayout {
+                    array_stride: size_of::<Vertex>() as u64,
+                    step_mode: wgpu::VertexStepMode::Vertex,
+                    attributes: &attributes,
+                })],
+                compilation_options: Default::default(),
+            },
+            primitive: Default::default(),
+            depth_stencil: Some(wgpu::DepthStencilState {
+                format: wgpu::TextureFormat::Depth32Float,
+                depth_write_enabled: Some(true),
+                depth_compare: Some(wgpu::CompareFunction::Less),
+                stencil: Default::default(),
+                bias: Default::default(),
+            }),
+            multisample: Default::default(),
+            fragment: Some(wgpu::FragmentState {
+                module: &module,
+                entry_point: Some("fs"),
+                targets: &[Some(GBUFFER_FORMAT.into()), Some(GBUFFER_FORMAT.into())],
+                compilation_options: Default::default(),
+            }),
+            multiview_mask: None,
+            cache: None,
+        });
+        if let Some(e) = pollster::block_on(scope.pop()) {
+            return Err(Error::Device { what: "fill pipeline".into(), message: e.to_string() });
+        }
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             address_mode_u: wgpu::AddressMode::Repeat,
             address_mode_v: wgpu::AddressMode::Repeat,

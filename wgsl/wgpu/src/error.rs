@@ -19,7 +19,7 @@ pub enum Error {
         /// `min(max_buffer_size, max_storage_buffer_binding_size)` of the device.
         limit: u64,
     },
-    /// A G-buffer beyond the device's texture size or array layers, or empty.
+    /// A G-buffer beyond the device's texture size or array layers.
     TextureTooLarge {
         /// Width, height and layers asked for.
         size: [u32; 3],
@@ -31,11 +31,12 @@ pub enum Error {
         /// What was being created.
         what: String,
     },
-    /// The inputs do not fit each other or the library (a sample count
+    /// The inputs do not fit each other or the library: a sample count
     /// other than 1, 2, 4, 8, 16, more lights than [`crate::MAX_LIGHTS`], a
     /// G-buffer of another size than the outputs, a texture of another
-    /// format, more passes than a [`crate::Timestamps`] holds...).
-    Invalid(String),
+    /// format or usage, a non-finite camera or light, more passes than a
+    /// [`crate::Timestamps`] holds... The message says which and what fits.
+    BadInput(String),
     /// The device reported an error while `what` was created or read.
     Device {
         /// What was being done.
@@ -46,17 +47,18 @@ pub enum Error {
 }
 
 impl Error {
-    /// Whether the request exceeds the device's or the library's limits, or
-    /// is malformed: a smaller or corrected request may succeed, where the
+    /// Whether the request exceeds the device's memory or binding limits:
+    /// the same frame smaller (fewer pixels or samples) may succeed, where
+    /// a bad input ([`Error::is_bad_input`]) must be corrected and the
     /// other errors ([`Error::Shader`], [`Error::Device`]) would recur.
     pub fn is_limit(&self) -> bool {
-        matches!(
-            self,
-            Error::BufferTooLarge { .. }
-                | Error::TextureTooLarge { .. }
-                | Error::OutOfMemory { .. }
-                | Error::Invalid(_)
-        )
+        matches!(self, Error::BufferTooLarge { .. } | Error::TextureTooLarge { .. } | Error::OutOfMemory { .. })
+    }
+
+    /// Whether the inputs are malformed or do not fit each other
+    /// ([`Error::BadInput`]).
+    pub fn is_bad_input(&self) -> bool {
+        matches!(self, Error::BadInput(_))
     }
 
     pub(crate) fn device(what: &str, message: impl fmt::Display) -> Error {
@@ -81,7 +83,7 @@ impl fmt::Display for Error {
                  (at least 1, at most {side} texels per side and {layers} array layers)"
             ),
             Error::OutOfMemory { what } => write!(f, "{what}: the device is out of memory"),
-            Error::Invalid(m) => f.write_str(m),
+            Error::BadInput(m) => f.write_str(m),
             Error::Device { what, message } => write!(f, "{what}: {message}"),
         }
     }

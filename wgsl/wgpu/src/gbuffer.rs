@@ -10,7 +10,9 @@
 //! samples only and llvmpipe (GL) renders nothing at 4×, so N jittered
 //! passes are what runs everywhere, and they take any sample pattern.
 
-use crate::{Error, checked, map_read};
+use crate::Error;
+use crate::error::checked;
+use crate::read::map_read;
 use agaa_math::gbuffer::{GSample, GTexels, gbuffer_decode, gbuffer_object};
 use glam::UVec4;
 
@@ -35,10 +37,8 @@ pub const GBUFFER_USAGES: wgpu::TextureUsages = wgpu::TextureUsages::RENDER_ATTA
 #[derive(Debug, Clone)]
 pub struct GBuffer {
     layers: u32,
-    /// The `surface` texels of every sample (normal, depth, roughness, model).
-    pub surface: wgpu::Texture,
-    /// The `material` texels (base color, metallic, specular, emissive, object).
-    pub material: wgpu::Texture,
+    surface: wgpu::Texture,
+    material: wgpu::Texture,
     surface_view: wgpu::TextureView,
     material_view: wgpu::TextureView,
 }
@@ -49,13 +49,10 @@ impl GBuffer {
     pub fn new(device: &wgpu::Device, width: u32, height: u32, layers: u32) -> Result<GBuffer, Error> {
         let limits = device.limits();
         let side = limits.max_texture_dimension_2d;
-        if width == 0
-            || height == 0
-            || layers == 0
-            || width > side
-            || height > side
-            || layers > limits.max_texture_array_layers
-        {
+        if width == 0 || height == 0 || layers == 0 {
+            return Err(Error::BadInput(format!("a {width}×{height} G-buffer of {layers} layers is empty")));
+        }
+        if width > side || height > side || layers > limits.max_texture_array_layers {
             return Err(Error::TextureTooLarge {
                 size: [width, height, layers],
                 limit: [side, limits.max_texture_array_layers],
@@ -91,7 +88,7 @@ impl GBuffer {
                 || t.depth_or_array_layers() < MIN_LAYERS
                 || !t.usage().contains(wgpu::TextureUsages::TEXTURE_BINDING)
             {
-                return Err(Error::Invalid(format!(
+                return Err(Error::BadInput(format!(
                     "the G-buffer's {name} texture is {:?} {:?} with {} layers, {} mips, {} samples, {:?}: \
                      it must be D2 {GBUFFER_FORMAT:?}, at least {MIN_LAYERS} layers, 1 mip, 1 sample, \
                      with TEXTURE_BINDING",
@@ -105,7 +102,7 @@ impl GBuffer {
             }
         }
         if surface.size() != material.size() {
-            return Err(Error::Invalid(format!(
+            return Err(Error::BadInput(format!(
                 "the G-buffer's surface texture is {:?} and its material texture {:?}",
                 surface.size(),
                 material.size()
@@ -124,6 +121,18 @@ impl GBuffer {
             surface,
             material,
         })
+    }
+
+    /// The `surface` texels of every sample (normal, depth, roughness,
+    /// model): the fill's first color attachment, layer by layer.
+    pub fn surface(&self) -> &wgpu::Texture {
+        &self.surface
+    }
+
+    /// The `material` texels (base color, metallic, specular, emissive,
+    /// object): the fill's second color attachment.
+    pub fn material(&self) -> &wgpu::Texture {
+        &self.material
     }
 
     /// Width in pixels.

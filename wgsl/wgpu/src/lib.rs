@@ -144,19 +144,23 @@
 //!
 //! Every fallible call returns [`Error`]; nothing panics on a device's
 //! limits. [`Error::is_limit`] tells a request that could fit smaller (a
-//! buffer past the binding limit, out of memory, mismatched inputs) from a
-//! device or shader failure.
+//! buffer past the binding limit, a texture past the size limit, out of
+//! memory) from a bad input ([`Error::is_bad_input`]: inputs that do not
+//! fit each other or the library, whatever the device) and from a device
+//! or shader failure.
 
-pub mod error;
+mod error;
 mod frame;
-pub mod gbuffer;
+mod gbuffer;
 mod lights;
-pub mod mode;
+mod mode;
 mod outputs;
+mod params;
 mod passes;
 mod pattern;
 mod present;
 mod read;
+mod shared;
 mod timestamps;
 mod view;
 
@@ -165,15 +169,28 @@ pub use agaa_wgsl;
 pub use glam;
 pub use wgpu;
 
-pub use error::{Error, checked, shader_module};
-pub use frame::{Agaa, Camera, FrameInputs, FrameParams, TILE};
+pub use agaa_math::aggregate::NdfMode;
+#[cfg(feature = "diagnostics")]
+pub use error::checked;
+pub use error::{Error, shader_module};
+pub use frame::{Agaa, TILE};
 pub use gbuffer::{BYTES_PER_SAMPLE, GBUFFER_FORMAT, GBUFFER_USAGES, GBuffer, GBufferData, MIN_LAYERS};
 pub use lights::{GpuLight, Lights, MAX_LIGHTS, Sun};
-pub use mode::{Method, Mode, Output, Resolve, Split};
+pub use mode::{
+    ADAPTIVE_SPLIT_THRESHOLD, AGGREGATE_SPREAD_SCALE, DEFAULT_NDF, DEFAULT_SPLIT, LOBE_SPLIT_KAPPA, Method, Mode,
+    Output, Resolve, Split, metadata_bytes,
+};
 pub use outputs::{Outputs, frame_bytes, meta_of, meta_word, meta_words};
+#[cfg(feature = "diagnostics")]
+pub use params::FrameInputs;
+pub use params::{Camera, FrameParams};
+#[cfg(feature = "diagnostics")]
 pub use passes::{LightBinding, Variant};
 pub use pattern::{STANDARD_COUNTS, standard_pattern};
 pub use present::{TARGET_FORMATS, srgb_encode};
+#[cfg(feature = "diagnostics")]
 pub use read::{map_read, read_buffer};
+#[cfg(feature = "diagnostics")]
+pub use shared::{composed_sources, constants as shared_constants, pass_sources};
 pub use timestamps::Timestamps;
 pub use view::{TARGETS_KEPT, View};

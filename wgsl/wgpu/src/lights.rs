@@ -6,7 +6,7 @@ use bytemuck::{Pod, Zeroable};
 use glam::Vec3;
 
 /// Point lights the light uniform holds (`FRAME_MAX_LIGHTS` in
-/// `wgsl/passes/frame.wgsl`, and the tile's light bitmask: 8 × 32 bits).
+/// `frame.wgsl`, and the tile's light bitmask: 8 × 32 bits).
 pub const MAX_LIGHTS: usize = 256;
 
 /// A point light as the passes read it (`PassLight`, 32 bytes): a sphere
@@ -70,13 +70,16 @@ impl Lights {
     /// submitted after it sees the new points, as any wgpu write.
     pub fn set(&mut self, queue: &wgpu::Queue, sun: Sun, points: &[GpuLight]) -> Result<(), Error> {
         if points.len() > MAX_LIGHTS {
-            return Err(Error::Invalid(format!("{} point lights; the light uniform holds {MAX_LIGHTS}", points.len())));
+            return Err(Error::BadInput(format!(
+                "{} point lights; the light uniform holds {MAX_LIGHTS}",
+                points.len()
+            )));
         }
         if !sun.direction.is_finite() || !sun.illuminance.is_finite() {
-            return Err(Error::Invalid(format!("the sun {sun:?} is not finite")));
+            return Err(Error::BadInput(format!("the sun {sun:?} is not finite")));
         }
         if let Some(bad) = points.iter().find(|l| !(l.radius > 0.0 && l.radius.is_finite())) {
-            return Err(Error::Invalid(format!(
+            return Err(Error::BadInput(format!(
                 "a point light of radius {}: radii are positive and finite",
                 bad.radius
             )));
@@ -93,6 +96,7 @@ impl Lights {
     /// Lights only the first `k` of the points set (clamped to their
     /// count) from the next recorded frame on, without writing the buffer;
     /// returns the count in use.
+    #[cfg(feature = "diagnostics")]
     pub fn use_first(&mut self, k: usize) -> u32 {
         self.active = k.min(self.written as usize) as u32;
         self.active

@@ -6,64 +6,36 @@ use agaa_math::cluster::{ClusterParams, SplitCriterion};
 /// The adaptive mode's split threshold: pixels whose two clustering seeds
 /// are within [`cluster_distance`](agaa_math::cluster::cluster_distance) 1
 /// of each other ("one surface": relative depths within
-/// `CLUSTER_DEPTH_TOL`, normals within 25.8°) are lit once.
-///
-/// Not the library's default ([`ClusterParams::default`](agaa_math::cluster::ClusterParams::default), 0: split whenever
-/// the samples differ): that one is chosen on shading error alone, where
-/// `math/tests/all/cluster_study.rs` measures a threshold of 1 costing up to
-/// 10× the error on creases under 25.8°. This one buys speed with it, and
-/// `agaa-bench report` measures both sides of the trade, fixed and adaptive,
-/// in the same run.
+/// `CLUSTER_DEPTH_TOL`, normals within 25.8°) are lit once. It buys speed
+/// with error on shallow creases, which the library's default (0: split
+/// whenever the samples differ) does not: `math/tests/all/cluster_study.rs`
+/// measures that error, `agaa-bench report` both sides of the trade.
 pub const ADAPTIVE_SPLIT_THRESHOLD: f32 = 1.0;
 
 /// The lobe criterion's threshold ([`SplitCriterion::Lobe`]): a pixel
 /// splits where its seeds' normal chord exceeds this many of their lobes'
 /// mean GGX α (or their depths differ by 1%). Chosen by
-/// `math/tests/all/cluster_study.rs` (module docs of `agaa_math::cluster`):
-/// at κ = 0.5 it lights about as many of the study's pixels once as the
-/// distance threshold 1 does (15% against 13% at N = 8) with less error
-/// (mean 0.00382 against 0.00391 at 8×, 0.00268 against 0.00319 at 4×,
-/// most of it on creases); κ = 1 lights twice as many once and doubles the
-/// error.
+/// `math/tests/all/cluster_study.rs` (module docs of `agaa_math::cluster`)
+/// as the κ that lights about as many pixels once as the distance
+/// threshold 1 with less error.
 pub const LOBE_SPLIT_KAPPA: f32 = 0.5;
 
 /// The share of the aggregate NDF filters' widening the pipeline applies
-/// ([`crate::FrameInputs::spread_scale`]): 0.2, what
-/// `agaa-bench calibrate` chooses against the truth (the seed's tone-mapped
-/// resolve, samples filled as calibrated, the default split) summed over
-/// AGAA 4× and 8× on the default view (re-run at commit 0549678, the
-/// G-buffer's normals in view space: still 0.2). For the anisotropic SGGX
-/// aggregate at 8×: FLIP 0.0164 against 0.0174 unwidened (k = 0) and
-/// 0.0189 at the filter's own widening (k = 1); the door crop 0.123
-/// against 0.137; the pipe 0.037 against 0.029, worse (its highlight is a
-/// line thinner than a pixel, which any widening blurs). The validation
-/// view agrees (0.0172 against 0.0192 and 0.0212). Under a linear resolve
-/// the best share is 0.5 (`calibrate --linear`; the anisotropic lobe's
-/// door crop errs least at 1): the tone map
-/// compresses the samples' separate highlights more than one widened lobe,
-/// so the physically counted spread (k = 1) overshoots what the seed's
-/// resolve shows.
+/// ([`crate::FrameParams::spread_scale`]): what `agaa-bench calibrate`
+/// chooses against the truth on the default view, summed over AGAA 4× and
+/// 8× under the seed's tone-mapped resolve. Below the filters' own
+/// widening (1) because the tone map compresses the samples' separate
+/// highlights more than one widened lobe; the figures, and the linear
+/// resolve's different optimum, are in the README's "Speed against error"
+/// and `bench/docs/report.md`.
 pub const AGGREGATE_SPREAD_SCALE: f32 = 0.2;
 
-/// AGAA's default NDF: the mean SGGX matrix read back as an isotropic lobe,
-/// chosen as the mode with the smallest FLIP × shading ms at 8× (the
-/// report's goal "the default AGAA mode is the best per shading ms") in an
-/// idle `report --kernels` of commit 6099849 (2026-12-20), default view: SGGX
-/// 64.7 ms, FLIP 0.0180 (1.17); shaded with its anisotropy
-/// ([`NdfMode::SggxAniso`]) 74.4 ms, 0.0168 (1.25); Toksvig
-/// 80.9 ms, 0.0180; none 70.9 ms, 0.0181. On the validation view 70.1 ms,
-/// 0.0184 (1.29) against 75.7 ms, 0.0175 (1.32). The anisotropic lobe errs
-/// 7% less for 15% more shading: `--ndf sggx-aniso` when error matters more
-/// than time. A later run put the distance split first by 1.5% (63.0 ms,
-/// 0.0192: 1.21 against 68.1 ms, 0.0180: 1.23). The run of commit 0549678
-/// (`bench/docs/report.md`, the G-buffer's normals in view space) put
-/// Toksvig first by 8% (66.0 ms, 0.0175: 1.16 against 71.4 ms, 0.0175:
-/// 1.25; none 68.1 ms, 0.0174: 1.19): the three NDFs err alike at 8× on
-/// the default view, and their times differ inside the runs' quartiles
-/// (±10% here). On the validation view SGGX and Toksvig err alike
-/// (0.0182) and none more (0.0192). The default stays the SGGX lobe: no
-/// run separates it from Toksvig beyond the quartiles, and it keeps the
-/// matrix [`NdfMode::SggxAniso`] shades with, one switch away.
+/// AGAA's default NDF: the mean SGGX matrix read back as an isotropic
+/// lobe. The report (`bench/docs/report.md`, "the default AGAA mode is the
+/// best per shading ms") finds the three isotropic NDFs' errors alike at 8×
+/// and their times within the runs' quartiles; the SGGX lobe keeps the
+/// matrix that [`NdfMode::SggxAniso`] (less error, more shading) shades
+/// with, one switch away.
 pub const DEFAULT_NDF: NdfMode = NdfMode::Sggx;
 
 /// AGAA's default split rule: by lobe width ([`LOBE_SPLIT_KAPPA`]).
@@ -221,6 +193,7 @@ impl Mode {
     /// lighting pass); AGAA's metadata ([`metadata_bytes`]) and, with the
     /// seed's merge pass, its two R11G11B10F aggregate colors. The resolved
     /// image, the same for every mode, is left out.
+    #[cfg(feature = "diagnostics")]
     pub fn allocation(&self) -> Vec<(&'static str, u32)> {
         let n = self.samples;
         let mut out = Vec::new();
@@ -240,6 +213,7 @@ impl Mode {
     /// with the same kind of output does ([`Mode::allocation`] minus
     /// SSAA's): AGAA's metadata (2 B at N ≤ 8, 4 at 16) and, with the seed's
     /// merge pass, 8 B of aggregate colors. 0 for SSAA.
+    #[cfg(feature = "diagnostics")]
     pub fn extra_bytes(&self) -> i64 {
         let total = |m: &Mode| m.allocation().iter().map(|(_, b)| *b as i64).sum::<i64>();
         total(self) - total(&self.baseline())
@@ -256,6 +230,7 @@ impl Mode {
     /// 4×: metadata, per-aggregate lit colors and the per-sample merged
     /// colors, 2 + 8 + 16 = 26 B/px), which counts the merged colors as
     /// overhead; `None` for SSAA. 42 at 8×, 76 at 16×.
+    #[cfg(feature = "diagnostics")]
     pub fn seed_bytes(&self) -> Option<u32> {
         self.is_agaa().then(|| metadata_bytes(self.samples) + 8 + 4 * self.samples)
     }

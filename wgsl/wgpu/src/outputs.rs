@@ -2,9 +2,10 @@
 //! output: AGAA's metadata, its two lit colors per pixel (the seed's merge
 //! layout), the per-sample colors and the resolved image.
 
+use crate::Error;
+use crate::error::checked;
 use crate::gbuffer::{BYTES_PER_SAMPLE, MIN_LAYERS};
 use crate::mode::{Mode, Output};
-use crate::{Error, checked};
 
 /// The metadata word of pixel `(x, y)` in a `width`-wide frame and the
 /// shift of its 16 bits: for N ≤ 8 two pixels of a row per `u32` (rows
@@ -12,7 +13,7 @@ use crate::{Error, checked};
 /// N = 16 a word per pixel. The 16 bits: bit `i` set when sample `i` is in
 /// the second aggregate (`agaa_math::cluster::meta_aggregate`), the
 /// pixel's shading models above (`meta_model`). WGSL twin:
-/// `frame_meta_word` in `wgsl/passes/frame.wgsl`.
+/// `frame_meta_word` in `frame.wgsl`.
 pub fn meta_word(width: u32, samples: u32, x: u32, y: u32) -> (usize, u32) {
     let (x, y, width) = (x as usize, y as usize, width as usize);
     if samples > 8 { (y * width + x, 0) } else { (y * width.div_ceil(2) + x / 2, 16 * (x as u32 & 1)) }
@@ -20,7 +21,7 @@ pub fn meta_word(width: u32, samples: u32, x: u32, y: u32) -> (usize, u32) {
 
 /// The metadata of pixel `(x, y)` in `words`, [`Outputs::metadata`] read
 /// back: its 16 bits for N ≤ 8, its word for N = 16 (read as the resolve
-/// pass reads it, `resolve_aggregates` in `wgsl/passes/resolve.wgsl`).
+/// pass reads it, `resolve_aggregates` in `resolve.wgsl`).
 pub fn meta_of(words: &[u32], width: u32, samples: u32, x: u32, y: u32) -> u32 {
     let (word, shift) = meta_word(width, samples, x, y);
     if samples > 8 { words[word] } else { (words[word] >> shift) & 0xffff }
@@ -84,7 +85,7 @@ impl Outputs {
     /// per pixel, each checked against the device's limits first.
     pub fn new(device: &wgpu::Device, width: u32, height: u32, samples: u32, output: Output) -> Result<Outputs, Error> {
         if !matches!(samples, 1 | 2 | 4 | 8 | 16) {
-            return Err(Error::Invalid(format!("{samples} samples: supported 1, 2, 4, 8, 16")));
+            return Err(Error::BadInput(format!("{samples} samples: supported 1, 2, 4, 8, 16")));
         }
         let pixels = width as u64 * height as u64;
         let per_sample = if output == Output::Resolved { 1 } else { pixels * samples as u64 };

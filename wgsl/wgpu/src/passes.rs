@@ -1,5 +1,5 @@
-//! The compute passes of a frame (`wgsl/passes/light.wgsl`,
-//! `wgsl/passes/resolve.wgsl`): shader modules and bind-group layouts built
+//! The compute passes of a frame (`light.wgsl`, `resolve.wgsl`, composed
+//! by `shared.rs`): shader modules and bind-group layouts built
 //! once per device, and a pipeline per entry point, sample count, method and
 //! output (the passes' pipeline-overridable constants `SAMPLES`, `AGAA`,
 //! `NDF`, `FIXED`, `OUTPUT`, `SHADE`), built on first use and kept.
@@ -9,10 +9,10 @@
 //! and keeps the per-sample arrays in registers; with the count in a
 //! uniform, lavapipe kept them in memory indexed at run time.
 
+use crate::error::{checked, shader_module};
 use crate::mode::{Method, Mode, Output, Resolve, Split};
-use crate::{Error, Timestamps, checked, shader_module};
-use agaa_math::aggregate::NdfMode;
-use agaa_wgsl::passes::Pass;
+use crate::shared;
+use crate::{Error, Timestamps};
 use std::collections::HashMap;
 use std::sync::Mutex;
 
@@ -22,6 +22,7 @@ pub enum LightBinding {
     /// A uniform buffer (the default: ~20% faster on lavapipe).
     Uniform,
     /// A read-only storage buffer.
+    #[cfg(feature = "diagnostics")]
     Storage,
 }
 
@@ -41,8 +42,10 @@ impl Variant {
     /// What a frame runs.
     pub const FULL: Variant = Variant { shade: true, cluster: true };
     /// No lighting.
+    #[cfg(feature = "diagnostics")]
     pub const UNLIT: Variant = Variant { shade: false, cluster: true };
     /// No lighting, no clustering.
+    #[cfg(feature = "diagnostics")]
     pub const UNLIT_UNCLUSTERED: Variant = Variant { shade: false, cluster: false };
 }
 
@@ -139,23 +142,17 @@ fn module(device: &wgpu::Device, label: &str, source: &agaa_wgsl::Composed, slot
 impl Passes {
     /// Validates and loads the passes, the point lights bound as `binding`.
     pub(crate) fn new(device: &wgpu::Device, binding: LightBinding) -> Result<Passes, Error> {
-        let light = match binding {
-            LightBinding::Uniform => module(device, "light", &Pass::Light.composed(), &LIGHT_SLOTS)?,
+        let slots = match binding {
+            LightBinding::Uniform => LIGHT_SLOTS,
+            #[cfg(feature = "diagnostics")]
             LightBinding::Storage => {
-                let uniform = "@group(0) @binding(1) var<uniform> lights: Lights;";
-                let storage = "@group(0) @binding(1) var<storage, read> lights: Lights;";
-                if !Pass::Light.source().contains(uniform) {
-                    return Err(Error::Invalid("the light pass no longer declares its lights as expected".into()));
-                }
-                let source = agaa_wgsl::compose(Pass::Light.modules())
-                    .with(agaa_wgsl::passes::FRAME_PATH, agaa_wgsl::passes::FRAME_SOURCE)
-                    .with(Pass::Light.path(), &Pass::Light.source().replace(uniform, storage));
                 let mut slots = LIGHT_SLOTS;
                 slots[1] = Slot::Read;
-                module(device, "light", &source, &slots)?
+                slots
             }
         };
-        let resolve = module(device, "resolve", &Pass::Resolve.composed(), &RESOLVE_SLOTS)?;
+        let light = module(device, "light", &shared::light(binding), &slots)?;
+        let resolve = module(device, "resolve", &shared::resolve(), &RESOLVE_SLOTS)?;
         Ok(Passes { light, resolve, pipelines: Mutex::new(HashMap::new()) })
     }
 
@@ -170,7 +167,7 @@ impl Passes {
     ) -> Result<PassPipeline, Error> {
         let light = entry == Entry::Light;
         if !mode.is_agaa() && mode.output == Output::Aggregates {
-            return Err(Error::Invalid(format!("{}: SSAA has no aggregates to write", mode.name())));
+            return Err(Error::BadInput(format!("{}: SSAA has no aggregates to write", mode.name())));
         }
         let key = if light { (entry, mode, variant) } else { (entry, mode.baseline(), Variant::FULL) };
         let module = if light { &self.light } else { &self.resolve };
@@ -183,21 +180,9 @@ impl Passes {
         if light {
             let (agaa, ndf, split) = match mode.method {
                 Method::Ssaa => (false, 0, Split::Distance),
-                Method::Agaa { ndf, split } => {
-                    let ndf = match ndf {
-                        NdfMode::None => 0,
-                        NdfMode::Toksvig => 1,
-                        NdfMode::Sggx => 2,
-                        NdfMode::SggxAniso => 3,
-                    };
-                    (true, ndf, split)
-                }
+                Method::Agaa { ndf, split } => (true, shared::ndf_id(ndf), split),
             };
-            let output = match mode.output {
-                Output::Samples => 0,
-                Output::Aggregates => 1,
-                Output::Resolved => 2,
-            };
+            let output = shared::output_id(mode.output);
             constants.extend([
                 ("AGAA", agaa as u8 as f64),
                 ("NDF", ndf as f64),

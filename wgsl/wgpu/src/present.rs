@@ -1,7 +1,8 @@
 //! The present pass (`present.wgsl`): a [`crate::View`]'s resolved image
 //! into the renderer's own storage texture, one pipeline per format.
 
-use crate::{Error, checked, shader_module};
+use crate::Error;
+use crate::error::{checked, shader_module};
 use std::collections::HashMap;
 use std::sync::Mutex;
 
@@ -76,7 +77,7 @@ impl Presents {
     pub(crate) fn get(&self, device: &wgpu::Device, format: wgpu::TextureFormat) -> Result<Present, Error> {
         let Some(&(_, texel, srgb)) = TARGET_FORMATS.iter().find(|(f, _, _)| *f == format) else {
             let names: Vec<String> = TARGET_FORMATS.iter().map(|(f, _, _)| format!("{f:?}")).collect();
-            return Err(Error::Invalid(format!("a {format:?} target: the present pass writes {}", names.join(", "))));
+            return Err(Error::BadInput(format!("a {format:?} target: the present pass writes {}", names.join(", "))));
         };
         let mut built = self.built.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         if let Some(p) = built.get(&format) {

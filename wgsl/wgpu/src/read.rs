@@ -5,6 +5,7 @@ use crate::Error;
 
 /// Copies the first `size` bytes of `buffer` (usage `COPY_SRC`) back to the
 /// host: submits a copy, then blocks until the device is done.
+#[cfg(feature = "diagnostics")]
 pub fn read_buffer(
     device: &wgpu::Device,
     queue: &wgpu::Queue,

@@ -10,7 +10,8 @@
 //! submission was timed at nearly nothing of its wall-clock time
 //! (`examples/renderer.rs` says by how much).
 
-use crate::{Error, map_read};
+use crate::Error;
+use crate::read::map_read;
 use std::collections::BTreeMap;
 
 /// The timed passes of one command encoder: a query set of `2 × capacity`
@@ -84,7 +85,7 @@ impl Timestamps {
         let Some(q) = &self.queries else { return Ok(None) };
         let k = self.labels.len() as u32;
         if k == self.capacity {
-            return Err(Error::Invalid(format!("more than the {} passes these timestamps hold", self.capacity)));
+            return Err(Error::BadInput(format!("more than the {} passes these timestamps hold", self.capacity)));
         }
         self.labels.push(label);
         Ok(Some((&q.set, 2 * k)))

@@ -1,8 +1,9 @@
 //! [`View`]: what one view of a renderer draws AGAA with, built per size
 //! and sample count, so that a frame allocates nothing.
 
-use crate::frame::{FrameGroups, FrameParams, GpuFrame, check, frame_uniform};
+use crate::frame::FrameGroups;
 use crate::mode::Output;
+use crate::params::{FrameParams, GpuFrame, check, frame_uniform};
 use crate::present::Present;
 use crate::{Agaa, Error, GBuffer, Lights, Outputs, Timestamps};
 
@@ -160,7 +161,7 @@ impl View {
             || !texture.usage().contains(wgpu::TextureUsages::STORAGE_BINDING)
             || texture.dimension() != wgpu::TextureDimension::D2
         {
-            return Err(Error::Invalid(format!(
+            return Err(Error::BadInput(format!(
                 "a {:?} {}×{} target with {:?}: a {w}×{h} view presents into a D2 texture of its size \
                  with STORAGE_BINDING",
                 texture.dimension(),

@@ -45,7 +45,7 @@ fn resolve_store(pixel: u32, sum: vec3<f32>) {
     resolved[pixel] = vec4<f32>(out, 1.0);
 }
 
-@compute @workgroup_size(8, 8)
+@compute @workgroup_size(TILE, TILE)
 fn merge_main(@builtin(global_invocation_id) gid: vec3<u32>) {
     if gid.x >= frame.size.x || gid.y >= frame.size.y {
         return;
@@ -58,7 +58,7 @@ fn merge_main(@builtin(global_invocation_id) gid: vec3<u32>) {
     }
 }
 
-@compute @workgroup_size(8, 8)
+@compute @workgroup_size(TILE, TILE)
 fn resolve_main(@builtin(global_invocation_id) gid: vec3<u32>) {
     if gid.x >= frame.size.x || gid.y >= frame.size.y {
         return;

@@ -1,9 +1,10 @@
 // What every pass of a frame shares: the frame's uniforms, the lights, and
 // the G-buffer sample loads. Bound by each pass at @group(0).
-// Rust twin: wgsl/wgpu/src/frame.rs (GpuFrame), wgsl/wgpu/src/lights.rs (GpuLight).
-
-// Capacity of the light uniform (and the tile's light bitmask: 8 × 32 bits).
-const FRAME_MAX_LIGHTS: u32 = 256u;
+// Rust twin: wgsl/wgpu/src/params.rs (GpuFrame), wgsl/wgpu/src/lights.rs (GpuLight).
+// The constants Rust and WGSL share (FRAME_MAX_LIGHTS, FRAME_ACCUMULATE,
+// the shading models, WRAP, TILE, the NDF and OUTPUT ids) are not written
+// here: agaa-wgpu declares them before this file from its Rust constants
+// (wgsl/wgpu/src/shared.rs).
 
 struct Frame {
     // Image size in pixels.
@@ -34,10 +35,6 @@ struct Frame {
     offsets: array<vec4<f32>, 16>,
 }
 
-// Bit of Frame.flags: the resolve adds to the resolved image (a
-// reference's batches after the first). Rust twin: FLAG_ACCUMULATE
-const FRAME_ACCUMULATE: u32 = 16u;
-
 struct PassLight {
     // View-space position; 1/radius.
     position: vec3<f32>,
@@ -48,15 +45,8 @@ struct PassLight {
 }
 
 struct Lights {
-    items: array<PassLight, 256>,
+    items: array<PassLight, FRAME_MAX_LIGHTS>,
 }
-
-// Shading model ids: UE4 standard, wrapped diffuse, unlit.
-// Rust twin: math/src/stages/formulas.rs MODEL_STANDARD, MODEL_WRAPPED, MODEL_UNLIT, WRAP
-const MODEL_STANDARD: u32 = 0u;
-const MODEL_WRAPPED: u32 = 1u;
-const MODEL_UNLIT: u32 = 2u;
-const WRAP: f32 = 0.5;
 
 // The metadata word of pixel `xy` at `samples` per pixel and the shift of
 // its bits: for N ≤ 8 two pixels of a row per u32 (rows padded to an even

@@ -1,6 +1,6 @@
 // Clustering, aggregation and lighting in one tiled pass: the seed's tiled
 // deferred shader, with AGAA's clustering and aggregation at the start of
-// its shading phase. Per 8×8 tile the point lights are culled against the
+// its shading phase. Per TILE × TILE tile the point lights are culled against the
 // tile's view-space box (its pixels' frustum between the tile's depth
 // bounds). AGAA: each pixel's samples are loaded, clustered into at
 // most two aggregates (the metadata is written), each aggregate's
@@ -22,9 +22,10 @@
 override SAMPLES: u32 = 4u;
 // AGAA (at most two aggregates lit per pixel) or SSAA (every sample lit).
 override AGAA: bool = true;
-// An aggregate's NDF: 0 none (mean normal and α²), 1 Toksvig, 2 SGGX read
-// back as an isotropic lobe, 3 SGGX shaded with its anisotropy.
-override NDF: u32 = 2u;
+// An aggregate's NDF: NDF_NONE (mean normal and α²), NDF_TOKSVIG,
+// NDF_SGGX (read back as an isotropic lobe), NDF_SGGX_ANISO (shaded with
+// its anisotropy).
+override NDF: u32 = NDF_SGGX;
 // Always two aggregates, lit even when one is empty (the I3D paper's), not adaptive.
 override FIXED: bool = false;
 // The split criterion: the lobe one (depths 1% apart, or normals more than
@@ -38,11 +39,12 @@ override SHADE: bool = true;
 // Cluster (the default), or keep every pixel one aggregate: with SHADE
 // off, the difference is what the clustering costs.
 override CLUSTER: bool = true;
-// What the pass writes: 0 the per-sample colors (each sample's lit color
-// plus its own emissive: the sample-rate color buffer), 1 AGAA's two lit
-// colors per pixel (the seed's layout, merged by the merge pass), 2 the
-// resolved pixel (the mean of the tone-mapped per-sample colors).
-override OUTPUT: u32 = 0u;
+// What the pass writes: OUTPUT_SAMPLES the per-sample colors (each
+// sample's lit color plus its own emissive: the sample-rate color buffer),
+// OUTPUT_AGGREGATES AGAA's two lit colors per pixel (the seed's layout,
+// merged by the merge pass), OUTPUT_RESOLVED the resolved pixel (the mean
+// of the tone-mapped per-sample colors).
+override OUTPUT: u32 = OUTPUT_SAMPLES;
 // The resolve's samples tone-mapped (Karis, the seed's) or linear (the host
 // tone-maps the mean).
 override TONEMAP: bool = true;
@@ -52,7 +54,8 @@ override TONEMAP: bool = true;
 const LIGHT_UNLIT_SCALE: f32 = 7.888609052210118e-31;
 
 @group(0) @binding(0) var<uniform> frame: Frame;
-@group(0) @binding(1) var<uniform> lights: Lights;
+// Binding 1, the lights (a uniform or a read-only storage buffer), is
+// declared before this file with the constants (wgsl/wgpu/src/shared.rs).
 @group(0) @binding(2) var g0: texture_2d_array<u32>;
 @group(0) @binding(3) var g1: texture_2d_array<u32>;
 @group(0) @binding(4) var<storage, read_write> meta_words: array<u32>;
@@ -67,11 +70,9 @@ const LIGHT_UNLIT_SCALE: f32 = 7.888609052210118e-31;
 var<workgroup> tile_near_inv: atomic<u32>;
 var<workgroup> tile_far: atomic<u32>;
 // One bit per point light that touches the tile.
-var<workgroup> tile_lights: array<atomic<u32>, 8>;
+var<workgroup> tile_lights: array<atomic<u32>, FRAME_MAX_LIGHTS / 32u>;
 // Each pixel's 16-bit metadata (N ≤ 8), paired into words after a barrier.
-var<workgroup> tile_meta: array<u32, 64>;
-
-const TILE: u32 = 8u;
+var<workgroup> tile_meta: array<u32, TILE * TILE>;
 
 // What is shaded: an aggregate or a sample. Rust twin: stages ShadePoint
 struct LightPoint {
@@ -120,7 +121,7 @@ fn light_sggx_specular(s: AgaaSggx, f: LightSggxFrame, n: vec3<f32>, v: vec3<f32
 // Radiance toward the camera of a point lit by unit illuminance from l.
 // Rust twin: math/src/stages/formulas.rs shade_model
 fn light_model(p: LightPoint, v: vec3<f32>, l: vec3<f32>) -> vec3<f32> {
-    if p.model == MODEL_STANDARD && NDF == 3u {
+    if p.model == MODEL_STANDARD && NDF == NDF_SGGX_ANISO {
         let n_dot_l = saturate(dot(p.lobe.normal, l));
         return (agaa_fd_lambert(p.diffuse_color) + light_sggx_specular(p.sg, p.frame, p.lobe.normal, v, l, p.specular_color)) * n_dot_l;
     }
@@ -142,7 +143,7 @@ fn light_shade(p: LightPoint) -> vec3<f32> {
     }
     let v = agaa_normalize_or(-p.position, vec3<f32>(0.0, 0.0, 1.0));
     var c = light_model(p, v, frame.sun_direction) * (frame.sun_illuminance * p.shadow);
-    for (var word = 0u; word < 8u; word++) {
+    for (var word = 0u; word < FRAME_MAX_LIGHTS / 32u; word++) {
         var bits = atomicLoad(&tile_lights[word]);
         while bits != 0u {
             let k = word * 32u + firstTrailingBit(bits);
@@ -177,16 +178,16 @@ fn light_aggregate(normal: vec3<f32>, a2: f32, sg: AgaaSggx, diffuse: vec3<f32>,
     var lobe = agaa_aggregate_lobe_mean(normal, a2);
     var widened = sg;
     var basis = LightSggxFrame(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0), sg);
-    if NDF == 1u {
+    if NDF == NDF_TOKSVIG {
         lobe = agaa_aggregate_lobe_toksvig(normal, a2);
-    } else if NDF == 2u {
+    } else if NDF == NDF_SGGX {
         lobe = agaa_aggregate_lobe_sggx(sg, normal, a2);
-    } else if NDF == 3u {
+    } else if NDF == NDF_SGGX_ANISO {
         widened = light_sggx_widened(sg, lobe);
         basis = light_sggx_frame(widened);
     }
     let k = frame.spread_scale;
-    if k != 1.0 && (NDF == 1u || NDF == 2u) {
+    if k != 1.0 && (NDF == NDF_TOKSVIG || NDF == NDF_SGGX) {
         let mean = agaa_clamp_a2(a2);
         lobe.a2_iso = agaa_clamp_a2(mean + k * (lobe.a2_iso - mean));
     }
@@ -220,7 +221,7 @@ fn light_ranks_before(count: u32, id: u32, other_count: u32, other_id: u32) -> b
     return count > other_count || (count == other_count && id < other_id);
 }
 
-@compute @workgroup_size(8, 8)
+@compute @workgroup_size(TILE, TILE)
 fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invocation_index) lid: u32, @builtin(workgroup_id) wg: vec3<u32>) {
     let inside = gid.x < frame.size.x && gid.y < frame.size.y;
     let xy = gid.xy;
@@ -392,7 +393,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
             depth_sum[1] += select(0.0, depth[i], in1);
             shadow_sum[0] += select(s.shadow, 0.0, in1);
             shadow_sum[1] += select(0.0, s.shadow, in1);
-            if NDF >= 2u {
+            if NDF == NDF_SGGX || NDF == NDF_SGGX_ANISO {
                 let t = agaa_sggx_from_normal(normal[i], s.a2_widened);
                 sg[0] = agaa_sggx_add(sg[0], t, select(w0, 0.0, in1));
                 sg[1] = agaa_sggx_add(sg[1], t, select(0.0, w1, in1));
@@ -463,7 +464,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
         if second {
             c1 = light_shade(points[1]);
         }
-        if OUTPUT == 1u {
+        if OUTPUT == OUTPUT_AGGREGATES {
             lit[pixel * 2u] = agaa_pack_r11g11b10(c0);
             if second {
                 lit[pixel * 2u + 1u] = agaa_pack_r11g11b10(c1);
@@ -483,12 +484,12 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
                 let t = textureLoad(g1, xy, i, 0);
                 let e = vec3<f32>(agaa_f16_value(t.z & 0xffffu), agaa_f16_value(t.z >> 16u), agaa_f16_value(t.w & 0xffffu));
                 let c = select(c0, c1, in1) + e;
-                if OUTPUT == 2u {
+                if OUTPUT == OUTPUT_RESOLVED {
                     sum += frame_resolve_map(c, TONEMAP);
                 } else {
                     lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
                 }
-            } else if OUTPUT == 2u {
+            } else if OUTPUT == OUTPUT_RESOLVED {
                 sum += select(t0, t1, in1);
             } else {
                 lit[pixel * SAMPLES + i] = select(packed0, packed1, in1);
@@ -499,14 +500,14 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
         for (var i = 0u; i < SAMPLES; i++) {
             let s = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
             let c = light_shade(light_sample_point(s, frame_ndc(frame, xy, frame.offsets[i].xy))) + s.emissive;
-            if OUTPUT == 2u {
+            if OUTPUT == OUTPUT_RESOLVED {
                 sum += frame_resolve_map(c, TONEMAP);
             } else {
                 lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
             }
         }
     }
-    if OUTPUT == 2u {
+    if OUTPUT == OUTPUT_RESOLVED {
         var out = sum * frame.resolve_scale;
         if (frame.flags & FRAME_ACCUMULATE) != 0u {
             out += resolved[pixel].xyz;
