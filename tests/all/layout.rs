@@ -363,13 +363,26 @@ fn the_passes_see_rusts_constants_and_write_none_of_their_own() {
             assert_eq!(ids.len(), family.len(), "{path}: {family:?} are not distinct");
         }
     }
-    // The prelude is their only source: no pass file declares one, compares
+    // The prelude is their only source: no pass file (frame, light, resolve) declares one, compares
     // an override's id as a number, or sizes its workgroup by hand.
     let names: Vec<&str> = agaa_wgpu::shared_constants().iter().map(|(name, _, _)| *name).collect();
     for name in rust.iter().map(|(n, _)| *n).chain(["FRAME_ACCUMULATE"]).chain(families.concat()) {
         assert!(names.contains(&name), "the prelude lacks {name}");
     }
-    for (path, source) in agaa_wgpu::pass_sources() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let files = agaa_wgpu::pass_sources();
+    let paths: BTreeSet<&str> = files.iter().map(|(path, _)| *path).collect();
+    assert_eq!(
+        paths,
+        BTreeSet::from(["wgsl/wgpu/src/frame.wgsl", "wgsl/wgpu/src/light.wgsl", "wgsl/wgpu/src/resolve.wgsl"])
+    );
+    for (path, source) in files {
+        // What is searched is the files as they are on disk, each one in
+        // the composed passes.
+        let on_disk = std::fs::read_to_string(root.join(path)).unwrap_or_else(|e| panic!("{path}: {e}"));
+        assert_eq!(source, on_disk, "{path}");
+        let composed = agaa_wgpu::composed_sources();
+        assert!(composed.iter().any(|(_, c)| c.contains(source)), "{path} is in no composed pass");
         let code: Vec<&str> = source.lines().map(|l| l.split("//").next().unwrap_or("")).collect();
         for line in &code {
             for name in &names {

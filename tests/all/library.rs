@@ -256,7 +256,7 @@ fn a_shader_error_is_not_a_limit_and_names_its_file() {
         let broken = agaa_wgsl::compose(&[agaa_wgsl::Module::Gbuffer]).with("tests/broken.wgsl", "fn broken( {");
         match shader_module(&gpu.device, "broken", &broken) {
             Err(e @ Error::Shader(_)) => {
-                assert!(!e.is_limit(), "{e}");
+                assert!(!e.is_limit() && !e.is_bad_input(), "{e}");
                 let source = std::error::Error::source(&e).expect("a shader error has its source");
                 assert!(source.to_string().contains("tests/broken.wgsl"), "{source}");
             }

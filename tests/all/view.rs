@@ -111,14 +111,20 @@ fn f16_ulp(v: f32) -> f32 {
     v.abs() * 2f32.powi(-10)
 }
 
+/// A `W × H` view at `N` samples writing per-sample colors, its G-buffer filled.
+fn filled_view(gpu: &Gpu) -> View {
+    let agaa = Agaa::new(&gpu.device).unwrap();
+    let view = View::new(&gpu.device, &agaa, (W, H), N, Output::Samples).unwrap();
+    fill(gpu, view.gbuffer());
+    view
+}
+
 #[test]
 fn a_view_draws_the_closed_form_frame_and_presents_it_in_every_target_format() {
     let offsets = standard_pattern(N).unwrap();
     for h in gpu_harnesses() {
         let gpu = h.gpu();
-        let agaa = Agaa::new(&gpu.device).unwrap();
-        let mut view = View::new(&gpu.device, &agaa, (W, H), N, Output::Samples).unwrap();
-        fill(gpu, view.gbuffer());
+        let mut view = filled_view(gpu);
         for mode in [Mode::ssaa(N), Mode::default_agaa(N)] {
             // The fused resolve: the colors reach the image unrounded.
             let params = FrameParams::new(mode.with_output(Output::Resolved), Camera::perspective(1.0, W, H), &offsets);
@@ -281,9 +287,7 @@ fn a_target_or_frame_the_view_cannot_draw_is_an_error_that_records_nothing() {
     let offsets = standard_pattern(N).unwrap();
     for h in gpu_harnesses() {
         let gpu = h.gpu();
-        let agaa = Agaa::new(&gpu.device).unwrap();
-        let mut view = View::new(&gpu.device, &agaa, (W, H), N, Output::Samples).unwrap();
-        fill(gpu, view.gbuffer());
+        let mut view = filled_view(gpu);
         let camera = Camera::perspective(1.0, W, H);
         let params = FrameParams::new(Mode::default_agaa(N), camera, &offsets);
         let good = target(gpu, wgpu::TextureFormat::Rgba8Unorm, (W, H), TARGET_USAGES);
@@ -343,7 +347,7 @@ fn a_resized_view_draws_at_its_new_size_and_a_failed_resize_changes_nothing() {
         assert_eq!((view.size(), view.samples(), view.gbuffer().layers()), ((w2, h2), n2, n2), "{}", gpu.target);
         let too_wide = gpu.device.limits().max_texture_dimension_2d + 1;
         let e = view.resize(&gpu.device, (too_wide, 1), N).expect_err("wider than the device");
-        assert!(e.is_limit(), "{}: {e:?}", gpu.target);
+        assert!(e.is_limit() && !e.is_bad_input(), "{}: {e:?}", gpu.target);
         assert!(view.resize(&gpu.device, (W, H), 3).is_err(), "{}: 3 samples", gpu.target);
         assert_eq!((view.size(), view.samples()), ((w2, h2), n2), "{}: a failed resize changed the view", gpu.target);
         fill(gpu, view.gbuffer());
