@@ -130,10 +130,11 @@
 //! bind group is built the first time it is presented into and kept
 //! ([`TARGETS_KEPT`]). [`Lights::set`] writes the lights in place.
 //!
-//! [`Agaa::record`] draws a frame from buffers the caller holds
-//! ([`GBuffer`], [`Outputs`], [`Lights`]), creating its uniform and bind
-//! groups each call: for frames that change their buffers every call (the
-//! bench's reference, accumulated over batches).
+//! With the `diagnostics` feature (the bench's), `Agaa::record` draws a
+//! frame from buffers the caller holds ([`GBuffer`], [`Outputs`],
+//! [`Lights`]), creating its uniform and bind groups each call: for frames
+//! that change their buffers every call (the bench's reference,
+//! accumulated over batches, with the lighting pass's measuring variants).
 //!
 //! This crate's `examples/renderer.rs` is a complete renderer: its own
 //! geometry, normal-mapped material and fill pass, a few hundred lights,

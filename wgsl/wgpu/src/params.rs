@@ -74,7 +74,7 @@ pub struct FrameParams<'a> {
     /// `α² = ᾱ² + k (α²_filter − ᾱ²)`; default [`AGGREGATE_SPREAD_SCALE`].
     pub spread_scale: f32,
     /// What the lighting pass runs: [`Variant::FULL`]; the others are for
-    /// measuring what each part of it costs.
+    /// measuring what each part of it costs (`diagnostics` feature).
     #[cfg(feature = "diagnostics")]
     pub variant: Variant,
 }

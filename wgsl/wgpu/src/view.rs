@@ -116,7 +116,8 @@ impl View {
 
     /// Writes the frame's uniform and records the frame of `params` into
     /// `encoder` from the filled G-buffer into [`View::outputs`] (the
-    /// passes of [`Agaa::record`], timed by `timestamps` if given).
+    /// lighting pass, then the merge and the resolve as the mode's output
+    /// needs them, timed by `timestamps` if given).
     /// Checks the parameters first; records nothing when they do not fit.
     pub fn record(
         &mut self,
