@@ -22,7 +22,7 @@
 //! | [`gbuffer`] | the G-buffer sample, byte-compatible with WGSL, and its texels | `gbuffer.wgsl` |
 //! | [`packing`] | octahedral normals, R11G11B10F colors, unorm and f16 written out | `packing.wgsl` |
 //! | [`light`] | point-light falloff | `light.wgsl` |
-//! | [`stages`] | the passes' twins over one pixel: aggregate, shade, resolve | the passes in `wgsl/passes/` and `wgsl/wgpu/src/` |
+//! | [`stages`] | the passes' twins over one pixel: aggregate, shade, resolve | the AGAA passes in `wgsl/wgpu/src/` |
 //! | [`guard`] | NaN-defined clamps and an orthonormal basis | `guard.wgsl` |
 //! | `registry` | the mirror's table: domains, bounds, hard cases (feature `registry`) | |
 //! | `strategies` | proptest strategies (feature `proptest`) | |

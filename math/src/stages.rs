@@ -1,6 +1,6 @@
 //! The pipeline's stages over one pixel: the Rust twins of the AGAA passes.
 //!
-//! Each pass (`wgsl/passes/`, and the AGAA passes in `wgsl/wgpu/src/`) has a twin here, written once for f32 and f64
+//! Each AGAA pass (`wgsl/wgpu/src/`) has a twin here, written once for f32 and f64
 //! (`stages/formulas.rs` and its `reference` copy), over the pixel's samples:
 //!
 //! | pass | twin |

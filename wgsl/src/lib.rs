@@ -81,7 +81,6 @@ mod compose;
 pub mod dialect;
 mod error;
 pub mod imports;
-pub mod passes;
 #[cfg(feature = "translate")]
 #[cfg_attr(docsrs, doc(cfg(feature = "translate")))]
 pub mod translate;

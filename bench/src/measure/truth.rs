@@ -11,7 +11,6 @@ use crate::pipeline::frame::Pipeline;
 use crate::scene::Scene;
 use agaa_wgpu::Error;
 use agaa_wgpu::Resolve;
-use agaa_wgsl::passes::Pass;
 use glam::{Vec2, Vec3};
 use std::path::PathBuf;
 
@@ -30,7 +29,7 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 /// The cache key of a truth: a hash of everything it depends on.
 pub fn key(gpu: &Gpu, scene: &Scene, pipeline: &Pipeline, side: u32, shift: Vec2, resolve: Resolve) -> u64 {
     let passes: Vec<String> = agaa_wgpu::composed_sources().into_iter().map(|(_, source)| source).collect();
-    let sources = format!("{}{}", Pass::GbufferFill.composed().source(), passes.concat());
+    let sources = format!("{}{}", crate::pipeline::fill_source().source(), passes.concat());
     let text = format!(
         "{scene:?}|{}x{}|{side}|{:08x},{:08x}|{resolve:?}|{}|{}|{:?}|{}|{sources}",
         pipeline.width,

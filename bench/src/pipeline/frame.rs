@@ -3,7 +3,7 @@
 //! fills the scene's G-buffer ([`GBufferFill`]) and records the AGAA passes
 //! through the renderer-facing [`View`], as a renderer would.
 //!
-//! Passes, in order (`wgsl/passes/`, then `wgsl/wgpu/src/`): G-buffer fill (N jittered layers) →
+//! Passes, in order (this folder's shaders, then agaa-wgpu's): G-buffer fill (N jittered layers) →
 //! tiled lighting (AGAA: clustering, at most two aggregates per pixel, each
 //! lit once, the metadata, and the merge: each sample's aggregate color plus
 //! its own emissive; SSAA: every sample lit, its emissive added), writing

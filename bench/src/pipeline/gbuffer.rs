@@ -3,7 +3,7 @@
 //! 1-sample render pass per layer into its two `Rgba32Uint` arrays
 //! (measured, wgpu 30, Mesa 22.3: lavapipe offers 1 and 4 samples only and
 //! llvmpipe renders nothing at 4×, so every N is N jittered passes).
-//! Shaders: `wgsl/passes/shadow_depth.wgsl`, `wgsl/passes/gbuffer_fill.wgsl`.
+//! Shaders: `shadow_depth.wgsl`, `gbuffer_fill.wgsl` (beside this file).
 
 use crate::gpu::Gpu;
 use crate::scene::geometry::Vertex;
@@ -11,10 +11,18 @@ use crate::scene::raycast::{Prefilter, SKY, SKY_OBJECT};
 use crate::scene::{SHADOW_MAP_SIZE, Scene, model};
 use agaa_math::gbuffer::{GSample, gbuffer_encode};
 use agaa_wgpu::{Error, GBUFFER_FORMAT, GBuffer, Timestamps, checked, shader_module};
-use agaa_wgsl::passes::Pass;
+use agaa_wgsl::{Composed, Module, compose};
 use bytemuck::{Pod, Zeroable};
 use glam::{Mat4, UVec4, Vec2, Vec3};
 use wgpu::util::DeviceExt;
+
+/// The fill pass composed with the library it calls (Toksvig and
+/// Kaplanyan from the normal map's mips and the fine derivatives, the
+/// G-buffer encoding): `gbuffer_fill.wgsl` beside this file.
+pub fn fill_source() -> Composed {
+    compose(&[Module::Kaplanyan, Module::Toksvig, Module::Gbuffer])
+        .with("bench/src/pipeline/gbuffer_fill.wgsl", include_str!("gbuffer_fill.wgsl"))
+}
 
 /// Uniform stride per layer (wgpu's minimum uniform offset alignment).
 const UNIFORM_STRIDE: u64 = 256;
@@ -156,7 +164,7 @@ impl GBufferFill {
             compare: Some(wgpu::CompareFunction::LessEqual),
             ..Default::default()
         });
-        let module = shader_module(device, "gbuffer fill", &Pass::GbufferFill.composed())?;
+        let module = shader_module(device, "gbuffer fill", &fill_source())?;
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("gbuffer fill"),
             entries: &[

@@ -8,6 +8,7 @@
 pub mod check;
 pub mod frame;
 pub mod gbuffer;
+pub use gbuffer::fill_source;
 pub mod reference;
 mod shadow;
 

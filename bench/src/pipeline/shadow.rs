@@ -1,12 +1,11 @@
 //! The sun's shadow map: one depth-only pass over the scene's geometry from
-//! the light (`wgsl/passes/shadow_depth.wgsl`), rendered once per scene and
+//! the light (`shadow_depth.wgsl`), rendered once per scene and
 //! read by the G-buffer fill's filtered shadow test.
 
 use super::gbuffer::{depth_less, vertex_layout};
 use crate::gpu::Gpu;
 use crate::scene::SHADOW_MAP_SIZE;
 use agaa_wgpu::{Error, checked, shader_module};
-use agaa_wgsl::passes::Pass;
 use glam::Mat4;
 use wgpu::util::DeviceExt;
 
@@ -29,7 +28,9 @@ pub(super) fn render_shadow_map(
         view_formats: &[],
     });
     let view = tex.create_view(&Default::default());
-    let module = shader_module(device, "shadow depth", &Pass::ShadowDepth.composed())?;
+    let source =
+        agaa_wgsl::compose(&[]).with("bench/src/pipeline/shadow_depth.wgsl", include_str!("shadow_depth.wgsl"));
+    let module = shader_module(device, "shadow depth", &source)?;
     let uniform = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
         label: Some("shadow view_proj"),
         contents: bytemuck::bytes_of(&view_proj.to_cols_array_2d()),

@@ -51,12 +51,3 @@ fn a_type_error_in_a_composed_module_names_its_file() {
     assert_eq!(err.line, 3, "{err}");
     assert!(err.message.contains("d_ggx") || err.message.to_lowercase().contains("type"), "{err}");
 }
-
-#[test]
-fn every_pass_validates_with_its_library() {
-    for p in agaa_wgsl::passes::Pass::ALL {
-        if let Err(e) = validate(&p.composed()) {
-            panic!("{}: {e}", p.path());
-        }
-    }
-}
