@@ -192,10 +192,13 @@ fn read_arguments(path: &Path) -> Vec<Argument> {
     out
 }
 
-/// Every run merged: shards add their mutants, reruns replace outcomes of
-/// mutants already drawn, later runs win, stale outcomes are dropped.
+/// Every run merged: shards draw their mutants, reruns replace the outcomes
+/// of mutants already drawn (a drawn mutant whose outcome went stale
+/// included: the rerun is the mutant run again on the changed file), later
+/// runs win, stale outcomes are dropped.
 fn merge<'a>(root: &Path, runs: &'a [Run]) -> Merged<'a> {
     let mut outcome = std::collections::BTreeMap::new();
+    let mut drawn = std::collections::BTreeSet::new();
     let mut stale = vec![0usize; runs.len()];
     let mut changed = std::collections::BTreeMap::new();
     for (i, run) in runs.iter().enumerate() {
@@ -204,9 +207,13 @@ fn merge<'a>(root: &Path, runs: &'a [Run]) -> Merged<'a> {
             let is_stale = *changed
                 .entry((run.commit.clone(), file.clone()))
                 .or_insert_with(|| changed_since(root, &run.commit, &file));
+            let shard = matches!(run.drawn, Drawn::Shard { .. });
+            if shard {
+                drawn.insert(line.mutant.clone());
+            }
             if is_stale {
                 stale[i] += 1;
-            } else if matches!(run.drawn, Drawn::Shard { .. }) || outcome.contains_key(&line.mutant) {
+            } else if shard || drawn.contains(&line.mutant) {
                 outcome.insert(line.mutant.clone(), (line.outcome, i));
             }
         }

@@ -317,6 +317,19 @@ fn ties_are_broken_by_sample_index() {
     assert_eq!(cl.mask, 0b10);
 }
 
+/// Aggregate 0 is the one holding sample 0 also when it holds others: two
+/// samples about +Z (0 and 1) and two tilted 59° away (2 and 3). The first
+/// seed is one of the tilted pair (the farthest from sample 0), the second
+/// sample 0 (from the tilted pair it is farther than sample 1, which leans
+/// toward them); the sweep puts 0 and 1 with the second seed, so the labels
+/// are swapped: aggregate 0 is {0, 1}, the mask 0b1100.
+#[test]
+fn sample_0s_aggregate_is_aggregate_0_when_it_holds_others_too() {
+    let g = |x: f32, y: f32, z: f32| GSample::new(Vec3::new(x, y, z).normalize(), 2.0, 0.1, 0);
+    let px = [g(0.0, 0.0, 1.0), g(0.05, 0.0, 1.0), g(1.0, 0.0, 0.6), g(1.0, 0.05, 0.6)];
+    assert_eq!(assign_clusters(&px, ClusterParams::default()).unwrap().mask, 0b1100);
+}
+
 /// The threshold is exclusive: a pixel whose farthest pair is exactly at
 /// `split_threshold` keeps one aggregate, one ULP below it splits.
 #[test]
