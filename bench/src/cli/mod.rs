@@ -7,6 +7,7 @@ mod fuzz;
 mod gbuffer;
 mod render;
 mod report;
+mod sheet;
 mod wgsl;
 
 use clap::{Parser, Subcommand, ValueEnum};

@@ -9,8 +9,10 @@ pub mod check;
 pub mod frame;
 pub mod gbuffer;
 pub use gbuffer::fill_source;
+mod normal_map;
 pub mod reference;
 mod shadow;
+pub mod tiles;
 
 use agaa_wgpu::{Error, checked, read_buffer, shader_module};
 use agaa_wgsl::Composed;

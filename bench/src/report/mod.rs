@@ -18,18 +18,25 @@
 //! the orderings again on a validation view (another seed and camera); the
 //! scaling fits and a lights-heavy scene variant follow.
 
+mod crops;
 pub mod figures;
 pub mod goals;
 pub mod kernels;
 pub mod markdown;
 pub mod plot;
+mod rows;
+
+pub use crops::crop_rect;
+use crops::{decompose, flip_map, mean_over};
+pub use rows::*;
 
 use crate::gpu::Gpu;
 use crate::measure::truth::truth;
-use crate::measure::{ErrorSplit, display, error_split, flicker, flip, psnr};
-use crate::pipeline::check::{TwinInputs, tile_light_counts};
+use crate::measure::{display, flicker, flip, psnr};
+use crate::pipeline::check::TwinInputs;
 use crate::pipeline::frame::{Frame, Pipeline};
 use crate::pipeline::reference::{CONVERGENCE_SIDE, TRUTH_SIDE};
+use crate::pipeline::tiles::tile_light_counts;
 use crate::scene::Scene;
 use crate::scene::camera::subpixel_path;
 use crate::scene::raycast::Prefilter;
@@ -39,205 +46,6 @@ use agaa_wgpu::Variant;
 use agaa_wgpu::{DEFAULT_NDF, DEFAULT_SPLIT, Mode, Output, Resolve, Split};
 use glam::{Vec2, Vec3};
 use plot::fit_line;
-use std::collections::BTreeMap;
-
-/// What to measure.
-#[derive(Debug, Clone)]
-pub struct ReportOptions {
-    /// Image size of the main measurements.
-    pub size: (u32, u32),
-    /// Point lights of the main measurements.
-    pub lights: usize,
-    /// Timed runs per mode (after one warm-up run).
-    pub runs: u32,
-    /// Frames of the sub-pixel camera path for temporal instability.
-    pub frames: u32,
-    /// Sample counts of the mode grid.
-    pub samples: Vec<u32>,
-    /// Light counts of the lights scaling plot.
-    pub light_counts: Vec<usize>,
-    /// Sizes of the resolution scaling plot.
-    pub sizes: Vec<(u32, u32)>,
-    /// Scene seed.
-    pub seed: u64,
-}
-
-impl ReportOptions {
-    /// The full report: 640×360, 64 lights, 10 runs, 8 path frames.
-    pub fn full() -> ReportOptions {
-        ReportOptions {
-            size: (640, 360),
-            lights: 64,
-            runs: 10,
-            frames: 8,
-            samples: vec![1, 2, 4, 8, 16],
-            light_counts: vec![1, 4, 16, 64, 256],
-            sizes: vec![(320, 180), (640, 360), (960, 540)],
-            seed: crate::scene::DEFAULT_SEED,
-        }
-    }
-
-    /// `--quick`: 160×90, 3 runs, 4 path frames, the small scaling grids.
-    pub fn quick() -> ReportOptions {
-        ReportOptions {
-            size: (160, 90),
-            lights: 64,
-            runs: 3,
-            frames: 4,
-            samples: vec![1, 2, 4, 8, 16],
-            light_counts: vec![1, 16, 64],
-            sizes: vec![(96, 54), (160, 90), (240, 135)],
-            seed: crate::scene::DEFAULT_SEED,
-        }
-    }
-}
-
-/// Median, first and third quartile of `v` (zeros when empty).
-pub fn quartiles(mut v: Vec<f64>) -> [f64; 3] {
-    v.sort_by(f64::total_cmp);
-    let at = |q: f64| if v.is_empty() { 0.0 } else { v[((v.len() - 1) as f64 * q).round() as usize] };
-    [at(0.5), at(0.25), at(0.75)]
-}
-
-/// One mode's timings: per pass and whole, over the timed runs.
-#[derive(Debug, Clone, Default)]
-pub struct Timings {
-    /// Median ms per pass (`fill`, `light`, `merge`, `resolve`).
-    pub pass_ms: BTreeMap<&'static str, f64>,
-    /// Shading ms (every pass after the fill): median, first and third quartile.
-    pub shading_ms: [f64; 3],
-    /// The lighting pass alone: median, first and third quartile.
-    pub light_ms: [f64; 3],
-    /// The lighting pass unlit (its lighting compiled out), median ms.
-    pub unlit_ms: f64,
-    /// The lighting pass unlit and unclustered, median ms (AGAA; the same
-    /// as unlit for SSAA): unlit minus this is what the clustering costs.
-    pub unclustered_ms: f64,
-    /// Every pass, fill included, median ms.
-    pub frame_ms: f64,
-}
-
-impl Timings {
-    fn of(frames: &[Frame], unlit: &[Frame], unclustered: &[Frame]) -> Timings {
-        let mut per_pass: BTreeMap<&'static str, Vec<f64>> = BTreeMap::new();
-        for f in frames {
-            for (p, ms) in &f.pass_ms {
-                per_pass.entry(p).or_default().push(*ms);
-            }
-        }
-        Timings {
-            pass_ms: per_pass.into_iter().map(|(p, v)| (p, quartiles(v)[0])).collect(),
-            shading_ms: quartiles(frames.iter().map(Frame::shading_ms).collect()),
-            light_ms: quartiles(frames.iter().map(|f| f.ms("light")).collect()),
-            unlit_ms: quartiles(unlit.iter().map(|f| f.ms("light")).collect())[0],
-            unclustered_ms: quartiles(unclustered.iter().map(|f| f.ms("light")).collect())[0],
-            frame_ms: quartiles(frames.iter().map(|f| f.pass_ms.values().sum()).collect())[0],
-        }
-    }
-}
-
-/// One mode's measurements.
-#[derive(Debug, Clone)]
-pub struct ModeRow {
-    /// The mode.
-    pub mode: Mode,
-    /// Whether the G-buffer was filled with the default sample-level
-    /// pre-filter ([`Prefilter::DEFAULT`], the calibrated one) rather than
-    /// the seed's ([`Prefilter::SEED`]).
-    pub prefilter: bool,
-    /// Its timings.
-    pub time: Timings,
-    /// Lighting evaluations per frame.
-    pub points_lit: u64,
-    /// Pixels lit once.
-    pub pixels_lit_once: u64,
-    /// FLIP mean against the ground truth.
-    pub flip: f64,
-    /// PSNR (dB) against the ground truth.
-    pub psnr: f64,
-    /// Flicker against the ground truth along the sub-pixel path ([`flicker`]).
-    pub flicker: f64,
-    /// The displayed image.
-    pub display: Vec<Vec3>,
-}
-
-impl ModeRow {
-    /// The mode's name, `-seedfilter` with the seed's sample-level filters.
-    pub fn name(&self) -> String {
-        if self.prefilter { self.mode.name() } else { format!("{}-seedfilter", self.mode.name()) }
-    }
-}
-
-/// An AGAA mode's error split per crop.
-#[derive(Debug, Clone)]
-pub struct Decomposition {
-    /// The AGAA mode's name.
-    pub mode: String,
-    /// Region name (`all`, `door`, ...) → the mean squared error split
-    /// (which adds up) and FLIP of the mode against the truth.
-    pub regions: Vec<(String, ErrorSplit, f64)>,
-}
-
-/// A mode measured on the validation view ([`Scene::validation`]).
-#[derive(Debug, Clone)]
-pub struct ValidationRow {
-    /// The mode.
-    pub mode: Mode,
-    /// Shading ms, median.
-    pub shading_ms: f64,
-    /// FLIP against the validation view's truth: the whole image, the door, the pipe.
-    pub flip: [f64; 3],
-    /// Flicker against its truth along the sub-pixel path.
-    pub flicker: f64,
-}
-
-/// One method's scaling: name, points `(x, median shading ms)`, fitted `(intercept, slope)`.
-pub type Fitted = (String, Vec<(f64, f64)>, (f64, f64));
-
-/// A fitted scaling measurement.
-#[derive(Debug, Clone)]
-pub struct Scaling {
-    /// What varies (`samples`, `lights`, `megapixels`).
-    pub variable: &'static str,
-    /// Per method.
-    pub series: Vec<Fitted>,
-}
-
-/// The lights-heavy scene variant ([`Scene::lights_heavy`]): its tiles'
-/// light counts and its modes' timings.
-#[derive(Debug, Clone)]
-pub struct Heavy {
-    /// Point lights.
-    pub lights: usize,
-    /// Lights per tile as the lighting pass culls them: min, median, max.
-    pub tile_lights: [u32; 3],
-    /// Mode, timings, points lit.
-    pub rows: Vec<(Mode, Timings, u64)>,
-}
-
-/// A crop region: name, and `(x, y, side)` in pixels (`None`: the whole image).
-type Region = (String, Option<(u32, u32, u32)>);
-
-/// Everything the report writes.
-#[derive(Debug, Clone)]
-pub struct Report {
-    /// Options it ran with.
-    pub options: ReportOptions,
-    /// FLIP of the ground truth against its 1024-sample version.
-    pub convergence: f64,
-    /// One row per mode.
-    pub rows: Vec<ModeRow>,
-    /// Error decompositions of the AGAA modes.
-    pub decompositions: Vec<Decomposition>,
-    /// Scaling fits.
-    pub scaling: Vec<Scaling>,
-    /// The lights-heavy variant.
-    pub heavy: Heavy,
-    /// The validation view's modes.
-    pub validation: Vec<ValidationRow>,
-    /// The adapter, for the record.
-    pub adapter: String,
-}
 
 /// The sample counts of the headline, the stage table and the outputs
 /// compared: those of the seed (4, 8) and 16.
@@ -480,60 +288,6 @@ fn heavy(gpu: &Gpu, o: &ReportOptions, progress: &mut dyn FnMut(&str)) -> Result
     Ok(Heavy { lights: scene.lights.len(), tile_lights, rows })
 }
 
-/// The crop rectangle of a region, as the render command's contact sheet
-/// takes it (a sixteenth of the width, centred on the region's point).
-pub fn crop_rect(scene: &Scene, w: u32, h: u32, at: Vec3) -> (u32, u32, u32) {
-    let crop = (w / 16).max(8).min(w).min(h);
-    let c = scene.camera.project(w, h, at);
-    let x = (c.x as i64 - crop as i64 / 2).clamp(0, (w - crop) as i64) as u32;
-    let y = (c.y as i64 - crop as i64 / 2).clamp(0, (h - crop) as i64) as u32;
-    (x, y, crop)
-}
-
-/// FLIP's per-pixel error map of `test` against `reference`.
-fn flip_map(reference: &[Vec3], test: &[Vec3], w: u32, h: u32) -> Vec<f32> {
-    let r = nv_flip::FlipImageRgb8::with_data(w, h, &crate::measure::to_rgb8(reference));
-    let t = nv_flip::FlipImageRgb8::with_data(w, h, &crate::measure::to_rgb8(test));
-    nv_flip::flip(r, t, crate::measure::PIXELS_PER_DEGREE).to_vec()
-}
-
-/// The mean of a per-pixel map over a crop (the whole image for `None`).
-fn mean_over(map: &[f32], w: u32, rect: Option<(u32, u32, u32)>) -> f64 {
-    match rect {
-        None => map.iter().map(|v| *v as f64).sum::<f64>() / map.len().max(1) as f64,
-        Some((x0, y0, c)) => {
-            let mut s = 0.0;
-            for y in y0..y0 + c {
-                for x in x0..x0 + c {
-                    s += map[(y * w + x) as usize] as f64;
-                }
-            }
-            s / (c * c) as f64
-        }
-    }
-}
-
-fn decompose(scene: &Scene, w: u32, h: u32, truth: &[Vec3], rows: &[ModeRow]) -> Vec<Decomposition> {
-    let mut regions: Vec<Region> = vec![("all".into(), None)];
-    regions.extend(scene.regions.iter().map(|r| (r.name.to_string(), Some(crop_rect(scene, w, h, r.at)))));
-    let mut out = Vec::new();
-    for row in rows.iter().filter(|r| r.mode.is_agaa() && r.prefilter && r.mode.output == Output::Samples) {
-        let Some(ssaa) = rows.iter().find(|r| r.mode == Mode::ssaa(row.mode.samples) && r.prefilter) else { continue };
-        let total = flip_map(truth, &row.display, w, h);
-        out.push(Decomposition {
-            mode: row.name(),
-            regions: regions
-                .iter()
-                .map(|(name, rect)| {
-                    let r = rect.map_or((0, 0, w, h), |(x, y, c)| (x, y, c, c));
-                    (name.clone(), error_split(truth, &ssaa.display, &row.display, w, r), mean_over(&total, w, *rect))
-                })
-                .collect(),
-        });
-    }
-    out
-}
-
 /// Shading time against samples (from the grid), lights and resolution
 /// (8×, the default AGAA against SSAA), each with a fitted line.
 fn scale(
@@ -584,42 +338,4 @@ fn scale(
         series: vec![fit(&format!("SSAA {n}x"), sr), fit(&format!("AGAA {n}x sggx"), ar)],
     };
     Ok(vec![by_samples, by_lights, by_size])
-}
-
-impl Report {
-    /// The row of `mode` with pre-filtering `on`.
-    pub fn row(&self, mode: Mode, on: bool) -> Option<&ModeRow> {
-        self.rows.iter().find(|r| r.mode == mode && r.prefilter == on)
-    }
-
-    /// The SSAA row a mode is compared with: the same N and pre-filtering,
-    /// resolved in the lighting pass if the mode is, else per-sample colors.
-    pub fn baseline(&self, row: &ModeRow) -> Option<&ModeRow> {
-        self.row(row.mode.baseline(), row.prefilter)
-    }
-
-    /// The speed-up of a row's shading time over its SSAA baseline's.
-    pub fn ratio(&self, row: &ModeRow) -> Option<f64> {
-        self.baseline(row).map(|b| b.time.shading_ms[0] / row.time.shading_ms[0].max(1e-9))
-    }
-
-    /// The ideal speed-up of a row: its baseline's shading time over what
-    /// that would be lighting only as many points as the row does,
-    /// `T / (T − (1 − P/P_SSAA)·(L − U))`, with `T` SSAA's shading time, `L`
-    /// and `U` its lighting pass lit and unlit, `P` points lit: the loading,
-    /// merging and resolving of every sample stay, so this is the most
-    /// lighting fewer points can buy on this device.
-    pub fn ideal(&self, row: &ModeRow) -> Option<f64> {
-        let b = self.baseline(row)?;
-        let lighting = (b.time.light_ms[0] - b.time.unlit_ms).max(0.0);
-        let saved = (1.0 - row.points_lit as f64 / b.points_lit.max(1) as f64) * lighting;
-        Some(b.time.shading_ms[0] / (b.time.shading_ms[0] - saved).max(1e-9))
-    }
-
-    /// Samples lit by SSAA over points lit by the row: the ratio were
-    /// lighting everything.
-    pub fn points_ratio(&self, row: &ModeRow) -> f64 {
-        let pixels = (self.options.size.0 * self.options.size.1) as f64;
-        pixels * row.mode.samples as f64 / row.points_lit.max(1) as f64
-    }
 }
