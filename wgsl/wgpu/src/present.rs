@@ -1,8 +1,8 @@
 //! The present pass (`present.wgsl`): a [`crate::View`]'s resolved image
 //! into the renderer's own storage texture, one pipeline per format.
 
-use crate::Error;
 use crate::error::{checked, shader_module};
+use crate::{Error, TILE, shared};
 use std::collections::HashMap;
 use std::sync::Mutex;
 
@@ -62,7 +62,7 @@ impl Present {
             encoder.begin_compute_pass(&wgpu::ComputePassDescriptor { label: Some("present"), timestamp_writes: None });
         c.set_pipeline(&self.pipeline);
         c.set_bind_group(0, bind, &[]);
-        c.dispatch_workgroups(w.div_ceil(8), h.div_ceil(8), 1);
+        c.dispatch_workgroups(w.div_ceil(TILE), h.div_ceil(TILE), 1);
     }
 }
 
@@ -83,8 +83,9 @@ impl Presents {
         if let Some(p) = built.get(&format) {
             return Ok(p.clone());
         }
-        // The target's WGSL type, declared from the table above.
-        let prelude = format!("alias PresentTarget = texture_storage_2d<{texel}, write>;\n");
+        // The shared constants (its workgroup is a TILE × TILE square, as
+        // dispatched above), then the target's WGSL type from the table.
+        let prelude = format!("{}alias PresentTarget = texture_storage_2d<{texel}, write>;\n", shared::prelude(None));
         let source = agaa_wgsl::compose(&[]).with("present target (agaa-wgpu)", &prelude).with(PATH, SOURCE);
         let module = shader_module(device, "present", &source)?;
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {

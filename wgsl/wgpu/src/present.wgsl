@@ -1,7 +1,8 @@
 // The resolved image into a renderer's storage texture: one invocation per
 // pixel, the image's row-major vec4 to the texel of the same (x, y).
-// PresentTarget, the texture's WGSL type, is declared by the prelude
-// agaa-wgpu writes for the target's format (wgsl/wgpu/src/present.rs).
+// PresentTarget, the texture's WGSL type, and TILE are declared by the
+// prelude agaa-wgpu writes for the target's format (wgsl/wgpu/src/present.rs,
+// shared.rs).
 // Rust twin: wgsl/wgpu/src/present.rs srgb_encode.
 
 // Encode with the sRGB transfer function (8-bit targets: the image is
@@ -20,7 +21,7 @@ fn present_srgb_encode(c: f32) -> f32 {
     return 1.055 * pow(v, 1.0 / 2.4) - 0.055;
 }
 
-@compute @workgroup_size(8, 8)
+@compute @workgroup_size(TILE, TILE)
 fn present_main(@builtin(global_invocation_id) gid: vec3<u32>) {
     let size = textureDimensions(target_texture);
     if gid.x >= size.x || gid.y >= size.y {
