@@ -38,19 +38,49 @@ fn agaa_gbuffer_encode(s: AgaaGSample, object: u32) -> AgaaGTexels {
     return AgaaGTexels(t0, t1);
 }
 
-// Decodes the two texels of a sample.
+// Decodes the two texels of a sample: the field accessors below, and the
+// material's unorm fields.
 // Mirror: math/src/gbuffer.rs gbuffer_decode
 fn agaa_gbuffer_decode(surface: vec4<u32>, material: vec4<u32>) -> AgaaGSample {
-    let t0 = surface;
     let t1 = material;
-    let normal = agaa_oct_decode(vec2<f32>(bitcast<f32>(t0.y), bitcast<f32>(t0.z)));
     let base = vec3<f32>(agaa_unorm_value(t1.x & 0xffu, 8u), agaa_unorm_value((t1.x >> 8u) & 0xffu, 8u), agaa_unorm_value((t1.x >> 16u) & 0xffu, 8u));
-    let emissive = vec3<f32>(agaa_f16_value(t1.z & 0xffffu), agaa_f16_value(t1.z >> 16u), agaa_f16_value(t1.w & 0xffffu));
     return AgaaGSample(
-        normal, bitcast<f32>(t0.x),
+        agaa_gbuffer_normal(surface), agaa_gbuffer_depth(surface),
         base, agaa_unorm_value(t1.x >> 24u, 8u),
-        emissive, agaa_unorm_value(t1.y & 0xffffu, 16u),
-        bitcast<f32>(t0.w), agaa_unorm_value(t1.y >> 16u, 16u),
-        (t1.w >> 16u) & 0xffu, 0u,
+        agaa_gbuffer_emissive(material), agaa_unorm_value(t1.y & 0xffffu, 16u),
+        agaa_gbuffer_a2_widened(surface), agaa_unorm_value(t1.y >> 16u, 16u),
+        agaa_gbuffer_shading_model(material), 0u,
     );
+}
+
+// A sample's view depth. Mirror: math/src/gbuffer.rs gbuffer_depth
+fn agaa_gbuffer_depth(surface: vec4<u32>) -> f32 {
+    return bitcast<f32>(surface.x);
+}
+
+// A sample's unit normal (its octahedral code decoded).
+// Mirror: math/src/gbuffer.rs gbuffer_normal
+fn agaa_gbuffer_normal(surface: vec4<u32>) -> vec3<f32> {
+    return agaa_oct_decode(vec2<f32>(bitcast<f32>(surface.y), bitcast<f32>(surface.z)));
+}
+
+// A sample's widened GGX α². Mirror: math/src/gbuffer.rs gbuffer_a2_widened
+fn agaa_gbuffer_a2_widened(surface: vec4<u32>) -> f32 {
+    return bitcast<f32>(surface.w);
+}
+
+// A sample's shading-model id. Mirror: math/src/gbuffer.rs gbuffer_shading_model
+fn agaa_gbuffer_shading_model(material: vec4<u32>) -> u32 {
+    return (material.w >> 16u) & 0xffu;
+}
+
+// A sample's HDR emissive radiance. Mirror: math/src/gbuffer.rs gbuffer_emissive
+fn agaa_gbuffer_emissive(material: vec4<u32>) -> vec3<f32> {
+    return vec3<f32>(agaa_f16_value(material.z & 0xffffu), agaa_f16_value(material.z >> 16u), agaa_f16_value(material.w & 0xffffu));
+}
+
+// The emissive's f16 codes OR-ed: 0 exactly when every channel is +0.
+// Mirror: math/src/gbuffer.rs gbuffer_emissive_bits
+fn agaa_gbuffer_emissive_bits(material: vec4<u32>) -> u32 {
+    return material.z | (material.w & 0xffffu);
 }

@@ -159,6 +159,12 @@ pub const MESA: &[Expectation] = &[
     e("tonemap_karis_inv", Exact, Exact),
     e("gbuffer_encode", Exact, Exact),
     e("gbuffer_decode", Exact, Ulp(2.0)),
+    e("gbuffer_depth", Exact, Exact),
+    e("gbuffer_normal", Exact, Ulp(2.0)),
+    e("gbuffer_a2_widened", Exact, Exact),
+    e("gbuffer_shading_model", Exact, Exact),
+    e("gbuffer_emissive", Exact, Exact),
+    e("gbuffer_emissive_bits", Exact, Exact),
 ];
 
 /// Whether `adapter` (wgpu's adapter name) is one the table was measured on.

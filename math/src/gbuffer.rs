@@ -145,19 +145,78 @@ pub fn gbuffer_encode(s: GSample, object: u32) -> GTexels {
 /// Decodes the two texels of a sample ([`GTexels`]): f32 and f16 fields
 /// exactly, unorm fields by [`crate::packing::unorm_value`], the normal by
 /// [`crate::packing::oct_decode`]. The object id is [`gbuffer_object`].
-/// WGSL twin: `wgsl/gbuffer.wgsl`.
+/// Each field has its accessor (`gbuffer_depth` ... `gbuffer_emissive`),
+/// which the passes call when they need a few fields: the decode is those
+/// accessors, so a field reads the same bits everywhere. WGSL twin:
+/// `wgsl/gbuffer.wgsl`.
 ///
 /// The registry's error bound holds for `surface` the first texel of a valid sample, `material` the second texel of a valid sample.
 pub fn gbuffer_decode(surface: glam::UVec4, material: glam::UVec4) -> GSample {
-    let (t0, t1) = (surface, material);
-    use crate::packing::{f16_value, oct_decode, unorm_value};
-    let byte = |w: u32, i: u32| unorm_value((w >> (8 * i)) & 0xff, 8);
-    let word = |w: u32, i: u32| unorm_value((w >> (16 * i)) & 0xffff, 16);
-    let normal = oct_decode(glam::Vec2::new(f32::from_bits(t0.y), f32::from_bits(t0.z)));
-    GSample::new(normal, f32::from_bits(t0.x), f32::from_bits(t0.w), (t1.w >> 16) & 0xff)
-        .with_material(Vec3::new(byte(t1.x, 0), byte(t1.x, 1), byte(t1.x, 2)), byte(t1.x, 3), word(t1.y, 0))
-        .with_emissive(Vec3::new(f16_value(t1.z & 0xffff), f16_value(t1.z >> 16), f16_value(t1.w & 0xffff)))
-        .with_shadow(word(t1.y, 1))
+    use crate::packing::unorm_value;
+    let byte = |i: u32| unorm_value((material.x >> (8 * i)) & 0xff, 8);
+    let word = |i: u32| unorm_value((material.y >> (16 * i)) & 0xffff, 16);
+    GSample::new(
+        gbuffer_normal(surface),
+        gbuffer_depth(surface),
+        gbuffer_a2_widened(surface),
+        gbuffer_shading_model(material),
+    )
+    .with_material(Vec3::new(byte(0), byte(1), byte(2)), byte(3), word(0))
+    .with_emissive(gbuffer_emissive(material))
+    .with_shadow(word(1))
+}
+
+/// A sample's view depth (`surface.x`, f32 bits). WGSL twin:
+/// `agaa_gbuffer_depth`.
+///
+/// The registry's error bound holds for `surface` the first texel of a valid sample.
+pub fn gbuffer_depth(surface: glam::UVec4) -> f32 {
+    f32::from_bits(surface.x)
+}
+
+/// A sample's unit normal, the octahedral code in `surface.y`, `surface.z`
+/// decoded by [`crate::packing::oct_decode`]. WGSL twin:
+/// `agaa_gbuffer_normal`.
+///
+/// The registry's error bound holds for `surface` the first texel of a valid sample.
+pub fn gbuffer_normal(surface: glam::UVec4) -> Vec3 {
+    crate::packing::oct_decode(glam::Vec2::new(f32::from_bits(surface.y), f32::from_bits(surface.z)))
+}
+
+/// A sample's widened GGX α² (`surface.w`, f32 bits). WGSL twin:
+/// `agaa_gbuffer_a2_widened`.
+///
+/// The registry's error bound holds for `surface` the first texel of a valid sample.
+pub fn gbuffer_a2_widened(surface: glam::UVec4) -> f32 {
+    f32::from_bits(surface.w)
+}
+
+/// A sample's shading-model id (bits 16..24 of `material.w`). WGSL twin:
+/// `agaa_gbuffer_shading_model`.
+///
+/// The registry's error bound holds for `material` the second texel of a valid sample.
+pub fn gbuffer_shading_model(material: glam::UVec4) -> u32 {
+    (material.w >> 16) & 0xff
+}
+
+/// A sample's HDR emissive radiance: the f16 codes in bits 0..16 and
+/// 16..32 of `material.z` and 0..16 of `material.w`, exactly. WGSL twin:
+/// `agaa_gbuffer_emissive`.
+///
+/// The registry's error bound holds for `material` the second texel of a valid sample.
+pub fn gbuffer_emissive(material: glam::UVec4) -> Vec3 {
+    use crate::packing::f16_value;
+    Vec3::new(f16_value(material.z & 0xffff), f16_value(material.z >> 16), f16_value(material.w & 0xffff))
+}
+
+/// The emissive's three f16 codes OR-ed together: 0 exactly when every
+/// channel is +0, so a pass that finds 0 can skip [`gbuffer_emissive`]
+/// (which would add +0) without decoding it. WGSL twin:
+/// `agaa_gbuffer_emissive_bits`.
+///
+/// The registry's error bound holds for `material` the second texel of a valid sample.
+pub fn gbuffer_emissive_bits(material: glam::UVec4) -> u32 {
+    material.z | (material.w & 0xffff)
 }
 
 /// The object id stored with a sample (bits 24..32 of `material.w`).

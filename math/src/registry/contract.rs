@@ -47,7 +47,8 @@ pub const CONTRACT_MIN: f64 = 1.0 / CONTRACT_MAX;
 
 /// Functions that decode bit patterns: a NaN or infinite code (an f16 or
 /// f32 field) decodes to what it encodes.
-pub const BIT_DECODERS: &[&str] = &["f16_value", "gbuffer_decode"];
+pub const BIT_DECODERS: &[&str] =
+    &["f16_value", "gbuffer_decode", "gbuffer_depth", "gbuffer_normal", "gbuffer_a2_widened", "gbuffer_emissive"];
 
 /// What `got`, the Rust f32 result of `entry` on `row`, does against the
 /// contract, if anything: `None` when it keeps it.

@@ -48,6 +48,20 @@ macro_rules! entry {
     }};
 }
 
+/// A G-buffer field accessor over a flat row (one texel): exact, so its
+/// own reference.
+macro_rules! field_flat {
+    ($f:ident) => {
+        |x: &[f64]| {
+            let mut c = Cursor(x);
+            let t: glam::UVec4 = FromFlat::read(&mut c);
+            let mut out = Vec::new();
+            crate::gbuffer::$f(t).flat(&mut out);
+            out
+        }
+    };
+}
+
 use Domain::*;
 use Ty::{F32, U32, UVec4, Vec2 as V2, Vec3 as V3};
 
@@ -331,7 +345,69 @@ pub(super) static REGISTRY: &[Entry] = &[
             ],
         ],
     },
+    field_entry("gbuffer_depth", Texel0, F32, field_flat!(gbuffer_depth), "f32 bits: exact"),
+    Entry {
+        name: "gbuffer_normal",
+        module: "gbuffer",
+        params: &[Param { name: "surface", ty: UVec4, domain: Texel0 }],
+        output: V3,
+        cpu: field_flat!(gbuffer_normal),
+        reference: gbuffer_normal_reference,
+        bound: Bound::ulp(5.0, 10.0, "oct_decode's bound, for gbuffer_decode's reason"),
+        hard_cases: &[
+            &[0.0, 0.0, 0.0, 0.0],
+            &[1065353216.0, 1065353216.0, 0.0, 1065353216.0],
+            &[1120403456.0, 3204448256.0, 1056964608.0, 953267991.0],
+        ],
+    },
+    field_entry("gbuffer_a2_widened", Texel0, F32, field_flat!(gbuffer_a2_widened), "f32 bits: exact"),
+    field_entry("gbuffer_shading_model", Texel1, U32, field_flat!(gbuffer_shading_model), "a bit field: exact"),
+    field_entry("gbuffer_emissive", Texel1, V3, field_flat!(gbuffer_emissive), "f16 codes: exact"),
+    field_entry("gbuffer_emissive_bits", Texel1, U32, field_flat!(gbuffer_emissive_bits), "bit operations: exact"),
 ];
+
+/// The registry entry of an exact G-buffer field accessor of one texel
+/// (`Texel0`: the surface, `Texel1`: the material), with gbuffer_decode's
+/// hard cases of that texel.
+const fn field_entry(
+    name: &'static str,
+    domain: Domain,
+    output: Ty,
+    eval: fn(&[f64]) -> Vec<f64>,
+    why: &'static str,
+) -> Entry {
+    const SURFACE: &[&[f64]] = &[
+        &[0.0, 0.0, 0.0, 0.0],
+        &[1065353216.0, 1065353216.0, 0.0, 1065353216.0],
+        &[1120403456.0, 3204448256.0, 1056964608.0, 953267991.0],
+    ];
+    const MATERIAL: &[&[f64]] = &[
+        &[0.0, 0.0, 0.0, 0.0],
+        &[4294967295.0, 4294967295.0, 2080340991.0, 4278418431.0],
+        &[2155905152.0, 2147516416.0, 1006648320.0, 16855040.0],
+    ];
+    let hard_cases = if matches!(domain, Texel0) { SURFACE } else { MATERIAL };
+    Entry {
+        name,
+        module: "gbuffer",
+        params: if matches!(domain, Texel0) {
+            &[Param { name: "surface", ty: UVec4, domain: Texel0 }]
+        } else {
+            &[Param { name: "material", ty: UVec4, domain: Texel1 }]
+        },
+        output,
+        cpu: eval,
+        reference: eval,
+        bound: Bound::ulp(0.0, 0.0, why),
+        hard_cases,
+    }
+}
+
+/// `gbuffer_normal`'s reference: the f64 `oct_decode` of the texel's code.
+fn gbuffer_normal_reference(x: &[f64]) -> Vec<f64> {
+    let code = glam::DVec2::new(f32::from_bits(x[1] as u32) as f64, f32::from_bits(x[2] as u32) as f64);
+    crate::packing::reference::oct_decode(code).to_array().to_vec()
+}
 
 /// `gbuffer_decode` over a flat row: the f32 function, or (`REFERENCE`) the
 /// same decode with the normal from the f64 `oct_decode`. Every other field

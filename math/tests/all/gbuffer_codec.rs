@@ -1,12 +1,15 @@
-//! Oracles for `agaa_math::gbuffer::{gbuffer_encode, gbuffer_decode}`: the
-//! two texels of samples built by hand, word by word, against the layout
+//! Oracles for `agaa_math::gbuffer::{gbuffer_encode, gbuffer_decode}` and
+//! the field accessors: the two texels of samples built by hand, word by word, against the layout
 //! table in the doc comment of `GTexels` (hex written out here, not by the
 //! crate's packing); and decode(encode(s)) against s within each field's
 //! quantization, derived below. The codec has no f64 twin at all (its
 //! registry reference is the f32 function itself: a format).
 
 use super::support::SplitMix;
-use agaa_math::gbuffer::{GSample, GTexels, gbuffer_decode, gbuffer_encode, gbuffer_object};
+use agaa_math::gbuffer::{
+    GSample, GTexels, gbuffer_a2_widened, gbuffer_decode, gbuffer_depth, gbuffer_emissive, gbuffer_emissive_bits,
+    gbuffer_encode, gbuffer_normal, gbuffer_object, gbuffer_shading_model,
+};
 use glam::{UVec4, Vec3};
 
 /// Unit roundoff of f32.
@@ -130,6 +133,42 @@ fn decode_reads_the_documented_words() {
     assert_eq!((s.depth, s.normal, s.a2_widened), (1.0, -Vec3::Y, 2.0));
     let s = gbuffer_decode(UVec4::new(0, 0xbf80_0000, 0, 0), z);
     assert_eq!((s.depth, s.normal, s.a2_widened), (0.0, -Vec3::X, 0.0));
+}
+
+/// Each accessor reads its field from the words by hand (samples A and B,
+/// and one field set at a time), and nothing else: the other words are
+/// all ones, so a field read from the wrong bits shows.
+#[test]
+fn field_accessors_read_the_documented_words() {
+    let (_, _, a) = sample_a();
+    assert_eq!(gbuffer_depth(a.surface), 2.5);
+    assert_eq!(gbuffer_normal(a.surface), Vec3::X);
+    assert_eq!(gbuffer_a2_widened(a.surface), 0.25);
+    assert_eq!(gbuffer_shading_model(a.material), 1);
+    assert_eq!(gbuffer_emissive(a.material), Vec3::new(1.0, 2.0, 0.5));
+    assert_eq!(gbuffer_emissive_bits(a.material), 0x4000_3c00 | 0x3800);
+    let (_, _, b) = sample_b();
+    assert_eq!((gbuffer_depth(b.surface), gbuffer_a2_widened(b.surface)), (1000.0, 2f32.powi(-20)));
+    assert_eq!(gbuffer_normal(b.surface), -Vec3::Z);
+    assert_eq!(gbuffer_shading_model(b.material), 0);
+    assert_eq!(gbuffer_emissive(b.material), Vec3::new(0.0, 65504.0, 2f32.powi(-14)));
+    // Code (0, −1) with every other surface word all ones.
+    let ones = u32::MAX;
+    assert_eq!(gbuffer_normal(UVec4::new(ones, 0, 0xbf80_0000, ones)), -Vec3::Y);
+    assert_eq!(gbuffer_depth(UVec4::new(0x3f80_0000, ones, ones, ones)), 1.0);
+    assert_eq!(gbuffer_a2_widened(UVec4::new(ones, ones, ones, 0x4000_0000)), 2.0);
+    // The model is bits 16..24 of w: the object above and emissive b below it are not.
+    assert_eq!(gbuffer_shading_model(UVec4::new(ones, ones, ones, 0x0007_0000)), 7);
+    assert_eq!(gbuffer_shading_model(UVec4::new(ones, ones, ones, 0xff00_ffff)), 0);
+    // Emissive r, g in z and b in w's low half; the rest of w is not emissive.
+    assert_eq!(gbuffer_emissive(UVec4::new(ones, ones, 0x4000_3c00, 0xffff_3800)), Vec3::new(1.0, 2.0, 0.5));
+    assert_eq!(gbuffer_emissive(UVec4::new(ones, ones, 0, 0xffff_0000)), Vec3::ZERO);
+    // The bits are 0 exactly when every channel is +0: not for a −0 (0x8000)
+    // or the smallest subnormal (1) in any channel, whatever w's high half holds.
+    assert_eq!(gbuffer_emissive_bits(UVec4::new(ones, ones, 0, 0xffff_0000)), 0);
+    for (z, w) in [(0x8000, 0), (0x8000_0000, 0), (0, 0x8000), (1, 0), (0x1_0000, 0), (0, 1)] {
+        assert_ne!(gbuffer_emissive_bits(UVec4::new(0, 0, z, w)), 0, "{z:#x} {w:#x}");
+    }
 }
 
 /// decode(encode(s)) is s within each field's quantization:

@@ -224,6 +224,12 @@ const ORACLES: &[(&str, &[&str])] = &[
             "gbuffer_codec::decode_of_encode_is_the_sample_within_each_fields_quantization",
         ],
     ),
+    ("gbuffer_depth", &["gbuffer_codec::field_accessors_read_the_documented_words"]),
+    ("gbuffer_normal", &["gbuffer_codec::field_accessors_read_the_documented_words"]),
+    ("gbuffer_a2_widened", &["gbuffer_codec::field_accessors_read_the_documented_words"]),
+    ("gbuffer_shading_model", &["gbuffer_codec::field_accessors_read_the_documented_words"]),
+    ("gbuffer_emissive", &["gbuffer_codec::field_accessors_read_the_documented_words"]),
+    ("gbuffer_emissive_bits", &["gbuffer_codec::field_accessors_read_the_documented_words"]),
 ];
 
 /// The source of each test module, to check that a named test exists.

@@ -162,7 +162,10 @@ fn the_contract_rejects_what_it_must() {
     assert!(!broken(s, &row(1.0e-45), &[0.0]));
     assert!(broken(s, &row(0.0), &[f64::NAN]) == broken(s, &row(0.0), &[f64::INFINITY]), "NaN and ∞ are one class");
     // Bit decoders: a code that is ∞ or NaN decodes to exactly that.
-    assert_eq!(BIT_DECODERS, ["f16_value", "gbuffer_decode"]);
+    assert_eq!(
+        BIT_DECODERS,
+        ["f16_value", "gbuffer_decode", "gbuffer_depth", "gbuffer_normal", "gbuffer_a2_widened", "gbuffer_emissive"]
+    );
     let h = find("f16_value").unwrap();
     assert!(!broken(h, &[31744.0], &[f64::INFINITY]));
     assert!(broken(h, &[31744.0], &[f64::NAN]));
