@@ -173,8 +173,9 @@ fn light_sample_point(s: AgaaGSample, ndc: vec2<f32>) -> LightPoint {
 }
 
 // An aggregate from its members' means (the NDF of NDF), the filter's
-// widening scaled by frame.spread_scale. Rust twin: stages aggregate_samples
-fn light_aggregate(normal: vec3<f32>, a2: f32, sg: AgaaSggx, diffuse: vec3<f32>, f0: vec3<f32>, depth: f32, shadow: f32, model: u32, ndc: vec2<f32>) -> LightPoint {
+// widening scaled by frame.spread_scale. Rust twin: the end of stages
+// aggregate_samples
+fn light_aggregate_point(normal: vec3<f32>, a2: f32, sg: AgaaSggx, diffuse: vec3<f32>, f0: vec3<f32>, depth: f32, shadow: f32, model: u32, ndc: vec2<f32>) -> LightPoint {
     var lobe = agaa_aggregate_lobe_mean(normal, a2);
     var widened = sg;
     var basis = LightSggxFrame(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0), sg);
@@ -221,291 +222,372 @@ fn light_ranks_before(count: u32, id: u32, other_count: u32, other_id: u32) -> b
     return count > other_count || (count == other_count && id < other_id);
 }
 
+// The depth bounds of a pixel's lit samples: near > far while it has none.
+struct LightBounds {
+    near: f32,
+    far: f32,
+}
+
+fn light_bounds_add(b: LightBounds, depth: f32, model: u32) -> LightBounds {
+    if model == MODEL_UNLIT {
+        return b;
+    }
+    return LightBounds(min(b.near, depth), max(b.far, depth));
+}
+
+// A pixel's samples as clustering reads them (the fields of the twin's
+// GSample it uses), decoded once, with what the pass keeps from the load.
+struct LightSamples {
+    normal: array<vec3<f32>, 16>,
+    depth: array<f32, 16>,
+    a2: array<f32, 16>,
+    model: array<u32, 16>,
+    // Whether every sample has model[0].
+    one_model: bool,
+    // The samples' gbuffer_emissive_bits OR-ed: the merge reloads the
+    // samples' emissive only where it is not 0.
+    emissive_bits: u32,
+    bounds: LightBounds,
+}
+
+fn light_load_samples(xy: vec2<u32>) -> LightSamples {
+    var s: LightSamples;
+    s.one_model = true;
+    s.emissive_bits = 0u;
+    s.bounds = LightBounds(3.4e38, 0.0);
+    for (var i = 0u; i < SAMPLES; i++) {
+        let surface = textureLoad(g0, xy, i, 0);
+        let material = textureLoad(g1, xy, i, 0);
+        s.normal[i] = agaa_gbuffer_normal(surface);
+        s.depth[i] = agaa_gbuffer_depth(surface);
+        s.a2[i] = agaa_gbuffer_a2_widened(surface);
+        s.model[i] = agaa_gbuffer_shading_model(material);
+        s.emissive_bits |= agaa_gbuffer_emissive_bits(material);
+        s.one_model = s.one_model && s.model[i] == s.model[0];
+        s.bounds = light_bounds_add(s.bounds, s.depth[i], s.model[i]);
+    }
+    return s;
+}
+
+// SSAA loads only the depth bounds before the barriers.
+fn light_depth_bounds(xy: vec2<u32>) -> LightBounds {
+    var b = LightBounds(3.4e38, 0.0);
+    for (var i = 0u; i < SAMPLES; i++) {
+        b = light_bounds_add(b, agaa_gbuffer_depth(textureLoad(g0, xy, i, 0)), agaa_gbuffer_shading_model(textureLoad(g1, xy, i, 0)));
+    }
+    return b;
+}
+
+// A sweep's farthest sample and its fields, kept as it is found (the
+// samples are indexed by loop counters only, so they stay registers).
+struct LightSeed {
+    index: u32,
+    distance: f32,
+    depth: f32,
+    normal: vec3<f32>,
+    a2: f32,
+}
+
+// The sample farthest from `seed` (ties: the smaller index), skipping
+// seed.index; the seed itself when there is none. Rust twin: cluster.rs farthest_from
+fn light_farthest_from(s: ptr<function, LightSamples>, seed: LightSeed) -> LightSeed {
+    var best = LightSeed(seed.index, -1.0, seed.depth, seed.normal, seed.a2);
+    for (var j = 0u; j < SAMPLES; j++) {
+        let d = agaa_cluster_distance((*s).model[0], seed.depth, seed.normal, (*s).model[0], (*s).depth[j], (*s).normal[j]);
+        if j != seed.index && d > best.distance {
+            best = LightSeed(j, d, (*s).depth[j], (*s).normal[j], (*s).a2[j]);
+        }
+    }
+    return best;
+}
+
+// The assignment of a pixel's samples: bit i the aggregate of sample i,
+// and the aggregates' models. Rust twin: cluster.rs Clusters
+struct LightClusters {
+    mask: u32,
+    models: vec2<u32>,
+}
+
+// One model: two farthest-point sweeps seed the aggregates, split by the
+// distance or the lobe criterion; each sample joins its nearer seed.
+// Rust twin: the one-model branch of cluster.rs assign_clusters_with_margin
+fn light_split_by_distance(s: ptr<function, LightSamples>) -> u32 {
+    let a = light_farthest_from(s, LightSeed(0u, 0.0, (*s).depth[0], (*s).normal[0], (*s).a2[0]));
+    let b = light_farthest_from(s, a);
+    let t = frame.split_threshold;
+    var split = b.distance > t;
+    if LOBE_SPLIT {
+        split = b.distance > 0.0 && (t < 0.0 || light_lobe_split(a.depth, a.normal, a.a2, b.depth, b.normal, b.a2, t));
+    }
+    var mask = 0u;
+    if SAMPLES > 1u && split {
+        for (var i = 0u; i < SAMPLES; i++) {
+            let to_b = agaa_cluster_distance((*s).model[0], (*s).depth[i], (*s).normal[i], (*s).model[0], b.depth, b.normal);
+            let to_a = agaa_cluster_distance((*s).model[0], (*s).depth[i], (*s).normal[i], (*s).model[0], a.depth, a.normal);
+            if to_b < to_a {
+                mask |= 1u << i;
+            }
+        }
+        // Labels: aggregate 0 is the one holding sample 0.
+        if (mask & 1u) == 1u {
+            mask ^= (1u << SAMPLES) - 1u;
+        }
+    }
+    return mask;
+}
+
+// Several models: the two most frequent get the aggregates, the smaller id
+// aggregate 0 (each distinct model ranked at its first sample); a third
+// model joins the aggregate holding its nearest sample.
+// Rust twin: the several-model branch of cluster.rs assign_clusters_with_margin
+fn light_split_by_model(s: ptr<function, LightSamples>) -> LightClusters {
+    var first_id = 0u;
+    var first_count = 0u;
+    var second_id = 0u;
+    var second_count = 0u;
+    for (var i = 0u; i < SAMPLES; i++) {
+        var count = 0u;
+        var seen = false;
+        for (var j = 0u; j < SAMPLES; j++) {
+            count += select(0u, 1u, (*s).model[j] == (*s).model[i]);
+            seen = seen || (j < i && (*s).model[j] == (*s).model[i]);
+        }
+        if !seen {
+            if light_ranks_before(count, (*s).model[i], first_count, first_id) {
+                second_id = first_id;
+                second_count = first_count;
+                first_id = (*s).model[i];
+                first_count = count;
+            } else if second_count == 0u || light_ranks_before(count, (*s).model[i], second_count, second_id) {
+                second_id = (*s).model[i];
+                second_count = count;
+            }
+        }
+    }
+    let pair = vec2<u32>(min(first_id, second_id), max(first_id, second_id));
+    var mask = 0u;
+    for (var i = 0u; i < SAMPLES; i++) {
+        if (*s).model[i] == pair.y {
+            mask |= 1u << i;
+        } else if (*s).model[i] != pair.x {
+            var near0 = 3.4e38;
+            var near1 = 3.4e38;
+            for (var j = 0u; j < SAMPLES; j++) {
+                let d = agaa_cluster_distance(0u, (*s).depth[i], (*s).normal[i], 0u, (*s).depth[j], (*s).normal[j]);
+                if (*s).model[j] == pair.x {
+                    near0 = min(near0, d);
+                }
+                if (*s).model[j] == pair.y {
+                    near1 = min(near1, d);
+                }
+            }
+            if near1 < near0 {
+                mask |= 1u << i;
+            }
+        }
+    }
+    return LightClusters(mask, pair);
+}
+
+// Clustering. Rust twin: math/src/cluster.rs assign_clusters
+fn light_assign_clusters(s: ptr<function, LightSamples>) -> LightClusters {
+    if !CLUSTER {
+        // One aggregate whatever the samples (a measurement variant).
+        return LightClusters(0u, vec2<u32>((*s).model[0]));
+    }
+    if (*s).one_model {
+        return LightClusters(light_split_by_distance(s), vec2<u32>((*s).model[0]));
+    }
+    return light_split_by_model(s);
+}
+
+// Aggregation: every member's attributes in the format used for shading,
+// summed per aggregate in sample order (the twin's order; a non-member
+// adds an exact zero), then each aggregate built from its means. The
+// samples are loaded again rather than kept from light_load_samples:
+// measured no slower, and that keeps 5 words per sample instead of 13.
+// Rust twin: stages aggregate_samples, for aggregates 0 and 1
+fn light_aggregate_samples(xy: vec2<u32>, s: ptr<function, LightSamples>, c: LightClusters) -> array<LightPoint, 2> {
+    let count1 = countOneBits(c.mask);
+    let w0 = 1.0 / f32(max(SAMPLES - count1, 1u));
+    let w1 = 1.0 / f32(max(count1, 1u));
+    var normal_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
+    var a2_sum = array<f32, 2>(0.0, 0.0);
+    var diffuse_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
+    var f0_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
+    var depth_sum = array<f32, 2>(0.0, 0.0);
+    var shadow_sum = array<f32, 2>(0.0, 0.0);
+    var sg = array<AgaaSggx, 2>(AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)), AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)));
+    for (var i = 0u; i < SAMPLES; i++) {
+        let g = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
+        let dc = agaa_diffuse_color(g.base_color, g.metallic);
+        let f0 = agaa_specular_color(g.base_color, g.metallic, g.specular);
+        let in1 = ((c.mask >> i) & 1u) == 1u;
+        normal_sum[0] += select((*s).normal[i], vec3<f32>(0.0), in1);
+        normal_sum[1] += select(vec3<f32>(0.0), (*s).normal[i], in1);
+        a2_sum[0] += select(g.a2_widened, 0.0, in1);
+        a2_sum[1] += select(0.0, g.a2_widened, in1);
+        diffuse_sum[0] += select(dc, vec3<f32>(0.0), in1);
+        diffuse_sum[1] += select(vec3<f32>(0.0), dc, in1);
+        f0_sum[0] += select(f0, vec3<f32>(0.0), in1);
+        f0_sum[1] += select(vec3<f32>(0.0), f0, in1);
+        depth_sum[0] += select((*s).depth[i], 0.0, in1);
+        depth_sum[1] += select(0.0, (*s).depth[i], in1);
+        shadow_sum[0] += select(g.shadow, 0.0, in1);
+        shadow_sum[1] += select(0.0, g.shadow, in1);
+        if NDF == NDF_SGGX || NDF == NDF_SGGX_ANISO {
+            let t = agaa_sggx_from_normal((*s).normal[i], g.a2_widened);
+            sg[0] = agaa_sggx_add(sg[0], t, select(w0, 0.0, in1));
+            sg[1] = agaa_sggx_add(sg[1], t, select(0.0, w1, in1));
+        }
+    }
+    let ndc = frame_ndc(frame, xy, vec2<f32>(0.0));
+    return array<LightPoint, 2>(
+        light_aggregate_point(normal_sum[0] * w0, a2_sum[0] * w0, sg[0], diffuse_sum[0] * w0, f0_sum[0] * w0,
+            depth_sum[0] * w0, shadow_sum[0] * w0, c.models.x, ndc),
+        light_aggregate_point(normal_sum[1] * w1, a2_sum[1] * w1, sg[1], diffuse_sum[1] * w1, f0_sum[1] * w1,
+            depth_sum[1] * w1, shadow_sum[1] * w1, c.models.y, ndc),
+    );
+}
+
+// Culling: every point light whose sphere meets the tile's view-space box
+// (its pixel rectangle's corner rays between the tile's depth bounds) sets
+// its bit in tile_lights. No Rust twin: a culled light adds exactly 0
+// (its falloff window), so the twin sums them all.
+fn light_cull(tile: vec2<u32>, lid: u32) {
+    let near = bitcast<f32>(~atomicLoad(&tile_near_inv));
+    let far = bitcast<f32>(atomicLoad(&tile_far));
+    if near > far {
+        return;
+    }
+    let a = frame_ndc(frame, tile * TILE, vec2<f32>(-0.5));
+    let b = frame_ndc(frame, tile * TILE + vec2<u32>(TILE - 1u), vec2<f32>(0.5));
+    let lo_ndc = min(a, b);
+    let hi_ndc = max(a, b);
+    let tan = frame.tan_half_fov;
+    let lo = vec3<f32>(min(lo_ndc * tan * near, lo_ndc * tan * far), -far);
+    let hi = vec3<f32>(max(hi_ndc * tan * near, hi_ndc * tan * far), -near);
+    for (var k = lid; k < frame.light_count; k += TILE * TILE) {
+        if light_touches(lights.items[k], lo, hi) {
+            atomicOr(&tile_lights[k >> 5u], 1u << (k & 31u));
+        }
+    }
+}
+
+// The metadata: a word per pixel for N = 16; for N ≤ 8 two pixels of a
+// row per word (rows padded to an even width), written by the even one.
+fn light_write_meta(xy: vec2<u32>, lid: u32, packed: u32) {
+    let at = frame_meta_word(frame, SAMPLES, xy).x;
+    if SAMPLES > 8u {
+        meta_words[at] = packed;
+    } else if (xy.x & 1u) == 0u {
+        let right = select(0u, tile_meta[lid + 1u], xy.x + 1u < frame.size.x);
+        meta_words[at] = tile_meta[lid] | (right << 16u);
+    }
+}
+
+// AGAA after the barriers: the aggregates lit, then merged: each sample's
+// color is its aggregate's plus its own emissive (without emissive one of
+// the aggregates' two packed or tone-mapped values). Writes the samples'
+// colors (or, OUTPUT_AGGREGATES, the two lit colors) and returns the sum
+// the resolve takes. Rust twin: stages shade per aggregate, then the merge
+// (unpack_r11g11b10 of the aggregate's color + the sample's emissive)
+fn light_merge(xy: vec2<u32>, pixel: u32, points: array<LightPoint, 2>, second: bool, packed: u32, emissive_bits: u32) -> vec3<f32> {
+    let c0 = light_shade(points[0]);
+    var c1 = vec3<f32>(0.0);
+    if second {
+        c1 = light_shade(points[1]);
+    }
+    var sum = vec3<f32>(0.0);
+    if OUTPUT == OUTPUT_AGGREGATES {
+        lit[pixel * 2u] = agaa_pack_r11g11b10(c0);
+        if second {
+            lit[pixel * 2u + 1u] = agaa_pack_r11g11b10(c1);
+        }
+        return sum;
+    }
+    let packed0 = agaa_pack_r11g11b10(c0);
+    let packed1 = agaa_pack_r11g11b10(c1);
+    let t0 = frame_resolve_map(c0, TONEMAP);
+    let t1 = frame_resolve_map(c1, TONEMAP);
+    for (var i = 0u; i < SAMPLES; i++) {
+        let in1 = ((packed >> i) & 1u) == 1u;
+        if emissive_bits != 0u {
+            let c = select(c0, c1, in1) + agaa_gbuffer_emissive(textureLoad(g1, xy, i, 0));
+            if OUTPUT == OUTPUT_RESOLVED {
+                sum += frame_resolve_map(c, TONEMAP);
+            } else {
+                lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
+            }
+        } else if OUTPUT == OUTPUT_RESOLVED {
+            sum += select(t0, t1, in1);
+        } else {
+            lit[pixel * SAMPLES + i] = select(packed0, packed1, in1);
+        }
+    }
+    return sum;
+}
+
+// SSAA after the barriers: every sample at its own sub-pixel position,
+// plus its emissive. Writes or sums the colors as light_merge does.
+// Rust twin: stages sample_point then shade per sample, plus its emissive
+fn light_samples(xy: vec2<u32>, pixel: u32) -> vec3<f32> {
+    var sum = vec3<f32>(0.0);
+    for (var i = 0u; i < SAMPLES; i++) {
+        let s = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
+        let c = light_shade(light_sample_point(s, frame_ndc(frame, xy, frame.offsets[i].xy))) + s.emissive;
+        if OUTPUT == OUTPUT_RESOLVED {
+            sum += frame_resolve_map(c, TONEMAP);
+        } else {
+            lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
+        }
+    }
+    return sum;
+}
+
 @compute @workgroup_size(TILE, TILE)
 fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invocation_index) lid: u32, @builtin(workgroup_id) wg: vec3<u32>) {
     let inside = gid.x < frame.size.x && gid.y < frame.size.y;
     let xy = gid.xy;
-    // This pixel's depth bounds, then the tile's.
-    var near = 3.4e38;
-    var far = 0.0;
+    var bounds = LightBounds(3.4e38, 0.0);
     // AGAA: the pixel's aggregates, built before the barriers (lit after them).
     var points: array<LightPoint, 2>;
     var second = FIXED;
     var packed = 0u;
-    // Whether any sample has emissive (its bits are not all zero): the
-    // merge reloads the samples' emissive only then.
     var emissive_bits = 0u;
     if inside && AGAA {
-        // The samples' clustering inputs: decoded normal, depth, model.
-        var normal: array<vec3<f32>, 16>;
-        var depth: array<f32, 16>;
-        var a2: array<f32, 16>;
-        var model: array<u32, 16>;
-        var one_model = true;
-        for (var i = 0u; i < SAMPLES; i++) {
-            let surface = textureLoad(g0, xy, i, 0);
-            let material = textureLoad(g1, xy, i, 0);
-            normal[i] = agaa_oct_decode(vec2<f32>(bitcast<f32>(surface.y), bitcast<f32>(surface.z)));
-            depth[i] = bitcast<f32>(surface.x);
-            a2[i] = bitcast<f32>(surface.w);
-            model[i] = (material.w >> 16u) & 0xffu;
-            emissive_bits |= material.z | (material.w & 0xffffu);
-            one_model = one_model && model[i] == model[0];
-            if model[i] != MODEL_UNLIT {
-                near = min(near, depth[i]);
-                far = max(far, depth[i]);
-            }
-        }
-        // Clustering (twin: agaa_math::cluster::assign_clusters).
-        var mask = 0u;
-        var pair = vec2<u32>(model[0], model[0]);
-        if !CLUSTER {
-            // One aggregate whatever the samples (a measurement variant).
-        } else if one_model {
-            // Two farthest-point sweeps: a farthest from sample 0, b farthest
-            // from a (ties: the smaller index), each seed's depth and normal
-            // kept as it is found.
-            var best = -1.0;
-            var a = 0u;
-            var depth_a = depth[0];
-            var normal_a = normal[0];
-            var a2_a = a2[0];
-            for (var j = 1u; j < SAMPLES; j++) {
-                let d = agaa_cluster_distance(model[0], depth[0], normal[0], model[0], depth[j], normal[j]);
-                if d > best {
-                    best = d;
-                    a = j;
-                    depth_a = depth[j];
-                    normal_a = normal[j];
-                    a2_a = a2[j];
-                }
-            }
-            best = -1.0;
-            var depth_b = depth_a;
-            var normal_b = normal_a;
-            var a2_b = a2_a;
-            for (var j = 0u; j < SAMPLES; j++) {
-                let d = agaa_cluster_distance(model[0], depth_a, normal_a, model[0], depth[j], normal[j]);
-                if j != a && d > best {
-                    best = d;
-                    depth_b = depth[j];
-                    normal_b = normal[j];
-                    a2_b = a2[j];
-                }
-            }
-            let t = frame.split_threshold;
-            var split = best > t;
-            if LOBE_SPLIT {
-                split = best > 0.0 && (t < 0.0 || light_lobe_split(depth_a, normal_a, a2_a, depth_b, normal_b, a2_b, t));
-            }
-            if SAMPLES > 1u && split {
-                for (var i = 0u; i < SAMPLES; i++) {
-                    let to_b = agaa_cluster_distance(model[0], depth[i], normal[i], model[0], depth_b, normal_b);
-                    let to_a = agaa_cluster_distance(model[0], depth[i], normal[i], model[0], depth_a, normal_a);
-                    if to_b < to_a {
-                        mask |= 1u << i;
-                    }
-                }
-                // Labels: aggregate 0 is the one holding sample 0.
-                if (mask & 1u) == 1u {
-                    mask ^= (1u << SAMPLES) - 1u;
-                }
-            }
-        } else {
-            // The two most frequent models get the aggregates, the smaller id
-            // aggregate 0; each distinct model is ranked at its first sample.
-            var first_id = 0u;
-            var first_count = 0u;
-            var second_id = 0u;
-            var second_count = 0u;
-            for (var i = 0u; i < SAMPLES; i++) {
-                var count = 0u;
-                var seen = false;
-                for (var j = 0u; j < SAMPLES; j++) {
-                    count += select(0u, 1u, model[j] == model[i]);
-                    seen = seen || (j < i && model[j] == model[i]);
-                }
-                if !seen {
-                    if light_ranks_before(count, model[i], first_count, first_id) {
-                        second_id = first_id;
-                        second_count = first_count;
-                        first_id = model[i];
-                        first_count = count;
-                    } else if second_count == 0u || light_ranks_before(count, model[i], second_count, second_id) {
-                        second_id = model[i];
-                        second_count = count;
-                    }
-                }
-            }
-            pair = vec2<u32>(min(first_id, second_id), max(first_id, second_id));
-            for (var i = 0u; i < SAMPLES; i++) {
-                if model[i] == pair.y {
-                    mask |= 1u << i;
-                } else if model[i] != pair.x {
-                    // A third model joins the aggregate holding its nearest sample.
-                    var near0 = 3.4e38;
-                    var near1 = 3.4e38;
-                    for (var j = 0u; j < SAMPLES; j++) {
-                        let d = agaa_cluster_distance(0u, depth[i], normal[i], 0u, depth[j], normal[j]);
-                        if model[j] == pair.x {
-                            near0 = min(near0, d);
-                        }
-                        if model[j] == pair.y {
-                            near1 = min(near1, d);
-                        }
-                    }
-                    if near1 < near0 {
-                        mask |= 1u << i;
-                    }
-                }
-            }
-        }
-        packed = agaa_meta_pack(SAMPLES, mask, pair.x, pair.y);
-        // Aggregation: every member's attributes in the format used for
-        // shading, summed per aggregate in sample order (the twin's order;
-        // a non-member adds an exact zero). The samples are loaded again
-        // rather than kept from the first loop: measured no slower, and the
-        // first loop keeps 5 words per sample instead of 13.
-        let count1 = countOneBits(mask);
-        let w0 = 1.0 / f32(max(SAMPLES - count1, 1u));
-        let w1 = 1.0 / f32(max(count1, 1u));
-        var normal_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
-        var a2_sum = array<f32, 2>(0.0, 0.0);
-        var diffuse_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
-        var f0_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
-        var depth_sum = array<f32, 2>(0.0, 0.0);
-        var shadow_sum = array<f32, 2>(0.0, 0.0);
-        var sg = array<AgaaSggx, 2>(AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)), AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)));
-        for (var i = 0u; i < SAMPLES; i++) {
-            let s = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
-            let dc = agaa_diffuse_color(s.base_color, s.metallic);
-            let f0 = agaa_specular_color(s.base_color, s.metallic, s.specular);
-            let in1 = ((mask >> i) & 1u) == 1u;
-            normal_sum[0] += select(normal[i], vec3<f32>(0.0), in1);
-            normal_sum[1] += select(vec3<f32>(0.0), normal[i], in1);
-            a2_sum[0] += select(s.a2_widened, 0.0, in1);
-            a2_sum[1] += select(0.0, s.a2_widened, in1);
-            diffuse_sum[0] += select(dc, vec3<f32>(0.0), in1);
-            diffuse_sum[1] += select(vec3<f32>(0.0), dc, in1);
-            f0_sum[0] += select(f0, vec3<f32>(0.0), in1);
-            f0_sum[1] += select(vec3<f32>(0.0), f0, in1);
-            depth_sum[0] += select(depth[i], 0.0, in1);
-            depth_sum[1] += select(0.0, depth[i], in1);
-            shadow_sum[0] += select(s.shadow, 0.0, in1);
-            shadow_sum[1] += select(0.0, s.shadow, in1);
-            if NDF == NDF_SGGX || NDF == NDF_SGGX_ANISO {
-                let t = agaa_sggx_from_normal(normal[i], s.a2_widened);
-                sg[0] = agaa_sggx_add(sg[0], t, select(w0, 0.0, in1));
-                sg[1] = agaa_sggx_add(sg[1], t, select(0.0, w1, in1));
-            }
-        }
-        let ndc = frame_ndc(frame, xy, vec2<f32>(0.0));
-        points[0] = light_aggregate(normal_sum[0] * w0, a2_sum[0] * w0, sg[0], diffuse_sum[0] * w0, f0_sum[0] * w0,
-            depth_sum[0] * w0, shadow_sum[0] * w0, pair.x, ndc);
-        points[1] = light_aggregate(normal_sum[1] * w1, a2_sum[1] * w1, sg[1], diffuse_sum[1] * w1, f0_sum[1] * w1,
-            depth_sum[1] * w1, shadow_sum[1] * w1, pair.y, ndc);
-        second = FIXED || count1 > 0u;
+        var s = light_load_samples(xy);
+        let c = light_assign_clusters(&s);
+        packed = agaa_meta_pack(SAMPLES, c.mask, c.models.x, c.models.y);
+        points = light_aggregate_samples(xy, &s, c);
+        second = FIXED || c.mask != 0u;
+        bounds = s.bounds;
+        emissive_bits = s.emissive_bits;
     } else if inside {
-        // SSAA: only the depth bounds now; the samples are loaded where they are lit.
-        for (var i = 0u; i < SAMPLES; i++) {
-            let d = bitcast<f32>(textureLoad(g0, xy, i, 0).x);
-            if ((textureLoad(g1, xy, i, 0).w >> 16u) & 0xffu) != MODEL_UNLIT {
-                near = min(near, d);
-                far = max(far, d);
-            }
-        }
+        bounds = light_depth_bounds(xy);
     }
-    if near <= far {
-        atomicMax(&tile_near_inv, ~bitcast<u32>(near));
-        atomicMax(&tile_far, bitcast<u32>(far));
+    if bounds.near <= bounds.far {
+        atomicMax(&tile_near_inv, ~bitcast<u32>(bounds.near));
+        atomicMax(&tile_far, bitcast<u32>(bounds.far));
     }
     if SAMPLES <= 8u {
         tile_meta[lid] = packed;
     }
     workgroupBarrier();
-    let tile_near = bitcast<f32>(~atomicLoad(&tile_near_inv));
-    let tile_far_depth = bitcast<f32>(atomicLoad(&tile_far));
-    if tile_near <= tile_far_depth {
-        // The tile's box: its pixel rectangle's corner rays at both depths.
-        let a = frame_ndc(frame, wg.xy * TILE, vec2<f32>(-0.5));
-        let b = frame_ndc(frame, wg.xy * TILE + vec2<u32>(TILE - 1u), vec2<f32>(0.5));
-        let lo_ndc = min(a, b);
-        let hi_ndc = max(a, b);
-        let tan = frame.tan_half_fov;
-        let lo = vec3<f32>(min(lo_ndc * tan * tile_near, lo_ndc * tan * tile_far_depth), -tile_far_depth);
-        let hi = vec3<f32>(max(hi_ndc * tan * tile_near, hi_ndc * tan * tile_far_depth), -tile_near);
-        for (var k = lid; k < frame.light_count; k += TILE * TILE) {
-            if light_touches(lights.items[k], lo, hi) {
-                atomicOr(&tile_lights[k >> 5u], 1u << (k & 31u));
-            }
-        }
-    }
+    light_cull(wg.xy, lid);
     if AGAA && inside {
-        // The metadata: a word per pixel for N = 16; for N ≤ 8 two pixels
-        // of a row per word (rows padded to an even width), written by the
-        // even one.
-        let at = frame_meta_word(frame, SAMPLES, xy).x;
-        if SAMPLES > 8u {
-            meta_words[at] = packed;
-        } else if (xy.x & 1u) == 0u {
-            let right = select(0u, tile_meta[lid + 1u], xy.x + 1u < frame.size.x);
-            meta_words[at] = tile_meta[lid] | (right << 16u);
-        }
+        light_write_meta(xy, lid, packed);
     }
     workgroupBarrier();
     if !inside {
         return;
     }
     let pixel = xy.y * frame.size.x + xy.x;
-    var sum = vec3<f32>(0.0);
+    var sum: vec3<f32>;
     if AGAA {
-        let c0 = light_shade(points[0]);
-        var c1 = vec3<f32>(0.0);
-        if second {
-            c1 = light_shade(points[1]);
-        }
-        if OUTPUT == OUTPUT_AGGREGATES {
-            lit[pixel * 2u] = agaa_pack_r11g11b10(c0);
-            if second {
-                lit[pixel * 2u + 1u] = agaa_pack_r11g11b10(c1);
-            }
-            return;
-        }
-        // The merge: each sample's color is its aggregate's plus its own
-        // emissive; without emissive it takes one of the aggregates' two
-        // packed or tone-mapped values.
-        let packed0 = agaa_pack_r11g11b10(c0);
-        let packed1 = agaa_pack_r11g11b10(c1);
-        let t0 = frame_resolve_map(c0, TONEMAP);
-        let t1 = frame_resolve_map(c1, TONEMAP);
-        for (var i = 0u; i < SAMPLES; i++) {
-            let in1 = ((packed >> i) & 1u) == 1u;
-            if emissive_bits != 0u {
-                let t = textureLoad(g1, xy, i, 0);
-                let e = vec3<f32>(agaa_f16_value(t.z & 0xffffu), agaa_f16_value(t.z >> 16u), agaa_f16_value(t.w & 0xffffu));
-                let c = select(c0, c1, in1) + e;
-                if OUTPUT == OUTPUT_RESOLVED {
-                    sum += frame_resolve_map(c, TONEMAP);
-                } else {
-                    lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
-                }
-            } else if OUTPUT == OUTPUT_RESOLVED {
-                sum += select(t0, t1, in1);
-            } else {
-                lit[pixel * SAMPLES + i] = select(packed0, packed1, in1);
-            }
-        }
+        sum = light_merge(xy, pixel, points, second, packed, emissive_bits);
     } else {
-        // SSAA: every sample at its own sub-pixel position, plus its emissive.
-        for (var i = 0u; i < SAMPLES; i++) {
-            let s = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
-            let c = light_shade(light_sample_point(s, frame_ndc(frame, xy, frame.offsets[i].xy))) + s.emissive;
-            if OUTPUT == OUTPUT_RESOLVED {
-                sum += frame_resolve_map(c, TONEMAP);
-            } else {
-                lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
-            }
-        }
+        sum = light_samples(xy, pixel);
     }
     if OUTPUT == OUTPUT_RESOLVED {
         var out = sum * frame.resolve_scale;

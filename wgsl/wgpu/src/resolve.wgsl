@@ -21,8 +21,7 @@ override TONEMAP: bool = true;
 // Sample i's color of pixel `xy`: its aggregate's lit color plus
 // its own emissive (the two aggregates' colors unpacked once).
 fn resolve_merge(xy: vec2<u32>, i: u32, colors: array<vec3<f32>, 2>, packed: u32) -> vec3<f32> {
-    let t1 = textureLoad(g1, xy, i, 0);
-    let emissive = vec3<f32>(agaa_f16_value(t1.z & 0xffffu), agaa_f16_value(t1.z >> 16u), agaa_f16_value(t1.w & 0xffffu));
+    let emissive = agaa_gbuffer_emissive(textureLoad(g1, xy, i, 0));
     return select(colors[0], colors[1], agaa_meta_aggregate(packed, i) == 1u) + emissive;
 }
 

@@ -112,3 +112,111 @@ pub fn pass_sources() -> [(&'static str, &'static str); 3] {
 pub fn composed_sources() -> [(&'static str, String); 2] {
     [(LIGHT.0, light(LightBinding::Uniform).source().to_string()), (RESOLVE.0, resolve().source().to_string())]
 }
+
+#[cfg(test)]
+mod tests {
+    use agaa_wgsl::naga::{self, Expression, Handle, ImageClass, ScalarKind, Statement, TypeInner};
+
+    /// Where a function of `source` (outside the `agaa_gbuffer_` accessors)
+    /// uses a texel it loaded from a G-buffer texture (a `u32` texture
+    /// array) other than as an argument of an accessor: each use naga
+    /// counts (its validator's reference counts) is matched against the
+    /// accessor calls that take it.
+    fn texel_reads_outside_accessors(source: &str) -> Vec<String> {
+        let module = naga::front::wgsl::parse_str(source).unwrap_or_else(|e| panic!("{}", e.emit_to_string(source)));
+        let info = naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::all())
+            .validate(&module)
+            .unwrap_or_else(|e| panic!("{e:?}"));
+        let is_accessor = |name: &Option<String>| name.as_deref().is_some_and(|n| n.starts_with("agaa_gbuffer_"));
+        let is_gbuffer = |f: &naga::Function, image: Handle<Expression>| match f.expressions[image] {
+            Expression::GlobalVariable(g) => matches!(
+                module.types[module.global_variables[g].ty].inner,
+                TypeInner::Image { arrayed: true, class: ImageClass::Sampled { kind: ScalarKind::Uint, .. }, .. }
+            ),
+            _ => false,
+        };
+        let functions = module.functions.iter().map(|(h, f)| (f, &info[h]));
+        let entries = module.entry_points.iter().enumerate().map(|(i, e)| (&e.function, info.get_entry_point(i)));
+        let mut problems = Vec::new();
+        for (f, finfo) in functions.chain(entries).filter(|(f, _)| !is_accessor(&f.name)) {
+            let mut uses = vec![0usize; f.expressions.len()];
+            count_accessor_arguments(&module, &f.body, &mut uses);
+            for (h, e) in f.expressions.iter() {
+                if let Expression::ImageLoad { image, .. } = *e
+                    && is_gbuffer(f, image)
+                    && finfo[h].ref_count != uses[h.index()]
+                {
+                    let name = f.name.as_deref().unwrap_or("?");
+                    problems.push(format!(
+                        "{name}: a texel used {} times, {} of them as an accessor's argument",
+                        finfo[h].ref_count,
+                        uses[h.index()]
+                    ));
+                }
+            }
+        }
+        problems
+    }
+
+    /// Adds 1 to `uses[e]` for each argument `e` of an `agaa_gbuffer_` call in `block`.
+    fn count_accessor_arguments(module: &naga::Module, block: &naga::Block, uses: &mut [usize]) {
+        for statement in block.iter() {
+            match statement {
+                Statement::Call { function, arguments, .. }
+                    if module.functions[*function].name.as_deref().is_some_and(|n| n.starts_with("agaa_gbuffer_")) =>
+                {
+                    arguments.iter().for_each(|a| uses[a.index()] += 1);
+                }
+                Statement::Block(b) => count_accessor_arguments(module, b, uses),
+                Statement::If { accept, reject, .. } => {
+                    count_accessor_arguments(module, accept, uses);
+                    count_accessor_arguments(module, reject, uses);
+                }
+                Statement::Loop { body, continuing, .. } => {
+                    count_accessor_arguments(module, body, uses);
+                    count_accessor_arguments(module, continuing, uses);
+                }
+                Statement::Switch { cases, .. } => {
+                    cases.iter().for_each(|c| count_accessor_arguments(module, &c.body, uses))
+                }
+                _ => {}
+            }
+        }
+    }
+
+    #[test]
+    fn the_passes_read_texels_only_through_the_accessors() {
+        for (pass, composed) in [("light", super::light(super::LightBinding::Uniform)), ("resolve", super::resolve())] {
+            let problems = texel_reads_outside_accessors(composed.source());
+            assert!(problems.is_empty(), "{pass}: {problems:#?}");
+        }
+    }
+
+    /// The check sees a field decoded by hand, from a load or from a
+    /// texel bound by `let`, and passes a texel that only accessors read.
+    #[test]
+    fn a_texel_decoded_by_hand_is_found() {
+        let source = "
+            @group(0) @binding(0) var g0: texture_2d_array<u32>;
+            @group(0) @binding(1) var<storage, read_write> out: array<f32>;
+            fn agaa_gbuffer_depth(surface: vec4<u32>) -> f32 { return bitcast<f32>(surface.x); }
+            fn by_accessor(xy: vec2<u32>) -> f32 {
+                let t = textureLoad(g0, xy, 0, 0);
+                return agaa_gbuffer_depth(t) + agaa_gbuffer_depth(textureLoad(g0, xy, 1, 0));
+            }
+            fn by_hand(xy: vec2<u32>) -> f32 { return bitcast<f32>(textureLoad(g0, xy, 0, 0).x); }
+            fn half_by_hand(xy: vec2<u32>) -> f32 {
+                let t = textureLoad(g0, xy, 0, 0);
+                return agaa_gbuffer_depth(t) + f32(t.w);
+            }
+            @compute @workgroup_size(1)
+            fn main(@builtin(global_invocation_id) id: vec3<u32>) {
+                out[0] = by_accessor(id.xy) + by_hand(id.xy) + half_by_hand(id.xy);
+            }
+        ";
+        let problems = texel_reads_outside_accessors(source);
+        assert_eq!(problems.len(), 2, "{problems:#?}");
+        assert!(problems[0].starts_with("by_hand: a texel used 1 times, 0 of them"), "{problems:#?}");
+        assert!(problems[1].starts_with("half_by_hand: a texel used 2 times, 1 of them"), "{problems:#?}");
+    }
+}
