@@ -8,5 +8,4 @@ mod library;
 mod limits;
 mod mirror;
 mod passes;
-mod view;
 mod wrong_twin;

@@ -6,13 +6,12 @@
 //! an error that records nothing; a resize that draws at the new size, or
 //! fails and leaves the view as it was.
 
-use agaa_bench::gpu::Gpu;
-use agaa_math::gbuffer::{GSample, gbuffer_encode};
-use agaa_tests::gpu_harnesses;
+use crate::support::{Gpu, gpus, read_buffer};
+use agaa_wgpu::agaa_math::gbuffer::{GSample, gbuffer_encode};
 use agaa_wgpu::wgpu;
 use agaa_wgpu::{
-    Agaa, Camera, Error, FrameParams, GBuffer, Mode, Output, TARGET_FORMATS, TARGETS_KEPT, View, read_buffer,
-    srgb_encode, standard_pattern,
+    Agaa, Camera, Error, FrameParams, GBuffer, Mode, Output, TARGET_FORMATS, TARGETS_KEPT, View, srgb_encode,
+    standard_pattern,
 };
 use glam::{Vec2, Vec3};
 
@@ -79,7 +78,7 @@ fn read_texture(gpu: &Gpu, texture: &wgpu::Texture, bytes: u32) -> Vec<u8> {
     let (w, h) = (texture.width(), texture.height());
     assert_eq!((w * bytes) % wgpu::COPY_BYTES_PER_ROW_ALIGNMENT, 0, "rows must need no padding");
     let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("test read-back"),
+        label: Some("test copy"),
         size: (w * h * bytes) as u64,
         usage: wgpu::BufferUsages::COPY_SRC | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
@@ -94,12 +93,12 @@ fn read_texture(gpu: &Gpu, texture: &wgpu::Texture, bytes: u32) -> Vec<u8> {
         texture.size(),
     );
     gpu.queue.submit([encoder.finish()]);
-    read_buffer(&gpu.device, &gpu.queue, &buffer, (w * h * bytes) as u64).unwrap()
+    read_buffer(gpu, &buffer, (w * h * bytes) as u64)
 }
 
 fn resolved(gpu: &Gpu, view: &View) -> Vec<Vec3> {
     let (w, h) = view.size();
-    let bytes = read_buffer(&gpu.device, &gpu.queue, view.outputs().resolved(), w as u64 * h as u64 * 16).unwrap();
+    let bytes = read_buffer(gpu, view.outputs().resolved(), w as u64 * h as u64 * 16);
     bytemuck::pod_collect_to_vec::<u8, [f32; 4]>(&bytes).iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect()
 }
 
@@ -122,8 +121,7 @@ fn filled_view(gpu: &Gpu) -> View {
 #[test]
 fn a_view_draws_the_closed_form_frame_and_presents_it_in_every_target_format() {
     let offsets = standard_pattern(N).unwrap();
-    for h in gpu_harnesses() {
-        let gpu = h.gpu();
+    for gpu in &gpus() {
         let mut view = filled_view(gpu);
         for mode in [Mode::ssaa(N), Mode::default_agaa(N)] {
             // The fused resolve: the colors reach the image unrounded.
@@ -148,7 +146,7 @@ fn a_view_draws_the_closed_form_frame_and_presents_it_in_every_target_format() {
                     wgpu::TextureFormat::Rgba16Float => {
                         bytemuck::pod_collect_to_vec::<u8, [u16; 4]>(&read_texture(gpu, &texture, 8))
                             .iter()
-                            .map(|t| [t[0], t[1], t[2]].map(|h| agaa_math::packing::f16_value(h as u32)))
+                            .map(|t| [t[0], t[1], t[2]].map(|h| agaa_wgpu::agaa_math::packing::f16_value(h as u32)))
                             .collect()
                     }
                     _ => bytemuck::pod_collect_to_vec::<u8, [f32; 4]>(&read_texture(gpu, &texture, 16))
@@ -193,8 +191,7 @@ fn objects(device: &wgpu::Device) -> [(&'static str, isize); 7] {
 fn a_hundred_frames_after_the_first_create_no_device_object() {
     const FRAMES: usize = 100;
     let offsets = standard_pattern(N).unwrap();
-    for h in gpu_harnesses() {
-        let gpu = h.gpu();
+    for gpu in &gpus() {
         let device = &gpu.device;
         let agaa = Agaa::new(device).unwrap();
         // A view builds its bind groups once: the lighting pass's and the
@@ -285,8 +282,7 @@ fn a_hundred_frames_after_the_first_create_no_device_object() {
 #[test]
 fn a_target_or_frame_the_view_cannot_draw_is_an_error_that_records_nothing() {
     let offsets = standard_pattern(N).unwrap();
-    for h in gpu_harnesses() {
-        let gpu = h.gpu();
+    for gpu in &gpus() {
         let mut view = filled_view(gpu);
         let camera = Camera::perspective(1.0, W, H);
         let params = FrameParams::new(Mode::default_agaa(N), camera, &offsets);
@@ -339,8 +335,7 @@ fn a_target_or_frame_the_view_cannot_draw_is_an_error_that_records_nothing() {
 #[test]
 fn a_resized_view_draws_at_its_new_size_and_a_failed_resize_changes_nothing() {
     let (w2, h2, n2) = (W, 2 * H, 8);
-    for h in gpu_harnesses() {
-        let gpu = h.gpu();
+    for gpu in &gpus() {
         let agaa = Agaa::new(&gpu.device).unwrap();
         let mut view = View::new(&gpu.device, &agaa, (W / 2, H), N, Output::Samples).unwrap();
         view.resize(&gpu.device, (w2, h2), n2).unwrap();
