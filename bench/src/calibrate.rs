@@ -8,7 +8,7 @@
 //! Toksvig's widening, Kaplanyan's boost and largest footprint, and whether
 //! the seed's `sqrt(R² + v)` acts on perceptual roughness R or on α.
 //! Aggregate level (the lighting pass: AGAA only): the share of each NDF
-//! filter's widening ([`crate::pipeline::frame::Pipeline::set_spread_scale`]).
+//! filter's widening ([`crate::pipeline::frame::Renderer::set_spread_scale`]).
 //! The error is FLIP of the displayed image over the whole frame and over
 //! the crops of the door (the normal map, Toksvig's case) and the pipe (the
 //! curvature, Kaplanyan's).
@@ -16,7 +16,7 @@
 use crate::gpu::Gpu;
 use crate::measure::truth::truth;
 use crate::measure::{display, flip};
-use crate::pipeline::frame::Pipeline;
+use crate::pipeline::frame::Renderer;
 use crate::pipeline::reference::TRUTH_SIDE;
 use crate::report::{crop_rect, default_agaa};
 use crate::scene::Scene;
@@ -65,14 +65,14 @@ impl Sweep {
 /// A view: its scene, pipeline and displayed ground truth.
 struct View {
     scene: Scene,
-    pipeline: Pipeline,
+    pipeline: Renderer,
     truth: Vec<Vec3>,
     resolve: Resolve,
 }
 
 impl View {
     fn new(gpu: &Gpu, scene: Scene, size: (u32, u32), resolve: Resolve) -> Result<View, Error> {
-        let pipeline = Pipeline::new(gpu, &scene, size.0, size.1)?;
+        let pipeline = Renderer::new(gpu, &scene, size.0, size.1)?;
         let truth = display(&truth(gpu, &scene, &pipeline, TRUTH_SIDE, Vec2::ZERO, resolve)?.0);
         Ok(View { scene, pipeline, truth, resolve })
     }
@@ -124,7 +124,7 @@ pub fn calibrate(
         Ok::<_, Error>(row)
     };
     let mut sweeps = Vec::new();
-    let on = Prefilter::SEED;
+    let on = Prefilter::TALK;
     let sample_sweeps: [(&'static str, Vec<(String, Prefilter)>); 5] = [
         (
             "Toksvig's share (sample level)",
@@ -199,7 +199,7 @@ pub fn calibrate(
 /// The sample-level pre-filter the first four sweeps choose, each parameter
 /// at its best setting.
 pub fn chosen_prefilter(sweeps: &[Sweep]) -> Prefilter {
-    let mut p = Prefilter::SEED;
+    let mut p = Prefilter::TALK;
     let best = |i: usize| sweeps.get(i).and_then(|s| s.best()).unwrap_or("");
     if let Ok(v) = best(0).parse() {
         p.toksvig_scale = v;

@@ -32,8 +32,8 @@ fn fill(h: &agaa_bench::Harness, scene: &Scene, n: u32, prefilter: Prefilter) ->
 fn the_fill_agrees_with_the_ray_caster() {
     let scene = Scene::default_scene(64, agaa_bench::scene::DEFAULT_SEED);
     for h in gpu_harnesses() {
-        let (data, offsets) = fill(&h, &scene, 4, Prefilter::SEED);
-        let a = compare(&scene, &data, &offsets, Prefilter::SEED.for_samples(4));
+        let (data, offsets) = fill(&h, &scene, 4, Prefilter::TALK);
+        let a = compare(&scene, &data, &offsets, Prefilter::TALK.for_samples(4));
         eprintln!("{}: {}", h.gpu().target, a.summary());
         assert_eq!(a.samples, (W * H * 4) as usize);
         assert!(a.geometry_share() >= 0.99, "{}: {}", h.gpu().target, a.summary());
@@ -61,8 +61,8 @@ fn kaplanyan_agrees_on_smooth_curvature() {
     let scene = Scene::curvature_probe(1);
     let drum = scene.object("drum").unwrap() as u32;
     for h in gpu_harnesses() {
-        let (data, offsets) = fill(&h, &scene, 4, Prefilter::SEED);
-        let a = compare(&scene, &data, &offsets, Prefilter::SEED.for_samples(4));
+        let (data, offsets) = fill(&h, &scene, 4, Prefilter::TALK);
+        let a = compare(&scene, &data, &offsets, Prefilter::TALK.for_samples(4));
         eprintln!("{}: {}", h.gpu().target, a.summary());
         assert_eq!(a.count("unexplained"), 0, "{}", a.summary());
         assert!(a.a2_worst <= A2_TOL, "{}", a.summary());
@@ -88,7 +88,7 @@ fn prefiltering_off_leaves_the_material_roughness() {
                 assert_eq!(s.a2_widened, agaa_math::brdf::clamp_a2(r2 * r2), "{}", obj.name);
             }
         }
-        let (on, _) = fill(&h, &scene, 1, Prefilter::SEED);
+        let (on, _) = fill(&h, &scene, 1, Prefilter::TALK);
         let door = scene.object("door").unwrap() as u32;
         let pipe = scene.object("pipe").unwrap() as u32;
         for (object, what) in [(door, "Toksvig"), (pipe, "Kaplanyan")] {

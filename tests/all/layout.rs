@@ -86,7 +86,7 @@ fn modes_account_their_bytes_as_the_seed_does() {
     // (2 + 8 + 32) and at 16×, where the metadata is a 32-bit word.
     for (n, seed, extra, merge_extra) in [(2, 18, 2, 10), (4, 26, 2, 10), (8, 42, 2, 10), (16, 76, 4, 12)] {
         let agaa = Mode::default_agaa(n);
-        assert_eq!(agaa.seed_bytes(), Some(seed), "{n}");
+        assert_eq!(agaa.talk_bytes(), Some(seed), "{n}");
         assert_eq!(agaa.extra_bytes(), extra, "{n}: metadata only");
         assert_eq!(agaa.with_output(Output::Aggregates).extra_bytes(), merge_extra, "{n}: metadata and aggregates");
         assert_eq!(agaa.with_output(Output::Resolved).extra_bytes(), extra, "{n}: fused");
@@ -94,7 +94,7 @@ fn modes_account_their_bytes_as_the_seed_does() {
         assert_eq!(total, extra as u32 + 8 + 4 * n, "{n}: metadata, aggregates, sample colors");
         assert_eq!(Mode::ssaa(n).allocation(), [("sample colors", 4 * n)], "{n}");
         assert!(Mode::ssaa(n).with_output(Output::Resolved).allocation().is_empty(), "{n}: fused SSAA");
-        assert_eq!((Mode::ssaa(n).seed_bytes(), Mode::ssaa(n).extra_bytes()), (None, 0), "{n}");
+        assert_eq!((Mode::ssaa(n).talk_bytes(), Mode::ssaa(n).extra_bytes()), (None, 0), "{n}");
     }
     let fused_linear = Mode::default_agaa(8).with_output(Output::Resolved).with_resolve(Resolve::Linear);
     assert_eq!(fused_linear.baseline(), Mode::ssaa(8).with_output(Output::Resolved).with_resolve(Resolve::Linear));
@@ -105,12 +105,18 @@ fn modes_account_their_bytes_as_the_seed_does() {
 fn mode_names_read_as_documented() {
     let names = [
         (Mode::ssaa(4), "ssaa4"),
-        (Mode::agaa(4, NdfMode::Sggx, Split::Distance), "agaa4-sggx"),
-        (Mode::agaa(8, NdfMode::Toksvig, Split::Always), "agaa8-toksvig-fixed"),
-        (Mode::agaa(8, NdfMode::None, Split::Lobe), "agaa8-none-lobe"),
-        (Mode::agaa(16, NdfMode::SggxAniso, Split::Lobe), "agaa16-sggx-aniso-lobe"),
-        (Mode::default_agaa(4).with_output(Output::Aggregates), "agaa4-sggx-lobe-merge"),
-        (Mode::ssaa(8).with_output(Output::Resolved), "ssaa8-fused"),
+        // The defaults (the SGGX lobe, the lobe split) go unnamed.
+        (Mode::default_agaa(8), "agaa8"),
+        (Mode::agaa(4, NdfMode::Sggx, Split::Distance), "agaa4-distance"),
+        (Mode::agaa(8, NdfMode::Toksvig, Split::Fixed), "agaa8-toksvig-fixed"),
+        (Mode::agaa(8, NdfMode::None, Split::Lobe), "agaa8-none"),
+        (Mode::agaa(16, NdfMode::SggxAniso, Split::Lobe), "agaa16-sggx-aniso"),
+        (Mode::default_agaa(4).with_output(Output::Aggregates), "agaa4-aggregates"),
+        (Mode::ssaa(8).with_output(Output::Resolved), "ssaa8-resolved"),
+        (
+            Mode::agaa(2, NdfMode::Toksvig, Split::Fixed).with_output(Output::Resolved).with_resolve(Resolve::Linear),
+            "agaa2-toksvig-fixed-resolved-linear",
+        ),
         (Mode::ssaa(2).with_resolve(Resolve::Linear), "ssaa2-linear"),
     ];
     for (mode, name) in names {

@@ -179,7 +179,7 @@ fn only_the_always_split_parts_samples_a_third_of_a_unit_apart() {
         let outputs = Outputs::new(device, W, H, N, Output::Samples).unwrap();
         let offsets = standard_pattern(N).unwrap();
         let inputs = FrameInputs::new(&g, &lights, Camera::perspective(1.0, W, H), &offsets);
-        for split in [Split::Always, Split::Distance, Split::Lobe] {
+        for split in [Split::Fixed, Split::Distance, Split::Lobe] {
             let mode = Mode::agaa(N, agaa_wgpu::DEFAULT_NDF, split);
             let mut encoder = device.create_command_encoder(&Default::default());
             agaa.record(device, &mut encoder, &inputs, &outputs, mode, None).unwrap();
@@ -189,7 +189,7 @@ fn only_the_always_split_parts_samples_a_third_of_a_unit_apart() {
             for (x, y) in (0..H).flat_map(|y| (0..W).map(move |x| (x, y))) {
                 let mask = meta_of(&words, W, N, x, y) & mask_bits;
                 let parted = mask != 0 && mask != mask_bits;
-                assert_eq!(parted, split == Split::Always, "{} {}: ({x}, {y}) mask {mask:#b}", gpu.target, mode.name());
+                assert_eq!(parted, split == Split::Fixed, "{} {}: ({x}, {y}) mask {mask:#b}", gpu.target, mode.name());
             }
         }
         assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);

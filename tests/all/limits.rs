@@ -3,7 +3,7 @@
 //! nothing reaches wgpu's uncaptured-error handler on the way.
 
 use agaa_bench::gpu::Gpu;
-use agaa_bench::pipeline::frame::Pipeline;
+use agaa_bench::pipeline::frame::Renderer;
 use agaa_bench::scene::Scene;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_tests::{gpu_harnesses, gpu_targets};
@@ -28,7 +28,7 @@ fn a_frame_past_the_storage_binding_limit_is_a_limit_error() {
             eprintln!("{}: binds {binding} B per buffer; no frame of its textures exceeds that", gpu.target);
             continue;
         }
-        let pipeline = Pipeline::new(gpu, &scene, side, side).unwrap();
+        let pipeline = Renderer::new(gpu, &scene, side, side).unwrap();
         let renders = [
             pipeline.render(gpu, Mode::ssaa(1), Prefilter::TRUTH, Vec2::ZERO),
             pipeline.supersample(gpu, 16, Prefilter::TRUTH, Vec2::ZERO, Resolve::Tonemapped),

@@ -5,7 +5,7 @@
 //! identical samples is SSAA; shading models never mix.
 
 use agaa_bench::pipeline::check::{TwinInputs, check_frame, twin_frame};
-use agaa_bench::pipeline::frame::Pipeline;
+use agaa_bench::pipeline::frame::Renderer;
 use agaa_bench::scene::Scene;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
@@ -30,8 +30,8 @@ fn every_pass_matches_its_twin() {
         Mode::ssaa(4),
         Mode::default_agaa(4),
         Mode::agaa(4, NdfMode::Sggx, Split::Distance),
-        Mode::agaa(4, NdfMode::Toksvig, Split::Always),
-        Mode::agaa(8, NdfMode::SggxAniso, Split::Always).with_output(Output::Resolved),
+        Mode::agaa(4, NdfMode::Toksvig, Split::Fixed),
+        Mode::agaa(8, NdfMode::SggxAniso, Split::Fixed).with_output(Output::Resolved),
         Mode::agaa(4, NdfMode::Sggx, Split::Lobe).with_output(Output::Aggregates),
         Mode::ssaa(4).with_output(Output::Resolved).with_resolve(Resolve::Linear),
         Mode::default_agaa(8).with_resolve(Resolve::Linear),
@@ -40,10 +40,10 @@ fn every_pass_matches_its_twin() {
     ];
     for h in gpu_harnesses() {
         let gpu = h.gpu();
-        let pipeline = Pipeline::new(gpu, &scene, W, H).unwrap_or_else(|e| panic!("{}: {e}", gpu.target));
+        let pipeline = Renderer::new(gpu, &scene, W, H).unwrap_or_else(|e| panic!("{}: {e}", gpu.target));
         let inputs = TwinInputs::of(&pipeline);
         for mode in modes {
-            let (frame, buffers) = pipeline.render_buffers(gpu, mode, Prefilter::SEED, Vec2::ZERO).unwrap();
+            let (frame, buffers) = pipeline.render_buffers(gpu, mode, Prefilter::TALK, Vec2::ZERO).unwrap();
             let check = check_frame(mode, &frame, &buffers, &inputs);
             eprintln!("{} {}: {}", gpu.target, mode.name(), check.summary());
             assert!(check.pass(), "{} {}: {}", gpu.target, mode.name(), check.failures.join("\n"));
@@ -74,15 +74,15 @@ fn agaa_of_identical_samples_is_ssaa() {
     let scene = Scene::default_scene(8, agaa_bench::scene::DEFAULT_SEED);
     for h in gpu_harnesses() {
         let gpu = h.gpu();
-        let pipeline = Pipeline::new(gpu, &scene, W, H).unwrap();
+        let pipeline = Renderer::new(gpu, &scene, W, H).unwrap();
         let same = vec![Vec2::ZERO; 4];
-        let ssaa = pipeline.render_at(gpu, Mode::ssaa(4), Prefilter::SEED, &same).unwrap();
+        let ssaa = pipeline.render_at(gpu, Mode::ssaa(4), Prefilter::TALK, &same).unwrap();
         let none =
-            pipeline.render_at(gpu, Mode::agaa(4, NdfMode::None, Split::Distance), Prefilter::SEED, &same).unwrap();
+            pipeline.render_at(gpu, Mode::agaa(4, NdfMode::None, Split::Distance), Prefilter::TALK, &same).unwrap();
         assert_eq!(none.pixels_lit_once, (W * H) as u64, "identical samples form one aggregate");
         assert_eq!(none.image, ssaa.image, "{}: AGAA (no NDF filter) of identical samples", gpu.target);
         let sggx =
-            pipeline.render_at(gpu, Mode::agaa(4, NdfMode::Sggx, Split::Distance), Prefilter::SEED, &same).unwrap();
+            pipeline.render_at(gpu, Mode::agaa(4, NdfMode::Sggx, Split::Distance), Prefilter::TALK, &same).unwrap();
         let worst =
             sggx.image.iter().zip(&ssaa.image).map(|(a, b)| (*a - *b).abs().max_element()).fold(0.0f32, f32::max);
         assert!(worst <= FRAME_TOL, "{}: SGGX of identical samples differs by {worst}", gpu.target);
@@ -113,12 +113,12 @@ fn a_diffuse_point_has_one_color_from_every_camera() {
         for turn in [glam::Vec3::ZERO, glam::Vec3::new(1.5, -0.5, 0.0)] {
             let mut scene = base.clone();
             scene.camera.target += turn;
-            let pipeline = Pipeline::new(gpu, &scene, W, H).unwrap();
+            let pipeline = Renderer::new(gpu, &scene, W, H).unwrap();
             let at = scene.camera.project(W, H, point);
             let pixel = at.floor();
             let offset = at - pixel - Vec2::splat(0.5);
             let mode = Mode::ssaa(1).with_output(Output::Resolved);
-            let frame = pipeline.render_at(gpu, mode, Prefilter::SEED, &[offset]).unwrap();
+            let frame = pipeline.render_at(gpu, mode, Prefilter::TALK, &[offset]).unwrap();
             colors.push(frame.pixel(pixel.x as u32, pixel.y as u32));
         }
         let (a, b) = (colors[0], colors[1]);

@@ -66,8 +66,8 @@ impl GpuTarget {
 pub enum PrefilterArg {
     /// What `agaa-bench calibrate` chose against the ground truth: no Toksvig, no Kaplanyan, the normal map's finest level.
     Calibrated,
-    /// The seed's: Toksvig from the normal map's mips, Kaplanyan (boost 2, footprint 0.3).
-    Seed,
+    /// The talk's: Toksvig from the normal map's mips, Kaplanyan (boost 2, footprint 0.3).
+    Talk,
     /// No Toksvig, no Kaplanyan, the normal map's mips (the seed's "G-buffer NDF pre-filtering OFF").
     Off,
 }
@@ -78,7 +78,7 @@ impl PrefilterArg {
         use crate::scene::raycast::Prefilter;
         match self {
             PrefilterArg::Calibrated => Prefilter::DEFAULT,
-            PrefilterArg::Seed => Prefilter::SEED,
+            PrefilterArg::Talk => Prefilter::TALK,
             PrefilterArg::Off => Prefilter::OFF,
         }
     }
@@ -87,7 +87,7 @@ impl PrefilterArg {
     pub fn describe(self) -> &'static str {
         match self {
             PrefilterArg::Calibrated => "sample-level pre-filter as calibrated (none, finest normal-map level)",
-            PrefilterArg::Seed => "the seed's Toksvig and Kaplanyan",
+            PrefilterArg::Talk => "the seed's Toksvig and Kaplanyan",
             PrefilterArg::Off => "pre-filtering off",
         }
     }

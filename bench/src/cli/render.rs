@@ -10,7 +10,7 @@ use crate::gpu::Gpu;
 use crate::measure::{display, flicker, flip, psnr, temporal_std, truth};
 use crate::output::font::HEIGHT;
 use crate::output::{Image, OutputDir};
-use crate::pipeline::frame::{Frame, Pipeline};
+use crate::pipeline::frame::{Frame, Renderer};
 use crate::pipeline::reference::TRUTH_SIDE;
 use crate::scene::camera::subpixel_path;
 use crate::scene::raycast::Prefilter;
@@ -61,8 +61,8 @@ impl NdfArg {
 /// When AGAA splits a pixel into two aggregates, on the command line.
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SplitArg {
-    /// Always two aggregates.
-    Always,
+    /// A fixed two aggregates (the I3D paper's).
+    Fixed,
     /// When the clustering's seeds are farther apart than the distance threshold.
     Distance,
     /// When the seeds' depths differ by 1% or their normals by more than a lobe width.
@@ -72,9 +72,39 @@ pub enum SplitArg {
 impl SplitArg {
     pub(crate) fn split(self) -> Split {
         match self {
-            SplitArg::Always => Split::Always,
+            SplitArg::Fixed => Split::Fixed,
             SplitArg::Distance => Split::Distance,
             SplitArg::Lobe => Split::Lobe,
+        }
+    }
+}
+
+/// What the lighting pass writes, on the command line (`agaa_wgpu::Output`).
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutputArg {
+    /// The per-sample colors.
+    Samples,
+    /// AGAA's two lit colors per pixel, then a merge pass.
+    Aggregates,
+    /// The resolved image.
+    Resolved,
+}
+
+impl OutputArg {
+    /// AGAA's output.
+    fn agaa(self) -> Output {
+        match self {
+            OutputArg::Samples => Output::Samples,
+            OutputArg::Aggregates => Output::Aggregates,
+            OutputArg::Resolved => Output::Resolved,
+        }
+    }
+
+    /// SSAA's: it has no aggregates, so their layout is its per-sample colors.
+    fn ssaa(self) -> Output {
+        match self {
+            OutputArg::Aggregates => Output::Samples,
+            other => other.agaa(),
         }
     }
 }
@@ -97,12 +127,9 @@ pub struct RenderArgs {
     /// When AGAA lights a pixel as two aggregates: always (the I3D paper's), or adaptively by distance or by lobe width.
     #[arg(long, value_enum, default_value_t = SplitArg::Lobe)]
     split: SplitArg,
-    /// Resolve in the lighting pass (no per-sample color buffer, for pipelines with no sample-rate post-processing).
-    #[arg(long, conflicts_with = "merge_pass")]
-    fused: bool,
-    /// AGAA writes its two lit colors per pixel and a separate merge pass the per-sample colors (the seed's layout).
-    #[arg(long)]
-    merge_pass: bool,
+    /// What the lighting pass writes: the per-sample colors, a resolve pass after; AGAA's two lit colors per pixel, a merge pass and the resolve after (the talk's layout; SSAA writes the per-sample colors); or the resolved image (no per-sample color buffer, for pipelines with no sample-rate post-processing).
+    #[arg(long, value_enum, default_value_t = OutputArg::Samples)]
+    output: OutputArg,
     /// Point lights (at most 256).
     #[arg(long, default_value_t = DEFAULT_LIGHTS)]
     lights: usize,
@@ -178,21 +205,13 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     let _ = writeln!(log, "adapter {}", gpu.describe());
     let scene = Scene::default_scene(args.lights, args.seed);
     let prefilter = args.prefilter.prefilter();
-    let pipeline = Pipeline::new(&gpu, &scene, w, h)?;
+    let pipeline = Renderer::new(&gpu, &scene, w, h)?;
     let mut modes = Vec::new();
     for &n in &args.samples {
         for &m in &args.modes {
             modes.push(match m {
-                MethodArg::Ssaa => {
-                    Mode::ssaa(n).with_output(if args.fused { Output::Resolved } else { Output::Samples })
-                }
-                MethodArg::Agaa => Mode::agaa(n, args.ndf.mode(), args.split.split()).with_output(if args.fused {
-                    Output::Resolved
-                } else if args.merge_pass {
-                    Output::Aggregates
-                } else {
-                    Output::Samples
-                }),
+                MethodArg::Ssaa => Mode::ssaa(n).with_output(args.output.ssaa()),
+                MethodArg::Agaa => Mode::agaa(n, args.ndf.mode(), args.split.split()).with_output(args.output.agaa()),
             });
         }
     }
@@ -298,7 +317,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
 fn temporal(
     args: &RenderArgs,
     scene: &Scene,
-    pipeline: &Pipeline,
+    pipeline: &Renderer,
     gpu: &Gpu,
     prefilter: Prefilter,
     rendered: &mut [Rendered],

@@ -52,7 +52,7 @@ pub(super) fn contact_sheet(scene: &Scene, w: u32, h: u32, rendered: &[Rendered]
 /// The printed table (Markdown). *Shading ms* is every pass after the
 /// G-buffer fill (AGAA's clustering is inside its lighting pass), the
 /// speed-up is SSAA's shading time at the same N over the mode's; *extra
-/// B/px* is what the mode allocates beyond SSAA at the same N, *seed B/px*
+/// B/px* is what the mode allocates beyond SSAA at the same N, *talk B/px*
 /// the seed's accounting of AGAA's overhead (26 at 4×).
 pub(super) fn table(rendered: &[Rendered]) -> String {
     let ssaa_ms = |n: u32| {
@@ -63,7 +63,7 @@ pub(super) fn table(rendered: &[Rendered]) -> String {
     };
     let temporal = rendered.iter().any(|r| r.temporal.is_some());
     let mut s = String::from(
-        "| mode | shading ms | light pass ms | vs SSAA same N | lit once | FLIP | PSNR dB | extra B/px | seed B/px |",
+        "| mode | shading ms | light pass ms | vs SSAA same N | lit once | FLIP | PSNR dB | extra B/px | talk B/px |",
     );
     if temporal {
         s.push_str(" flicker vs truth |");
@@ -81,7 +81,7 @@ pub(super) fn table(rendered: &[Rendered]) -> String {
                     .filter(|&t| r.shading_ms > 0.0 && t > 0.0)
                     .map_or("-".into(), |t| format!("{:.2}x", t / r.shading_ms)),
                 m.extra_bytes().to_string(),
-                m.seed_bytes().map_or("-".into(), |b| b.to_string()),
+                m.talk_bytes().map_or("-".into(), |b| b.to_string()),
                 format!("{:.1}%", 100.0 * r.frame.pixels_lit_once as f64 / pixels),
             ),
             None => ("-".into(), "-".into(), "-".into(), "-".into()),

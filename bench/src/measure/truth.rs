@@ -7,7 +7,7 @@
 //! written whole or not at all (a temporary renamed into place).
 
 use crate::gpu::Gpu;
-use crate::pipeline::frame::Pipeline;
+use crate::pipeline::frame::Renderer;
 use crate::scene::Scene;
 use agaa_wgpu::Error;
 use agaa_wgpu::Resolve;
@@ -27,7 +27,7 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 }
 
 /// The cache key of a truth: a hash of everything it depends on.
-pub fn key(gpu: &Gpu, scene: &Scene, pipeline: &Pipeline, side: u32, shift: Vec2, resolve: Resolve) -> u64 {
+pub fn key(gpu: &Gpu, scene: &Scene, pipeline: &Renderer, side: u32, shift: Vec2, resolve: Resolve) -> u64 {
     let passes: Vec<String> = agaa_wgpu::composed_sources().into_iter().map(|(_, source)| source).collect();
     let sources = format!("{}{}", crate::pipeline::fill_source().source(), passes.concat());
     let text = format!(
@@ -75,13 +75,13 @@ pub enum Source {
     Uncached(String),
 }
 
-/// The ground truth of `scene` on `pipeline` ([`Pipeline::ground_truth`]),
+/// The ground truth of `scene` on `pipeline` ([`Renderer::ground_truth`]),
 /// from the cache when it holds it, else rendered and cached, and where it
 /// came from. A cached file that does not read back whole is recomputed.
 pub fn truth(
     gpu: &Gpu,
     scene: &Scene,
-    pipeline: &Pipeline,
+    pipeline: &Renderer,
     side: u32,
     shift: Vec2,
     resolve: Resolve,

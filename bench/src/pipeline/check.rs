@@ -121,7 +121,7 @@ pub struct TwinInputs<'a> {
 
 impl<'a> TwinInputs<'a> {
     /// What `pipeline` uploaded.
-    pub fn of(pipeline: &'a super::frame::Pipeline) -> TwinInputs<'a> {
+    pub fn of(pipeline: &'a super::frame::Renderer) -> TwinInputs<'a> {
         TwinInputs {
             lights: pipeline.view_lights(),
             tan_half_fov: pipeline.tan_half_fov(),

@@ -128,8 +128,10 @@ impl ViewLights {
     }
 }
 
-/// The pipeline for one scene and size on one device.
-pub struct Pipeline {
+/// The bench's renderer of one scene at one size on one device: its
+/// G-buffer fill, shadow map and lights, and the AGAA passes a view per
+/// frame records (not a wgpu pipeline: it holds several).
+pub struct Renderer {
     /// Width in pixels.
     pub width: u32,
     /// Height in pixels.
@@ -137,7 +139,7 @@ pub struct Pipeline {
     pub(crate) fill: GBufferFill,
     pub(crate) agaa: Agaa,
     pub(crate) lights: Lights,
-    /// The point lights [`Pipeline::lights`] holds, for each frame's view.
+    /// The point lights [`Renderer::lights`] holds, for each frame's view.
     points: Vec<GpuLight>,
     view_lights: ViewLights,
     pub(crate) camera: Camera,
@@ -145,21 +147,21 @@ pub struct Pipeline {
     spread_scale: f32,
 }
 
-impl Pipeline {
+impl Renderer {
     /// Builds every pass and uploads `scene` for `width × height`, the point
     /// lights in a uniform buffer.
-    pub fn new(gpu: &Gpu, scene: &Scene, width: u32, height: u32) -> Result<Pipeline, Error> {
-        Pipeline::with_light_binding(gpu, scene, width, height, LightBinding::Uniform)
+    pub fn new(gpu: &Gpu, scene: &Scene, width: u32, height: u32) -> Result<Renderer, Error> {
+        Renderer::with_light_binding(gpu, scene, width, height, LightBinding::Uniform)
     }
 
-    /// [`Pipeline::new`] with the point lights bound as `binding`.
+    /// [`Renderer::new`] with the point lights bound as `binding`.
     pub fn with_light_binding(
         gpu: &Gpu,
         scene: &Scene,
         width: u32,
         height: u32,
         binding: LightBinding,
-    ) -> Result<Pipeline, Error> {
+    ) -> Result<Renderer, Error> {
         if scene.lights.len() > MAX_LIGHTS {
             return Err(Error::BadInput(format!(
                 "{} point lights; the light uniform holds {MAX_LIGHTS}",
@@ -183,7 +185,7 @@ impl Pipeline {
         let mut lights = Lights::new(&gpu.device);
         let sun = Sun { direction: view_lights.sun_direction, illuminance: view_lights.sun_illuminance };
         lights.set(&gpu.queue, sun, &points)?;
-        Ok(Pipeline {
+        Ok(Renderer {
             width,
             height,
             fill,
@@ -217,7 +219,7 @@ impl Pipeline {
         self.spread_scale = k;
     }
 
-    /// The aggregate NDF filters' widening scale ([`Pipeline::set_spread_scale`]).
+    /// The aggregate NDF filters' widening scale ([`Renderer::set_spread_scale`]).
     pub fn spread_scale(&self) -> f32 {
         self.spread_scale
     }
@@ -239,7 +241,7 @@ impl Pipeline {
         self.run(gpu, mode, prefilter, &offsets, Variant::FULL, false).map(|(f, _)| f)
     }
 
-    /// [`Pipeline::render`] with the lighting pass as `variant`: unlit, it
+    /// [`Renderer::render`] with the lighting pass as `variant`: unlit, it
     /// writes (next to) black instead of shading (AGAA still clusters and
     /// aggregates, SSAA still loads every sample): what the mode costs
     /// before any light; unclustered too, what it costs without clustering.
@@ -255,7 +257,7 @@ impl Pipeline {
         self.run(gpu, mode, prefilter, &offsets, variant, false).map(|(f, _)| f)
     }
 
-    /// [`Pipeline::render`], and every intermediate buffer read back.
+    /// [`Renderer::render`], and every intermediate buffer read back.
     pub fn render_buffers(
         &self,
         gpu: &Gpu,
@@ -269,7 +271,7 @@ impl Pipeline {
         Ok((frame, buffers))
     }
 
-    /// [`Pipeline::render`] with the layers at `offsets` (one per sample)
+    /// [`Renderer::render`] with the layers at `offsets` (one per sample)
     /// instead of the standard pattern: for tests and custom patterns.
     pub fn render_at(&self, gpu: &Gpu, mode: Mode, prefilter: Prefilter, offsets: &[Vec2]) -> Result<Frame, Error> {
         if offsets.len() as u32 != mode.samples {
@@ -327,7 +329,7 @@ impl Pipeline {
         let meta_words = if agaa { words(outputs.metadata(), agaa_wgpu::meta_words(w, h, n))? } else { Vec::new() };
         let (points_lit, pixels_lit_once) = match mode.method {
             Method::Ssaa => (pixels * n as u64, if n == 1 { pixels } else { 0 }),
-            Method::Agaa { split: Split::Always, .. } => (pixels * 2, 0),
+            Method::Agaa { split: Split::Fixed, .. } => (pixels * 2, 0),
             Method::Agaa { .. } => {
                 let all = (1u32 << n) - 1;
                 let mut once = 0;

@@ -1,6 +1,6 @@
 //! The bench's frame on the renderer-facing API ([`agaa_wgpu`]): its
 //! scene's G-buffer fill (`gbuffer.rs`) and shadow map (`shadow.rs`), a
-//! [`frame::Pipeline`] that fills, records the AGAA passes through
+//! [`frame::Renderer`] that fills, records the AGAA passes through
 //! [`agaa_wgpu::Agaa`] and reads the frame back, the supersampled reference
 //! (`reference.rs`) and the pass-level checks against the Rust twins
 //! (`check.rs`).

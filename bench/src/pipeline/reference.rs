@@ -1,10 +1,10 @@
 //! Supersampled frames: SSAA over a stratified `side²` pattern, filled and
 //! lit [`SUPERSAMPLE_BATCH`] layers at a time and resolved in the lighting
 //! pass, accumulated across batches. The ground truth is one of them
-//! ([`Pipeline::ground_truth`]): no sample-level pre-filtering, the normal
+//! ([`Renderer::ground_truth`]): no sample-level pre-filtering, the normal
 //! map at its finest level, [`TRUTH_SIDE`]² samples per pixel.
 
-use super::frame::{Frame, Pipeline, TIMED_PASSES, read_image};
+use super::frame::{Frame, Renderer, TIMED_PASSES, read_image};
 use crate::gpu::Gpu;
 use crate::scene::camera::stratified_pattern;
 use crate::scene::raycast::Prefilter;
@@ -24,7 +24,7 @@ pub const TRUTH_SIDE: u32 = 16;
 /// Side of the pattern the ground truth is checked against for convergence: 32² = 1024.
 pub const CONVERGENCE_SIDE: u32 = 32;
 
-impl Pipeline {
+impl Renderer {
     /// SSAA over a stratified `side²` pattern (`side²` a multiple of
     /// [`SUPERSAMPLE_BATCH`]), the G-buffer filled with `prefilter` at the
     /// footprint of one of `side²` samples, every sample shifted by
@@ -70,7 +70,7 @@ impl Pipeline {
         Ok(Frame { width: w, height: h, image, pass_ms, points_lit: pixels * total as u64, pixels_lit_once: 0 })
     }
 
-    /// The ground truth: [`Pipeline::supersample`] at `side²` samples (the
+    /// The ground truth: [`Renderer::supersample`] at `side²` samples (the
     /// default [`TRUTH_SIDE`]) with [`Prefilter::TRUTH`], no sample-level
     /// pre-filtering and the normal map's finest level, so that it carries
     /// none of the filters it judges. `measure::truth` caches it.

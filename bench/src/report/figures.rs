@@ -26,7 +26,7 @@ impl Report {
         let (p, l) = pick(&|r| r.prefilter && matches!(r.mode.method, Method::Ssaa));
         series.push(Series { name: "SSAA".into(), color: RED, points: p, line: true, point_labels: l });
         let (p, l) =
-            pick(&|r| r.prefilter && matches!(r.mode.method, Method::Agaa { split, .. } if split != Split::Always));
+            pick(&|r| r.prefilter && matches!(r.mode.method, Method::Agaa { split, .. } if split != Split::Fixed));
         series.push(Series {
             name: "AGAA adaptive".into(),
             color: BLUE,
@@ -34,7 +34,7 @@ impl Report {
             line: false,
             point_labels: l.iter().map(|n| n.trim_start_matches("agaa").to_string()).collect(),
         });
-        let (p, _) = pick(&|r| r.prefilter && matches!(r.mode.method, Method::Agaa { split: Split::Always, .. }));
+        let (p, _) = pick(&|r| r.prefilter && matches!(r.mode.method, Method::Agaa { split: Split::Fixed, .. }));
         series.push(Series {
             name: "AGAA fixed".into(),
             color: GREY,

@@ -10,7 +10,7 @@ use crate::compare::compare;
 use crate::expect::expected;
 use crate::gpu::Gpu;
 use crate::harness::Harness;
-use crate::pipeline::frame::Pipeline;
+use crate::pipeline::frame::Renderer;
 use crate::scene::Scene;
 use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
@@ -256,14 +256,14 @@ pub fn lighting(
     let scene = Scene::default_scene(most, seed);
     let mut out = Vec::new();
     for binding in [LightBinding::Uniform, LightBinding::Storage] {
-        let mut p = Pipeline::with_light_binding(gpu, &scene, size.0, size.1, binding).map_err(|e| e.to_string())?;
+        let mut p = Renderer::with_light_binding(gpu, &scene, size.0, size.1, binding).map_err(|e| e.to_string())?;
         for mode in [Mode::ssaa(4), Mode::agaa(4, NdfMode::Sggx, Split::Distance)] {
             let mut points = Vec::new();
             for &k in counts {
                 let k = p.use_lights(k);
                 progress(&format!("{} {binding:?} {k} lights", mode.name()));
                 let t: Vec<f64> = (0..runs.max(1))
-                    .map(|_| p.render(gpu, mode, Prefilter::SEED, Vec2::ZERO).map(|f| f.ms("light")))
+                    .map(|_| p.render(gpu, mode, Prefilter::TALK, Vec2::ZERO).map(|f| f.ms("light")))
                     .collect::<Result<_, _>>()
                     .map_err(|e| e.to_string())?;
                 points.push((k, median(t)));

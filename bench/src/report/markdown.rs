@@ -26,7 +26,7 @@ impl Report {
     /// The table as CSV (one row per mode).
     pub fn csv(&self) -> String {
         let mut s = String::from(
-            "mode,samples,method,ndf,split,output,prefilter,shading_ms,shading_ms_q1,shading_ms_q3,fill_ms,light_ms,light_ms_q1,light_ms_q3,light_unlit_ms,merge_ms,resolve_ms,frame_ms,ratio_vs_ssaa,ideal_ratio,points_ratio,lit_once,flip,psnr_db,flicker,extra_bytes_per_pixel,seed_bytes_per_pixel\n",
+            "mode,samples,method,ndf,split,output,prefilter,shading_ms,shading_ms_q1,shading_ms_q3,fill_ms,light_ms,light_ms_q1,light_ms_q3,light_unlit_ms,merge_ms,resolve_ms,frame_ms,ratio_vs_ssaa,ideal_ratio,points_ratio,lit_once,flip,psnr_db,flicker,extra_bytes_per_pixel,talk_bytes_per_pixel\n",
         );
         for r in &self.rows {
             let (method, ndf, split) = match r.mode.method {
@@ -62,7 +62,7 @@ impl Report {
                 r.psnr,
                 r.flicker,
                 r.mode.extra_bytes(),
-                r.mode.seed_bytes().map_or(String::new(), |b| b.to_string()),
+                r.mode.talk_bytes().map_or(String::new(), |b| b.to_string()),
             ));
         }
         s
@@ -71,7 +71,7 @@ impl Report {
     /// The headline table (4×, 8×, 16×) in Markdown.
     pub fn headline_table(&self) -> String {
         let mut s = String::from(
-            "| mode | shading ms (IQR) | light pass ms | vs SSAA same N | ideal | lit once | FLIP | PSNR dB | extra B/px | seed's B/px |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
+            "| mode | shading ms (IQR) | light pass ms | vs SSAA same N | ideal | lit once | FLIP | PSNR dB | extra B/px | talk's B/px |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
         );
         for n in HEADLINE_SAMPLES {
             for r in self.rows.iter().filter(|r| r.mode.samples == n && headline(&r.mode) && r.prefilter) {
@@ -89,7 +89,7 @@ impl Report {
                     r.flip,
                     r.psnr,
                     r.mode.extra_bytes(),
-                    r.mode.seed_bytes().map_or("-".into(), |b| b.to_string())
+                    r.mode.talk_bytes().map_or("-".into(), |b| b.to_string())
                 ));
             }
         }
@@ -168,11 +168,11 @@ impl Report {
              at the same N over the mode's, both from this run. *Ideal* is what that ratio would be if the mode cost SSAA's time \
              minus the lighting of the points it does not light (SSAA's lighting pass lit against unlit): the per-sample loading, \
              merging and resolving stay, so it is the most that lighting fewer points buys on this device. *Extra B/px* is what the \
-             mode allocates beyond SSAA at the same N (AGAA: its metadata; with the seed's merge pass also its two aggregate colors); \
-             *seed's B/px* is the seed's accounting of AGAA's overhead, which counts the per-sample merged colors too (26 at 4×). The \
-             seed's anchors (UE4, GTX 1080, 1080p): 4× AGAA lighting 1.65× faster than 4× SSAA, 8× 2.6×.\n\n![Pareto](pareto.png)\n\n",
+             mode allocates beyond SSAA at the same N (AGAA: its metadata; with the talk's merge pass also its two aggregate colors); \
+             *talk's B/px* is the talk's accounting of AGAA's overhead, which counts the per-sample merged colors too (26 at 4×). The \
+             talk's anchors (UE4, GTX 1080, 1080p): 4× AGAA lighting 1.65× faster than 4× SSAA, 8× 2.6×.\n\n![Pareto](pareto.png)\n\n",
         );
-        s.push_str("## Per stage\n\nMedian ms per pass. *samples*: the lighting pass writes the per-sample colors and the resolve pass resolves them (the default); *-merge*: the seed's layout, AGAA's lighting pass writes two colors per pixel and a merge pass the per-sample colors; *-fused*: the lighting pass resolves, no per-sample buffer. *Light unlit* is the lighting pass with its lighting compiled out and everything it loads and builds kept.\n\n");
+        s.push_str("## Per stage\n\nMedian ms per pass. *samples*: the lighting pass writes the per-sample colors and the resolve pass resolves them (the default); *-aggregates*: the talk's layout, AGAA's lighting pass writes two colors per pixel and a merge pass the per-sample colors; *-resolved*: the lighting pass resolves, no per-sample buffer. *Light unlit* is the lighting pass with its lighting compiled out and everything it loads and builds kept.\n\n");
         s.push_str(&self.stage_table());
         s.push_str("\n## Every mode\n\n| mode | shading ms (IQR) | light pass ms | light unlit | frame ms | vs SSAA | ideal | points | lit once | FLIP | PSNR dB | flicker | extra B/px |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
         for r in &self.rows {

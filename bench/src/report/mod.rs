@@ -34,7 +34,7 @@ use crate::gpu::Gpu;
 use crate::measure::truth::truth;
 use crate::measure::{display, flicker, flip, psnr};
 use crate::pipeline::check::TwinInputs;
-use crate::pipeline::frame::{Frame, Pipeline};
+use crate::pipeline::frame::{Frame, Renderer};
 use crate::pipeline::reference::{CONVERGENCE_SIDE, TRUTH_SIDE};
 use crate::pipeline::tiles::tile_light_counts;
 use crate::scene::Scene;
@@ -70,7 +70,7 @@ pub fn mode_grid(samples: &[u32]) -> Vec<(Mode, bool)> {
         for ndf in [NdfMode::None, NdfMode::Toksvig, NdfMode::Sggx, NdfMode::SggxAniso] {
             out.push((Mode::agaa(n, ndf, DEFAULT_SPLIT), true));
         }
-        for split in [Split::Distance, Split::Always].into_iter().filter(|s| *s != DEFAULT_SPLIT) {
+        for split in [Split::Distance, Split::Fixed].into_iter().filter(|s| *s != DEFAULT_SPLIT) {
             out.push((Mode::agaa(n, DEFAULT_NDF, split), true));
         }
     }
@@ -94,7 +94,7 @@ pub fn headline(mode: &Mode) -> bool {
 }
 
 fn prefilter(on: bool) -> Prefilter {
-    if on { Prefilter::DEFAULT } else { Prefilter::SEED }
+    if on { Prefilter::DEFAULT } else { Prefilter::TALK }
 }
 
 /// Renders each of `modes` once (warm-up: pipelines are built on first
@@ -102,7 +102,7 @@ fn prefilter(on: bool) -> Prefilter {
 /// returns the first frame and the timings of each.
 fn time_modes(
     gpu: &Gpu,
-    pipeline: &Pipeline,
+    pipeline: &Renderer,
     modes: &[(Mode, bool)],
     runs: u32,
     label: &str,
@@ -144,7 +144,7 @@ fn time_modes(
 fn truths(
     gpu: &Gpu,
     scene: &Scene,
-    pipeline: &Pipeline,
+    pipeline: &Renderer,
     shifts: &[Vec2],
     label: &str,
     progress: &mut dyn FnMut(&str),
@@ -160,7 +160,7 @@ fn truths(
 /// The flicker of `mode` against `truths` along `path` ([`flicker`]).
 fn mode_flicker(
     gpu: &Gpu,
-    pipeline: &Pipeline,
+    pipeline: &Renderer,
     mode: Mode,
     on: bool,
     path: &[Vec2],
@@ -177,7 +177,7 @@ fn mode_flicker(
 pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str)) -> Result<Report, Error> {
     let (w, h) = options.size;
     let scene = Scene::default_scene(options.lights, options.seed);
-    let pipeline = Pipeline::new(gpu, &scene, w, h)?;
+    let pipeline = Renderer::new(gpu, &scene, w, h)?;
     let path = subpixel_path(options.frames, options.seed);
     let mut shifts = vec![Vec2::ZERO];
     shifts.extend(&path);
@@ -244,7 +244,7 @@ fn validate(
 ) -> Result<Vec<ValidationRow>, Error> {
     let (w, h) = o.size;
     let scene = Scene::validation(o.lights);
-    let pipeline = Pipeline::new(gpu, &scene, w, h)?;
+    let pipeline = Renderer::new(gpu, &scene, w, h)?;
     let mut shifts = vec![Vec2::ZERO];
     shifts.extend(path);
     let mut frames = truths(gpu, &scene, &pipeline, &shifts, "validation ", progress)?;
@@ -272,8 +272,8 @@ fn validate(
 fn heavy(gpu: &Gpu, o: &ReportOptions, progress: &mut dyn FnMut(&str)) -> Result<Heavy, Error> {
     let scene = Scene::lights_heavy(o.seed);
     let (w, h) = o.size;
-    let pipeline = Pipeline::new(gpu, &scene, w, h)?;
-    let (_, buffers) = pipeline.render_buffers(gpu, Mode::ssaa(1), Prefilter::SEED, Vec2::ZERO)?;
+    let pipeline = Renderer::new(gpu, &scene, w, h)?;
+    let (_, buffers) = pipeline.render_buffers(gpu, Mode::ssaa(1), Prefilter::TALK, Vec2::ZERO)?;
     let inputs = TwinInputs::of(&pipeline);
     let mut counts = tile_light_counts(&buffers.gbuffer, &inputs);
     counts.sort_unstable();
@@ -313,7 +313,7 @@ fn scale(
     // Lights: a scene with the most lights, lit by its first k.
     let most = o.light_counts.iter().copied().max().unwrap_or(1).min(agaa_wgpu::MAX_LIGHTS);
     let (w, h) = o.size;
-    let mut p = Pipeline::new(gpu, &Scene::default_scene(most, o.seed), w, h)?;
+    let mut p = Renderer::new(gpu, &Scene::default_scene(most, o.seed), w, h)?;
     let (mut sl, mut al) = (Vec::new(), Vec::new());
     for &k in &o.light_counts {
         let k = p.use_lights(k);
@@ -327,7 +327,7 @@ fn scale(
     };
     let (mut sr, mut ar) = (Vec::new(), Vec::new());
     for &(sw, sh) in &o.sizes {
-        let p = Pipeline::new(gpu, scene, sw, sh)?;
+        let p = Renderer::new(gpu, scene, sw, sh)?;
         let mp = (sw * sh) as f64 / 1.0e6;
         let t = time_modes(gpu, &p, &modes, runs, &format!("{sw}x{sh} "), progress)?;
         sr.push((mp, t[0].1.shading_ms[0]));

@@ -110,7 +110,7 @@ pub struct ModeRow {
     pub mode: Mode,
     /// Whether the G-buffer was filled with the default sample-level
     /// pre-filter ([`Prefilter::DEFAULT`], the calibrated one) rather than
-    /// the seed's ([`Prefilter::SEED`]).
+    /// the seed's ([`Prefilter::TALK`]).
     pub prefilter: bool,
     /// Its timings.
     pub time: Timings,
@@ -129,9 +129,9 @@ pub struct ModeRow {
 }
 
 impl ModeRow {
-    /// The mode's name, `-seedfilter` with the seed's sample-level filters.
+    /// The mode's name, `-talkfilter` with the talk's sample-level filters.
     pub fn name(&self) -> String {
-        if self.prefilter { self.mode.name() } else { format!("{}-seedfilter", self.mode.name()) }
+        if self.prefilter { self.mode.name() } else { format!("{}-talkfilter", self.mode.name()) }
     }
 }
 

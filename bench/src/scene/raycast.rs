@@ -61,7 +61,7 @@ impl Prefilter {
     /// The seed's: both on, with its parameters (the library's
     /// `KAPLANYAN_BOOST` 2 and `KAPLANYAN_MAX_FOOTPRINT` 0.3, on α), the
     /// normal map's mips, over a pixel's footprint (one sample per pixel).
-    pub const SEED: Prefilter = Prefilter {
+    pub const TALK: Prefilter = Prefilter {
         toksvig: true,
         kaplanyan: true,
         footprint: 1.0,
@@ -72,7 +72,7 @@ impl Prefilter {
         finest: false,
     };
     /// Both off, the normal map's mips.
-    pub const OFF: Prefilter = Prefilter { toksvig: false, kaplanyan: false, ..Prefilter::SEED };
+    pub const OFF: Prefilter = Prefilter { toksvig: false, kaplanyan: false, ..Prefilter::TALK };
     /// The ground truth's: no pre-filtering and the normal map at its
     /// finest level. Fixed: the truth must not move with what it judges.
     pub const TRUTH: Prefilter = Prefilter { finest: true, ..Prefilter::OFF };
@@ -85,7 +85,7 @@ impl Prefilter {
     /// mips at the sample's footprint (0.0128 against 0.0202). Each sample
     /// is the truth's, fewer of them: against a converged truth the seed's
     /// sample-level filters widen lobes the samples already resolve. The
-    /// cost of changing it back to [`Prefilter::SEED`] is that error, for
+    /// cost of changing it back to [`Prefilter::TALK`] is that error, for
     /// less flicker at low sample counts (`report` measures both).
     pub const DEFAULT: Prefilter = Prefilter { finest: true, ..Prefilter::OFF };
 

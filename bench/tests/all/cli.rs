@@ -532,7 +532,7 @@ fn report_quick_writes_every_file_well_formed() {
     assert_eq!(rows.len(), grid.len(), "one row per mode");
     for (row, (mode, on)) in rows.iter().zip(&grid) {
         assert_eq!(row.len(), header.len(), "{row:?}");
-        let name = if *on { mode.name() } else { format!("{}-seedfilter", mode.name()) };
+        let name = if *on { mode.name() } else { format!("{}-talkfilter", mode.name()) };
         assert_eq!(row[0], name);
         for (k, cell) in row.iter().enumerate().skip(7) {
             assert!(cell.is_empty() || cell.parse::<f64>().is_ok(), "{}: {} = `{cell}`", row[0], header[k]);

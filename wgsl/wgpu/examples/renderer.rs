@@ -73,6 +73,16 @@ const MAX_MEAN_DIFFERENCE: f32 = 0.01;
 const MIN_MEAN: f32 = 0.05;
 
 fn main() {
+    // Headless, Mesa's implicit Vulkan layer VK_LAYER_MESA_device_select
+    // looks for a Wayland display and libwayland prints `error:
+    // XDG_RUNTIME_DIR is invalid ...`, though nothing failed; with no
+    // display there is no display GPU for it to prefer, so it is switched
+    // off by its manifest's variable (as agaa-bench does, bench/src/main.rs).
+    let display = ["WAYLAND_DISPLAY", "DISPLAY"].iter().any(|v| std::env::var_os(v).is_some());
+    if !display && std::env::var_os("NODEVICE_SELECT").is_none() {
+        // SAFETY: main's first statement: no other thread reads the environment yet.
+        unsafe { std::env::set_var("NODEVICE_SELECT", "1") };
+    }
     match run() {
         Ok(()) => {}
         Err(Failure::Usage(m)) => {

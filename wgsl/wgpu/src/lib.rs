@@ -150,8 +150,8 @@
 //! fit each other or the library, whatever the device) and from a device
 //! or shader failure.
 
+mod agaa;
 mod error;
-mod frame;
 mod gbuffer;
 mod lights;
 mod mode;
@@ -170,11 +170,11 @@ pub use agaa_wgsl;
 pub use glam;
 pub use wgpu;
 
+pub use agaa::{Agaa, TILE};
 pub use agaa_math::aggregate::NdfMode;
 #[cfg(feature = "diagnostics")]
 pub use error::checked;
 pub use error::{Error, shader_module};
-pub use frame::{Agaa, TILE};
 pub use gbuffer::{BYTES_PER_SAMPLE, GBUFFER_FORMAT, GBUFFER_USAGES, GBuffer, GBufferData, MIN_LAYERS};
 pub use lights::{GpuLight, Lights, MAX_LIGHTS, Sun};
 pub use mode::{

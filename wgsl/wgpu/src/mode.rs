@@ -44,8 +44,8 @@ pub const DEFAULT_SPLIT: Split = Split::Lobe;
 /// When AGAA lights a pixel's samples as two aggregates rather than one.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Split {
-    /// Always two (the I3D paper's), lit even when one is empty.
-    Always,
+    /// A fixed two (the I3D paper's), lit even when one is empty.
+    Fixed,
     /// When the clustering's seeds are farther apart than
     /// [`ADAPTIVE_SPLIT_THRESHOLD`] in `cluster_distance`.
     Distance,
@@ -58,7 +58,7 @@ impl Split {
     /// The clustering's parameters for this rule.
     pub const fn params(self) -> ClusterParams {
         match self {
-            Split::Always => ClusterParams { split_threshold: -1.0, criterion: SplitCriterion::Distance },
+            Split::Fixed => ClusterParams { split_threshold: -1.0, criterion: SplitCriterion::Distance },
             Split::Distance => {
                 ClusterParams { split_threshold: ADAPTIVE_SPLIT_THRESHOLD, criterion: SplitCriterion::Distance }
             }
@@ -158,34 +158,43 @@ impl Mode {
         Mode { resolve, ..self }
     }
 
-    /// A short name: `ssaa4`, `agaa4-sggx`, `agaa8-toksvig-fixed`,
-    /// `agaa8-none-lobe`, with
-    /// `-merge` for the seed's separate merge pass, `-fused` for the
-    /// resolve in the lighting pass and `-linear` for the linear resolve.
+    /// A short name: the method and sample count (`ssaa4`, `agaa8`), then
+    /// what differs from the defaults, each part named as the type's
+    /// variant: the NDF (`-none`, `-toksvig`, `-sggx-aniso`; [`DEFAULT_NDF`]
+    /// is unnamed), the split (`-distance`, `-fixed`; [`DEFAULT_SPLIT`] is
+    /// unnamed), the output (`-aggregates`, `-resolved`) and the resolve
+    /// (`-linear`). So `agaa8` is the default AGAA mode, and
+    /// `agaa8-toksvig-fixed-resolved` Toksvig's lobe, two aggregates
+    /// always, resolved in the lighting pass.
     pub fn name(&self) -> String {
-        let base = match self.method {
+        let mut name = match self.method {
             Method::Ssaa => format!("ssaa{}", self.samples),
             Method::Agaa { ndf, split } => {
                 let ndf = match ndf {
-                    NdfMode::None => "none",
-                    NdfMode::Toksvig => "toksvig",
-                    NdfMode::Sggx => "sggx",
-                    NdfMode::SggxAniso => "sggx-aniso",
+                    _ if ndf == DEFAULT_NDF => "",
+                    NdfMode::None => "-none",
+                    NdfMode::Toksvig => "-toksvig",
+                    NdfMode::Sggx => "-sggx",
+                    NdfMode::SggxAniso => "-sggx-aniso",
                 };
                 let split = match split {
-                    Split::Always => "-fixed",
-                    Split::Distance => "",
+                    _ if split == DEFAULT_SPLIT => "",
+                    Split::Fixed => "-fixed",
+                    Split::Distance => "-distance",
                     Split::Lobe => "-lobe",
                 };
-                format!("agaa{}-{ndf}{split}", self.samples)
+                format!("agaa{}{ndf}{split}", self.samples)
             }
         };
-        let base = match self.output {
-            Output::Samples => base,
-            Output::Aggregates => format!("{base}-merge"),
-            Output::Resolved => format!("{base}-fused"),
-        };
-        if self.resolve == Resolve::Linear { format!("{base}-linear") } else { base }
+        name.push_str(match self.output {
+            Output::Samples => "",
+            Output::Aggregates => "-aggregates",
+            Output::Resolved => "-resolved",
+        });
+        if self.resolve == Resolve::Linear {
+            name.push_str("-linear");
+        }
+        name
     }
 
     /// The buffers the mode allocates after the G-buffer, bytes per pixel
@@ -226,12 +235,12 @@ impl Mode {
         Mode::ssaa(self.samples).with_output(output).with_resolve(self.resolve)
     }
 
-    /// The seed's accounting of AGAA's video-memory overhead (its table for
+    /// The talk's accounting of AGAA's video-memory overhead (its table for
     /// 4×: metadata, per-aggregate lit colors and the per-sample merged
     /// colors, 2 + 8 + 16 = 26 B/px), which counts the merged colors as
     /// overhead; `None` for SSAA. 42 at 8×, 76 at 16×.
     #[cfg(feature = "diagnostics")]
-    pub fn seed_bytes(&self) -> Option<u32> {
+    pub fn talk_bytes(&self) -> Option<u32> {
         self.is_agaa().then(|| metadata_bytes(self.samples) + 8 + 4 * self.samples)
     }
 }

@@ -186,7 +186,7 @@ impl Passes {
             constants.extend([
                 ("AGAA", agaa as u8 as f64),
                 ("NDF", ndf as f64),
-                ("FIXED", (split == Split::Always) as u8 as f64),
+                ("FIXED", (split == Split::Fixed) as u8 as f64),
                 ("LOBE_SPLIT", (split == Split::Lobe) as u8 as f64),
                 ("OUTPUT", output as f64),
                 ("SHADE", variant.shade as u8 as f64),

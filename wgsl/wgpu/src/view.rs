@@ -1,7 +1,7 @@
 //! [`View`]: what one view of a renderer draws AGAA with, built per size
 //! and sample count, so that a frame allocates nothing.
 
-use crate::frame::FrameGroups;
+use crate::agaa::FrameGroups;
 use crate::mode::Output;
 use crate::params::{FrameParams, GpuFrame, check, frame_uniform};
 use crate::present::Present;
