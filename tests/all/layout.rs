@@ -380,7 +380,13 @@ fn the_passes_see_rusts_constants_and_write_none_of_their_own() {
     let paths: BTreeSet<&str> = files.iter().map(|(path, _)| *path).collect();
     assert_eq!(
         paths,
-        BTreeSet::from(["wgsl/wgpu/src/frame.wgsl", "wgsl/wgpu/src/light.wgsl", "wgsl/wgpu/src/resolve.wgsl"])
+        BTreeSet::from([
+            "wgsl/wgpu/src/frame.wgsl",
+            "wgsl/wgpu/src/light.wgsl",
+            "wgsl/wgpu/src/light_aggregate.wgsl",
+            "wgsl/wgpu/src/light_cluster.wgsl",
+            "wgsl/wgpu/src/resolve.wgsl"
+        ])
     );
     for (path, source) in files {
         // What is searched is the files as they are on disk, each one in

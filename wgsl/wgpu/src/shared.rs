@@ -1,5 +1,6 @@
 //! What Rust and the passes' WGSL share, written once: the passes
-//! (`frame.wgsl`, `light.wgsl`, `resolve.wgsl`) declare none of these
+//! (`frame.wgsl`, `light.wgsl` with its stages `light_cluster.wgsl` and
+//! `light_aggregate.wgsl`, `resolve.wgsl`) declare none of these
 //! constants; they are composed after a prelude this module writes from
 //! the Rust constants, so the two cannot drift apart.
 
@@ -58,6 +59,8 @@ pub fn constants() -> Vec<(&'static str, &'static str, String)> {
 const PRELUDE: &str = "agaa-wgpu constants (wgsl/wgpu/src/shared.rs)";
 const FRAME: (&str, &str) = ("wgsl/wgpu/src/frame.wgsl", include_str!("frame.wgsl"));
 const LIGHT: (&str, &str) = ("wgsl/wgpu/src/light.wgsl", include_str!("light.wgsl"));
+const LIGHT_CLUSTER: (&str, &str) = ("wgsl/wgpu/src/light_cluster.wgsl", include_str!("light_cluster.wgsl"));
+const LIGHT_AGGREGATE: (&str, &str) = ("wgsl/wgpu/src/light_aggregate.wgsl", include_str!("light_aggregate.wgsl"));
 const RESOLVE: (&str, &str) = ("wgsl/wgpu/src/resolve.wgsl", include_str!("resolve.wgsl"));
 
 /// The prelude: every constant, then the lighting pass's binding of the
@@ -78,13 +81,16 @@ pub(crate) fn prelude(binding: Option<LightBinding>) -> String {
 }
 
 /// The lighting pass (clustering, aggregation, lighting, merge) composed
-/// for wgpu, its lights bound as `binding`.
+/// for wgpu, its lights bound as `binding`: the pass, then its stages'
+/// files.
 pub(crate) fn light(binding: LightBinding) -> Composed {
     composed(
         &[Module::Aggregate, Module::Light, Module::View, Module::Cluster, Module::Tonemap, Module::Gbuffer],
         &prelude(Some(binding)),
         LIGHT,
     )
+    .with(LIGHT_CLUSTER.0, LIGHT_CLUSTER.1)
+    .with(LIGHT_AGGREGATE.0, LIGHT_AGGREGATE.1)
 }
 
 /// The merge and resolve passes composed for wgpu.
@@ -100,8 +106,8 @@ fn composed(modules: &[Module], prelude: &str, (path, source): (&str, &str)) -> 
 /// Every pass's own files, path and source, as they are composed after
 /// the prelude: for tools that hash or search them.
 #[cfg(feature = "diagnostics")]
-pub fn pass_sources() -> [(&'static str, &'static str); 3] {
-    [FRAME, LIGHT, RESOLVE]
+pub fn pass_sources() -> [(&'static str, &'static str); 5] {
+    [FRAME, LIGHT, LIGHT_CLUSTER, LIGHT_AGGREGATE, RESOLVE]
 }
 
 /// The lighting and resolve passes as composed for wgpu (the library, the

@@ -1,0 +1,86 @@
+// The lighting pass's second stage (light.wgsl has the pass): each
+// aggregate's attributes averaged once and its lobe built.
+// Rust twin: math/src/stages/formulas.rs aggregate_samples
+
+// Aggregation: every member's attributes in the format used for shading,
+// summed per aggregate in sample order (the twin's order; a non-member
+// adds an exact zero), then each aggregate built from its means. The
+// samples are loaded again rather than kept from light_load_samples:
+// measured no slower, and that keeps 5 words per sample instead of 13.
+// Rust twin: stages aggregate_samples, for aggregates 0 and 1
+fn light_aggregate_samples(xy: vec2<u32>, s: ptr<function, LightSamples>, c: LightClusters) -> array<LightPoint, 2> {
+    let count1 = countOneBits(c.mask);
+    let w0 = 1.0 / f32(max(SAMPLES - count1, 1u));
+    let w1 = 1.0 / f32(max(count1, 1u));
+    var normal_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
+    var a2_sum = array<f32, 2>(0.0, 0.0);
+    var diffuse_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
+    var f0_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
+    var depth_sum = array<f32, 2>(0.0, 0.0);
+    var shadow_sum = array<f32, 2>(0.0, 0.0);
+    var sg = array<AgaaSggx, 2>(AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)), AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)));
+    for (var i = 0u; i < SAMPLES; i++) {
+        let g = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
+        let dc = agaa_diffuse_color(g.base_color, g.metallic);
+        let f0 = agaa_specular_color(g.base_color, g.metallic, g.specular);
+        let in1 = ((c.mask >> i) & 1u) == 1u;
+        normal_sum[0] += select((*s).normal[i], vec3<f32>(0.0), in1);
+        normal_sum[1] += select(vec3<f32>(0.0), (*s).normal[i], in1);
+        a2_sum[0] += select(g.a2_widened, 0.0, in1);
+        a2_sum[1] += select(0.0, g.a2_widened, in1);
+        diffuse_sum[0] += select(dc, vec3<f32>(0.0), in1);
+        diffuse_sum[1] += select(vec3<f32>(0.0), dc, in1);
+        f0_sum[0] += select(f0, vec3<f32>(0.0), in1);
+        f0_sum[1] += select(vec3<f32>(0.0), f0, in1);
+        depth_sum[0] += select((*s).depth[i], 0.0, in1);
+        depth_sum[1] += select(0.0, (*s).depth[i], in1);
+        shadow_sum[0] += select(g.shadow, 0.0, in1);
+        shadow_sum[1] += select(0.0, g.shadow, in1);
+        if NDF == NDF_SGGX || NDF == NDF_SGGX_ANISO {
+            let t = agaa_sggx_from_normal((*s).normal[i], g.a2_widened);
+            sg[0] = agaa_sggx_add(sg[0], t, select(w0, 0.0, in1));
+            sg[1] = agaa_sggx_add(sg[1], t, select(0.0, w1, in1));
+        }
+    }
+    let ndc = frame_ndc(frame, xy, vec2<f32>(0.0));
+    return array<LightPoint, 2>(
+        light_aggregate_point(normal_sum[0] * w0, a2_sum[0] * w0, sg[0], diffuse_sum[0] * w0, f0_sum[0] * w0,
+            depth_sum[0] * w0, shadow_sum[0] * w0, c.models.x, ndc),
+        light_aggregate_point(normal_sum[1] * w1, a2_sum[1] * w1, sg[1], diffuse_sum[1] * w1, f0_sum[1] * w1,
+            depth_sum[1] * w1, shadow_sum[1] * w1, c.models.y, ndc),
+    );
+}
+
+// An aggregate from its members' means (the NDF of NDF), the filter's
+// widening scaled by frame.spread_scale. Rust twin: the end of stages
+// aggregate_samples
+fn light_aggregate_point(normal: vec3<f32>, a2: f32, sg: AgaaSggx, diffuse: vec3<f32>, f0: vec3<f32>, depth: f32, shadow: f32, model: u32, ndc: vec2<f32>) -> LightPoint {
+    var lobe = agaa_aggregate_lobe_mean(normal, a2);
+    var widened = sg;
+    var basis = LightSggxFrame(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0), sg);
+    if NDF == NDF_TOKSVIG {
+        lobe = agaa_aggregate_lobe_toksvig(normal, a2);
+    } else if NDF == NDF_SGGX {
+        lobe = agaa_aggregate_lobe_sggx(sg, normal, a2);
+    } else if NDF == NDF_SGGX_ANISO {
+        widened = light_sggx_widened(sg, lobe);
+        basis = light_sggx_frame(widened);
+    }
+    let k = frame.spread_scale;
+    if k != 1.0 && (NDF == NDF_TOKSVIG || NDF == NDF_SGGX) {
+        let mean = agaa_clamp_a2(a2);
+        lobe.a2_iso = agaa_clamp_a2(mean + k * (lobe.a2_iso - mean));
+    }
+    return LightPoint(lobe, widened, basis, diffuse, f0, agaa_view_position(ndc, depth, frame.tan_half_fov), shadow, model);
+}
+
+// The aggregate's mean SGGX matrix with its spread over the mean lobe's
+// doubled (the convention of agaa_aggregate_lobe_sggx: the normals' slope
+// variance σ² enters the mean matrix once, a lobe's α² holds 2σ²) and
+// scaled by frame.spread_scale: S' = S₀ + 2k (S − S₀), S₀ the mean lobe's
+// surface-like matrix. Rust twin: stages sggx_widened
+fn light_sggx_widened(s: AgaaSggx, mean: AgaaGgxLobe) -> AgaaSggx {
+    let s0 = agaa_sggx_from_normal(mean.normal, mean.a2_iso);
+    let k = 2.0 * frame.spread_scale;
+    return AgaaSggx(s0.diag + k * (s.diag - s0.diag), s0.off + k * (s.off - s0.off));
+}

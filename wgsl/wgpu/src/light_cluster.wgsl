@@ -1,0 +1,198 @@
+// The lighting pass's first stage (light.wgsl has the pass): each pixel's
+// samples loaded and clustered into at most two aggregates.
+// Rust twin: math/src/cluster.rs assign_clusters_with_margin
+
+// Whether two seeds split under the lobe criterion.
+// Rust twin: math/src/cluster.rs lobe_split
+fn light_lobe_split(depth_a: f32, normal_a: vec3<f32>, a2_a: f32, depth_b: f32, normal_b: vec3<f32>, a2_b: f32, kappa: f32) -> bool {
+    let scale = max(max(abs(depth_a), abs(depth_b)), AGAA_MIN_CLUSTER_DEPTH);
+    let dz = saturate(abs(depth_a - depth_b) / scale);
+    let dn = normal_a - normal_b;
+    let chord = saturate(0.5 * sqrt(dot(dn, dn)));
+    let width = kappa * 0.5 * (sqrt(agaa_clamp_a2(a2_a)) + sqrt(agaa_clamp_a2(a2_b)));
+    return dz > AGAA_CLUSTER_DEPTH_TOL || chord > width;
+}
+
+// Whether (count, id) ranks before (other_count, other_id): more samples first, then the smaller id.
+fn light_ranks_before(count: u32, id: u32, other_count: u32, other_id: u32) -> bool {
+    return count > other_count || (count == other_count && id < other_id);
+}
+
+// The depth bounds of a pixel's lit samples: near > far while it has none.
+struct LightBounds {
+    near: f32,
+    far: f32,
+}
+
+fn light_bounds_add(b: LightBounds, depth: f32, model: u32) -> LightBounds {
+    if model == MODEL_UNLIT {
+        return b;
+    }
+    return LightBounds(min(b.near, depth), max(b.far, depth));
+}
+
+// A pixel's samples as clustering reads them (the fields of the twin's
+// GSample it uses), decoded once, with what the pass keeps from the load.
+struct LightSamples {
+    normal: array<vec3<f32>, 16>,
+    depth: array<f32, 16>,
+    a2: array<f32, 16>,
+    model: array<u32, 16>,
+    // Whether every sample has model[0].
+    one_model: bool,
+    // The samples' gbuffer_emissive_bits OR-ed: the merge reloads the
+    // samples' emissive only where it is not 0.
+    emissive_bits: u32,
+    bounds: LightBounds,
+}
+
+fn light_load_samples(xy: vec2<u32>) -> LightSamples {
+    var s: LightSamples;
+    s.one_model = true;
+    s.emissive_bits = 0u;
+    s.bounds = LightBounds(3.4e38, 0.0);
+    for (var i = 0u; i < SAMPLES; i++) {
+        let surface = textureLoad(g0, xy, i, 0);
+        let material = textureLoad(g1, xy, i, 0);
+        s.normal[i] = agaa_gbuffer_normal(surface);
+        s.depth[i] = agaa_gbuffer_depth(surface);
+        s.a2[i] = agaa_gbuffer_a2_widened(surface);
+        s.model[i] = agaa_gbuffer_shading_model(material);
+        s.emissive_bits |= agaa_gbuffer_emissive_bits(material);
+        s.one_model = s.one_model && s.model[i] == s.model[0];
+        s.bounds = light_bounds_add(s.bounds, s.depth[i], s.model[i]);
+    }
+    return s;
+}
+
+// SSAA loads only the depth bounds before the barriers.
+fn light_depth_bounds(xy: vec2<u32>) -> LightBounds {
+    var b = LightBounds(3.4e38, 0.0);
+    for (var i = 0u; i < SAMPLES; i++) {
+        b = light_bounds_add(b, agaa_gbuffer_depth(textureLoad(g0, xy, i, 0)), agaa_gbuffer_shading_model(textureLoad(g1, xy, i, 0)));
+    }
+    return b;
+}
+
+// A sweep's farthest sample and its fields, kept as it is found (the
+// samples are indexed by loop counters only, so they stay registers).
+struct LightSeed {
+    index: u32,
+    distance: f32,
+    depth: f32,
+    normal: vec3<f32>,
+    a2: f32,
+}
+
+// The sample farthest from `seed` (ties: the smaller index), skipping
+// seed.index; the seed itself when there is none. Rust twin: cluster.rs farthest_from
+fn light_farthest_from(s: ptr<function, LightSamples>, seed: LightSeed) -> LightSeed {
+    var best = LightSeed(seed.index, -1.0, seed.depth, seed.normal, seed.a2);
+    for (var j = 0u; j < SAMPLES; j++) {
+        let d = agaa_cluster_distance((*s).model[0], seed.depth, seed.normal, (*s).model[0], (*s).depth[j], (*s).normal[j]);
+        if j != seed.index && d > best.distance {
+            best = LightSeed(j, d, (*s).depth[j], (*s).normal[j], (*s).a2[j]);
+        }
+    }
+    return best;
+}
+
+// The assignment of a pixel's samples: bit i the aggregate of sample i,
+// and the aggregates' models. Rust twin: cluster.rs Clusters
+struct LightClusters {
+    mask: u32,
+    models: vec2<u32>,
+}
+
+// One model: two farthest-point sweeps seed the aggregates, split by the
+// distance or the lobe criterion; each sample joins its nearer seed.
+// Rust twin: the one-model branch of cluster.rs assign_clusters_with_margin
+fn light_split_by_distance(s: ptr<function, LightSamples>) -> u32 {
+    let a = light_farthest_from(s, LightSeed(0u, 0.0, (*s).depth[0], (*s).normal[0], (*s).a2[0]));
+    let b = light_farthest_from(s, a);
+    let t = frame.split_threshold;
+    var split = b.distance > t;
+    if LOBE_SPLIT {
+        split = b.distance > 0.0 && (t < 0.0 || light_lobe_split(a.depth, a.normal, a.a2, b.depth, b.normal, b.a2, t));
+    }
+    var mask = 0u;
+    if SAMPLES > 1u && split {
+        for (var i = 0u; i < SAMPLES; i++) {
+            let to_b = agaa_cluster_distance((*s).model[0], (*s).depth[i], (*s).normal[i], (*s).model[0], b.depth, b.normal);
+            let to_a = agaa_cluster_distance((*s).model[0], (*s).depth[i], (*s).normal[i], (*s).model[0], a.depth, a.normal);
+            if to_b < to_a {
+                mask |= 1u << i;
+            }
+        }
+        // Labels: aggregate 0 is the one holding sample 0.
+        if (mask & 1u) == 1u {
+            mask ^= (1u << SAMPLES) - 1u;
+        }
+    }
+    return mask;
+}
+
+// Several models: the two most frequent get the aggregates, the smaller id
+// aggregate 0 (each distinct model ranked at its first sample); a third
+// model joins the aggregate holding its nearest sample.
+// Rust twin: the several-model branch of cluster.rs assign_clusters_with_margin
+fn light_split_by_model(s: ptr<function, LightSamples>) -> LightClusters {
+    var first_id = 0u;
+    var first_count = 0u;
+    var second_id = 0u;
+    var second_count = 0u;
+    for (var i = 0u; i < SAMPLES; i++) {
+        var count = 0u;
+        var seen = false;
+        for (var j = 0u; j < SAMPLES; j++) {
+            count += select(0u, 1u, (*s).model[j] == (*s).model[i]);
+            seen = seen || (j < i && (*s).model[j] == (*s).model[i]);
+        }
+        if !seen {
+            if light_ranks_before(count, (*s).model[i], first_count, first_id) {
+                second_id = first_id;
+                second_count = first_count;
+                first_id = (*s).model[i];
+                first_count = count;
+            } else if second_count == 0u || light_ranks_before(count, (*s).model[i], second_count, second_id) {
+                second_id = (*s).model[i];
+                second_count = count;
+            }
+        }
+    }
+    let pair = vec2<u32>(min(first_id, second_id), max(first_id, second_id));
+    var mask = 0u;
+    for (var i = 0u; i < SAMPLES; i++) {
+        if (*s).model[i] == pair.y {
+            mask |= 1u << i;
+        } else if (*s).model[i] != pair.x {
+            var near0 = 3.4e38;
+            var near1 = 3.4e38;
+            for (var j = 0u; j < SAMPLES; j++) {
+                let d = agaa_cluster_distance(0u, (*s).depth[i], (*s).normal[i], 0u, (*s).depth[j], (*s).normal[j]);
+                if (*s).model[j] == pair.x {
+                    near0 = min(near0, d);
+                }
+                if (*s).model[j] == pair.y {
+                    near1 = min(near1, d);
+                }
+            }
+            if near1 < near0 {
+                mask |= 1u << i;
+            }
+        }
+    }
+    return LightClusters(mask, pair);
+}
+
+// Clustering. Rust twin: math/src/cluster.rs assign_clusters
+fn light_assign_clusters(s: ptr<function, LightSamples>) -> LightClusters {
+    if !CLUSTER {
+        // One aggregate whatever the samples (a measurement variant).
+        return LightClusters(0u, vec2<u32>((*s).model[0]));
+    }
+    if (*s).one_model {
+        return LightClusters(light_split_by_distance(s), vec2<u32>((*s).model[0]));
+    }
+    return light_split_by_model(s);
+}
