@@ -174,6 +174,8 @@ impl Report {
         );
         s.push_str("## Per stage\n\nMedian ms per pass. *samples*: the lighting pass writes the per-sample colors and the resolve pass resolves them (the default); *-aggregates*: the talk's layout, AGAA's lighting pass writes two colors per pixel and a merge pass the per-sample colors; *-resolved*: the lighting pass resolves, no per-sample buffer. *Light unlit* is the lighting pass with its lighting compiled out and everything it loads and builds kept.\n\n");
         s.push_str(&self.stage_table());
+        s.push_str("\n## Roofline\n\n");
+        s.push_str(&self.roofline_table());
         s.push_str("\n## Every mode\n\n| mode | shading ms (IQR) | light pass ms | light unlit | frame ms | vs SSAA | ideal | points | lit once | FLIP | PSNR dB | flicker | extra B/px |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
         for r in &self.rows {
             let t = &r.time;

@@ -24,6 +24,7 @@ pub mod goals;
 pub mod kernels;
 pub mod markdown;
 pub mod plot;
+pub mod roofline;
 mod rows;
 
 pub use crops::crop_rect;
@@ -186,6 +187,8 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
     progress("ground truth at 1024 samples");
     let dense = display(&truth(gpu, &scene, &pipeline, CONVERGENCE_SIDE, Vec2::ZERO, Resolve::Tonemapped)?.0);
     let convergence = flip(&dense, &ground, w, h).0;
+    progress("copy bandwidth");
+    let bandwidth = roofline::measure_bandwidth(gpu, options.runs)?;
     let grid = mode_grid(&options.samples);
     let timed = time_modes(gpu, &pipeline, &grid, options.runs, "", progress)?;
     let mut rows = Vec::new();
@@ -216,6 +219,7 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
         scaling,
         heavy,
         validation,
+        bandwidth,
         adapter: gpu.describe(),
     })
 }

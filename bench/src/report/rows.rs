@@ -202,6 +202,8 @@ pub struct Report {
     pub heavy: Heavy,
     /// The validation view's modes.
     pub validation: Vec<ValidationRow>,
+    /// The adapter's copy bandwidth (the roofline's).
+    pub bandwidth: super::roofline::Bandwidth,
     /// The adapter, for the record.
     pub adapter: String,
 }
