@@ -36,6 +36,20 @@ pub struct ReportArgs {
     /// The device.
     #[arg(long, value_enum, default_value_t = GpuTarget::Vulkan)]
     target: GpuTarget,
+    /// The device the headline modes' stages and roofline are measured on too, in the same run (default: the other of vulkan and gl).
+    #[arg(long, value_enum)]
+    second_target: Option<SecondTargetArg>,
+}
+
+/// The second target, on the command line.
+#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SecondTargetArg {
+    /// wgpu's Vulkan backend.
+    Vulkan,
+    /// wgpu's GL backend.
+    Gl,
+    /// No second target.
+    None,
 }
 
 fn machine() -> String {
@@ -85,7 +99,22 @@ pub fn run(args: ReportArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
         indicatif::ProgressBar::hidden()
     };
     let mut progress = |step: &str| bar.set_message(step.to_string());
-    let report = measure(gpu, &options, &mut progress)?;
+    let second = match args.second_target {
+        Some(SecondTargetArg::None) => None,
+        Some(SecondTargetArg::Vulkan) => Some(GpuTarget::Vulkan),
+        Some(SecondTargetArg::Gl) => Some(GpuTarget::Gl),
+        None if args.target == GpuTarget::Vulkan => Some(GpuTarget::Gl),
+        None => Some(GpuTarget::Vulkan),
+    };
+    let second = second
+        .map(|t| Gpu::open(t.target()).map_err(|e| environment(format!("{e} (or pass --second-target none)"))))
+        .transpose()?;
+    let mut report = measure(gpu, &options, &mut progress)?;
+    if let Some(g) = &second {
+        let _ = writeln!(log, "second adapter {}", g.describe());
+        report.second = Some(crate::report::second::measure(g, &options, &mut progress)?);
+        super::device_ok(g)?;
+    }
     let command = std::env::args().collect::<Vec<_>>().join(" ");
     let mut md = report.markdown(&command, &machine(), &commit());
     if args.kernels {

@@ -176,6 +176,10 @@ impl Report {
         s.push_str(&self.stage_table());
         s.push_str("\n## Roofline\n\n");
         s.push_str(&self.roofline_table());
+        if let Some(second) = &self.second {
+            s.push_str("\n## Second target\n\nThe headline modes' stages and roofline on the second adapter, in the same run.\n\n");
+            s.push_str(&second.markdown(o.size));
+        }
         s.push_str("\n## Every mode\n\n| mode | shading ms (IQR) | light pass ms | light unlit | frame ms | vs SSAA | ideal | points | lit once | FLIP | PSNR dB | flicker | extra B/px |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
         for r in &self.rows {
             let t = &r.time;
@@ -251,7 +255,7 @@ impl Report {
 }
 
 /// One row of a stage table.
-fn stage_cells(name: &str, t: &Timings, ratio: Option<f64>) -> String {
+pub(super) fn stage_cells(name: &str, t: &Timings, ratio: Option<f64>) -> String {
     let pass = |p: &str| t.pass_ms.get(p).map_or("-".into(), |v| format!("{v:.1}"));
     let passes: Vec<String> = SHADING_PASSES.iter().map(|p| pass(p)).collect();
     format!(

@@ -26,6 +26,7 @@ pub mod markdown;
 pub mod plot;
 pub mod roofline;
 mod rows;
+pub mod second;
 
 pub use crops::crop_rect;
 use crops::{decompose, flip_map, mean_over};
@@ -220,6 +221,7 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
         heavy,
         validation,
         bandwidth,
+        second: None,
         adapter: gpu.describe(),
     })
 }

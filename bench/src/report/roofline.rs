@@ -186,46 +186,56 @@ impl Report {
     /// pass's bytes, its floor at the copy kernel's bandwidth, its time and
     /// the ratio; the lighting pass unlit beside it.
     pub fn roofline_table(&self) -> String {
-        let b = &self.bandwidth;
-        let tried: Vec<String> = b.kernels.iter().map(|(w, r)| format!("{w}: {:.2}", r / 1.0e9)).collect();
-        let mut s = format!(
-            "The copy kernel moved {:.2} GB/s at its fastest, {} words of 16 B per invocation (GB/s by words: {}; read plus \
-             written, {} MiB each way), `copy_buffer_to_buffer` {:.2} GB/s, each timed by the wall clock around its submission \
-             and completion. A pass's *floor* is its bytes at the copy kernel's rate; *× floor* is its \
-             median time over that, and *unlit × floor* the lighting pass's with its lighting compiled out.\n\n\
-             | mode | pass | MB read | MB written | floor ms | ms | × floor | unlit × floor |\n\
-             |---|---|---:|---:|---:|---:|---:|---:|\n",
-            b.kernel / 1.0e9,
-            b.kernel_words,
-            tried.join(", "),
-            COPY_BYTES >> 20,
-            b.copy / 1.0e9
-        );
         let pixels = self.options.size.0 as u64 * self.options.size.1 as u64;
-        for r in self.rows.iter().filter(|r| r.prefilter && self.is_roofline_mode(&r.mode)) {
-            for p in pass_bytes(r.mode, pixels) {
-                let floor = (p.read + p.written) as f64 / b.kernel * 1.0e3;
-                let ms = r.time.pass_ms.get(p.pass).copied().unwrap_or(f64::NAN);
-                let unlit = if p.pass == "light" { format!("{:.1}", r.time.unlit_ms / floor) } else { "-".into() };
-                s.push_str(&format!(
-                    "| {} | {} | {:.1} | {:.1} | {:.2} | {:.1} | {:.1} | {unlit} |\n",
-                    r.name(),
-                    p.pass,
-                    p.read as f64 / 1.0e6,
-                    p.written as f64 / 1.0e6,
-                    floor,
-                    ms,
-                    ms / floor
-                ));
-            }
-        }
-        s
+        let rows: Vec<(String, Mode, &super::Timings)> = self
+            .rows
+            .iter()
+            .filter(|r| r.prefilter && is_roofline_mode(&r.mode))
+            .map(|r| (r.name(), r.mode, &r.time))
+            .collect();
+        roofline_rows(&self.bandwidth, pixels, &rows)
     }
+}
 
-    /// SSAA and the default AGAA at the headline counts, with each output.
-    fn is_roofline_mode(&self, mode: &Mode) -> bool {
-        let base = mode.with_output(Output::Samples);
-        super::HEADLINE_SAMPLES.contains(&mode.samples)
-            && (base == Mode::ssaa(mode.samples) || base == super::default_agaa(mode.samples))
+/// SSAA and the default AGAA at the headline counts, with each output.
+pub fn is_roofline_mode(mode: &Mode) -> bool {
+    let base = mode.with_output(Output::Samples);
+    super::HEADLINE_SAMPLES.contains(&mode.samples)
+        && (base == Mode::ssaa(mode.samples) || base == super::default_agaa(mode.samples))
+}
+
+/// The roofline's text and table for `rows` (name, mode, timings) at
+/// `pixels` pixels against bandwidth `b`.
+pub fn roofline_rows(b: &Bandwidth, pixels: u64, rows: &[(String, Mode, &super::Timings)]) -> String {
+    let tried: Vec<String> = b.kernels.iter().map(|(w, r)| format!("{w}: {:.2}", r / 1.0e9)).collect();
+    let mut s = format!(
+        "The copy kernel moved {:.2} GB/s at its fastest, {} words of 16 B per invocation (GB/s by words: {}; read plus \
+         written, {} MiB each way), `copy_buffer_to_buffer` {:.2} GB/s, each timed by the wall clock around its submission \
+         and completion. A pass's *floor* is its bytes at the copy kernel's rate; *× floor* is its median time over that, \
+         and *unlit × floor* the lighting pass's with its lighting compiled out.\n\n\
+         | mode | pass | MB read | MB written | floor ms | ms | × floor | unlit × floor |\n\
+         |---|---|---:|---:|---:|---:|---:|---:|\n",
+        b.kernel / 1.0e9,
+        b.kernel_words,
+        tried.join(", "),
+        COPY_BYTES >> 20,
+        b.copy / 1.0e9
+    );
+    for (name, mode, t) in rows {
+        for p in pass_bytes(*mode, pixels) {
+            let floor = (p.read + p.written) as f64 / b.kernel * 1.0e3;
+            let ms = t.pass_ms.get(p.pass).copied().unwrap_or(f64::NAN);
+            let unlit = if p.pass == "light" { format!("{:.1}", t.unlit_ms / floor) } else { "-".into() };
+            s.push_str(&format!(
+                "| {name} | {} | {:.1} | {:.1} | {:.2} | {:.1} | {:.1} | {unlit} |\n",
+                p.pass,
+                p.read as f64 / 1.0e6,
+                p.written as f64 / 1.0e6,
+                floor,
+                ms,
+                ms / floor
+            ));
+        }
     }
+    s
 }
