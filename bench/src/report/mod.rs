@@ -95,6 +95,16 @@ pub fn headline(mode: &Mode) -> bool {
         && (*mode == Mode::ssaa(mode.samples) || *mode == default_agaa(mode.samples))
 }
 
+/// SSAA and the default AGAA at each headline count among `samples`,
+/// calibrated pre-filter: the side measurements' modes.
+fn headline_modes(samples: &[u32]) -> Vec<(Mode, bool)> {
+    HEADLINE_SAMPLES
+        .iter()
+        .filter(|n| samples.contains(n))
+        .flat_map(|&n| [(Mode::ssaa(n), true), (default_agaa(n), true)])
+        .collect()
+}
+
 fn prefilter(on: bool) -> Prefilter {
     if on { Prefilter::DEFAULT } else { Prefilter::TALK }
 }
@@ -284,11 +294,7 @@ fn heavy(gpu: &Gpu, o: &ReportOptions, progress: &mut dyn FnMut(&str)) -> Result
     let mut counts = tile_light_counts(&buffers.gbuffer, &inputs);
     counts.sort_unstable();
     let tile_lights = [counts[0], counts[counts.len() / 2], counts[counts.len() - 1]];
-    let modes: Vec<(Mode, bool)> = HEADLINE_SAMPLES
-        .iter()
-        .filter(|n| o.samples.contains(n))
-        .flat_map(|&n| [(Mode::ssaa(n), true), (default_agaa(n), true)])
-        .collect();
+    let modes = headline_modes(&o.samples);
     let timed = time_modes(gpu, &pipeline, &modes, o.runs.div_ceil(2), "lights-heavy ", progress)?;
     let rows = modes.iter().zip(timed).map(|(&(m, _), (f, t))| (m, t, f.points_lit)).collect();
     Ok(Heavy { lights: scene.lights.len(), tile_lights, rows })

@@ -23,7 +23,7 @@ pub const RESOLVED_BYTES: u64 = 16;
 /// and of most GPUs' last level, so the copy measures memory, not cache.
 pub const COPY_BYTES: u64 = 64 << 20;
 
-/// Invocations per workgroup of the copy kernel.
+/// Invocations per workgroup of the copy kernel (its `GROUP`).
 const COPY_WORKGROUP: u32 = 256;
 
 /// The 16-byte words each invocation of the copy kernel moves, tried in
@@ -36,11 +36,12 @@ pub const COPY_WORDS: [u32; 4] = [1, 4, 16, 64];
 /// the whole grid apart, so a workgroup's invocations touch adjacent words.
 const COPY_KERNEL: &str = "
 override WORDS: u32 = 1u;
+override GROUP: u32 = 64u;
 @group(0) @binding(0) var<storage, read> src: array<vec4<u32>>;
 @group(0) @binding(1) var<storage, read_write> dst: array<vec4<u32>>;
-@compute @workgroup_size(256)
+@compute @workgroup_size(GROUP)
 fn main(@builtin(global_invocation_id) id: vec3<u32>, @builtin(num_workgroups) groups: vec3<u32>) {
-    let stride = groups.x * 256u;
+    let stride = groups.x * GROUP;
     for (var k = 0u; k < WORDS; k++) {
         dst[id.x + k * stride] = src[id.x + k * stride];
     }
@@ -50,7 +51,7 @@ fn main(@builtin(global_invocation_id) id: vec3<u32>, @builtin(num_workgroups) g
 /// The adapter's measured copy bandwidth, bytes moved (read plus written)
 /// per second, median of the runs, each timed by the wall clock around its
 /// submission and completion (an upper bound on its time: the submission's
-/// overhead is in it, under 1% of a 64 MiB copy here).
+/// overhead is in it).
 #[derive(Debug, Clone)]
 pub struct Bandwidth {
     /// The storage-to-storage copy kernel, its fastest of [`COPY_WORDS`].
@@ -87,7 +88,7 @@ pub fn measure_bandwidth(gpu: &Gpu, runs: u32) -> Result<Bandwidth, Error> {
             module: &module,
             entry_point: Some("main"),
             compilation_options: wgpu::PipelineCompilationOptions {
-                constants: &[("WORDS", words as f64)],
+                constants: &[("WORDS", words as f64), ("GROUP", COPY_WORKGROUP as f64)],
                 ..Default::default()
             },
             cache: None,

@@ -7,7 +7,7 @@
 
 use super::markdown::stage_cells;
 use super::roofline::{Bandwidth, measure_bandwidth, roofline_rows};
-use super::{HEADLINE_SAMPLES, ReportOptions, Timings, default_agaa, time_modes};
+use super::{ReportOptions, Timings, headline_modes, time_modes};
 use crate::gpu::Gpu;
 use crate::pipeline::frame::{Renderer, SHADING_PASSES};
 use crate::scene::Scene;
@@ -32,11 +32,7 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
     let pipeline = Renderer::new(gpu, &scene, w, h)?;
     progress("second target: copy bandwidth");
     let bandwidth = measure_bandwidth(gpu, options.runs)?;
-    let modes: Vec<(Mode, bool)> = HEADLINE_SAMPLES
-        .iter()
-        .filter(|n| options.samples.contains(n))
-        .flat_map(|&n| [(Mode::ssaa(n), true), (default_agaa(n), true)])
-        .collect();
+    let modes = headline_modes(&options.samples);
     let timed = time_modes(gpu, &pipeline, &modes, options.runs.div_ceil(2), "second target ", progress)?;
     let rows = modes.iter().zip(timed).map(|(&(m, _), (_, t))| (m, t)).collect();
     Ok(SecondTarget { adapter: gpu.describe(), bandwidth, rows })
