@@ -99,11 +99,7 @@ impl Report {
     /// Milliseconds per pass of SSAA and the default AGAA at the headline
     /// counts, with each output layout, in Markdown.
     pub fn stage_table(&self) -> String {
-        let mut s = format!(
-            "| mode | fill | {} | shading | light unlit | lighting (light − unlit) | clustering (unlit − unclustered) | vs SSAA |\n|---|{}\n",
-            SHADING_PASSES.join(" | "),
-            "---:|".repeat(SHADING_PASSES.len() + 6)
-        );
+        let mut s = stage_header();
         for n in HEADLINE_SAMPLES {
             let modes = [
                 Mode::ssaa(n),
@@ -123,13 +119,12 @@ impl Report {
     pub fn heavy_table(&self) -> String {
         let h = &self.heavy;
         let mut s = format!(
-            "{} point lights with 1.2× the radii (`Scene::lights_heavy`); each 8×8 tile's lighting pass sees {} to {} of them (median {}), counted by the culling's Rust twin on the G-buffer (`tile_light_counts`).\n\n| mode | fill | {} | shading | light unlit | lighting (light − unlit) | clustering (unlit − unclustered) | vs SSAA |\n|---|{}\n",
+            "{} point lights with 1.2× the radii (`Scene::lights_heavy`); each 8×8 tile's lighting pass sees {} to {} of them (median {}), counted by the culling's Rust twin on the G-buffer (`tile_light_counts`).\n\n{}",
             h.lights,
             h.tile_lights[0],
             h.tile_lights[2],
             h.tile_lights[1],
-            SHADING_PASSES.join(" | "),
-            "---:|".repeat(SHADING_PASSES.len() + 6)
+            stage_header()
         );
         for (mode, t, _) in &h.rows {
             let ssaa = h.rows.iter().find(|(m, _, _)| *m == Mode::ssaa(mode.samples)).map(|(_, t, _)| t.shading_ms[0]);
@@ -252,6 +247,15 @@ impl Report {
         );
         s
     }
+}
+
+/// The head of a stage table: the columns [`stage_cells`] fills.
+pub(super) fn stage_header() -> String {
+    format!(
+        "| mode | fill | {} | shading | light unlit | lighting (light − unlit) | clustering (unlit − unclustered) | vs SSAA |\n|---|{}\n",
+        SHADING_PASSES.join(" | "),
+        "---:|".repeat(SHADING_PASSES.len() + 6)
+    )
 }
 
 /// One row of a stage table.

@@ -130,13 +130,18 @@ pub fn measure_bandwidth(gpu: &Gpu, runs: u32) -> Result<Bandwidth, Error> {
         };
         let mut ms = Vec::new();
         for run in 0..=runs {
-            let (k, c) = (timed(&dispatch)?, timed(&copy_all)?);
+            let k = timed(&dispatch)?;
             if run > 0 {
                 ms.push(k);
-                copy.push(c);
             }
         }
         kernels.push((words, ms));
+    }
+    for run in 0..=runs {
+        let c = timed(&copy_all)?;
+        if run > 0 {
+            copy.push(c);
+        }
     }
     let rate = |v: Vec<f64>| 2.0 * COPY_BYTES as f64 / (super::rows::quartiles(v)[0] * 1.0e-3);
     let kernel: Vec<(u32, f64)> = kernels.into_iter().map(|(w, ms)| (w, rate(ms))).collect();

@@ -5,11 +5,11 @@
 //! (`tests/all/mirror.rs` and the pass checks hold the two targets to the
 //! same Rust twins).
 
-use super::markdown::stage_cells;
+use super::markdown::{stage_cells, stage_header};
 use super::roofline::{Bandwidth, measure_bandwidth, roofline_rows};
 use super::{ReportOptions, Timings, headline_modes, time_modes};
 use crate::gpu::Gpu;
-use crate::pipeline::frame::{Renderer, SHADING_PASSES};
+use crate::pipeline::frame::Renderer;
 use crate::scene::Scene;
 use agaa_wgpu::{Error, Mode};
 
@@ -41,12 +41,7 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
 impl SecondTarget {
     /// Its section of the report: the stage table and the roofline.
     pub fn markdown(&self, size: (u32, u32)) -> String {
-        let mut s = format!(
-            "Adapter: {}.\n\n| mode | fill | {} | shading | light unlit | lighting (light − unlit) | clustering (unlit − unclustered) | vs SSAA |\n|---|{}\n",
-            self.adapter,
-            SHADING_PASSES.join(" | "),
-            "---:|".repeat(SHADING_PASSES.len() + 6)
-        );
+        let mut s = format!("Adapter: {}.\n\n{}", self.adapter, stage_header());
         for (mode, t) in &self.rows {
             let ssaa = self.rows.iter().find(|(m, _)| *m == Mode::ssaa(mode.samples)).map(|(_, t)| t.shading_ms[0]);
             s.push_str(&stage_cells(&mode.name(), t, ssaa.map(|b| b / t.shading_ms[0].max(1e-9))));
