@@ -128,3 +128,77 @@ fn a_diffuse_point_has_one_color_from_every_camera() {
         eprintln!("{}: the rug point from two cameras {a} and {b}: {worst:.2e} apart", gpu.target);
     }
 }
+
+/// A xorshift64 stream in [0, 1): the crafted G-buffer's only randomness.
+fn uniform(state: &mut u64) -> f32 {
+    *state ^= *state << 13;
+    *state ^= *state >> 7;
+    *state ^= *state << 17;
+    (*state >> 40) as f32 / (1u64 << 24) as f32
+}
+
+/// Pixels the scene's views hold too rarely to test, written into the
+/// G-buffer directly: per pixel one shading model split by depth, two
+/// models, or three (the third joins the aggregate holding its nearest
+/// sample), and emissive on about one sample in four; every model, normal
+/// and depth drawn per sample.
+fn crafted(w: u32, h: u32, n: u32) -> agaa_wgpu::GBufferData {
+    use agaa_math::stages::{MODEL_STANDARD, MODEL_UNLIT, MODEL_WRAPPED};
+    let mut state = 0x9e37_79b9_7f4a_7c15u64 ^ n as u64;
+    let mut samples = Vec::new();
+    for p in 0..w * h {
+        let models: &[u32] = match p % 3 {
+            0 => &[MODEL_STANDARD],
+            1 => &[MODEL_STANDARD, MODEL_WRAPPED],
+            _ => &[MODEL_STANDARD, MODEL_WRAPPED, MODEL_UNLIT],
+        };
+        let base_depth = 2.0 + 10.0 * uniform(&mut state);
+        for _ in 0..n {
+            let mut r = || uniform(&mut state);
+            let model = models[(r() * models.len() as f32) as usize % models.len()];
+            let depth = base_depth * if r() < 0.5 { 1.0 } else { 1.5 };
+            let normal = glam::Vec3::new(r() - 0.5, r() - 0.5, 0.3 + r()).normalize();
+            let mut s = agaa_math::gbuffer::GSample::new(normal, depth, 0.01 + 0.5 * r(), model);
+            s.base_color = glam::Vec3::new(r(), r(), r());
+            s.metallic = if r() < 0.5 { 0.0 } else { 1.0 };
+            s.specular = 0.5;
+            s.shadow = r();
+            if r() < 0.25 {
+                s.emissive = glam::Vec3::new(0.5, 2.0, 0.25) * (1.0 + (r() * 4.0).floor());
+            }
+            samples.push(s);
+        }
+    }
+    agaa_wgpu::GBufferData { width: w, height: h, layers: n, samples, objects: Vec::new() }
+}
+
+/// The crafted pixels through every AGAA sample count, both outputs that
+/// write per-sample colors and the resolved one: clustering as the twin's
+/// (the several-model branch and the third model's join included), lit and
+/// merged colors, the resolve.
+#[test]
+fn crafted_pixels_cluster_light_and_merge_as_the_twins() {
+    let (w, h) = (32, 16);
+    let scene = Scene::default_scene(16, agaa_bench::scene::DEFAULT_SEED);
+    for h_ in gpu_harnesses() {
+        let gpu = h_.gpu();
+        let pipeline = Renderer::new(gpu, &scene, w, h).unwrap();
+        let inputs = TwinInputs::of(&pipeline);
+        let wrong = pipeline.render_gbuffer(gpu, Mode::default_agaa(4), &crafted(w, h + 1, 4));
+        assert!(matches!(wrong, Err(agaa_wgpu::Error::BadInput(_))), "a G-buffer of another size: {wrong:?}");
+        for n in [4, 8, 16] {
+            let data = crafted(w, h, n);
+            for mode in [
+                Mode::default_agaa(n),
+                Mode::default_agaa(n).with_output(Output::Aggregates),
+                Mode::default_agaa(n).with_output(Output::Resolved),
+            ] {
+                let (frame, buffers) = pipeline.render_gbuffer(gpu, mode, &data).unwrap();
+                let check = check_frame(mode, &frame, &buffers, &inputs);
+                eprintln!("{} {} crafted: {}", gpu.target, mode.name(), check.summary());
+                assert!(check.pass(), "{} {}: {}", gpu.target, mode.name(), check.failures.join("\n"));
+                assert_eq!(check.pixels, (w * h) as usize);
+            }
+        }
+    }
+}

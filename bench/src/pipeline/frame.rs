@@ -15,6 +15,7 @@
 //! at a time.
 
 use super::gbuffer::GBufferFill;
+use super::upload::{Source, upload};
 use crate::gpu::Gpu;
 use crate::scene::Scene;
 use crate::scene::raycast::Prefilter;
@@ -238,7 +239,7 @@ impl Renderer {
     /// sub-pixel camera path; zero for a still frame).
     pub fn render(&self, gpu: &Gpu, mode: Mode, prefilter: Prefilter, shift: Vec2) -> Result<Frame, Error> {
         let offsets = Self::pattern(mode, shift)?;
-        self.run(gpu, mode, prefilter, &offsets, Variant::FULL, false).map(|(f, _)| f)
+        self.run(gpu, mode, Source::Fill(prefilter), &offsets, Variant::FULL, false).map(|(f, _)| f)
     }
 
     /// [`Renderer::render`] with the lighting pass as `variant`: unlit, it
@@ -254,7 +255,7 @@ impl Renderer {
         variant: Variant,
     ) -> Result<Frame, Error> {
         let offsets = Self::pattern(mode, Vec2::ZERO)?;
-        self.run(gpu, mode, prefilter, &offsets, variant, false).map(|(f, _)| f)
+        self.run(gpu, mode, Source::Fill(prefilter), &offsets, variant, false).map(|(f, _)| f)
     }
 
     /// [`Renderer::render`], and every intermediate buffer read back.
@@ -266,7 +267,7 @@ impl Renderer {
         shift: Vec2,
     ) -> Result<(Frame, FrameBuffers), Error> {
         let offsets = Self::pattern(mode, shift)?;
-        let (frame, buffers) = self.run(gpu, mode, prefilter, &offsets, Variant::FULL, true)?;
+        let (frame, buffers) = self.run(gpu, mode, Source::Fill(prefilter), &offsets, Variant::FULL, true)?;
         let buffers = buffers.ok_or_else(|| Error::BadInput("the frame's buffers were not read back".into()))?;
         Ok((frame, buffers))
     }
@@ -277,7 +278,15 @@ impl Renderer {
         if offsets.len() as u32 != mode.samples {
             return Err(Error::BadInput(format!("{} offsets for {} samples", offsets.len(), mode.samples)));
         }
-        self.run(gpu, mode, prefilter, offsets, Variant::FULL, false).map(|(f, _)| f)
+        self.run(gpu, mode, Source::Fill(prefilter), offsets, Variant::FULL, false).map(|(f, _)| f)
+    }
+
+    /// [`Renderer::render_buffers`] on the caller's G-buffer (`data`, this
+    /// renderer's size, the mode's samples) instead of the fill's.
+    pub fn render_gbuffer(&self, gpu: &Gpu, mode: Mode, data: &GBufferData) -> Result<(Frame, FrameBuffers), Error> {
+        let offsets = Self::pattern(mode, Vec2::ZERO)?;
+        let (frame, buffers) = self.run(gpu, mode, Source::Data(data), &offsets, Variant::FULL, true)?;
+        Ok((frame, buffers.ok_or_else(|| Error::BadInput("the frame's buffers were not read back".into()))?))
     }
 
     fn pattern(mode: Mode, shift: Vec2) -> Result<Vec<Vec2>, Error> {
@@ -293,7 +302,7 @@ impl Renderer {
         &self,
         gpu: &Gpu,
         mode: Mode,
-        prefilter: Prefilter,
+        source: Source<'_>,
         offsets: &[Vec2],
         variant: Variant,
         keep: bool,
@@ -310,7 +319,12 @@ impl Renderer {
         let mut timer = Timestamps::new(&gpu.device, TIMED_PASSES, true);
         let mut enc = gpu.device.create_command_encoder(&Default::default());
         checked(&gpu.device, "frame", || -> Result<(), Error> {
-            self.fill.record(gpu, &mut enc, view.gbuffer(), offsets, prefilter.for_samples(n), Some(&mut timer))?;
+            match source {
+                Source::Fill(p) => {
+                    self.fill.record(gpu, &mut enc, view.gbuffer(), offsets, p.for_samples(n), Some(&mut timer))?
+                }
+                Source::Data(d) => upload(gpu, view.gbuffer(), d)?,
+            }
             let params = FrameParams {
                 spread_scale: self.spread_scale,
                 variant,

@@ -13,6 +13,7 @@ mod normal_map;
 pub mod reference;
 mod shadow;
 pub mod tiles;
+mod upload;
 
 use agaa_wgpu::{Error, checked, read_buffer, shader_module};
 use agaa_wgsl::Composed;

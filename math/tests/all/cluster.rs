@@ -506,3 +506,22 @@ fn the_lobe_criterion_splits_at_kappa_lobe_widths() {
     assert_eq!(assign_clusters(&near, lobe(0.0)).unwrap().mask, 0);
     assert_eq!(assign_clusters(&at(0.01, 2.0, 0.25), lobe(0.0)).unwrap().mask, 0b10);
 }
+
+proptest! {
+    /// The lighting pass reuses its second sweep's distances from the first
+    /// seed as the assignment's distances to it (`light_split_by_distance`),
+    /// which is exact only if the metric is symmetric to the bit: |a − b| and
+    /// the normals' difference negated round alike, max commutes.
+    #[test]
+    fn cluster_distance_is_symmetric_to_the_bit(
+        a in gsample(3),
+        b in gsample(3),
+        depths in proptest::array::uniform2(agaa_math::strategies::hard_f32()),
+    ) {
+        for (da, db) in [(a.depth, b.depth), (depths[0], depths[1])] {
+            let ab = cluster_distance(a.shading_model, da, a.normal, b.shading_model, db, b.normal);
+            let ba = cluster_distance(b.shading_model, db, b.normal, a.shading_model, da, a.normal);
+            prop_assert_eq!(ab.to_bits(), ba.to_bits(), "{} {} → {} and {}", da, db, ab, ba);
+        }
+    }
+}
