@@ -17,7 +17,10 @@
 // Set per pipeline (one pipeline per sample count and method): every loop
 // over the samples has a constant trip count, so the driver unrolls it and
 // the per-sample arrays below are registers, not memory indexed at run
-// time; the other methods' branches fold away.
+// time; the other methods' branches fold away. The Mesa targets run both
+// sides of every branch (gallivm masks them, eight invocations a vector)
+// and a loop until its last lane is done, so rare work (emissive samples,
+// a third shading model) is a loop over a bit mask, not a branch per sample.
 // Samples per pixel, the G-buffer's layers (1, 2, 4, 8, 16).
 override SAMPLES: u32 = 4u;
 // AGAA (at most two aggregates lit per pixel) or SSAA (every sample lit).
@@ -212,9 +215,14 @@ fn light_write_meta(xy: vec2<u32>, lid: u32, packed: u32) {
 // color is its aggregate's plus its own emissive (without emissive one of
 // the aggregates' two packed or tone-mapped values). Writes the samples'
 // colors (or, OUTPUT_AGGREGATES, the two lit colors) and returns the sum
-// the resolve takes. Rust twin: stages shade per aggregate, then the merge
-// (unpack_r11g11b10 of the aggregate's color + the sample's emissive)
-fn light_merge(xy: vec2<u32>, pixel: u32, points: array<LightPoint, 2>, second: bool, packed: u32, emissive_bits: u32) -> vec3<f32> {
+// the resolve takes. The per-sample colors are written from the packed
+// aggregates, then rewritten for the samples of emissive_mask only: a loop
+// over its bits costs one sample where a branch per sample would cost
+// every sample on a driver that runs both sides (lavapipe, llvmpipe). The
+// resolved sum keeps the samples' order (the twin's), so it branches.
+// Rust twin: stages shade per aggregate, then the merge (the aggregate's
+// color + the sample's emissive)
+fn light_merge(xy: vec2<u32>, pixel: u32, points: array<LightPoint, 2>, second: bool, packed: u32, emissive_mask: u32) -> vec3<f32> {
     let c0 = light_shade(points[0]);
     var c1 = vec3<f32>(0.0);
     if second {
@@ -228,23 +236,29 @@ fn light_merge(xy: vec2<u32>, pixel: u32, points: array<LightPoint, 2>, second: 
         }
         return sum;
     }
-    let packed0 = agaa_pack_r11g11b10(c0);
-    let packed1 = agaa_pack_r11g11b10(c1);
+    if OUTPUT == OUTPUT_SAMPLES {
+        let packed0 = agaa_pack_r11g11b10(c0);
+        let packed1 = agaa_pack_r11g11b10(c1);
+        for (var i = 0u; i < SAMPLES; i++) {
+            lit[pixel * SAMPLES + i] = select(packed0, packed1, ((packed >> i) & 1u) == 1u);
+        }
+        var rest = emissive_mask;
+        while rest != 0u {
+            let i = firstTrailingBit(rest);
+            rest &= rest - 1u;
+            let c = select(c0, c1, ((packed >> i) & 1u) == 1u) + agaa_gbuffer_emissive(textureLoad(g1, xy, i, 0));
+            lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
+        }
+        return sum;
+    }
     let t0 = frame_resolve_map(c0, TONEMAP);
     let t1 = frame_resolve_map(c1, TONEMAP);
     for (var i = 0u; i < SAMPLES; i++) {
         let in1 = ((packed >> i) & 1u) == 1u;
-        if emissive_bits != 0u {
-            let c = select(c0, c1, in1) + agaa_gbuffer_emissive(textureLoad(g1, xy, i, 0));
-            if OUTPUT == OUTPUT_RESOLVED {
-                sum += frame_resolve_map(c, TONEMAP);
-            } else {
-                lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
-            }
-        } else if OUTPUT == OUTPUT_RESOLVED {
-            sum += select(t0, t1, in1);
+        if ((emissive_mask >> i) & 1u) == 1u {
+            sum += frame_resolve_map(select(c0, c1, in1) + agaa_gbuffer_emissive(textureLoad(g1, xy, i, 0)), TONEMAP);
         } else {
-            lit[pixel * SAMPLES + i] = select(packed0, packed1, in1);
+            sum += select(t0, t1, in1);
         }
     }
     return sum;
@@ -276,7 +290,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
     var points: array<LightPoint, 2>;
     var second = FIXED;
     var packed = 0u;
-    var emissive_bits = 0u;
+    var emissive_mask = 0u;
     if inside && AGAA {
         var s = light_load_samples(xy);
         let c = light_assign_clusters(&s);
@@ -284,7 +298,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
         points = light_aggregate_samples(xy, &s, c);
         second = FIXED || c.mask != 0u;
         bounds = s.bounds;
-        emissive_bits = s.emissive_bits;
+        emissive_mask = s.emissive_mask;
     } else if inside {
         bounds = light_depth_bounds(xy);
     }
@@ -307,7 +321,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
     let pixel = xy.y * frame.size.x + xy.x;
     var sum: vec3<f32>;
     if AGAA {
-        sum = light_merge(xy, pixel, points, second, packed, emissive_bits);
+        sum = light_merge(xy, pixel, points, second, packed, emissive_mask);
     } else {
         sum = light_samples(xy, pixel);
     }

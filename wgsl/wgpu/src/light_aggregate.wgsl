@@ -6,7 +6,7 @@
 // summed per aggregate in sample order (the twin's order; a non-member
 // adds an exact zero), then each aggregate built from its means. The
 // samples are loaded again rather than kept from light_load_samples:
-// measured no slower, and that keeps 5 words per sample instead of 13.
+// measured no slower, and that keeps 6 words per sample instead of 13.
 // Rust twin: stages aggregate_samples, for aggregates 0 and 1
 fn light_aggregate_samples(xy: vec2<u32>, s: ptr<function, LightSamples>, c: LightClusters) -> array<LightPoint, 2> {
     let count1 = countOneBits(c.mask);
@@ -20,14 +20,15 @@ fn light_aggregate_samples(xy: vec2<u32>, s: ptr<function, LightSamples>, c: Lig
     var shadow_sum = array<f32, 2>(0.0, 0.0);
     var sg = array<AgaaSggx, 2>(AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)), AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)));
     for (var i = 0u; i < SAMPLES; i++) {
+        // The surface fields come from the samples (the decode's are unused).
         let g = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
         let dc = agaa_diffuse_color(g.base_color, g.metallic);
         let f0 = agaa_specular_color(g.base_color, g.metallic, g.specular);
         let in1 = ((c.mask >> i) & 1u) == 1u;
         normal_sum[0] += select((*s).normal[i], vec3<f32>(0.0), in1);
         normal_sum[1] += select(vec3<f32>(0.0), (*s).normal[i], in1);
-        a2_sum[0] += select(g.a2_widened, 0.0, in1);
-        a2_sum[1] += select(0.0, g.a2_widened, in1);
+        a2_sum[0] += select((*s).a2[i], 0.0, in1);
+        a2_sum[1] += select(0.0, (*s).a2[i], in1);
         diffuse_sum[0] += select(dc, vec3<f32>(0.0), in1);
         diffuse_sum[1] += select(vec3<f32>(0.0), dc, in1);
         f0_sum[0] += select(f0, vec3<f32>(0.0), in1);
@@ -37,7 +38,7 @@ fn light_aggregate_samples(xy: vec2<u32>, s: ptr<function, LightSamples>, c: Lig
         shadow_sum[0] += select(g.shadow, 0.0, in1);
         shadow_sum[1] += select(0.0, g.shadow, in1);
         if NDF == NDF_SGGX || NDF == NDF_SGGX_ANISO {
-            let t = agaa_sggx_from_normal((*s).normal[i], g.a2_widened);
+            let t = agaa_sggx_from_normal((*s).normal[i], (*s).a2[i]);
             sg[0] = agaa_sggx_add(sg[0], t, select(w0, 0.0, in1));
             sg[1] = agaa_sggx_add(sg[1], t, select(0.0, w1, in1));
         }

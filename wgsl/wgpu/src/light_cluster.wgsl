@@ -40,16 +40,16 @@ struct LightSamples {
     model: array<u32, 16>,
     // Whether every sample has model[0].
     one_model: bool,
-    // The samples' gbuffer_emissive_bits OR-ed: the merge reloads the
-    // samples' emissive only where it is not 0.
-    emissive_bits: u32,
+    // Bit i set when sample i has an emissive (gbuffer_emissive_bits not
+    // 0): the merge reloads only those samples' emissive.
+    emissive_mask: u32,
     bounds: LightBounds,
 }
 
 fn light_load_samples(xy: vec2<u32>) -> LightSamples {
     var s: LightSamples;
     s.one_model = true;
-    s.emissive_bits = 0u;
+    s.emissive_mask = 0u;
     s.bounds = LightBounds(3.4e38, 0.0);
     for (var i = 0u; i < SAMPLES; i++) {
         let surface = textureLoad(g0, xy, i, 0);
@@ -58,7 +58,7 @@ fn light_load_samples(xy: vec2<u32>) -> LightSamples {
         s.depth[i] = agaa_gbuffer_depth(surface);
         s.a2[i] = agaa_gbuffer_a2_widened(surface);
         s.model[i] = agaa_gbuffer_shading_model(material);
-        s.emissive_bits |= agaa_gbuffer_emissive_bits(material);
+        s.emissive_mask |= select(0u, 1u << i, agaa_gbuffer_emissive_bits(material) != 0u);
         s.one_model = s.one_model && s.model[i] == s.model[0];
         s.bounds = light_bounds_add(s.bounds, s.depth[i], s.model[i]);
     }
@@ -85,11 +85,14 @@ struct LightSeed {
 }
 
 // The sample farthest from `seed` (ties: the smaller index), skipping
-// seed.index; the seed itself when there is none. Rust twin: cluster.rs farthest_from
-fn light_farthest_from(s: ptr<function, LightSamples>, seed: LightSeed) -> LightSeed {
+// seed.index; the seed itself when there is none. Each sample's distance
+// from the seed is kept in `distances` (the assignment's distances to its
+// first seed: cluster_distance is symmetric to the bit). Rust twin: cluster.rs farthest_from
+fn light_farthest_from(s: ptr<function, LightSamples>, seed: LightSeed, distances: ptr<function, array<f32, 16>>) -> LightSeed {
     var best = LightSeed(seed.index, -1.0, seed.depth, seed.normal, seed.a2);
     for (var j = 0u; j < SAMPLES; j++) {
         let d = agaa_cluster_distance((*s).model[0], seed.depth, seed.normal, (*s).model[0], (*s).depth[j], (*s).normal[j]);
+        (*distances)[j] = d;
         if j != seed.index && d > best.distance {
             best = LightSeed(j, d, (*s).depth[j], (*s).normal[j], (*s).a2[j]);
         }
@@ -108,8 +111,10 @@ struct LightClusters {
 // distance or the lobe criterion; each sample joins its nearer seed.
 // Rust twin: the one-model branch of cluster.rs assign_clusters_with_margin
 fn light_split_by_distance(s: ptr<function, LightSamples>) -> u32 {
-    let a = light_farthest_from(s, LightSeed(0u, 0.0, (*s).depth[0], (*s).normal[0], (*s).a2[0]));
-    let b = light_farthest_from(s, a);
+    var to_0: array<f32, 16>;
+    var to_a: array<f32, 16>;
+    let a = light_farthest_from(s, LightSeed(0u, 0.0, (*s).depth[0], (*s).normal[0], (*s).a2[0]), &to_0);
+    let b = light_farthest_from(s, a, &to_a);
     let t = frame.split_threshold;
     var split = b.distance > t;
     if LOBE_SPLIT {
@@ -119,8 +124,7 @@ fn light_split_by_distance(s: ptr<function, LightSamples>) -> u32 {
     if SAMPLES > 1u && split {
         for (var i = 0u; i < SAMPLES; i++) {
             let to_b = agaa_cluster_distance((*s).model[0], (*s).depth[i], (*s).normal[i], (*s).model[0], b.depth, b.normal);
-            let to_a = agaa_cluster_distance((*s).model[0], (*s).depth[i], (*s).normal[i], (*s).model[0], a.depth, a.normal);
-            if to_b < to_a {
+            if to_b < to_a[i] {
                 mask |= 1u << i;
             }
         }
@@ -132,54 +136,73 @@ fn light_split_by_distance(s: ptr<function, LightSamples>) -> u32 {
     return mask;
 }
 
+// The samples whose model is `model`, one bit each.
+fn light_model_mask(s: ptr<function, LightSamples>, model: u32) -> u32 {
+    var mask = 0u;
+    for (var j = 0u; j < SAMPLES; j++) {
+        mask |= select(0u, 1u << j, (*s).model[j] == model);
+    }
+    return mask;
+}
+
 // Several models: the two most frequent get the aggregates, the smaller id
-// aggregate 0 (each distinct model ranked at its first sample); a third
-// model joins the aggregate holding its nearest sample.
+// aggregate 0; a third model joins the aggregate holding its nearest
+// sample. The loops run once per distinct model and once per sample of a
+// third model, so where a driver runs both sides of every branch (lavapipe
+// and llvmpipe mask them) a pixel of one model pays O(N) here, not the
+// O(N²) of a pair loop. Sample k's fields are read by a select over the
+// samples, which keeps them registers (a run-time index would put them in
+// memory).
 // Rust twin: the several-model branch of cluster.rs assign_clusters_with_margin
 fn light_split_by_model(s: ptr<function, LightSamples>) -> LightClusters {
+    let all = (1u << SAMPLES) - 1u;
     var first_id = 0u;
     var first_count = 0u;
     var second_id = 0u;
     var second_count = 0u;
-    for (var i = 0u; i < SAMPLES; i++) {
-        var count = 0u;
-        var seen = false;
+    var rest = all;
+    while rest != 0u {
+        let k = firstTrailingBit(rest);
+        var model = 0u;
         for (var j = 0u; j < SAMPLES; j++) {
-            count += select(0u, 1u, (*s).model[j] == (*s).model[i]);
-            seen = seen || (j < i && (*s).model[j] == (*s).model[i]);
+            model = select(model, (*s).model[j], j == k);
         }
-        if !seen {
-            if light_ranks_before(count, (*s).model[i], first_count, first_id) {
-                second_id = first_id;
-                second_count = first_count;
-                first_id = (*s).model[i];
-                first_count = count;
-            } else if second_count == 0u || light_ranks_before(count, (*s).model[i], second_count, second_id) {
-                second_id = (*s).model[i];
-                second_count = count;
-            }
+        let same = light_model_mask(s, model);
+        rest &= ~same;
+        let count = countOneBits(same);
+        if light_ranks_before(count, model, first_count, first_id) {
+            second_id = first_id;
+            second_count = first_count;
+            first_id = model;
+            first_count = count;
+        } else if second_count == 0u || light_ranks_before(count, model, second_count, second_id) {
+            second_id = model;
+            second_count = count;
         }
     }
     let pair = vec2<u32>(min(first_id, second_id), max(first_id, second_id));
-    var mask = 0u;
-    for (var i = 0u; i < SAMPLES; i++) {
-        if (*s).model[i] == pair.y {
+    let in0 = light_model_mask(s, pair.x);
+    let in1 = light_model_mask(s, pair.y);
+    var mask = in1;
+    var third = all & ~(in0 | in1);
+    while third != 0u {
+        let i = firstTrailingBit(third);
+        third &= third - 1u;
+        var depth = 0.0;
+        var normal = vec3<f32>(0.0);
+        for (var j = 0u; j < SAMPLES; j++) {
+            depth = select(depth, (*s).depth[j], j == i);
+            normal = select(normal, (*s).normal[j], j == i);
+        }
+        var near0 = 3.4e38;
+        var near1 = 3.4e38;
+        for (var j = 0u; j < SAMPLES; j++) {
+            let d = agaa_cluster_distance(0u, depth, normal, 0u, (*s).depth[j], (*s).normal[j]);
+            near0 = select(near0, min(near0, d), ((in0 >> j) & 1u) == 1u);
+            near1 = select(near1, min(near1, d), ((in1 >> j) & 1u) == 1u);
+        }
+        if near1 < near0 {
             mask |= 1u << i;
-        } else if (*s).model[i] != pair.x {
-            var near0 = 3.4e38;
-            var near1 = 3.4e38;
-            for (var j = 0u; j < SAMPLES; j++) {
-                let d = agaa_cluster_distance(0u, (*s).depth[i], (*s).normal[i], 0u, (*s).depth[j], (*s).normal[j]);
-                if (*s).model[j] == pair.x {
-                    near0 = min(near0, d);
-                }
-                if (*s).model[j] == pair.y {
-                    near1 = min(near1, d);
-                }
-            }
-            if near1 < near0 {
-                mask |= 1u << i;
-            }
         }
     }
     return LightClusters(mask, pair);
