@@ -15,9 +15,10 @@
 // (light_aggregate.wgsl), sample_point, shade, resolve_colors (here).
 
 // Set per pipeline (one pipeline per sample count and method): every loop
-// over the samples has a constant trip count, so the driver unrolls it and
-// the per-sample arrays below are registers, not memory indexed at run
-// time; the other methods' branches fold away. The Mesa targets run both
+// over the samples has a constant trip count, so the driver unrolls it (the
+// long ones run in chunks of LIGHT_CHUNK samples so that it does) and the
+// per-sample arrays below are registers, not memory indexed at run time;
+// the other methods' branches fold away. The Mesa targets run both
 // sides of every branch (gallivm masks them, eight invocations a vector)
 // and a loop until its last lane is done, so rare work (emissive samples,
 // a third shading model) is a loop over a bit mask, not a branch per sample.

@@ -2,53 +2,72 @@
 // aggregate's attributes averaged once and its lobe built.
 // Rust twin: math/src/stages/formulas.rs aggregate_samples
 
+// The two aggregates' sums, in the order of aggregate_samples.
+struct LightSums {
+    normal: array<vec3<f32>, 2>,
+    a2: array<f32, 2>,
+    diffuse: array<vec3<f32>, 2>,
+    f0: array<vec3<f32>, 2>,
+    depth: array<f32, 2>,
+    shadow: array<f32, 2>,
+    sg: array<AgaaSggx, 2>,
+}
+
+// Samples first .. first + LIGHT_CHUNK of light_aggregate_samples, added
+// to `sums`; w0 and w1 the aggregates' weights (1 / members).
+fn light_aggregate_chunk(xy: vec2<u32>, s: ptr<function, LightSamples>, mask: u32, first: u32, w0: f32, w1: f32, sums: ptr<function, LightSums>) {
+    for (var j = 0u; j < min(SAMPLES, LIGHT_CHUNK); j++) {
+        let i = first + j;
+        // The surface fields come from the samples (the decode's are unused).
+        let g = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
+        let dc = agaa_diffuse_color(g.base_color, g.metallic);
+        let f0 = agaa_specular_color(g.base_color, g.metallic, g.specular);
+        let in1 = ((mask >> i) & 1u) == 1u;
+        (*sums).normal[0] += select((*s).normal[i], vec3<f32>(0.0), in1);
+        (*sums).normal[1] += select(vec3<f32>(0.0), (*s).normal[i], in1);
+        (*sums).a2[0] += select((*s).a2[i], 0.0, in1);
+        (*sums).a2[1] += select(0.0, (*s).a2[i], in1);
+        (*sums).diffuse[0] += select(dc, vec3<f32>(0.0), in1);
+        (*sums).diffuse[1] += select(vec3<f32>(0.0), dc, in1);
+        (*sums).f0[0] += select(f0, vec3<f32>(0.0), in1);
+        (*sums).f0[1] += select(vec3<f32>(0.0), f0, in1);
+        (*sums).depth[0] += select((*s).depth[i], 0.0, in1);
+        (*sums).depth[1] += select(0.0, (*s).depth[i], in1);
+        (*sums).shadow[0] += select(g.shadow, 0.0, in1);
+        (*sums).shadow[1] += select(0.0, g.shadow, in1);
+        if NDF == NDF_SGGX || NDF == NDF_SGGX_ANISO {
+            let t = agaa_sggx_from_normal((*s).normal[i], (*s).a2[i]);
+            (*sums).sg[0] = agaa_sggx_add((*sums).sg[0], t, select(w0, 0.0, in1));
+            (*sums).sg[1] = agaa_sggx_add((*sums).sg[1], t, select(0.0, w1, in1));
+        }
+    }
+}
+
 // Aggregation: every member's attributes in the format used for shading,
 // summed per aggregate in sample order (the twin's order; a non-member
 // adds an exact zero), then each aggregate built from its means. The
-// samples are loaded again rather than kept from light_load_samples:
+// material is loaded again rather than kept from light_load_samples:
 // measured no slower, and that keeps 6 words per sample instead of 13.
 // Rust twin: stages aggregate_samples, for aggregates 0 and 1
 fn light_aggregate_samples(xy: vec2<u32>, s: ptr<function, LightSamples>, c: LightClusters) -> array<LightPoint, 2> {
     let count1 = countOneBits(c.mask);
     let w0 = 1.0 / f32(max(SAMPLES - count1, 1u));
     let w1 = 1.0 / f32(max(count1, 1u));
-    var normal_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
-    var a2_sum = array<f32, 2>(0.0, 0.0);
-    var diffuse_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
-    var f0_sum = array<vec3<f32>, 2>(vec3<f32>(0.0), vec3<f32>(0.0));
-    var depth_sum = array<f32, 2>(0.0, 0.0);
-    var shadow_sum = array<f32, 2>(0.0, 0.0);
-    var sg = array<AgaaSggx, 2>(AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)), AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0)));
-    for (var i = 0u; i < SAMPLES; i++) {
-        // The surface fields come from the samples (the decode's are unused).
-        let g = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
-        let dc = agaa_diffuse_color(g.base_color, g.metallic);
-        let f0 = agaa_specular_color(g.base_color, g.metallic, g.specular);
-        let in1 = ((c.mask >> i) & 1u) == 1u;
-        normal_sum[0] += select((*s).normal[i], vec3<f32>(0.0), in1);
-        normal_sum[1] += select(vec3<f32>(0.0), (*s).normal[i], in1);
-        a2_sum[0] += select((*s).a2[i], 0.0, in1);
-        a2_sum[1] += select(0.0, (*s).a2[i], in1);
-        diffuse_sum[0] += select(dc, vec3<f32>(0.0), in1);
-        diffuse_sum[1] += select(vec3<f32>(0.0), dc, in1);
-        f0_sum[0] += select(f0, vec3<f32>(0.0), in1);
-        f0_sum[1] += select(vec3<f32>(0.0), f0, in1);
-        depth_sum[0] += select((*s).depth[i], 0.0, in1);
-        depth_sum[1] += select(0.0, (*s).depth[i], in1);
-        shadow_sum[0] += select(g.shadow, 0.0, in1);
-        shadow_sum[1] += select(0.0, g.shadow, in1);
-        if NDF == NDF_SGGX || NDF == NDF_SGGX_ANISO {
-            let t = agaa_sggx_from_normal((*s).normal[i], (*s).a2[i]);
-            sg[0] = agaa_sggx_add(sg[0], t, select(w0, 0.0, in1));
-            sg[1] = agaa_sggx_add(sg[1], t, select(0.0, w1, in1));
-        }
+    var sums: LightSums;
+    light_aggregate_chunk(xy, s, c.mask, 0u, w0, w1, &sums);
+    if SAMPLES > 4u {
+        light_aggregate_chunk(xy, s, c.mask, 4u, w0, w1, &sums);
+    }
+    if SAMPLES > 8u {
+        light_aggregate_chunk(xy, s, c.mask, 8u, w0, w1, &sums);
+        light_aggregate_chunk(xy, s, c.mask, 12u, w0, w1, &sums);
     }
     let ndc = frame_ndc(frame, xy, vec2<f32>(0.0));
     return array<LightPoint, 2>(
-        light_aggregate_point(normal_sum[0] * w0, a2_sum[0] * w0, sg[0], diffuse_sum[0] * w0, f0_sum[0] * w0,
-            depth_sum[0] * w0, shadow_sum[0] * w0, c.models.x, ndc),
-        light_aggregate_point(normal_sum[1] * w1, a2_sum[1] * w1, sg[1], diffuse_sum[1] * w1, f0_sum[1] * w1,
-            depth_sum[1] * w1, shadow_sum[1] * w1, c.models.y, ndc),
+        light_aggregate_point(sums.normal[0] * w0, sums.a2[0] * w0, sums.sg[0], sums.diffuse[0] * w0, sums.f0[0] * w0,
+            sums.depth[0] * w0, sums.shadow[0] * w0, c.models.x, ndc),
+        light_aggregate_point(sums.normal[1] * w1, sums.a2[1] * w1, sums.sg[1], sums.diffuse[1] * w1, sums.f0[1] * w1,
+            sums.depth[1] * w1, sums.shadow[1] * w1, c.models.y, ndc),
     );
 }
 

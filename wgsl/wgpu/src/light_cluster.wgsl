@@ -46,21 +46,45 @@ struct LightSamples {
     bounds: LightBounds,
 }
 
+// Samples per chunk of a per-sample loop with a long body. NIR unrolls a
+// loop only while its trip count times its body's size stays under a
+// limit, and a loop left rolled indexes the per-sample arrays at run time,
+// which puts them in memory: with 16-sample loops AGAA 16×'s pass without
+// its lighting took 1.9× SSAA's, and the aggregation at 8× was rolled too.
+// So such a loop runs over one chunk per call, each call at a constant
+// offset: `first` 0, then 4 where SAMPLES > 4, then 8 and 12 where
+// SAMPLES > 8 (the calls' guards fold, SAMPLES being set per pipeline).
+const LIGHT_CHUNK: u32 = 4u;
+
+// Samples first .. first + LIGHT_CHUNK of light_load_samples.
+fn light_load_chunk(xy: vec2<u32>, first: u32, s: ptr<function, LightSamples>) {
+    for (var j = 0u; j < min(SAMPLES, LIGHT_CHUNK); j++) {
+        let i = first + j;
+        let surface = textureLoad(g0, xy, i, 0);
+        let material = textureLoad(g1, xy, i, 0);
+        (*s).normal[i] = agaa_gbuffer_normal(surface);
+        (*s).depth[i] = agaa_gbuffer_depth(surface);
+        (*s).a2[i] = agaa_gbuffer_a2_widened(surface);
+        (*s).model[i] = agaa_gbuffer_shading_model(material);
+        (*s).emissive_mask |= select(0u, 1u << i, agaa_gbuffer_emissive_bits(material) != 0u);
+        (*s).one_model = (*s).one_model && (*s).model[i] == (*s).model[0];
+        (*s).bounds = light_bounds_add((*s).bounds, (*s).depth[i], (*s).model[i]);
+    }
+}
+
+// A pixel's samples loaded, decoded, and their bounds and masks.
 fn light_load_samples(xy: vec2<u32>) -> LightSamples {
     var s: LightSamples;
     s.one_model = true;
     s.emissive_mask = 0u;
     s.bounds = LightBounds(3.4e38, 0.0);
-    for (var i = 0u; i < SAMPLES; i++) {
-        let surface = textureLoad(g0, xy, i, 0);
-        let material = textureLoad(g1, xy, i, 0);
-        s.normal[i] = agaa_gbuffer_normal(surface);
-        s.depth[i] = agaa_gbuffer_depth(surface);
-        s.a2[i] = agaa_gbuffer_a2_widened(surface);
-        s.model[i] = agaa_gbuffer_shading_model(material);
-        s.emissive_mask |= select(0u, 1u << i, agaa_gbuffer_emissive_bits(material) != 0u);
-        s.one_model = s.one_model && s.model[i] == s.model[0];
-        s.bounds = light_bounds_add(s.bounds, s.depth[i], s.model[i]);
+    light_load_chunk(xy, 0u, &s);
+    if SAMPLES > 4u {
+        light_load_chunk(xy, 4u, &s);
+    }
+    if SAMPLES > 8u {
+        light_load_chunk(xy, 8u, &s);
+        light_load_chunk(xy, 12u, &s);
     }
     return s;
 }
@@ -84,18 +108,31 @@ struct LightSeed {
     a2: f32,
 }
 
+// Samples first .. first + LIGHT_CHUNK of light_farthest_from.
+fn light_farthest_chunk(s: ptr<function, LightSamples>, seed: LightSeed, first: u32, distances: ptr<function, array<f32, 16>>, best: ptr<function, LightSeed>) {
+    for (var k = 0u; k < min(SAMPLES, LIGHT_CHUNK); k++) {
+        let j = first + k;
+        let d = agaa_cluster_distance((*s).model[0], seed.depth, seed.normal, (*s).model[0], (*s).depth[j], (*s).normal[j]);
+        (*distances)[j] = d;
+        if j != seed.index && d > (*best).distance {
+            *best = LightSeed(j, d, (*s).depth[j], (*s).normal[j], (*s).a2[j]);
+        }
+    }
+}
+
 // The sample farthest from `seed` (ties: the smaller index), skipping
 // seed.index; the seed itself when there is none. Each sample's distance
 // from the seed is kept in `distances` (the assignment's distances to its
 // first seed: cluster_distance is symmetric to the bit). Rust twin: cluster.rs farthest_from
 fn light_farthest_from(s: ptr<function, LightSamples>, seed: LightSeed, distances: ptr<function, array<f32, 16>>) -> LightSeed {
     var best = LightSeed(seed.index, -1.0, seed.depth, seed.normal, seed.a2);
-    for (var j = 0u; j < SAMPLES; j++) {
-        let d = agaa_cluster_distance((*s).model[0], seed.depth, seed.normal, (*s).model[0], (*s).depth[j], (*s).normal[j]);
-        (*distances)[j] = d;
-        if j != seed.index && d > best.distance {
-            best = LightSeed(j, d, (*s).depth[j], (*s).normal[j], (*s).a2[j]);
-        }
+    light_farthest_chunk(s, seed, 0u, distances, &best);
+    if SAMPLES > 4u {
+        light_farthest_chunk(s, seed, 4u, distances, &best);
+    }
+    if SAMPLES > 8u {
+        light_farthest_chunk(s, seed, 8u, distances, &best);
+        light_farthest_chunk(s, seed, 12u, distances, &best);
     }
     return best;
 }
