@@ -51,7 +51,8 @@ impl Report {
                 ratio.map(|v| v >= goal),
             );
         }
-        if let Some(r) = self.main(default_agaa(8)) {
+        for n in [8u32, 16] {
+            let Some(r) = self.main(default_agaa(n)) else { continue };
             let c = (r.time.unlit_ms - r.time.unclustered_ms).max(0.0);
             let share = c / r.time.shading_ms[0].max(1e-9);
             claim(
@@ -63,6 +64,17 @@ impl Report {
                 ),
                 Some(share <= 0.10),
             );
+            if let Some(s) = self.main(Mode::ssaa(n)) {
+                claim(
+                    format!(
+                        "{}: its lighting pass without the lighting is ≤ 1.1 × SSAA {n}×'s ({:.1} vs {:.1} ms)",
+                        r.name(),
+                        r.time.unlit_ms,
+                        s.time.unlit_ms
+                    ),
+                    Some(r.time.unlit_ms <= 1.1 * s.time.unlit_ms),
+                );
+            }
         }
         let (agaa8, ssaa8, ssaa4) = (self.main(default_agaa(8)), self.main(Mode::ssaa(8)), self.main(Mode::ssaa(4)));
         if let (Some(a), Some(s8), Some(s4)) = (agaa8, ssaa8, ssaa4) {
