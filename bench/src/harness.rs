@@ -159,8 +159,8 @@ impl Harness {
     }
 
     /// Times `function` of `library` over `rows` on the device: `repeats`
-    /// dispatches, each timed by GPU timestamps around its compute pass;
-    /// returns the milliseconds of each (empty without timestamps) and the
+    /// dispatches, each timed by the wall clock from its submission to its
+    /// completion; returns the milliseconds of each and the
     /// outputs of the last, as [`Harness::run`] returns them.
     pub fn time(
         &self,
@@ -268,8 +268,8 @@ impl Harness {
         Ok(self.unpack(p, &first))
     }
 
-    /// One dispatch over every case; with `timed`, the compute pass's GPU
-    /// milliseconds too (when the device has timestamps).
+    /// One dispatch over every case; with `timed`, its milliseconds too,
+    /// by the wall clock.
     fn dispatch(
         &self,
         p: &Prepared,
@@ -315,20 +315,34 @@ impl Harness {
         let groups = (cases as u32).div_ceil(WORKGROUP_SIZE).max(1);
         let max = device.limits().max_compute_workgroups_per_dimension.max(1);
         let (gx, gy) = (groups.min(max), groups.div_ceil(max));
-        let mut enc = device.create_command_encoder(&Default::default());
-        let gpu_err = |e: agaa_wgpu::Error| HarnessError::Gpu(e.to_string());
-        let mut timer = agaa_wgpu::Timestamps::new(device, 1, timed);
-        {
-            let timestamp_writes = timer.compute_pass("kernel").map_err(gpu_err)?;
-            let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: None, timestamp_writes });
+        let dispatch = |enc: &mut wgpu::CommandEncoder| {
+            let mut pass = enc.begin_compute_pass(&wgpu::ComputePassDescriptor { label: None, timestamp_writes: None });
             pass.set_pipeline(&p.pipeline);
             pass.set_bind_group(0, &bind, &[]);
             pass.dispatch_workgroups(gx, gy, 1);
+        };
+        let mut enc = device.create_command_encoder(&Default::default());
+        let mut ms = None;
+        if timed {
+            // The kernel alone in a submission, timed by the wall clock to
+            // its completion. lavapipe's timestamps around the pass read
+            // short, by how much depending on what the process did before:
+            // 16384 cluster_distance cases took 0.037 ms by them in a
+            // `report --quick --kernels` (after its frames) and 0.72 ms in
+            // a process that only dispatched kernels, where the wall clock
+            // around the whole call was 1.79 ms. The roofline's copy kernel
+            // found the same. The submission's overhead is in the figure.
+            dispatch(&mut enc);
+            let start = std::time::Instant::now();
+            self.gpu.queue.submit([enc.finish()]);
+            device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| HarnessError::Gpu(format!("poll: {e}")))?;
+            ms = Some(start.elapsed().as_secs_f64() * 1.0e3);
+            enc = device.create_command_encoder(&Default::default());
+        } else {
+            dispatch(&mut enc);
         }
-        timer.resolve(&mut enc);
         enc.copy_buffer_to_buffer(&out_buf, 0, &read, 0, (out_len.max(1) * 4) as u64);
         self.gpu.queue.submit([enc.finish()]);
-        let ms = timer.read(device, &self.gpu.queue).map_err(gpu_err)?.get("kernel").copied();
         let slice = read.slice(..);
         let (tx, rx) = std::sync::mpsc::channel();
         slice.map_async(wgpu::MapMode::Read, move |r| {

@@ -171,6 +171,8 @@ impl Report {
         s.push_str(&self.stage_table());
         s.push_str("\n## Roofline\n\n");
         s.push_str(&self.roofline_table());
+        s.push_str("\n### Per-sample ALU\n\n");
+        s.push_str(&self.alu_table());
         if let Some(second) = &self.second {
             s.push_str("\n## Second target\n\nThe headline modes' stages and roofline on the second adapter, in the same run.\n\n");
             s.push_str(&second.markdown(o.size));

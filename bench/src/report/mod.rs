@@ -18,6 +18,7 @@
 //! the orderings again on a validation view (another seed and camera); the
 //! scaling fits and a lights-heavy scene variant follow.
 
+pub mod alu;
 mod crops;
 pub mod figures;
 pub mod goals;
@@ -200,6 +201,8 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
     let convergence = flip(&dense, &ground, w, h).0;
     progress("copy bandwidth");
     let bandwidth = roofline::measure_bandwidth(gpu, options.runs)?;
+    progress("ALU kernels");
+    let alu = alu::measure_alu(gpu, options.runs)?;
     let grid = mode_grid(&options.samples);
     let timed = time_modes(gpu, &pipeline, &grid, options.runs, "", progress)?;
     let mut rows = Vec::new();
@@ -231,6 +234,7 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
         heavy,
         validation,
         bandwidth,
+        alu,
         second: None,
         adapter: gpu.describe(),
     })

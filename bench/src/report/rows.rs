@@ -204,6 +204,8 @@ pub struct Report {
     pub validation: Vec<ValidationRow>,
     /// The adapter's copy bandwidth (the roofline's).
     pub bandwidth: super::roofline::Bandwidth,
+    /// The decode's and the clustering's ALU cost per evaluation.
+    pub alu: super::alu::Alu,
     /// The headline modes on a second target, if one was measured.
     pub second: Option<super::second::SecondTarget>,
     /// The adapter, for the record.

@@ -33,3 +33,52 @@ fn each_pass_moves_the_bytes_of_the_layouts_it_reads_and_writes() {
     let frame = pass_bytes(Mode::ssaa(8), 640 * 360);
     assert_eq!((frame[0].read, frame[0].written), (256 * 640 * 360, 32 * 640 * 360));
 }
+
+#[test]
+fn the_alu_kernels_validate_and_call_the_functions_they_price() {
+    use agaa_bench::report::alu::{ALU_ENTRIES, alu_source};
+    let (module, _) = agaa_wgsl::validate(&alu_source()).expect("the ALU kernels validate");
+    let entries: Vec<&str> = module.entry_points.iter().map(|e| e.name.as_str()).collect();
+    assert_eq!(entries, ALU_ENTRIES);
+    // Each priced kernel calls its library functions, and a baseline none.
+    let calls = |entry: &str| -> Vec<String> {
+        let e = module.entry_points.iter().find(|e| e.name == entry).unwrap();
+        let mut out = Vec::new();
+        called(&module, &e.function.body, &mut out);
+        out.retain(|n| n.starts_with("agaa_"));
+        out.sort();
+        out
+    };
+    assert!(calls("alu_none_texels").is_empty() && calls("alu_none_distance").is_empty());
+    assert_eq!(
+        calls("alu_load"),
+        [
+            "agaa_gbuffer_a2_widened",
+            "agaa_gbuffer_depth",
+            "agaa_gbuffer_emissive_bits",
+            "agaa_gbuffer_normal",
+            "agaa_gbuffer_shading_model"
+        ]
+    );
+    assert_eq!(calls("alu_decode"), ["agaa_gbuffer_decode"]);
+    assert_eq!(calls("alu_distance"), ["agaa_cluster_distance"]);
+}
+
+/// The names of the functions `block` calls, nested statements included.
+fn called(module: &naga::Module, block: &naga::Block, out: &mut Vec<String>) {
+    for s in block.iter() {
+        match s {
+            naga::Statement::Call { function, .. } => out.extend(module.functions[*function].name.clone()),
+            naga::Statement::Block(b) => called(module, b, out),
+            naga::Statement::If { accept, reject, .. } => {
+                called(module, accept, out);
+                called(module, reject, out);
+            }
+            naga::Statement::Loop { body, continuing, .. } => {
+                called(module, body, out);
+                called(module, continuing, out);
+            }
+            _ => {}
+        }
+    }
+}

@@ -1,0 +1,221 @@
+//! The per-sample ALU work of the lighting pass's decode and clustering,
+//! measured alone: each library function evaluated many times per
+//! invocation on inputs built in registers, so no case pays a storage
+//! load or store (the kernel table's cases do, which makes them a measure
+//! of the harness's traffic, not of the function). A baseline kernel
+//! builds and sums the same inputs without the function, and its time is
+//! taken off.
+
+use crate::gpu::Gpu;
+use agaa_wgpu::{Error, wgpu};
+
+/// Invocations per dispatch: 4096 workgroups of 64.
+const INVOCATIONS: u32 = 1 << 18;
+
+/// Evaluations per invocation of the timed dispatch; the other runs one,
+/// and the difference over `ALU_REPEATS − 1` evaluations is the figure, so
+/// a dispatch's fixed cost (submission, launch, the store) cancels.
+pub const ALU_REPEATS: u32 = 129;
+
+/// Each kernel builds iteration `k`'s inputs from its invocation and `k`
+/// (so none is hoisted out of the loop) and sums what the function
+/// returns (so none is dead). `alu_decode` sums the fields the
+/// aggregation reads from the decode (the material's unorm fields; the
+/// compiler drops the rest, as it does in the pass). The `alu_none_` kernels sum the inputs
+/// themselves: the baselines.
+const ALU_KERNEL: &str = "
+override REPEATS: u32 = 1u;
+@group(0) @binding(0) var<storage, read_write> alu_out: array<f32>;
+
+fn alu_texels(id: u32, k: u32) -> array<vec4<u32>, 2> {
+    let w = (id * 2654435761u) ^ (k * 40503u);
+    return array<vec4<u32>, 2>(vec4<u32>(0x3f800000u | (w & 0x7fffffu), w, w ^ 0x9e3779b9u, w + k), vec4<u32>(~w, w >> 3u, w << 5u, k));
+}
+
+fn alu_distance_inputs(id: u32, k: u32) -> vec4<f32> {
+    return vec4<f32>(f32(id) * 1.0e-6, f32(k) * 1.0e-3, 1.0, 0.5);
+}
+
+@compute @workgroup_size(64)
+fn alu_none_texels(@builtin(global_invocation_id) id: vec3<u32>) {
+    var acc = 0.0;
+    for (var k = 0u; k < REPEATS; k++) {
+        let t = alu_texels(id.x, k);
+        acc += f32(t[0].x ^ t[0].y ^ t[0].z ^ t[0].w ^ t[1].x ^ t[1].y ^ t[1].z ^ t[1].w);
+    }
+    alu_out[id.x] = acc;
+}
+
+@compute @workgroup_size(64)
+fn alu_none_distance(@builtin(global_invocation_id) id: vec3<u32>) {
+    var acc = 0.0;
+    for (var k = 0u; k < REPEATS; k++) {
+        let x = alu_distance_inputs(id.x, k);
+        acc += x.x + x.y + x.w;
+    }
+    alu_out[id.x] = acc;
+}
+
+@compute @workgroup_size(64)
+fn alu_load(@builtin(global_invocation_id) id: vec3<u32>) {
+    var acc = 0.0;
+    for (var k = 0u; k < REPEATS; k++) {
+        let t = alu_texels(id.x, k);
+        let n = agaa_gbuffer_normal(t[0]);
+        acc += agaa_gbuffer_depth(t[0]) + n.x + n.y + n.z + agaa_gbuffer_a2_widened(t[0])
+            + f32(agaa_gbuffer_shading_model(t[1]) ^ agaa_gbuffer_emissive_bits(t[1]));
+    }
+    alu_out[id.x] = acc;
+}
+
+@compute @workgroup_size(64)
+fn alu_decode(@builtin(global_invocation_id) id: vec3<u32>) {
+    var acc = 0.0;
+    for (var k = 0u; k < REPEATS; k++) {
+        let t = alu_texels(id.x, k);
+        let s = agaa_gbuffer_decode(t[0], t[1]);
+        acc += dot(s.base_color, vec3<f32>(1.0)) + s.metallic + s.specular + s.shadow;
+    }
+    alu_out[id.x] = acc;
+}
+
+@compute @workgroup_size(64)
+fn alu_distance(@builtin(global_invocation_id) id: vec3<u32>) {
+    var acc = 0.0;
+    for (var k = 0u; k < REPEATS; k++) {
+        let x = alu_distance_inputs(id.x, k);
+        acc += agaa_cluster_distance(0u, x.z + x.x, vec3<f32>(x.x, x.y, x.z), 0u, x.z + x.y, vec3<f32>(x.y, x.w, x.z));
+    }
+    alu_out[id.x] = acc;
+}
+";
+
+/// The library with the ALU kernels, whose entry points are [`ALU_ENTRIES`].
+pub fn alu_source() -> agaa_wgsl::Composed {
+    agaa_wgsl::library().with("alu.wgsl", ALU_KERNEL)
+}
+
+/// The ALU kernels: the two baselines, then the functions they price.
+pub const ALU_ENTRIES: [&str; 5] = ["alu_none_texels", "alu_none_distance", "alu_load", "alu_decode", "alu_distance"];
+
+/// Nanoseconds of device time per evaluation of each function (the
+/// device's whole width working: on a CPU driver, all its cores' lanes),
+/// the baseline taken off.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Alu {
+    /// A sample's fields as the clustering's load reads them
+    /// (`gbuffer_depth`, `_normal`, `_a2_widened`, `_shading_model`,
+    /// `_emissive_bits`).
+    pub load_ns: f64,
+    /// `gbuffer_decode` as the aggregation uses it: the material's base
+    /// colour, metallic, specular and shadow.
+    pub decode_ns: f64,
+    /// One `cluster_distance`.
+    pub distance_ns: f64,
+}
+
+/// Measures [`Alu`] on `gpu`: each kernel at 1 and [`ALU_REPEATS`]
+/// evaluations, `runs` times after a warm-up, the fastest of each (noise
+/// only adds to a dispatch that does fixed work), by the wall
+/// clock from submission to completion (lavapipe's timestamps read short;
+/// see `harness.rs`).
+pub fn measure_alu(gpu: &Gpu, runs: u32) -> Result<Alu, Error> {
+    let device = &gpu.device;
+    let source = alu_source();
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some("alu"),
+        source: wgpu::ShaderSource::Wgsl(source.source().into()),
+    });
+    let out = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("alu out"),
+        size: INVOCATIONS as u64 * 4,
+        usage: wgpu::BufferUsages::STORAGE,
+        mapped_at_creation: false,
+    });
+    let ns = |entry: &str, repeats: u32| -> Result<f64, Error> {
+        let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+            label: Some(entry),
+            layout: None,
+            module: &module,
+            entry_point: Some(entry),
+            compilation_options: wgpu::PipelineCompilationOptions {
+                constants: &[("REPEATS", repeats as f64)],
+                ..Default::default()
+            },
+            cache: None,
+        });
+        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(entry),
+            layout: &pipeline.get_bind_group_layout(0),
+            entries: &[wgpu::BindGroupEntry { binding: 0, resource: out.as_entire_binding() }],
+        });
+        let mut ms = Vec::new();
+        for run in 0..=runs {
+            let mut encoder = device.create_command_encoder(&Default::default());
+            {
+                let mut pass = encoder.begin_compute_pass(&Default::default());
+                pass.set_pipeline(&pipeline);
+                pass.set_bind_group(0, &group, &[]);
+                pass.dispatch_workgroups(INVOCATIONS / 64, 1, 1);
+            }
+            let start = std::time::Instant::now();
+            gpu.queue.submit([encoder.finish()]);
+            device
+                .poll(wgpu::PollType::wait_indefinitely())
+                .map_err(|e| Error::Device { what: "the ALU kernels".into(), message: e.to_string() })?;
+            if run > 0 {
+                ms.push(start.elapsed().as_secs_f64() * 1.0e3);
+            }
+        }
+        Ok(ms.into_iter().fold(f64::INFINITY, f64::min) * 1.0e6)
+    };
+    // ns per evaluation: the difference of the two dispatches over the
+    // evaluations it adds.
+    let per = |entry: &str| -> Result<f64, Error> {
+        Ok((ns(entry, ALU_REPEATS)? - ns(entry, 1)?) / ((ALU_REPEATS - 1) as f64 * INVOCATIONS as f64))
+    };
+    let [texels, inputs, load, decode, distance] = ALU_ENTRIES;
+    let (texels, inputs) = (per(texels)?, per(inputs)?);
+    Ok(Alu { load_ns: per(load)? - texels, decode_ns: per(decode)? - texels, distance_ns: per(distance)? - inputs })
+}
+
+/// `cluster_distance` evaluations per sample in a pixel of one shading
+/// model: each of the two farthest-point sweeps, the assignment to the
+/// second seed, and the several-model split's third-model loop, whose body
+/// the Mesa targets run once, masked off, for every pixel (they run both
+/// sides of every branch, and a loop until its last lane is done).
+pub const DISTANCES_PER_SAMPLE: u32 = 4;
+
+impl super::Report {
+    /// The default AGAA mode's per-sample decode and clustering at 8× and
+    /// 16× priced by [`Alu`], beside the measured stages.
+    pub fn alu_table(&self) -> String {
+        let a = &self.alu;
+        let pixels = self.options.size.0 as f64 * self.options.size.1 as f64;
+        let mut s = format!(
+            "Per sample, measured alone ({} evaluations per invocation on inputs built in registers, a baseline that \
+             builds and sums the same inputs taken off): the clustering's load of the fields it reads (depth, normal, α², model, emissive bits) {:.3} ns, \
+             the aggregation's decode of the material fields it uses {:.3} ns, a `cluster_distance` {:.3} ns, of which the pass runs \
+             {DISTANCES_PER_SAMPLE} per sample (two farthest-point sweeps, the assignment, and the third-model loop's \
+             body, which the Mesa targets run masked for every pixel). *Clustering* is the pass unlit less unclustered; \
+             *loads and sums* is the unclustered pass, what stays without any clustering.\n\n\
+             | mode | samples per frame | decode ms (est.) | distances ms (est.) | clustering ms | loads and sums ms |\n\
+             |---|---:|---:|---:|---:|---:|\n",
+            ALU_REPEATS, a.load_ns, a.decode_ns, a.distance_ns
+        );
+        for n in [8u32, 16] {
+            let Some(r) = self.row(super::default_agaa(n), true) else { continue };
+            let samples = n as f64 * pixels;
+            s.push_str(&format!(
+                "| {} | {:.0} | {:.1} | {:.1} | {:.1} | {:.1} |\n",
+                r.name(),
+                samples,
+                samples * (a.load_ns + a.decode_ns) * 1.0e-6,
+                samples * DISTANCES_PER_SAMPLE as f64 * a.distance_ns * 1.0e-6,
+                r.time.unlit_ms - r.time.unclustered_ms,
+                r.time.unclustered_ms
+            ));
+        }
+        s
+    }
+}
