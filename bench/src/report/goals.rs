@@ -53,16 +53,20 @@ impl Report {
         }
         for n in [8u32, 16] {
             let Some(r) = self.main(default_agaa(n)) else { continue };
-            let c = (r.time.unlit_ms - r.time.unclustered_ms).max(0.0);
+            // A difference below zero is the two medians' noise, not a
+            // clustering that costs nothing: the claim is then unmeasured,
+            // and does not hold.
+            let c = r.time.unlit_ms - r.time.unclustered_ms;
             let share = c / r.time.shading_ms[0].max(1e-9);
             claim(
                 format!(
-                    "{}: the clustering is ≤ 10% of its shading time (unlit against unlit and unclustered: {c:.1} of {:.1} ms, {:.0}%)",
+                    "{}: the clustering is ≤ 10% of its shading time (unlit against unlit and unclustered: {c:.1} of {:.1} ms, {:.0}%{})",
                     r.name(),
                     r.time.shading_ms[0],
-                    100.0 * share
+                    100.0 * share,
+                    if c < 0.0 { "; below zero, so unmeasured: noise" } else { "" }
                 ),
-                Some(share <= 0.10),
+                Some((0.0..=0.10).contains(&share)),
             );
             if let Some(s) = self.main(Mode::ssaa(n)) {
                 claim(

@@ -278,7 +278,7 @@ impl Kernels {
     /// The kernel tables in Markdown.
     pub fn markdown(&self) -> String {
         let mut s = String::from(
-            "## Kernels\n\nEvery registry function over one batch on the GPU target (median of the wall clock from each dispatch's submission to its completion), checked on that batch against its acceptance intervals: the largest share of the per-case interval a well-conditioned case uses (≤ 100%: inside), the cases too ill-conditioned for an interval to mean anything (checked against the robustness contract and the expectation against the Rust result only) and the failures.\n\n| function | cases | ms | ns/case | bound used | ill-conditioned | failures |\n|---|---:|---:|---:|---:|---:|---:|\n",
+            "## Kernels\n\nEvery registry function over one batch on the GPU target (median of the wall clock from each dispatch's submission to its completion), so a case's time is mostly the harness's own storage traffic (its inputs and outputs, tens of bytes a case, at the copy kernel's few GB/s; the roofline's *Per-sample ALU* prices functions alone), checked on that batch against its acceptance intervals: the largest share of the per-case interval a well-conditioned case uses (≤ 100%: inside), the cases too ill-conditioned for an interval to mean anything (checked against the robustness contract and the expectation against the Rust result only) and the failures.\n\n| function | cases | ms | ns/case | bound used | ill-conditioned | failures |\n|---|---:|---:|---:|---:|---:|---:|\n",
         );
         for k in &self.functions {
             s.push_str(&format!(
