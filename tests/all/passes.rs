@@ -129,14 +129,6 @@ fn a_diffuse_point_has_one_color_from_every_camera() {
     }
 }
 
-/// A xorshift64 stream in [0, 1): the crafted G-buffer's only randomness.
-fn uniform(state: &mut u64) -> f32 {
-    *state ^= *state << 13;
-    *state ^= *state >> 7;
-    *state ^= *state << 17;
-    (*state >> 40) as f32 / (1u64 << 24) as f32
-}
-
 /// Pixels the scene's views hold too rarely to test, written into the
 /// G-buffer directly: per pixel one shading model split by depth, two
 /// models, or three (the third joins the aggregate holding its nearest
@@ -144,7 +136,7 @@ fn uniform(state: &mut u64) -> f32 {
 /// and depth drawn per sample.
 fn crafted(w: u32, h: u32, n: u32) -> agaa_wgpu::GBufferData {
     use agaa_math::stages::{MODEL_STANDARD, MODEL_UNLIT, MODEL_WRAPPED};
-    let mut state = 0x9e37_79b9_7f4a_7c15u64 ^ n as u64;
+    let mut r = agaa_bench::scene::unit_stream(0x9e37_79b9_7f4a_7c15u64 ^ n as u64);
     let mut samples = Vec::new();
     for p in 0..w * h {
         let models: &[u32] = match p % 3 {
@@ -152,9 +144,8 @@ fn crafted(w: u32, h: u32, n: u32) -> agaa_wgpu::GBufferData {
             1 => &[MODEL_STANDARD, MODEL_WRAPPED],
             _ => &[MODEL_STANDARD, MODEL_WRAPPED, MODEL_UNLIT],
         };
-        let base_depth = 2.0 + 10.0 * uniform(&mut state);
+        let base_depth = 2.0 + 10.0 * r();
         for _ in 0..n {
-            let mut r = || uniform(&mut state);
             let model = models[(r() * models.len() as f32) as usize % models.len()];
             let depth = base_depth * if r() < 0.5 { 1.0 } else { 1.5 };
             let normal = glam::Vec3::new(r() - 0.5, r() - 0.5, 0.3 + r()).normalize();

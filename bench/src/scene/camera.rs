@@ -81,13 +81,7 @@ impl Camera {
 /// per cell of a `side × side` grid, at a position inside the cell drawn
 /// from `seed` (deterministic), in pixels from the pixel centre.
 pub fn stratified_pattern(side: u32, seed: u64) -> Vec<Vec2> {
-    let mut x = seed ^ 0x9E37_79B9_7F4A_7C15;
-    let mut unit = move || {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        (x >> 40) as f32 / (1u64 << 24) as f32
-    };
+    let mut unit = super::unit_stream(seed ^ 0x9E37_79B9_7F4A_7C15);
     let mut out = Vec::with_capacity((side * side) as usize);
     for j in 0..side {
         for i in 0..side {

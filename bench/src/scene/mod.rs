@@ -326,18 +326,23 @@ impl Scene {
     }
 }
 
+/// The scene's randomness: a xorshift64 stream (Marsaglia's 13, 7, 17)
+/// from `state` (not 0), each value its top 24 bits as an f32 in [0, 1).
+pub fn unit_stream(mut state: u64) -> impl FnMut() -> f32 {
+    move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 40) as f32 / (1u64 << 24) as f32
+    }
+}
+
 /// `n` point lights in the room, deterministic from `seed`: positions
 /// uniform in the box in front of the wall, radii 2–4 m, saturated hues of
 /// intensity ~0.5, so that each covers a few tiles and the room is lit by ~5
 /// of them at any point.
 pub fn point_lights(n: usize, seed: u64) -> Vec<PointLight> {
-    let mut x = seed ^ 0xD1B5_4A32_D192_ED03;
-    let mut unit = move || {
-        x ^= x << 13;
-        x ^= x >> 7;
-        x ^= x << 17;
-        (x >> 40) as f32 / (1u64 << 24) as f32
-    };
+    let mut unit = unit_stream(seed ^ 0xD1B5_4A32_D192_ED03);
     (0..n)
         .map(|_| {
             let position = Vec3::new(-6.0 + 12.0 * unit(), 0.2 + 3.0 * unit(), -2.8 + 5.8 * unit());
