@@ -107,6 +107,21 @@ impl Gpu {
         self.device.features().contains(wgpu::Features::TIMESTAMP_QUERY)
     }
 
+    /// Submits `encoder` alone and waits for it: the wall-clock
+    /// milliseconds from submission to completion. lavapipe's timestamps
+    /// around a compute pass read short once the process has rendered
+    /// (16384 `cluster_distance` cases: 0.037 ms by them in a `report
+    /// --quick --kernels`, 0.72 ms in a process that only ran kernels,
+    /// 1.79 ms by the wall clock around the whole call), so the kernels
+    /// that judge other passes are timed this way; the submission's
+    /// overhead is in the figure.
+    pub fn submit_timed(&self, encoder: wgpu::CommandEncoder) -> Result<f64, wgpu::PollError> {
+        let start = std::time::Instant::now();
+        self.queue.submit([encoder.finish()]);
+        self.device.poll(wgpu::PollType::wait_indefinitely())?;
+        Ok(start.elapsed().as_secs_f64() * 1.0e3)
+    }
+
     /// One line describing the adapter, for logs.
     pub fn describe(&self) -> String {
         let i = &self.info;

@@ -324,19 +324,9 @@ impl Harness {
         let mut enc = device.create_command_encoder(&Default::default());
         let mut ms = None;
         if timed {
-            // The kernel alone in a submission, timed by the wall clock to
-            // its completion. lavapipe's timestamps around the pass read
-            // short, by how much depending on what the process did before:
-            // 16384 cluster_distance cases took 0.037 ms by them in a
-            // `report --quick --kernels` (after its frames) and 0.72 ms in
-            // a process that only dispatched kernels, where the wall clock
-            // around the whole call was 1.79 ms. The roofline's copy kernel
-            // found the same. The submission's overhead is in the figure.
+            // The kernel alone in a submission (see Gpu::submit_timed).
             dispatch(&mut enc);
-            let start = std::time::Instant::now();
-            self.gpu.queue.submit([enc.finish()]);
-            device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| HarnessError::Gpu(format!("poll: {e}")))?;
-            ms = Some(start.elapsed().as_secs_f64() * 1.0e3);
+            ms = Some(self.gpu.submit_timed(enc).map_err(|e| HarnessError::Gpu(format!("poll: {e}")))?);
             enc = device.create_command_encoder(&Default::default());
         } else {
             dispatch(&mut enc);

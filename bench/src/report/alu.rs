@@ -9,21 +9,20 @@
 use crate::gpu::Gpu;
 use agaa_wgpu::{Error, wgpu};
 
-/// Invocations per dispatch: 4096 workgroups of 64.
+/// Invocations per dispatch: 4096 workgroups of [`WORKGROUP`].
 const INVOCATIONS: u32 = 1 << 18;
+
+/// Invocations per workgroup of every ALU kernel.
+const WORKGROUP: u32 = 64;
 
 /// Evaluations per invocation of the timed dispatch; the other runs one,
 /// and the difference over `ALU_REPEATS − 1` evaluations is the figure, so
 /// a dispatch's fixed cost (submission, launch, the store) cancels.
 pub const ALU_REPEATS: u32 = 129;
 
-/// Each kernel builds iteration `k`'s inputs from its invocation and `k`
-/// (so none is hoisted out of the loop) and sums what the function
-/// returns (so none is dead). `alu_decode` sums the fields the
-/// aggregation reads from the decode (the material's unorm fields; the
-/// compiler drops the rest, as it does in the pass). The `alu_none_` kernels sum the inputs
-/// themselves: the baselines.
-const ALU_KERNEL: &str = "
+/// The kernels' shared functions: iteration `k`'s inputs, built from the
+/// invocation and `k` so that none is hoisted out of the loop.
+const ALU_INPUTS: &str = "
 override REPEATS: u32 = 1u;
 @group(0) @binding(0) var<storage, read_write> alu_out: array<f32>;
 
@@ -35,68 +34,52 @@ fn alu_texels(id: u32, k: u32) -> array<vec4<u32>, 2> {
 fn alu_distance_inputs(id: u32, k: u32) -> vec4<f32> {
     return vec4<f32>(f32(id) * 1.0e-6, f32(k) * 1.0e-3, 1.0, 0.5);
 }
-
-@compute @workgroup_size(64)
-fn alu_none_texels(@builtin(global_invocation_id) id: vec3<u32>) {
-    var acc = 0.0;
-    for (var k = 0u; k < REPEATS; k++) {
-        let t = alu_texels(id.x, k);
-        acc += f32(t[0].x ^ t[0].y ^ t[0].z ^ t[0].w ^ t[1].x ^ t[1].y ^ t[1].z ^ t[1].w);
-    }
-    alu_out[id.x] = acc;
-}
-
-@compute @workgroup_size(64)
-fn alu_none_distance(@builtin(global_invocation_id) id: vec3<u32>) {
-    var acc = 0.0;
-    for (var k = 0u; k < REPEATS; k++) {
-        let x = alu_distance_inputs(id.x, k);
-        acc += x.x + x.y + x.w;
-    }
-    alu_out[id.x] = acc;
-}
-
-@compute @workgroup_size(64)
-fn alu_load(@builtin(global_invocation_id) id: vec3<u32>) {
-    var acc = 0.0;
-    for (var k = 0u; k < REPEATS; k++) {
-        let t = alu_texels(id.x, k);
-        let n = agaa_gbuffer_normal(t[0]);
-        acc += agaa_gbuffer_depth(t[0]) + n.x + n.y + n.z + agaa_gbuffer_a2_widened(t[0])
-            + f32(agaa_gbuffer_shading_model(t[1]) ^ agaa_gbuffer_emissive_bits(t[1]));
-    }
-    alu_out[id.x] = acc;
-}
-
-@compute @workgroup_size(64)
-fn alu_decode(@builtin(global_invocation_id) id: vec3<u32>) {
-    var acc = 0.0;
-    for (var k = 0u; k < REPEATS; k++) {
-        let t = alu_texels(id.x, k);
-        let s = agaa_gbuffer_decode(t[0], t[1]);
-        acc += dot(s.base_color, vec3<f32>(1.0)) + s.metallic + s.specular + s.shadow;
-    }
-    alu_out[id.x] = acc;
-}
-
-@compute @workgroup_size(64)
-fn alu_distance(@builtin(global_invocation_id) id: vec3<u32>) {
-    var acc = 0.0;
-    for (var k = 0u; k < REPEATS; k++) {
-        let x = alu_distance_inputs(id.x, k);
-        acc += agaa_cluster_distance(0u, x.z + x.x, vec3<f32>(x.x, x.y, x.z), 0u, x.z + x.y, vec3<f32>(x.y, x.w, x.z));
-    }
-    alu_out[id.x] = acc;
-}
 ";
 
-/// The library with the ALU kernels, whose entry points are [`ALU_ENTRIES`].
-pub fn alu_source() -> agaa_wgsl::Composed {
-    agaa_wgsl::library().with("alu.wgsl", ALU_KERNEL)
-}
+/// The ALU kernels: name, the loop body's statements (on `t`, a sample's
+/// two texels, or `x`, four distance inputs) and the value it adds to the
+/// invocation's sum, so that nothing is dead. The two baselines come first
+/// and sum their inputs alone; `alu_decode` sums the fields the aggregation
+/// reads from the decode (the material's unorm fields: the compiler drops
+/// the rest, as it does in the pass).
+pub const ALU_KERNELS: [(&str, &str, &str); 5] = [
+    (
+        "alu_none_texels",
+        "let t = alu_texels(id.x, k);",
+        "f32(t[0].x ^ t[0].y ^ t[0].z ^ t[0].w ^ t[1].x ^ t[1].y ^ t[1].z ^ t[1].w)",
+    ),
+    ("alu_none_distance", "let x = alu_distance_inputs(id.x, k);", "x.x + x.y + x.w"),
+    (
+        "alu_load",
+        "let t = alu_texels(id.x, k); let n = agaa_gbuffer_normal(t[0]);",
+        "agaa_gbuffer_depth(t[0]) + n.x + n.y + n.z + agaa_gbuffer_a2_widened(t[0]) \
+         + f32(agaa_gbuffer_shading_model(t[1]) ^ agaa_gbuffer_emissive_bits(t[1]))",
+    ),
+    (
+        "alu_decode",
+        "let t = alu_texels(id.x, k); let s = agaa_gbuffer_decode(t[0], t[1]);",
+        "dot(s.base_color, vec3<f32>(1.0)) + s.metallic + s.specular + s.shadow",
+    ),
+    (
+        "alu_distance",
+        "let x = alu_distance_inputs(id.x, k);",
+        "agaa_cluster_distance(0u, x.z + x.x, vec3<f32>(x.x, x.y, x.z), 0u, x.z + x.y, vec3<f32>(x.y, x.w, x.z))",
+    ),
+];
 
-/// The ALU kernels: the two baselines, then the functions they price.
-pub const ALU_ENTRIES: [&str; 5] = ["alu_none_texels", "alu_none_distance", "alu_load", "alu_decode", "alu_distance"];
+/// The library with the ALU kernels, each `REPEATS` evaluations per
+/// invocation of its [`ALU_KERNELS`] body.
+pub fn alu_source() -> agaa_wgsl::Composed {
+    let mut src = ALU_INPUTS.to_string();
+    for (name, body, value) in ALU_KERNELS {
+        src.push_str(&format!(
+            "\n@compute @workgroup_size({WORKGROUP})\nfn {name}(@builtin(global_invocation_id) id: vec3<u32>) {{\n    \
+             var acc = 0.0;\n    for (var k = 0u; k < REPEATS; k++) {{\n        {body}\n        acc += {value};\n    }}\n    \
+             alu_out[id.x] = acc;\n}}\n"
+        ));
+    }
+    agaa_wgsl::library().with("alu.wgsl", &src)
+}
 
 /// Nanoseconds of device time per evaluation of each function (the
 /// device's whole width working: on a CPU driver, all its cores' lanes),
@@ -132,6 +115,7 @@ pub fn measure_alu(gpu: &Gpu, runs: u32) -> Result<Alu, Error> {
         usage: wgpu::BufferUsages::STORAGE,
         mapped_at_creation: false,
     });
+    // ns per dispatch of `entry` at `repeats` evaluations, the fastest run.
     let ns = |entry: &str, repeats: u32| -> Result<f64, Error> {
         let pipeline = device.create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
             label: Some(entry),
@@ -149,24 +133,17 @@ pub fn measure_alu(gpu: &Gpu, runs: u32) -> Result<Alu, Error> {
             layout: &pipeline.get_bind_group_layout(0),
             entries: &[wgpu::BindGroupEntry { binding: 0, resource: out.as_entire_binding() }],
         });
-        let mut ms = Vec::new();
-        for run in 0..=runs {
+        let ms = super::roofline::after_warm_up(runs, || {
             let mut encoder = device.create_command_encoder(&Default::default());
             {
                 let mut pass = encoder.begin_compute_pass(&Default::default());
                 pass.set_pipeline(&pipeline);
                 pass.set_bind_group(0, &group, &[]);
-                pass.dispatch_workgroups(INVOCATIONS / 64, 1, 1);
+                pass.dispatch_workgroups(INVOCATIONS / WORKGROUP, 1, 1);
             }
-            let start = std::time::Instant::now();
-            gpu.queue.submit([encoder.finish()]);
-            device
-                .poll(wgpu::PollType::wait_indefinitely())
-                .map_err(|e| Error::Device { what: "the ALU kernels".into(), message: e.to_string() })?;
-            if run > 0 {
-                ms.push(start.elapsed().as_secs_f64() * 1.0e3);
-            }
-        }
+            gpu.submit_timed(encoder)
+                .map_err(|e| Error::Device { what: "the ALU kernels".into(), message: e.to_string() })
+        })?;
         Ok(ms.into_iter().fold(f64::INFINITY, f64::min) * 1.0e6)
     };
     // ns per evaluation: the difference of the two dispatches over the
@@ -174,7 +151,7 @@ pub fn measure_alu(gpu: &Gpu, runs: u32) -> Result<Alu, Error> {
     let per = |entry: &str| -> Result<f64, Error> {
         Ok((ns(entry, ALU_REPEATS)? - ns(entry, 1)?) / ((ALU_REPEATS - 1) as f64 * INVOCATIONS as f64))
     };
-    let [texels, inputs, load, decode, distance] = ALU_ENTRIES;
+    let [texels, inputs, load, decode, distance] = ALU_KERNELS.map(|k| k.0);
     let (texels, inputs) = (per(texels)?, per(inputs)?);
     Ok(Alu { load_ns: per(load)? - texels, decode_ns: per(decode)? - texels, distance_ns: per(distance)? - inputs })
 }

@@ -8,8 +8,9 @@
 //! top of it, so the unlit pass is beside it.
 //!
 //! The bytes are compulsory traffic: each texel and each output once.
-//! A pass that loads a texel twice (AGAA's aggregation reloads the samples
-//! the clustering decoded) counts it once: a second load that misses the
+//! A pass that loads a texel twice (AGAA's aggregation reloads each
+//! sample's material texel, which the clustering read for its model)
+//! counts it once: a second load that misses the
 //! caches is the pass's cost above the floor, not the floor.
 
 use super::Report;
@@ -95,22 +96,16 @@ pub fn measure_bandwidth(gpu: &Gpu, runs: u32) -> Result<Bandwidth, Error> {
         })
     };
     // The wall clock around one submission and its completion, both ways:
-    // lavapipe's timestamps around a pass that is its submission's first
-    // command end before the pass's work does (the kernel's read 1000× the
+    // lavapipe's timestamps read short (the kernel's read 1000× the
     // memory's speed), and a copy has no timestamps outside a pass.
     let timed = |record: &dyn Fn(&mut wgpu::CommandEncoder)| -> Result<f64, Error> {
         let mut encoder = device.create_command_encoder(&Default::default());
         record(&mut encoder);
-        let start = std::time::Instant::now();
-        gpu.queue.submit([encoder.finish()]);
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| Error::Device { what: "the roofline's copy".into(), message: e.to_string() })?;
-        Ok(start.elapsed().as_secs_f64() * 1.0e3)
+        gpu.submit_timed(encoder)
+            .map_err(|e| Error::Device { what: "the roofline's copy".into(), message: e.to_string() })
     };
     let copy_all = |encoder: &mut wgpu::CommandEncoder| encoder.copy_buffer_to_buffer(&src, 0, &dst, 0, COPY_BYTES);
     let mut kernels = Vec::new();
-    let mut copy = Vec::new();
     for words in COPY_WORDS {
         let pipeline = pipeline(words);
         let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -128,25 +123,20 @@ pub fn measure_bandwidth(gpu: &Gpu, runs: u32) -> Result<Bandwidth, Error> {
             pass.set_bind_group(0, &group, &[]);
             pass.dispatch_workgroups(workgroups, 1, 1);
         };
-        let mut ms = Vec::new();
-        for run in 0..=runs {
-            let k = timed(&dispatch)?;
-            if run > 0 {
-                ms.push(k);
-            }
-        }
-        kernels.push((words, ms));
+        kernels.push((words, after_warm_up(runs, || timed(&dispatch))?));
     }
-    for run in 0..=runs {
-        let c = timed(&copy_all)?;
-        if run > 0 {
-            copy.push(c);
-        }
-    }
+    let copy = after_warm_up(runs, || timed(&copy_all))?;
     let rate = |v: Vec<f64>| 2.0 * COPY_BYTES as f64 / (super::rows::quartiles(v)[0] * 1.0e-3);
     let kernel: Vec<(u32, f64)> = kernels.into_iter().map(|(w, ms)| (w, rate(ms))).collect();
     let best = kernel.iter().copied().fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
     Ok(Bandwidth { kernel: best.1, kernel_words: best.0, kernels: kernel, copy: rate(copy) })
+}
+
+/// `runs` results of `time` after one it throws away (the warm-up: the
+/// first run pays for first touches of its memory).
+pub(super) fn after_warm_up<E>(runs: u32, mut time: impl FnMut() -> Result<f64, E>) -> Result<Vec<f64>, E> {
+    time()?;
+    (0..runs).map(|_| time()).collect()
 }
 
 /// What one pass of a mode moves per frame at `pixels` pixels: bytes read

@@ -36,10 +36,10 @@ fn each_pass_moves_the_bytes_of_the_layouts_it_reads_and_writes() {
 
 #[test]
 fn the_alu_kernels_validate_and_call_the_functions_they_price() {
-    use agaa_bench::report::alu::{ALU_ENTRIES, alu_source};
+    use agaa_bench::report::alu::{ALU_KERNELS, alu_source};
     let (module, _) = agaa_wgsl::validate(&alu_source()).expect("the ALU kernels validate");
     let entries: Vec<&str> = module.entry_points.iter().map(|e| e.name.as_str()).collect();
-    assert_eq!(entries, ALU_ENTRIES);
+    assert_eq!(entries, ALU_KERNELS.map(|k| k.0));
     // Each priced kernel calls its library functions, and a baseline none.
     let calls = |entry: &str| -> Vec<String> {
         let e = module.entry_points.iter().find(|e| e.name == entry).unwrap();
