@@ -131,7 +131,7 @@ pub fn run(args: ReportArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
         )
         .map_err(environment)?;
         md.push('\n');
-        md.push_str(&k.markdown());
+        md.push_str(&k.markdown(&report.alu));
     }
     bar.finish_and_clear();
     let write = |name: &str, text: &str| {

@@ -18,7 +18,7 @@ const WORKGROUP: u32 = 64;
 /// Evaluations per invocation of the timed dispatch; the other runs one,
 /// and the difference over `ALU_REPEATS − 1` evaluations is the figure, so
 /// a dispatch's fixed cost (submission, launch, the store) cancels.
-pub const ALU_REPEATS: u32 = 129;
+pub const ALU_REPEATS: u32 = 513;
 
 /// The kernels' shared functions: iteration `k`'s inputs, built from the
 /// invocation and `k` so that none is hoisted out of the loop.
@@ -34,6 +34,12 @@ fn alu_texels(id: u32, k: u32) -> array<vec4<u32>, 2> {
 fn alu_distance_inputs(id: u32, k: u32) -> vec4<f32> {
     return vec4<f32>(f32(id) * 1.0e-6, f32(k) * 1.0e-3, 1.0, 0.5);
 }
+
+// Four values in [0.01, 1): the variants' α², cosines, x and lobe inputs.
+fn alu_unit_inputs(id: u32, k: u32) -> vec4<f32> {
+    let w = vec4<f32>(f32(id), f32(k), f32(id ^ k), f32(id + k));
+    return 0.01 + 0.99 * fract(w * vec4<f32>(0.618034, 0.754878, 0.569840, 0.873580));
+}
 ";
 
 /// The ALU kernels: name, the loop body's statements (on `t`, a sample's
@@ -42,7 +48,7 @@ fn alu_distance_inputs(id: u32, k: u32) -> vec4<f32> {
 /// and sum their inputs alone; `alu_decode` sums the fields the aggregation
 /// reads from the decode (the material's unorm fields: the compiler drops
 /// the rest, as it does in the pass).
-pub const ALU_KERNELS: [(&str, &str, &str); 5] = [
+pub const ALU_KERNELS: [(&str, &str, &str); 12] = [
     (
         "alu_none_texels",
         "let t = alu_texels(id.x, k);",
@@ -65,7 +71,37 @@ pub const ALU_KERNELS: [(&str, &str, &str); 5] = [
         "let x = alu_distance_inputs(id.x, k);",
         "agaa_cluster_distance(0u, x.z + x.x, vec3<f32>(x.x, x.y, x.z), 0u, x.z + x.y, vec3<f32>(x.y, x.w, x.z))",
     ),
+    // The faster variants and the exact functions they replace (the kernel
+    // table's pairs), on `u`, four values in [0.01, 1), after their baseline.
+    // Each adds the inputs its function does not take, so that it builds
+    // all four, as the baseline does (the compiler drops an unused one).
+    // The SGGX matrix is not a lobe's: the Mesa targets have no branches, so
+    // the time does not depend on the values.
+    ("alu_none_unit", "let u = alu_unit_inputs(id.x, k);", "u.x + u.y + u.z + u.w"),
+    ("alu_vis_smith", "let u = alu_unit_inputs(id.x, k);", "agaa_vis_smith(u.x, u.y, u.z) + u.w"),
+    (
+        "alu_vis_smith_joint_approx",
+        "let u = alu_unit_inputs(id.x, k);",
+        "agaa_vis_smith_joint_approx(u.x, u.y, u.z) + u.w",
+    ),
+    ("alu_pow5", "let u = alu_unit_inputs(id.x, k);", "agaa_pow5(u.x) + u.y + u.z + u.w"),
+    ("alu_pow_builtin", "let u = alu_unit_inputs(id.x, k);", "pow(u.x, 5.0) + u.y + u.z + u.w"),
+    (
+        "alu_lobe_sggx",
+        "let u = alu_unit_inputs(id.x, k); let l = agaa_aggregate_lobe_sggx(AgaaSggx(u.xyz, u.wxy), u.xyz, u.w);",
+        "l.a2_iso + l.normal.x + l.normal.y + l.normal.z",
+    ),
+    (
+        "alu_lobe_toksvig",
+        "let u = alu_unit_inputs(id.x, k); let l = agaa_aggregate_lobe_toksvig(u.xyz, u.w);",
+        "l.a2_iso + l.normal.x + l.normal.y + l.normal.z",
+    ),
 ];
+
+/// The [`ALU_KERNELS`] that price a faster variant or the exact function it
+/// replaces (after the `alu_none_unit` baseline), in their order.
+pub const ALU_VARIANTS: [&str; 6] =
+    ["alu_vis_smith", "alu_vis_smith_joint_approx", "alu_pow5", "alu_pow_builtin", "alu_lobe_sggx", "alu_lobe_toksvig"];
 
 /// The library with the ALU kernels, each `REPEATS` evaluations per
 /// invocation of its [`ALU_KERNELS`] body.
@@ -84,7 +120,7 @@ pub fn alu_source() -> agaa_wgsl::Composed {
 /// Nanoseconds of device time per evaluation of each function (the
 /// device's whole width working: on a CPU driver, all its cores' lanes),
 /// the baseline taken off.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Default)]
 pub struct Alu {
     /// A sample's fields as the clustering's load reads them
     /// (`gbuffer_depth`, `_normal`, `_a2_widened`, `_shading_model`,
@@ -95,6 +131,15 @@ pub struct Alu {
     pub decode_ns: f64,
     /// One `cluster_distance`.
     pub distance_ns: f64,
+    /// Each of [`ALU_VARIANTS`], by kernel name.
+    pub variants: Vec<(&'static str, f64)>,
+}
+
+impl Alu {
+    /// ns per evaluation of the [`ALU_VARIANTS`] kernel `name`.
+    pub fn variant_ns(&self, name: &str) -> Option<f64> {
+        self.variants.iter().find(|v| v.0 == name).map(|v| v.1)
+    }
 }
 
 /// Measures [`Alu`] on `gpu`: each kernel at 1 and [`ALU_REPEATS`]
@@ -151,9 +196,14 @@ pub fn measure_alu(gpu: &Gpu, runs: u32) -> Result<Alu, Error> {
     let per = |entry: &str| -> Result<f64, Error> {
         Ok((ns(entry, ALU_REPEATS)? - ns(entry, 1)?) / ((ALU_REPEATS - 1) as f64 * INVOCATIONS as f64))
     };
-    let [texels, inputs, load, decode, distance] = ALU_KERNELS.map(|k| k.0);
-    let (texels, inputs) = (per(texels)?, per(inputs)?);
-    Ok(Alu { load_ns: per(load)? - texels, decode_ns: per(decode)? - texels, distance_ns: per(distance)? - inputs })
+    let [texels, inputs, load, decode, distance, unit, ..] = ALU_KERNELS.map(|k| k.0);
+    let (texels, inputs, unit) = (per(texels)?, per(inputs)?, per(unit)?);
+    Ok(Alu {
+        load_ns: per(load)? - texels,
+        decode_ns: per(decode)? - texels,
+        distance_ns: per(distance)? - inputs,
+        variants: ALU_VARIANTS.iter().map(|&v| Ok((v, per(v)? - unit))).collect::<Result<_, Error>>()?,
+    })
 }
 
 /// `cluster_distance` evaluations per sample in a pixel of one shading

@@ -58,6 +58,9 @@ pub struct Pair {
     /// Largest and mean relative error of the fast one against the exact one
     /// (or, for the NDF lobes, of each against the mixture's reference α²).
     pub error: String,
+    /// The exact one's and the fast one's kernels in
+    /// [`super::alu::ALU_VARIANTS`], which price them alone.
+    pub alu: [&'static str; 2],
 }
 
 /// The lighting kernels: light-pass ms at each light count.
@@ -152,6 +155,7 @@ pub fn measure(
         exact: ("vis_smith".into(), ns("vis_smith", &out)),
         fast: ("vis_smith_joint_approx".into(), ns("vis_smith_joint_approx", &out)),
         error: format!("relative to vis_smith at n·v, n·l ≥ {GRAZING}: max {worst:.3}, mean {mean:.4}"),
+        alu: ["alu_vis_smith", "alu_vis_smith_joint_approx"],
     });
     // pow(x, 5) against pow5, against x⁵ in f64.
     let pow5 = find("pow5").ok_or("no pow5")?;
@@ -172,6 +176,7 @@ pub fn measure(
         error: format!(
             "relative to x⁵ in f64: pow5 max {w_5:.1e} mean {m_5:.1e}; pow max {w_pow:.1e} mean {m_pow:.1e}"
         ),
+        alu: ["alu_pow5", "alu_pow_builtin"],
     });
     // The two NDF lobes of an aggregate, against the mixture's reference α².
     let (toksvig_rows, sggx_rows, reference) = lobe_cases(cases, seed);
@@ -189,6 +194,7 @@ pub fn measure(
         exact: ("aggregate_lobe_sggx".into(), 1.0e6 * t_sg / cases as f64),
         fast: ("aggregate_lobe_toksvig".into(), 1.0e6 * t_tok / cases as f64),
         error: format!("α² relative to the mixture's slope variance: SGGX max {ws:.3} mean {msg:.4}; Toksvig max {wt:.3} mean {mt:.4}"),
+        alu: ["alu_lobe_sggx", "alu_lobe_toksvig"],
     });
     Ok(out)
 }
@@ -275,8 +281,8 @@ pub fn lighting(
 }
 
 impl Kernels {
-    /// The kernel tables in Markdown.
-    pub fn markdown(&self) -> String {
+    /// The kernel tables in Markdown, the pairs priced alone by `alu`.
+    pub fn markdown(&self, alu: &super::alu::Alu) -> String {
         let mut s = String::from(
             "## Kernels\n\nEvery registry function over one batch on the GPU target (median of the wall clock from each dispatch's submission to its completion), so a case's time is mostly the harness's own storage traffic (its inputs and outputs, tens of bytes a case, at the copy kernel's few GB/s; the roofline's *Per-sample ALU* prices functions alone), checked on that batch against its acceptance intervals: the largest share of the per-case interval a well-conditioned case uses (≤ 100%: inside), the cases too ill-conditioned for an interval to mean anything (checked against the robustness contract and the expectation against the Rust result only) and the failures.\n\n| function | cases | ms | ns/case | bound used | ill-conditioned | failures |\n|---|---:|---:|---:|---:|---:|---:|\n",
         );
@@ -292,11 +298,32 @@ impl Kernels {
                 k.failures
             ));
         }
-        s.push_str("\n### Faster variants against the exact ones\n\n| what | exact (ns/case) | fast (ns/case) | error |\n|---|---|---|---|\n");
+        s.push_str(
+            "\n### Faster variants against the exact ones\n\nEach pair's ns per case in the batch above (mostly the harness's traffic), \
+             and alone, as the roofline's *Per-sample ALU* prices functions (inputs built in registers, their baseline taken off); \
+             *fast / exact* is the ratio alone.\n\n\
+             | what | exact (ns/case; alone) | fast (ns/case; alone) | fast / exact | error |\n|---|---|---|---:|---|\n",
+        );
+        // A figure at or below zero is the baseline's noise: nothing measured.
+        let alone = |v: Option<f64>| match v {
+            Some(v) if v > 0.0 => format!("{v:.3}"),
+            Some(_) => "below resolution".to_string(),
+            None => "unmeasured".to_string(),
+        };
         for p in &self.pairs {
+            let [exact, fast] = p.alu.map(|k| alu.variant_ns(k));
+            let ratio = exact.zip(fast).filter(|(e, f)| *e > 0.0 && *f > 0.0);
+            let ratio = ratio.map_or("–".to_string(), |(e, f)| format!("{:.2}", f / e));
             s.push_str(&format!(
-                "| {} | {} ({:.2}) | {} ({:.2}) | {} |\n",
-                p.what, p.exact.0, p.exact.1, p.fast.0, p.fast.1, p.error
+                "| {} | {} ({:.2}; {}) | {} ({:.2}; {}) | {ratio} | {} |\n",
+                p.what,
+                p.exact.0,
+                p.exact.1,
+                alone(exact),
+                p.fast.0,
+                p.fast.1,
+                alone(fast),
+                p.error
             ));
         }
         s.push_str("\n### Lighting kernels (light-pass ms)\n\n| kernel |");

@@ -62,6 +62,23 @@ fn the_alu_kernels_validate_and_call_the_functions_they_price() {
     );
     assert_eq!(calls("alu_decode"), ["agaa_gbuffer_decode"]);
     assert_eq!(calls("alu_distance"), ["agaa_cluster_distance"]);
+    // The faster variants and the exact functions, one each; pow(x, 5.0) is
+    // a builtin, so its kernel calls none, as its baseline.
+    assert!(calls("alu_none_unit").is_empty() && calls("alu_pow_builtin").is_empty());
+    for (kernel, function) in [
+        ("alu_vis_smith", "agaa_vis_smith"),
+        ("alu_vis_smith_joint_approx", "agaa_vis_smith_joint_approx"),
+        ("alu_pow5", "agaa_pow5"),
+        ("alu_lobe_sggx", "agaa_aggregate_lobe_sggx"),
+        ("alu_lobe_toksvig", "agaa_aggregate_lobe_toksvig"),
+    ] {
+        assert_eq!(calls(kernel), [function], "{kernel}");
+    }
+    // Every variant priced is a kernel, after its baseline.
+    let unit = entries.iter().position(|e| *e == "alu_none_unit").unwrap();
+    for v in agaa_bench::report::alu::ALU_VARIANTS {
+        assert!(entries.iter().position(|e| *e == v).is_some_and(|i| i > unit), "{v}");
+    }
 }
 
 /// The names of the functions `block` calls, nested statements included.
@@ -81,4 +98,33 @@ fn called(module: &naga::Module, block: &naga::Block, out: &mut Vec<String>) {
             _ => {}
         }
     }
+}
+
+#[test]
+fn the_faster_variants_table_prices_each_pair_alone() {
+    use agaa_bench::report::alu::Alu;
+    use agaa_bench::report::kernels::{Kernels, Pair};
+    let pair = |what: &str, alu: [&'static str; 2]| Pair {
+        what: what.into(),
+        exact: ("exact".into(), 20.0),
+        fast: ("fast".into(), 21.0),
+        error: "e".into(),
+        alu,
+    };
+    let kernels = Kernels {
+        pairs: vec![
+            pair("priced", ["alu_a", "alu_b"]),
+            pair("noise", ["alu_a", "alu_c"]),
+            pair("none", ["alu_a", "alu_x"]),
+        ],
+        ..Default::default()
+    };
+    let alu = Alu { variants: vec![("alu_a", 0.4), ("alu_b", 0.1), ("alu_c", -0.05)], ..Default::default() };
+    let md = kernels.markdown(&alu);
+    let row = |what: &str| md.lines().find(|l| l.starts_with(&format!("| {what} |"))).unwrap().to_string();
+    // The harness's figure, then the one alone; the ratio is fast / exact alone.
+    assert_eq!(row("priced"), "| priced | exact (20.00; 0.400) | fast (21.00; 0.100) | 0.25 | e |");
+    // A figure at or below zero is noise, and so is a ratio with it.
+    assert_eq!(row("noise"), "| noise | exact (20.00; 0.400) | fast (21.00; below resolution) | – | e |");
+    assert_eq!(row("none"), "| none | exact (20.00; 0.400) | fast (21.00; unmeasured) | – | e |");
 }
