@@ -36,6 +36,7 @@ pub mod failures;
 pub mod fuzz;
 pub mod gpu;
 pub mod harness;
+pub mod lobes;
 pub mod measure;
 pub mod output;
 pub mod pipeline;

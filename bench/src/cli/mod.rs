@@ -5,6 +5,7 @@ mod diff;
 mod eval;
 mod fuzz;
 mod gbuffer;
+mod lobes;
 mod render;
 mod report;
 mod sheet;
@@ -40,6 +41,8 @@ pub enum Command {
     Calibrate(calibrate::CalibrateArgs),
     /// Write the WGSL library as plain WGSL, naga_oil modules or WESL modules into a directory.
     Wgsl(wgsl::WgslArgs),
+    /// How well each aggregate's lobe stands for its samples: linear radiance, per term, per crop, per NDF mode.
+    Lobes(lobes::LobesArgs),
 }
 
 /// A GPU target of the pipeline commands.
@@ -217,5 +220,6 @@ pub fn run(cli: Cli, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Fai
         Command::Report(args) => report::run(args, out, log),
         Command::Calibrate(args) => calibrate::run(args, out, log),
         Command::Wgsl(args) => wgsl::run(args, out, log),
+        Command::Lobes(args) => lobes::run(args, out, log),
     }
 }

@@ -130,7 +130,7 @@ impl<'a> TwinInputs<'a> {
     }
 }
 
-pub(super) fn ndc(w: u32, h: u32, x: u32, y: u32, offset: Vec2) -> Vec2 {
+pub(crate) fn ndc(w: u32, h: u32, x: u32, y: u32, offset: Vec2) -> Vec2 {
     // As the passes compute it: a product with 2/W, 2/H.
     let p = Vec2::new(x as f32 + 0.5 + offset.x, y as f32 + 0.5 + offset.y);
     Vec2::new(p.x * (2.0 / w as f32) - 1.0, 1.0 - p.y * (2.0 / h as f32))
