@@ -109,10 +109,8 @@ pub fn study(gpu: &Gpu, scene: &Scene, size: (u32, u32), samples: u32) -> Result
     let inputs = TwinInputs::of(&renderer);
     let sun = StageSun { direction: inputs.lights.sun_direction, illuminance: inputs.lights.sun_illuminance };
     let lights = &inputs.lights.points;
-    let params = match mode.method {
-        agaa_wgpu::Method::Agaa { split, .. } => split.params(),
-        agaa_wgpu::Method::Ssaa => unreachable!("default_agaa is AGAA"),
-    };
+    // default_agaa's clustering.
+    let params = agaa_wgpu::DEFAULT_SPLIT.params();
     let mut crops: Vec<(String, (u32, u32, u32, u32))> = vec![("all".into(), (0, 0, w, h))];
     crops.extend(scene.regions.iter().map(|r| {
         let (x, y, c) = crop_rect(scene, w, h, r.at);
