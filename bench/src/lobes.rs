@@ -15,7 +15,7 @@
 use crate::gpu::Gpu;
 use crate::pipeline::check::TwinInputs;
 use crate::pipeline::frame::Renderer;
-use crate::report::crop_rect;
+use crate::report::regions;
 use crate::scene::Scene;
 use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
@@ -111,11 +111,7 @@ pub fn study(gpu: &Gpu, scene: &Scene, size: (u32, u32), samples: u32) -> Result
     let lights = &inputs.lights.points;
     // default_agaa's clustering.
     let params = agaa_wgpu::DEFAULT_SPLIT.params();
-    let mut crops: Vec<(String, (u32, u32, u32, u32))> = vec![("all".into(), (0, 0, w, h))];
-    crops.extend(scene.regions.iter().map(|r| {
-        let (x, y, c) = crop_rect(scene, w, h, r.at);
-        (r.name.to_string(), (x, y, c, c))
-    }));
+    let crops = regions(scene, w, h);
     let configs = configurations();
     let mut sums = vec![vec![[TermSums::default(); 2]; crops.len()]; configs.len()];
     let shade_terms = |p: &ShadePoint| terms(p).map(|t| luminance(shade(&t, sun, lights)));
@@ -124,15 +120,15 @@ pub fn study(gpu: &Gpu, scene: &Scene, size: (u32, u32), samples: u32) -> Result
             let px = buffers.gbuffer.pixel(x, y);
             let stage: Vec<StageSample> = px.iter().map(StageSample::from).collect();
             let (clusters, _) = assign_clusters_with_margin(px, params).map_err(|e| Error::BadInput(e.to_string()))?;
-            let mask = clusters.meta() & if samples > 8 { 0xffff } else { 0xff };
+            let mask = clusters.mask;
             let inside: Vec<usize> = crops
                 .iter()
                 .enumerate()
-                .filter(|(_, (_, (x0, y0, cw, ch)))| x >= *x0 && x < x0 + cw && y >= *y0 && y < y0 + ch)
+                .filter(|(_, (_, rect))| rect.is_none_or(|(x0, y0, c)| x >= x0 && x < x0 + c && y >= y0 && y < y0 + c))
                 .map(|(k, _)| k)
                 .collect();
             for which in 0..2u32 {
-                let model = agaa_math::cluster::meta_model(clusters.meta(), samples, which);
+                let model = clusters.models[which as usize];
                 let members: Vec<usize> = (0..stage.len()).filter(|&i| (mask >> i) & 1 == which).collect();
                 if members.is_empty() || model == agaa_math::stages::MODEL_UNLIT {
                     continue;
@@ -145,16 +141,22 @@ pub fn study(gpu: &Gpu, scene: &Scene, size: (u32, u32), samples: u32) -> Result
                 }
                 let mean = mean.map(|m| m / members.len() as f64);
                 let centre = crate::pipeline::check::ndc(w, h, x, y, Vec2::ZERO);
+                // The diffuse term lights the normalized mean normal in every
+                // mode, which the spread does not move: shaded once, from the
+                // first configuration's point.
+                let mut diffuse = None;
                 for (c, &(ndf, spread)) in configs.iter().enumerate() {
                     let Some(point) =
                         aggregate_samples(&stage, mask, which, model, ndf, spread, centre, inputs.tan_half_fov)
                     else {
                         continue;
                     };
-                    let t = shade_terms(&point);
+                    let [d, s] = terms(&point);
+                    let d = *diffuse.get_or_insert_with(|| luminance(shade(&d, sun, lights)));
+                    let s = luminance(shade(&s, sun, lights));
                     for &k in &inside {
-                        sums[c][k][0].add(t[0], mean[0]);
-                        sums[c][k][1].add(t[1], mean[1]);
+                        sums[c][k][0].add(d, mean[0]);
+                        sums[c][k][1].add(s, mean[1]);
                     }
                 }
             }

@@ -40,9 +40,16 @@ pub(super) fn mean_over(map: &[f32], w: u32, rect: Option<(u32, u32, u32)>) -> f
     }
 }
 
-pub(super) fn decompose(scene: &Scene, w: u32, h: u32, truth: &[Vec3], rows: &[ModeRow]) -> Vec<Decomposition> {
+/// The whole image (`all`, no rectangle), then each of the scene's regions
+/// and its crop rectangle.
+pub fn regions(scene: &Scene, w: u32, h: u32) -> Vec<Region> {
     let mut regions: Vec<Region> = vec![("all".into(), None)];
     regions.extend(scene.regions.iter().map(|r| (r.name.to_string(), Some(crop_rect(scene, w, h, r.at)))));
+    regions
+}
+
+pub(super) fn decompose(scene: &Scene, w: u32, h: u32, truth: &[Vec3], rows: &[ModeRow]) -> Vec<Decomposition> {
+    let regions = regions(scene, w, h);
     let mut out = Vec::new();
     for row in rows.iter().filter(|r| r.mode.is_agaa() && r.prefilter && r.mode.output == Output::Samples) {
         let Some(ssaa) = rows.iter().find(|r| r.mode == Mode::ssaa(row.mode.samples) && r.prefilter) else { continue };

@@ -29,7 +29,7 @@ pub mod roofline;
 mod rows;
 pub mod second;
 
-pub use crops::crop_rect;
+pub use crops::{crop_rect, regions};
 use crops::{decompose, flip_map, mean_over};
 pub use rows::*;
 

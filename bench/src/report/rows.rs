@@ -183,7 +183,7 @@ pub struct Heavy {
 }
 
 /// A crop region: name, and `(x, y, side)` in pixels (`None`: the whole image).
-pub(super) type Region = (String, Option<(u32, u32, u32)>);
+pub type Region = (String, Option<(u32, u32, u32)>);
 
 /// Everything the report writes.
 #[derive(Debug, Clone)]
