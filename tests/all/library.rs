@@ -299,6 +299,7 @@ fn mismatched_inputs_are_errors_that_record_nothing() {
         let far = [Vec2::new(f32::NAN, 0.0); N as usize];
         invalid(record(&FrameInputs { offsets: &far, ..inputs }, &outputs, Mode::ssaa(N)), "a NaN offset");
         invalid(record(&FrameInputs { spread_scale: f32::NAN, ..inputs }, &outputs, Mode::ssaa(N)), "a NaN spread");
+        invalid(record(&FrameInputs { spread_scale: -0.5, ..inputs }, &outputs, Mode::ssaa(N)), "a negative spread");
         let nan = Camera { tan_half_fov: Vec2::new(f32::NAN, 1.0) };
         invalid(record(&FrameInputs { camera: nan, ..inputs }, &outputs, Mode::ssaa(N)), "a NaN camera");
         invalid(

@@ -40,30 +40,35 @@ fn every_pass_matches_its_twin() {
     ];
     for h in gpu_harnesses() {
         let gpu = h.gpu();
-        let pipeline = Renderer::new(gpu, &scene, W, H).unwrap_or_else(|e| panic!("{}: {e}", gpu.target));
-        let inputs = TwinInputs::of(&pipeline);
+        let mut pipeline = Renderer::new(gpu, &scene, W, H).unwrap_or_else(|e| panic!("{}: {e}", gpu.target));
         for mode in modes {
-            let (frame, buffers) = pipeline.render_buffers(gpu, mode, Prefilter::TALK, Vec2::ZERO).unwrap();
-            let check = check_frame(mode, &frame, &buffers, &inputs);
-            eprintln!("{} {}: {}", gpu.target, mode.name(), check.summary());
-            assert!(check.pass(), "{} {}: {}", gpu.target, mode.name(), check.failures.join("\n"));
-            // Every per-sample or per-aggregate color is compared, unless the
-            // lighting pass resolved (then the resolve is what is compared).
-            let written = if mode.output == Output::Resolved { 0 } else { (W * H) as usize };
-            assert!(
-                check.lit_compared >= written && check.lit_exact * 10 >= check.lit_compared * 9,
-                "{}",
-                check.summary()
-            );
-            let twin = twin_frame(mode, &buffers, &inputs);
-            let worst =
-                twin.iter().zip(&frame.image).map(|(a, b)| (*a - *b).abs().max_element()).fold(0.0f32, f32::max);
-            let mean = twin.iter().zip(&frame.image).map(|(a, b)| (*a - *b).abs().element_sum() as f64).sum::<f64>()
-                / (3 * W * H) as f64;
-            eprintln!("{} {}: against the Rust pipeline worst {worst:.2e}, mean {mean:.2e}", gpu.target, mode.name());
-            assert!(worst <= FRAME_TOL && mean <= 1.0e-5, "{} {}: worst {worst}, mean {mean}", gpu.target, mode.name());
+            matches_its_twin(gpu, &pipeline, mode);
         }
+        // Past k = ½ the anisotropic widening leaves the straight line
+        // (agaa_math::stages::sggx_widened): its other branch, at k = 1.
+        pipeline.set_spread_scale(1.0);
+        matches_its_twin(gpu, &pipeline, Mode::agaa(8, NdfMode::SggxAniso, Split::Lobe));
     }
+}
+
+/// One frame of `mode` against its Rust twin, pass by pass and whole.
+fn matches_its_twin(gpu: &agaa_bench::gpu::Gpu, pipeline: &Renderer, mode: Mode) {
+    let inputs = TwinInputs::of(pipeline);
+    let (frame, buffers) = pipeline.render_buffers(gpu, mode, Prefilter::TALK, Vec2::ZERO).unwrap();
+    let check = check_frame(mode, &frame, &buffers, &inputs);
+    let name = format!("{} {} k {}", gpu.target, mode.name(), inputs.spread_scale);
+    eprintln!("{name}: {}", check.summary());
+    assert!(check.pass(), "{name}: {}", check.failures.join("\n"));
+    // Every per-sample or per-aggregate color is compared, unless the
+    // lighting pass resolved (then the resolve is what is compared).
+    let written = if mode.output == Output::Resolved { 0 } else { (W * H) as usize };
+    assert!(check.lit_compared >= written && check.lit_exact * 10 >= check.lit_compared * 9, "{}", check.summary());
+    let twin = twin_frame(mode, &buffers, &inputs);
+    let worst = twin.iter().zip(&frame.image).map(|(a, b)| (*a - *b).abs().max_element()).fold(0.0f32, f32::max);
+    let mean = twin.iter().zip(&frame.image).map(|(a, b)| (*a - *b).abs().element_sum() as f64).sum::<f64>()
+        / (3 * W * H) as f64;
+    eprintln!("{name}: against the Rust pipeline worst {worst:.2e}, mean {mean:.2e}");
+    assert!(worst <= FRAME_TOL && mean <= 1.0e-5, "{name}: worst {worst}, mean {mean}");
 }
 
 /// A G-buffer whose N layers are the same sample (every layer at the pixel

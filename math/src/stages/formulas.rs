@@ -152,18 +152,46 @@ pub fn aggregate_samples(
 }
 
 /// An aggregate's mean SGGX matrix `s` with its spread over the mean lobe
-/// `mean` doubled and scaled by `spread_scale`: `S' = S₀ + 2k (S − S₀)`,
-/// `S₀ = sggx_from_normal(n̄, ᾱ²)`.
+/// `mean` doubled and scaled by `spread_scale` k. With `t = 2k`,
+/// `S₀ = sggx_from_normal(n̄, ᾱ²)`, `D = S − S₀`, `T = I − n̄n̄ᵀ`:
+/// - `t ≤ 1`: `S' = S₀ + t D`, between the mean lobe (k = 0) and the mean
+///   matrix itself (k = ½);
+/// - `t > 1`: `S' = S + (t − 1) T D T`: past S the spread grows in the mean
+///   normal's tangent plane only;
+/// - `t < 0` is taken as 0 (S₀): no share of a widening narrows the lobe.
 ///
 /// The doubling is [`aggregate_lobe_sggx`]'s convention (the normals' slope
-/// variance σ² enters the mean matrix once, while a lobe's α² holds 2σ²),
-/// kept here in matrix form so that the anisotropic aggregate with `k = 1`
-/// has the isotropic one's trace. WGSL twin: `light_sggx_widened` in
-/// `wgsl/wgpu/src/light.wgsl`.
+/// variance σ² enters the mean matrix once, while a lobe's α² holds 2σ²).
+///
+/// Why the tangent plane past S. For samples of unit normals nᵢ and α²ᵢ in
+/// [0, 1] (what a G-buffer encodes), `T D T = Σ wᵢ (1 − α²ᵢ)(T nᵢ)(T nᵢ)ᵀ +
+/// (Σ wᵢ α²ᵢ − ᾱ²) T`, the covariance of the normals projected on that
+/// plane: positive semi-definite, so `S' ⪰ S`, positive definite for every
+/// k. The straight line `S₀ + t D` is not: D's entry along n̄ is `−p`,
+/// `p = Σ wᵢ (1 − α²ᵢ)|T nᵢ|²`, so its normal entry `1 − t p` is negative
+/// once the normals' spread p exceeds `1/t` (the default frame has such
+/// aggregates at k = 1, shading fireflies: the README's lobe study). The
+/// tangent-plane form keeps S's normal entry
+/// `q = 1 − p` and at k = 1 has the tangential ratio `(ᾱ² + p)/(1 − p)`
+/// about n̄, the isotropic [`aggregate_lobe_sggx`] α² (which divides by the
+/// same q) less `ᾱ² p/(1 − p)`, where the line's is `(ᾱ² + p)/(1 − 2p)`.
+/// WGSL twin: `light_sggx_widened` in `wgsl/wgpu/src/light_aggregate.wgsl`.
 pub fn sggx_widened(s: Sggx, mean: GgxLobe, spread_scale: F) -> Sggx {
     let s0 = sggx_from_normal(mean.normal, mean.a2_iso);
-    let k = 2.0 * spread_scale;
-    Sggx { diag: s0.diag + (s.diag - s0.diag) * k, off: s0.off + (s.off - s0.off) * k }
+    let t = (2.0 * spread_scale).max(0.0);
+    let d = Sggx { diag: s.diag - s0.diag, off: s.off - s0.off };
+    if t <= 1.0 {
+        return Sggx { diag: s0.diag + d.diag * t, off: s0.off + d.off * t };
+    }
+    // T D T = D − n uᵀ − u nᵀ + (nᵀ D n) n nᵀ, u = D n.
+    let n = mean.normal;
+    let u = sggx_mul(d, n);
+    let q = n.dot(u);
+    let diag = d.diag - n * u * 2.0 + n * n * q;
+    let cross = V3::new(n.x * u.y + u.x * n.y, n.x * u.z + u.x * n.z, n.y * u.z + u.y * n.z);
+    let off = d.off - cross + V3::new(n.x * n.y, n.x * n.z, n.y * n.z) * q;
+    let e = t - 1.0;
+    Sggx { diag: s.diag + diag * e, off: s.off + off * e }
 }
 
 /// One sample shaded on its own (SSAA), at its own sub-pixel position `ndc`.

@@ -8,9 +8,9 @@ use agaa_math::cluster::{ClusterParams, Clusters, assign_clusters};
 use agaa_math::gbuffer::GSample;
 use agaa_math::registry::find;
 use agaa_math::sggx::{Sggx, sggx_add, sggx_from_normal, sggx_to_ggx};
-use agaa_math::strategies::{gsample, unit_vec3};
+use agaa_math::strategies::{gsample, unit_vec3, unit_vec3_cap};
 use agaa_math::toksvig::TOKSVIG_LENGTH_SLACK;
-use glam::{DVec3, Vec2, Vec3};
+use glam::{DMat3, DVec3, Vec2, Vec3};
 use proptest::prelude::*;
 
 const CENTRE: PixelCentre = PixelCentre { ndc: Vec2::new(0.25, -0.5), tan_half_fov: Vec2::new(0.7, 0.4) };
@@ -400,8 +400,8 @@ fn at_a_spread_scale_of_one_the_lobe_is_the_filters_bit_for_bit() {
 /// The anisotropic SGGX aggregate: of identical samples its matrix is the
 /// sample's own surface-like one, whatever k, and it shades as UE4's
 /// standard model (the DESIGN identity D_SGGX = D_GGX, σ = Vis_Smith's);
-/// of two normals tilted ±20° about x its matrix is the mean lobe's plus
-/// twice (k = 1) the mixture's spread, worked out by hand.
+/// of two normals tilted ±20° about x its matrix is worked out by hand at
+/// k = −½, ½, 1 and 2.
 #[test]
 fn the_anisotropic_aggregate_keeps_the_spread_as_a_matrix() {
     use agaa_math::brdf::standard_shading;
@@ -427,18 +427,33 @@ fn the_anisotropic_aggregate_keeps_the_spread_as_a_matrix() {
     }
     // ±20° about x: normals (0, ±sin, cos). The mean matrix has
     // Syy = a2 cos² + sin², Szz = a2 sin² + cos², Syz = 0 (the tilts
-    // cancel), Sxx = a2; the mean lobe is +Z with α² = a2, so
-    // S' = S₀ + 2 (S − S₀) = diag(a2, a2 + 2 (sin²)(1 − a2), 1 − 2 sin² (1 − a2)).
+    // cancel), Sxx = a2; the mean lobe is +Z with α² = a2: S₀ = diag(a2,
+    // a2, 1), D = S − S₀ = diag(0, p, −p) with p = sin² (1 − a2), and D on
+    // the tangent plane (x, y) is diag(0, p, 0). So k = 1 (t = 2) gives
+    // S + (2 − 1) diag(0, p, 0) = diag(a2, a2 + 2p, 1 − p), and k = 2
+    // (t = 4) diag(a2, a2 + 4p, 1 − p): the normal entry stays S's.
     let (a2, t) = (0.01f32, 20f32.to_radians());
     let tilt = |sign: f32| GSample::new(Vec3::new(0.0, sign * t.sin(), t.cos()), 2.0, a2, MODEL_STANDARD);
     let px = [tilt(1.0), tilt(-1.0)];
     let stage: Vec<StageSample> = px.iter().map(StageSample::from).collect();
+    let widened = |k: f32| {
+        aggregate_samples(&stage, 0, 0, MODEL_STANDARD, NdfMode::SggxAniso, k, CENTRE.ndc, CENTRE.tan_half_fov)
+            .unwrap()
+            .sggx
+            .unwrap()
+    };
     let p = aggregate_samples(&stage, 0, 0, MODEL_STANDARD, NdfMode::SggxAniso, 1.0, CENTRE.ndc, CENTRE.tan_half_fov)
         .unwrap();
     let s2 = t.sin() * t.sin();
-    let want = Vec3::new(a2, a2 + 2.0 * s2 * (1.0 - a2), 1.0 - 2.0 * s2 * (1.0 - a2));
+    let spread = s2 * (1.0 - a2);
+    let want = Vec3::new(a2, a2 + 2.0 * spread, 1.0 - spread);
     let got = p.sggx.unwrap();
     assert!(got.diag.abs_diff_eq(want, 2e-6), "{:?} vs {want:?}", got.diag);
+    let four = Vec3::new(a2, a2 + 4.0 * spread, 1.0 - spread);
+    assert!(widened(2.0).diag.abs_diff_eq(four, 4e-6), "{:?} vs {four:?}", widened(2.0).diag);
+    // A negative share is no share: the mean lobe's own matrix.
+    let none = widened(-0.5);
+    assert!(none.diag.abs_diff_eq(Vec3::new(a2, a2, 1.0), 1e-6) && none.off.abs_diff_eq(Vec3::ZERO, 1e-6), "{none:?}");
     // k = 1/2 keeps the mean matrix itself: S' = S₀ + 1·(S − S₀) = S =
     // diag(a2, a2 cos² + sin², a2 sin² + cos²).
     let half =
@@ -456,4 +471,78 @@ fn the_anisotropic_aggregate_keeps_the_spread_as_a_matrix() {
             1.0
         )
     );
+}
+
+/// `sggx_widened` from its definition, in f64 matrices: `S = Σ wᵢ (α²ᵢ I +
+/// (1 − α²ᵢ) nᵢnᵢᵀ)`, `S₀` the mean lobe's, `S₀ + t (S − S₀)` up to
+/// `t = 2k = 1`, then `S + (t − 1) T (S − S₀) T` with `T = I − n̄n̄ᵀ`; and
+/// the straight line `S₀ + t (S − S₀)` at every t, which it replaced.
+fn widened_by_definition(px: &[agaa_math::stages::StageSample], n: DVec3, k: f64) -> (DMat3, DMat3) {
+    let outer = |v: DVec3| DMat3::from_cols(v * v.x, v * v.y, v * v.z);
+    let w = 1.0 / px.len() as f64;
+    let mean_a2 = px.iter().map(|s| s.a2 as f64).sum::<f64>() * w;
+    let s = px.iter().fold(DMat3::ZERO, |m, p| {
+        let a2 = p.a2 as f64;
+        m + (DMat3::IDENTITY * a2 + outer(p.normal.as_dvec3()) * (1.0 - a2)) * w
+    });
+    let s0 = DMat3::IDENTITY * mean_a2 + outer(n) * (1.0 - mean_a2);
+    let t = (2.0 * k).max(0.0);
+    let line = s0 + (s - s0) * t;
+    if t <= 1.0 {
+        return (line, line);
+    }
+    let tangent = DMat3::IDENTITY - outer(n);
+    (s + tangent * (s - s0) * tangent * (t - 1.0), line)
+}
+
+proptest! {
+    /// The anisotropic widening at any share k (0 to 8, ½ and 1 included)
+    /// of 2 to 16 samples over the hemisphere: its matrix is the
+    /// definition's (f64 matrix products, above), and positive definite with
+    /// its smallest eigenvalue (Jacobi, f64) at least the samples' mean α²:
+    /// S, S₀ and the convex combinations between them are ⪰ ᾱ² I, and past S
+    /// the widening adds a positive semi-definite term.
+    #[test]
+    fn the_anisotropic_widening_is_positive_definite_at_every_share(
+        samples in proptest::collection::vec((unit_vec3_cap(0.0), 1e-3f32..=1.0), 2..16),
+        k in prop_oneof![Just(0.5f32), Just(1.0f32), 0.0f32..8.0],
+    ) {
+        use agaa_math::stages::{MODEL_STANDARD, StageSample, aggregate_samples};
+        use super::support::{jacobi, mat_of};
+        let px: Vec<GSample> = samples.iter().map(|&(n, a2)| GSample::new(n, 2.0, a2, MODEL_STANDARD)).collect();
+        let stage: Vec<StageSample> = px.iter().map(StageSample::from).collect();
+        let p = aggregate_samples(&stage, 0, 0, MODEL_STANDARD, NdfMode::SggxAniso, k, CENTRE.ndc, CENTRE.tan_half_fov)
+            .unwrap();
+        let got = p.sggx.unwrap();
+        let got = mat_of(got.diag.as_dvec3(), got.off.as_dvec3());
+        let (want, _) = widened_by_definition(&stage, p.lobe.normal.as_dvec3(), k as f64);
+        // f32 entries of magnitude ≤ 1 + 2k, each a handful of roundings.
+        let tol = 1e-6 * (1.0 + 2.0 * k as f64);
+        prop_assert!((got - want).to_cols_array().iter().all(|d| d.abs() <= tol), "k {k}: {got:?} vs {want:?}");
+        let mean_a2 = stage.iter().map(|s| s.a2 as f64).sum::<f64>() / stage.len() as f64;
+        let (lambda, _) = jacobi(got);
+        prop_assert!(lambda[0] >= mean_a2 - 3.0 * tol, "k {k}: eigenvalues {lambda:?} below ᾱ² {mean_a2}");
+    }
+}
+
+/// Two normals 100° apart (±50° about x), where the straight line
+/// `S₀ + 2k (S − S₀)` at k = 1 has a negative eigenvalue: its normal entry
+/// is `1 − 2 sin² 50° (1 − α²) < 0`. The widening keeps S's normal entry,
+/// `1 − sin² 50° (1 − α²)`, and is positive definite.
+#[test]
+fn the_anisotropic_widening_stays_definite_where_the_straight_line_does_not() {
+    use super::support::jacobi;
+    use agaa_math::stages::{MODEL_STANDARD, StageSample, aggregate_samples};
+    let (a2, t) = (0.01f32, 50f32.to_radians());
+    let px = [1.0f32, -1.0].map(|sign| GSample::new(Vec3::new(0.0, sign * t.sin(), t.cos()), 2.0, a2, MODEL_STANDARD));
+    let stage: Vec<StageSample> = px.iter().map(StageSample::from).collect();
+    let p = aggregate_samples(&stage, 0, 0, MODEL_STANDARD, NdfMode::SggxAniso, 1.0, CENTRE.ndc, CENTRE.tan_half_fov)
+        .unwrap();
+    let (_, line) = widened_by_definition(&stage, DVec3::Z, 1.0);
+    let spread = (t.sin() * t.sin() * (1.0 - a2)) as f64;
+    assert!((line.z_axis.z - (1.0 - 2.0 * spread)).abs() <= 1e-6 && line.z_axis.z < 0.0, "{line:?}");
+    assert!(jacobi(line).0[0] < 0.0);
+    let got = p.sggx.unwrap();
+    assert!((got.diag.z as f64 - (1.0 - spread)).abs() <= 1e-6, "{got:?}");
+    assert!(got.diag.x > 0.0 && got.diag.y > 0.0 && got.diag.z > 0.0 && got.off.abs().max_element() <= 1e-6);
 }

@@ -97,10 +97,24 @@ fn light_aggregate_point(normal: vec3<f32>, a2: f32, sg: AgaaSggx, diffuse: vec3
 // The aggregate's mean SGGX matrix with its spread over the mean lobe's
 // doubled (the convention of agaa_aggregate_lobe_sggx: the normals' slope
 // variance σ² enters the mean matrix once, a lobe's α² holds 2σ²) and
-// scaled by frame.spread_scale: S' = S₀ + 2k (S − S₀), S₀ the mean lobe's
-// surface-like matrix. Rust twin: stages sggx_widened
+// scaled by frame.spread_scale k: with t = 2k, S₀ the mean lobe's
+// surface-like matrix, D = S − S₀, T = I − n̄n̄ᵀ, S' = S₀ + t D up to t = 1
+// (S itself), then S + (t − 1) T D T, which stays positive definite where
+// the straight line does not; t < 0 as 0. Rust twin: stages sggx_widened
 fn light_sggx_widened(s: AgaaSggx, mean: AgaaGgxLobe) -> AgaaSggx {
     let s0 = agaa_sggx_from_normal(mean.normal, mean.a2_iso);
-    let k = 2.0 * frame.spread_scale;
-    return AgaaSggx(s0.diag + k * (s.diag - s0.diag), s0.off + k * (s.off - s0.off));
+    let t = max(2.0 * frame.spread_scale, 0.0);
+    let d = AgaaSggx(s.diag - s0.diag, s.off - s0.off);
+    if t <= 1.0 {
+        return AgaaSggx(s0.diag + d.diag * t, s0.off + d.off * t);
+    }
+    // T D T = D − n uᵀ − u nᵀ + (nᵀ D n) n nᵀ, u = D n.
+    let n = mean.normal;
+    let u = agaa_sggx_mul(d, n);
+    let q = dot(n, u);
+    let diag = d.diag - n * u * 2.0 + n * n * q;
+    let cross = vec3<f32>(n.x * u.y + u.x * n.y, n.x * u.z + u.x * n.z, n.y * u.z + u.y * n.z);
+    let off = d.off - cross + vec3<f32>(n.x * n.y, n.x * n.z, n.y * n.z) * q;
+    let e = t - 1.0;
+    return AgaaSggx(s.diag + diag * e, s.off + off * e);
 }

@@ -44,8 +44,9 @@ pub struct FrameInputs<'a> {
     /// pixels from the pixel's centre, +Y down: one per sample (the bench
     /// uses the D3D standard patterns).
     pub offsets: &'a [Vec2],
-    /// The share of an aggregate NDF filter's widening applied:
-    /// `α² = ᾱ² + k (α²_filter − ᾱ²)`; default
+    /// The share of an aggregate NDF filter's widening applied, `k ≥ 0`:
+    /// `α² = ᾱ² + k (α²_filter − ᾱ²)` (the anisotropic SGGX matrix:
+    /// `agaa_math::stages::sggx_widened`); default
     /// [`AGGREGATE_SPREAD_SCALE`].
     pub spread_scale: f32,
     /// Each sample's weight in the resolved image: `None` for `1/N`; for a
@@ -70,7 +71,7 @@ pub struct FrameParams<'a> {
     /// pixels from the pixel's centre, +Y down: one per sample
     /// ([`crate::standard_pattern`], shifted per frame for a temporal jitter).
     pub offsets: &'a [Vec2],
-    /// The share of an aggregate NDF filter's widening applied:
+    /// The share of an aggregate NDF filter's widening applied, `k ≥ 0`:
     /// `α² = ᾱ² + k (α²_filter − ᾱ²)`; default [`AGGREGATE_SPREAD_SCALE`].
     pub spread_scale: f32,
     /// What the lighting pass runs: [`Variant::FULL`]; the others are for
@@ -173,9 +174,10 @@ pub(crate) fn check(params: &FrameParams<'_>, outputs: &Outputs, g: &GBuffer) ->
         || tan.cmple(Vec2::ZERO).any()
         || !params.offsets.iter().all(|o| o.is_finite())
         || !params.spread_scale.is_finite()
+        || params.spread_scale < 0.0
     {
         return Err(Error::BadInput(format!(
-            "the camera {:?}, offsets and spread scale {} must be finite, the field of view positive",
+            "the camera {:?} and offsets must be finite, the field of view positive, the spread scale {} finite and ≥ 0",
             params.camera, params.spread_scale
         )));
     }
