@@ -21,6 +21,7 @@ use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
 use agaa_math::cluster::assign_clusters_with_margin;
 use agaa_math::stages::{ShadePoint, StageSample, StageSun, aggregate_samples, sample_point, shade};
+use agaa_math::tonemap::tonemap_karis;
 use agaa_wgpu::{Error, Mode};
 use glam::{Vec2, Vec3};
 
@@ -100,8 +101,60 @@ pub fn terms(p: &ShadePoint) -> [ShadePoint; 2] {
     [ShadePoint { specular_color: Vec3::ZERO, ..*p }, ShadePoint { diffuse_color: Vec3::ZERO, ..*p }]
 }
 
-/// The study on `scene` at `size`, the default AGAA clustering at `samples`.
-pub fn study(gpu: &Gpu, scene: &Scene, size: (u32, u32), samples: u32) -> Result<Vec<LobeRow>, Error> {
+/// One lit aggregate of the default mode (`DEFAULT_NDF` at the default
+/// widening), what a per-pixel shading rate would be chosen from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AggregateRecord {
+    /// Its pixel, `y · width + x`.
+    pub pixel: u32,
+    /// Bit k set when the pixel is in crop k (the rows' crop order).
+    pub crops: u32,
+    /// Its lit members (the shades a sample rate costs it).
+    pub members: u32,
+    /// [`spread_score`] of its members.
+    pub score: f64,
+    /// The squared difference (luminance, whole shade) between it and the
+    /// mean of its members shaded one by one: what a sample rate removes.
+    pub squared: f64,
+    /// Its share of its pixel's displayed error: the luminance of its
+    /// members' tone-mapped colours (`T(c + emissive)`, the seed's resolve)
+    /// as AGAA lights them less as SSAA does, over the pixel's samples.
+    pub display: f64,
+}
+
+/// A predicted aggregation error, from what the lighting pass has loaded:
+/// how far a highlight of the aggregate's one lobe can be from its
+/// members'. Toksvig's estimate of the members' normal variance,
+/// `σ² = (1 − |N̄|)/|N̄|` (`N̄` the sum of their normals over the sum of
+/// their lengths, so that a normal rounded off unit length is no spread,
+/// floored at 2⁻²⁰), widens a lobe of mean α² ᾱ² to about `ᾱ² + σ²`; the GGX peak
+/// `1/(π α²)` of a member then differs from the aggregate's by
+/// `σ² / (π ᾱ² (ᾱ² + σ²))`, a radiance per unit illuminance once scaled by
+/// the specular colour's luminance `F̄₀`:
+/// `F̄₀ σ² / (π ᾱ² (ᾱ² + σ²))`. 0 for one member or identical normals.
+pub fn spread_score(normals: impl Iterator<Item = Vec3>, mean_a2: f32, f0: Vec3) -> f64 {
+    let (mut sum, mut lengths) = (glam::DVec3::ZERO, 0.0);
+    for v in normals {
+        sum += v.as_dvec3();
+        lengths += v.as_dvec3().length();
+    }
+    if lengths == 0.0 {
+        return 0.0;
+    }
+    let len = (sum.length() / lengths).max(1.0 / 1048576.0);
+    let sigma2 = ((1.0 - len) / len).max(0.0);
+    let a2 = agaa_math::brdf::clamp_a2(mean_a2) as f64;
+    luminance(f0) * sigma2 / (core::f64::consts::PI * a2 * (a2 + sigma2))
+}
+
+/// The study on `scene` at `size`, the default AGAA clustering at `samples`:
+/// its rows, and the default mode's lit aggregates.
+pub fn study(
+    gpu: &Gpu,
+    scene: &Scene,
+    size: (u32, u32),
+    samples: u32,
+) -> Result<(Vec<LobeRow>, Vec<AggregateRecord>), Error> {
     let (w, h) = size;
     let renderer = Renderer::new(gpu, scene, w, h)?;
     let mode = Mode::default_agaa(samples);
@@ -114,7 +167,10 @@ pub fn study(gpu: &Gpu, scene: &Scene, size: (u32, u32), samples: u32) -> Result
     let crops = regions(scene, w, h);
     let configs = configurations();
     let mut sums = vec![vec![[TermSums::default(); 2]; crops.len()]; configs.len()];
-    let shade_terms = |p: &ShadePoint| terms(p).map(|t| luminance(shade(&t, sun, lights)));
+    let default = (agaa_wgpu::DEFAULT_NDF, agaa_wgpu::AGGREGATE_SPREAD_SCALE);
+    let mut records = Vec::new();
+    let shade_terms = |p: &ShadePoint| terms(p).map(|t| shade(&t, sun, lights));
+    let display = |c: Vec3| luminance(tonemap_karis(c));
     for y in 0..h {
         for x in 0..w {
             let px = buffers.gbuffer.pixel(x, y);
@@ -134,12 +190,29 @@ pub fn study(gpu: &Gpu, scene: &Scene, size: (u32, u32), samples: u32) -> Result
                     continue;
                 }
                 let mut mean = [0.0f64; 2];
+                // Each member's displayed value as SSAA resolves it, T(c + emissive).
+                let mut shown = 0.0;
                 for &i in &members {
                     let ndc = crate::pipeline::check::ndc(w, h, x, y, buffers.offsets[i]);
                     let t = shade_terms(&sample_point(&stage[i], ndc, inputs.tan_half_fov));
-                    mean = [mean[0] + t[0], mean[1] + t[1]];
+                    mean = [mean[0] + luminance(t[0]), mean[1] + luminance(t[1])];
+                    shown += display(t[0] + t[1] + stage[i].emissive);
                 }
                 let mean = mean.map(|m| m / members.len() as f64);
+                let crop_bits = inside.iter().fold(0u32, |b, &k| b | 1 << k);
+                let n = members.len() as f32;
+                let score = spread_score(
+                    members.iter().map(|&i| stage[i].normal),
+                    members.iter().map(|&i| stage[i].a2).sum::<f32>() / n,
+                    members
+                        .iter()
+                        .map(|&i| {
+                            let m = &stage[i];
+                            agaa_math::brdf::specular_color(m.base_color, m.metallic, m.specular)
+                        })
+                        .sum::<Vec3>()
+                        / n,
+                );
                 let centre = crate::pipeline::check::ndc(w, h, x, y, Vec2::ZERO);
                 // The diffuse term lights the normalized mean normal in every
                 // mode, which the spread does not move: shaded once, from the
@@ -152,11 +225,25 @@ pub fn study(gpu: &Gpu, scene: &Scene, size: (u32, u32), samples: u32) -> Result
                         continue;
                     };
                     let [d, s] = terms(&point);
-                    let d = *diffuse.get_or_insert_with(|| luminance(shade(&d, sun, lights)));
-                    let s = luminance(shade(&s, sun, lights));
+                    let d = *diffuse.get_or_insert_with(|| shade(&d, sun, lights));
+                    let s = shade(&s, sun, lights);
                     for &k in &inside {
-                        sums[c][k][0].add(d, mean[0]);
-                        sums[c][k][1].add(s, mean[1]);
+                        sums[c][k][0].add(luminance(d), mean[0]);
+                        sums[c][k][1].add(luminance(s), mean[1]);
+                    }
+                    if (ndf, spread) == default {
+                        // The merge gives each member the aggregate's colour
+                        // plus its own emissive; the resolve weighs it 1/N.
+                        let agaa: f64 = members.iter().map(|&i| display(d + s + stage[i].emissive)).sum();
+                        let e = luminance(d + s) - mean[0] - mean[1];
+                        records.push(AggregateRecord {
+                            pixel: y * w + x,
+                            crops: crop_bits,
+                            members: members.len() as u32,
+                            score,
+                            squared: e * e,
+                            display: (agaa - shown) / stage.len() as f64,
+                        });
                     }
                 }
             }
@@ -169,7 +256,119 @@ pub fn study(gpu: &Gpu, scene: &Scene, size: (u32, u32), samples: u32) -> Result
             rows.push(LobeRow { ndf, spread, crop: name.clone(), diffuse, specular });
         }
     }
-    Ok(rows)
+    Ok((rows, records))
+}
+
+/// The pixels' shares lit sample by sample that [`rates`] tabulates.
+pub const RATE_SHARES: [f64; 8] = [0.0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0];
+
+/// One point of the per-pixel rate's trade: the pixels of the highest
+/// predicted (or, for the oracle, actual) aggregation error lit sample by
+/// sample, the rest as their aggregates.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RatePoint {
+    /// Whether the pixels are ranked by their actual error (the best any
+    /// predictor could do) rather than by [`spread_score`].
+    pub oracle: bool,
+    /// The share of lit pixels asked for.
+    pub share: f64,
+    /// Shades per lit pixel: a sample-rate pixel's lit members, an
+    /// aggregated one's lit aggregates.
+    pub shades: f64,
+    /// Per crop, the share of the pixels' squared displayed error
+    /// ([`AggregateRecord::display`], summed per pixel) the aggregated
+    /// pixels keep.
+    pub kept: Vec<f64>,
+    /// Per crop, that error's mean over the crop's lit pixels.
+    pub mse: Vec<f64>,
+}
+
+/// The trade of a per-pixel rate over `records` (`crops` named in the rows'
+/// order): at each of [`RATE_SHARES`], the pixels ranked by their largest
+/// aggregate's [`spread_score`], and by their actual squared displayed error.
+pub fn rates(records: &[AggregateRecord], crops: usize) -> Vec<RatePoint> {
+    // Per pixel: its score, its displayed error, its shades aggregated and per sample, its crops.
+    let mut pixels: Vec<(u32, f64, f64, u32, u32, u32)> = Vec::new();
+    for r in records {
+        match pixels.last_mut() {
+            Some(p) if p.0 == r.pixel => {
+                p.1 = p.1.max(r.score);
+                p.2 += r.display;
+                p.3 += 1;
+                p.4 += r.members;
+            }
+            _ => pixels.push((r.pixel, r.score, r.display, 1, r.members, r.crops)),
+        }
+    }
+    for p in &mut pixels {
+        p.2 *= p.2;
+    }
+    let total: Vec<f64> = (0..crops).map(|k| pixels.iter().filter(|p| p.5 >> k & 1 == 1).map(|p| p.2).sum()).collect();
+    let count: Vec<usize> = (0..crops).map(|k| pixels.iter().filter(|p| p.5 >> k & 1 == 1).count()).collect();
+    let mut out = Vec::new();
+    for oracle in [false, true] {
+        let mut order: Vec<usize> = (0..pixels.len()).collect();
+        let key = |i: usize| if oracle { pixels[i].2 } else { pixels[i].1 };
+        order.sort_by(|&a, &b| key(b).total_cmp(&key(a)).then(a.cmp(&b)));
+        for share in RATE_SHARES {
+            let flagged = (share * pixels.len() as f64).round() as usize;
+            let mut shades = 0u64;
+            let mut kept = vec![0.0; crops];
+            for (rank, &i) in order.iter().enumerate() {
+                let p = pixels[i];
+                if rank < flagged {
+                    shades += p.4 as u64;
+                } else {
+                    shades += p.3 as u64;
+                    for (k, e) in kept.iter_mut().enumerate() {
+                        if p.5 >> k & 1 == 1 {
+                            *e += p.2;
+                        }
+                    }
+                }
+            }
+            let mse = kept.iter().zip(&count).map(|(e, n)| e / (*n).max(1) as f64).collect();
+            let kept = kept.iter().zip(&total).map(|(e, t)| if *t > 0.0 { e / t } else { 0.0 }).collect();
+            out.push(RatePoint { oracle, share, shades: shades as f64 / pixels.len().max(1) as f64, kept, mse });
+        }
+    }
+    out
+}
+
+/// [`rates`]' table in Markdown, `crops` its crop names.
+pub fn rates_markdown(points: &[RatePoint], crops: &[String]) -> String {
+    let mut s = String::from(
+        "Per-pixel rate, the default mode: the share of lit pixels lit sample by sample (those of the largest \
+         predicted error, `spread_score`, or of the largest actual error, the oracle), the shades per lit pixel, \
+         and the share of the pixels' squared displayed error (the luminance of the tone-mapped resolve) left \
+         per crop.\n\n\
+         | ranked by | sample-rate pixels | shades / pixel |",
+    );
+    for c in crops {
+        s.push_str(&format!(" left {c} |"));
+    }
+    s.push_str(&format!("\n|---|---:|---:|{}\n", "---:|".repeat(crops.len())));
+    for p in points {
+        s.push_str(&format!(
+            "| {} | {:.0}% | {:.2} |",
+            if p.oracle { "oracle" } else { "spread_score" },
+            100.0 * p.share,
+            p.shades
+        ));
+        for k in &p.kept {
+            s.push_str(&format!(" {:.1}% |", 100.0 * k));
+        }
+        s.push('\n');
+    }
+    if let Some(first) = points.first() {
+        s.push_str("\nAlways aggregated, that error's mean per lit pixel:");
+        for (c, m) in crops.iter().zip(&first.mse) {
+            s.push_str(&format!(" {c} {m:.2e};"));
+        }
+        s.pop();
+        s.push_str(".\n");
+    }
+    s
 }
 
 /// The study's tables in Markdown: the specular term's bias and RMS per

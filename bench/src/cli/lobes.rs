@@ -42,9 +42,18 @@ pub fn run(args: LobesArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result<
     let _ = writeln!(log, "adapter {}", gpu.describe());
     let scene =
         if args.validation { Scene::validation(args.lights) } else { Scene::default_scene(args.lights, args.seed) };
-    let rows = crate::lobes::study(&gpu, &scene, args.size, args.samples).map_err(|e| environment(e.to_string()))?;
+    let (rows, records) =
+        crate::lobes::study(&gpu, &scene, args.size, args.samples).map_err(|e| environment(e.to_string()))?;
     super::device_ok(&gpu)?;
     let _ = write!(out, "{}", crate::lobes::markdown(&rows));
+    let mut crops: Vec<String> = Vec::new();
+    for r in &rows {
+        if !crops.contains(&r.crop) {
+            crops.push(r.crop.clone());
+        }
+    }
+    let rates = crate::lobes::rates(&records, crops.len());
+    let _ = write!(out, "\n{}", crate::lobes::rates_markdown(&rates, &crops));
     let _ = writeln!(
         out,
         "\n{}x{}, {} samples, {} lights ({:.0} s)",

@@ -2,7 +2,7 @@
 //! one sample, where every aggregate is its sample.
 
 use agaa_bench::gpu::Gpu;
-use agaa_bench::lobes::{configurations, markdown, study, terms};
+use agaa_bench::lobes::{AggregateRecord, configurations, markdown, rates, spread_score, study, terms};
 use agaa_bench::scene::Scene;
 use agaa_bench::target::Target;
 use agaa_math::aggregate::NdfMode;
@@ -35,7 +35,7 @@ fn with_one_sample_every_aggregate_is_its_sample() {
     // The one-sample pattern is the pixel centre, where the aggregate is
     // shaded, so the unfiltered lobe is the sample's own: no bias, no error.
     let gpu = Gpu::open(Target::Vulkan).expect("lavapipe");
-    let rows = study(&gpu, &Scene::default_scene(8, 7), (160, 90), 1).expect("the study runs");
+    let (rows, records) = study(&gpu, &Scene::default_scene(8, 7), (160, 90), 1).expect("the study runs");
     assert_eq!(rows.len(), configurations().len() * 6, "every configuration over all and the five regions");
     for r in rows.iter().filter(|r| r.ndf == NdfMode::None) {
         assert!(r.specular.count > 0 && r.specular.samples > 0.0, "{}: nothing lit", r.crop);
@@ -49,4 +49,52 @@ fn with_one_sample_every_aggregate_is_its_sample() {
     let cells: Vec<&str> = none.split('|').map(str::trim).filter(|c| !c.is_empty()).skip(2).collect();
     assert_eq!(cells.len(), 12, "{none}");
     assert!(cells.iter().all(|c| ["+0.0%", "-0.0%", "0.0%"].contains(c)), "{none}");
+    // One member each: nothing to predict, one shade per pixel at every rate.
+    let exact = |r: &AggregateRecord| r.members == 1 && r.score == 0.0 && r.display.abs() < 1e-6;
+    assert!(!records.is_empty() && records.iter().all(exact), "{:?}", records.iter().find(|r| !exact(r)));
+    for p in rates(&records, 6) {
+        assert!((p.shades - 1.0).abs() < 1e-12, "{p:?}");
+    }
+}
+
+/// Three pixels worked by hand: pixel 0 two aggregates (scores 1 and 3,
+/// displayed errors +3 and −1, 2 and 6 members), pixel 1 one (score 2,
+/// error −1, 8 members), pixel 2 one (score 0, error 3, 8 members); crop 0
+/// all, crop 1 pixel 2 only. A pixel's error is its aggregates' sum, then
+/// squared: 4, 1 and 9, 14 in all.
+#[test]
+fn the_rate_table_ranks_pixels_by_score_and_by_error() {
+    let r =
+        |pixel, crops, members, score, display| AggregateRecord { pixel, crops, members, score, squared: 0.0, display };
+    let records = [r(0, 1, 2, 1.0, 3.0), r(0, 1, 6, 3.0, -1.0), r(1, 1, 8, 2.0, -1.0), r(2, 3, 8, 0.0, 3.0)];
+    let points = rates(&records, 2);
+    let at = |oracle: bool, share: f64| points.iter().find(|p| p.oracle == oracle && p.share == share).unwrap();
+    // Nobody at sample rate: 4 aggregates over 3 pixels; all the error kept.
+    assert_eq!((at(false, 0.0).shades, at(false, 0.0).kept.clone()), (4.0 / 3.0, vec![1.0, 1.0]));
+    // Half (1.5 pixels round to 2): by score pixels 0 and 1 (3 > 2 > 0),
+    // 8 + 8 + 1 shades, pixel 2's 9 of 14 left.
+    let half = at(false, 0.5);
+    assert_eq!((half.shades, half.kept.clone()), ((8.0 + 8.0 + 1.0) / 3.0, vec![9.0 / 14.0, 1.0]));
+    // By error pixels 2 and 0 (9 > 4 > 1): pixel 1's 1 of 14 left, none of crop 1's.
+    let half = at(true, 0.5);
+    assert_eq!((half.shades, half.kept.clone()), ((8.0 + 1.0 + 8.0) / 3.0, vec![1.0 / 14.0, 0.0]));
+    assert_eq!((at(true, 1.0).shades, at(true, 1.0).kept.clone()), (24.0 / 3.0, vec![0.0, 0.0]));
+    // The mean per lit pixel: crop 0 has three, crop 1 one.
+    assert_eq!(at(false, 0.5).mse, vec![9.0 / 3.0, 9.0]);
+}
+
+/// The predicted error: zero for identical normals; for two normals ±θ
+/// apart at α², `|N̄| = cos θ`, `σ² = (1 − cos θ)/cos θ`, scaled by the
+/// specular colour's luminance over `π ᾱ² (ᾱ² + σ²)`.
+#[test]
+fn the_spread_score_is_the_peak_difference_of_toksvig_s_widening() {
+    let f0 = Vec3::new(0.9, 0.6, 0.3);
+    let lum = 0.2126 * 0.9 + 0.7152 * 0.6 + 0.0722 * 0.3;
+    assert_eq!(spread_score([Vec3::Z; 4].into_iter(), 0.01, f0), 0.0);
+    let t = 0.3f64;
+    let tilt = |s: f64| Vec3::new(0.0, (s * t.sin()) as f32, t.cos() as f32);
+    let got = spread_score([tilt(1.0), tilt(-1.0)].into_iter(), 0.01, f0);
+    let sigma2 = (1.0 - t.cos()) / t.cos();
+    let want = lum * sigma2 / (std::f64::consts::PI * 0.01 * (0.01 + sigma2));
+    assert!((got / want - 1.0).abs() < 1e-5, "{got} vs {want}");
 }
