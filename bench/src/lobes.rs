@@ -111,7 +111,7 @@ pub struct AggregateRecord {
     pub crops: u32,
     /// Its lit members (the shades a sample rate costs it).
     pub members: u32,
-    /// [`spread_score`] of its members.
+    /// Its predicted aggregation error (`agaa_math::stages::aggregation_error`).
     pub score: f64,
     /// The squared difference (luminance, whole shade) between it and the
     /// mean of its members shaded one by one: what a sample rate removes.
@@ -120,31 +120,6 @@ pub struct AggregateRecord {
     /// members' tone-mapped colours (`T(c + emissive)`, the seed's resolve)
     /// as AGAA lights them less as SSAA does, over the pixel's samples.
     pub display: f64,
-}
-
-/// A predicted aggregation error, from what the lighting pass has loaded:
-/// how far a highlight of the aggregate's one lobe can be from its
-/// members'. Toksvig's estimate of the members' normal variance,
-/// `σ² = (1 − |N̄|)/|N̄|` (`N̄` the sum of their normals over the sum of
-/// their lengths, so that a normal rounded off unit length is no spread,
-/// floored at 2⁻²⁰), widens a lobe of mean α² ᾱ² to about `ᾱ² + σ²`; the GGX peak
-/// `1/(π α²)` of a member then differs from the aggregate's by
-/// `σ² / (π ᾱ² (ᾱ² + σ²))`, a radiance per unit illuminance once scaled by
-/// the specular colour's luminance `F̄₀`:
-/// `F̄₀ σ² / (π ᾱ² (ᾱ² + σ²))`. 0 for one member or identical normals.
-pub fn spread_score(normals: impl Iterator<Item = Vec3>, mean_a2: f32, f0: Vec3) -> f64 {
-    let (mut sum, mut lengths) = (glam::DVec3::ZERO, 0.0);
-    for v in normals {
-        sum += v.as_dvec3();
-        lengths += v.as_dvec3().length();
-    }
-    if lengths == 0.0 {
-        return 0.0;
-    }
-    let len = (sum.length() / lengths).max(1.0 / 1048576.0);
-    let sigma2 = ((1.0 - len) / len).max(0.0);
-    let a2 = agaa_math::brdf::clamp_a2(mean_a2) as f64;
-    luminance(f0) * sigma2 / (core::f64::consts::PI * a2 * (a2 + sigma2))
 }
 
 /// The study on `scene` at `size`, the default AGAA clustering at `samples`:
@@ -200,19 +175,6 @@ pub fn study(
                 }
                 let mean = mean.map(|m| m / members.len() as f64);
                 let crop_bits = inside.iter().fold(0u32, |b, &k| b | 1 << k);
-                let n = members.len() as f32;
-                let score = spread_score(
-                    members.iter().map(|&i| stage[i].normal),
-                    members.iter().map(|&i| stage[i].a2).sum::<f32>() / n,
-                    members
-                        .iter()
-                        .map(|&i| {
-                            let m = &stage[i];
-                            agaa_math::brdf::specular_color(m.base_color, m.metallic, m.specular)
-                        })
-                        .sum::<Vec3>()
-                        / n,
-                );
                 let centre = crate::pipeline::check::ndc(w, h, x, y, Vec2::ZERO);
                 // The diffuse term lights the normalized mean normal in every
                 // mode, which the spread does not move: shaded once, from the
@@ -240,7 +202,7 @@ pub fn study(
                             pixel: y * w + x,
                             crops: crop_bits,
                             members: members.len() as u32,
-                            score,
+                            score: point.error as f64,
                             squared: e * e,
                             display: (agaa - shown) / stage.len() as f64,
                         });
@@ -268,7 +230,7 @@ pub const RATE_SHARES: [f64; 8] = [0.0, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0];
 #[derive(Debug, Clone, PartialEq)]
 pub struct RatePoint {
     /// Whether the pixels are ranked by their actual error (the best any
-    /// predictor could do) rather than by [`spread_score`].
+    /// predictor could do) rather than by their predicted one (`aggregation_error`).
     pub oracle: bool,
     /// The share of lit pixels asked for.
     pub share: f64,
@@ -281,11 +243,14 @@ pub struct RatePoint {
     pub kept: Vec<f64>,
     /// Per crop, that error's mean over the crop's lit pixels.
     pub mse: Vec<f64>,
+    /// The smallest ranking key among the pixels lit sample by sample (for
+    /// the predictor, a threshold just below it lights them); +∞ for none.
+    pub cut: f64,
 }
 
 /// The trade of a per-pixel rate over `records` (`crops` named in the rows'
 /// order): at each of [`RATE_SHARES`], the pixels ranked by their largest
-/// aggregate's [`spread_score`], and by their actual squared displayed error.
+/// aggregate's predicted aggregation error (`aggregation_error`), and by their actual squared displayed error.
 pub fn rates(records: &[AggregateRecord], crops: usize) -> Vec<RatePoint> {
     // Per pixel: its score, its displayed error, its shades aggregated and per sample, its crops.
     let mut pixels: Vec<(u32, f64, f64, u32, u32, u32)> = Vec::new();
@@ -314,6 +279,7 @@ pub fn rates(records: &[AggregateRecord], crops: usize) -> Vec<RatePoint> {
             let flagged = (share * pixels.len() as f64).round() as usize;
             let mut shades = 0u64;
             let mut kept = vec![0.0; crops];
+            let cut = if flagged == 0 { f64::INFINITY } else { key(order[flagged - 1]) };
             for (rank, &i) in order.iter().enumerate() {
                 let p = pixels[i];
                 if rank < flagged {
@@ -329,7 +295,7 @@ pub fn rates(records: &[AggregateRecord], crops: usize) -> Vec<RatePoint> {
             }
             let mse = kept.iter().zip(&count).map(|(e, n)| e / (*n).max(1) as f64).collect();
             let kept = kept.iter().zip(&total).map(|(e, t)| if *t > 0.0 { e / t } else { 0.0 }).collect();
-            out.push(RatePoint { oracle, share, shades: shades as f64 / pixels.len().max(1) as f64, kept, mse });
+            out.push(RatePoint { oracle, share, shades: shades as f64 / pixels.len().max(1) as f64, kept, mse, cut });
         }
     }
     out
@@ -339,20 +305,22 @@ pub fn rates(records: &[AggregateRecord], crops: usize) -> Vec<RatePoint> {
 pub fn rates_markdown(points: &[RatePoint], crops: &[String]) -> String {
     let mut s = String::from(
         "Per-pixel rate, the default mode: the share of lit pixels lit sample by sample (those of the largest \
-         predicted error, `spread_score`, or of the largest actual error, the oracle), the shades per lit pixel, \
+         predicted error, `aggregation_error`, or of the largest actual error, the oracle), the least of their \
+         ranking keys (for the predictor, the `Rate::Above` threshold that lights them), the shades per lit pixel, \
          and the share of the pixels' squared displayed error (the luminance of the tone-mapped resolve) left \
          per crop.\n\n\
-         | ranked by | sample-rate pixels | shades / pixel |",
+         | ranked by | sample-rate pixels | their least key | shades / pixel |",
     );
     for c in crops {
         s.push_str(&format!(" left {c} |"));
     }
-    s.push_str(&format!("\n|---|---:|---:|{}\n", "---:|".repeat(crops.len())));
+    s.push_str(&format!("\n|---|---:|---:|---:|{}\n", "---:|".repeat(crops.len())));
     for p in points {
         s.push_str(&format!(
-            "| {} | {:.0}% | {:.2} |",
-            if p.oracle { "oracle" } else { "spread_score" },
+            "| {} | {:.0}% | {} | {:.2} |",
+            if p.oracle { "oracle" } else { "aggregation_error" },
             100.0 * p.share,
+            if p.cut.is_finite() { format!("{:.3e}", p.cut) } else { "–".into() },
             p.shades
         ));
         for k in &p.kept {

@@ -235,7 +235,11 @@ fn point_lights_light_each_sample_where_the_camera_puts_it() {
         let agaa = Agaa::new(&gpu.device).unwrap();
         let mode = Mode::ssaa(N).with_output(Output::Resolved);
         let outputs = Outputs::new(&gpu.device, W, H, N, mode.output).unwrap();
-        let inputs = FrameInputs::new(&g, &lights, Camera::perspective(fov_y, W, H), &offsets);
+        // A spread scale of 0 (no widening; SSAA has none) is a valid one.
+        let inputs = FrameInputs {
+            spread_scale: 0.0,
+            ..FrameInputs::new(&g, &lights, Camera::perspective(fov_y, W, H), &offsets)
+        };
         let mut encoder = gpu.device.create_command_encoder(&Default::default());
         agaa.record(&gpu.device, &mut encoder, &inputs, &outputs, mode, None).unwrap();
         gpu.queue.submit([encoder.finish()]);
@@ -309,6 +313,11 @@ fn mismatched_inputs_are_errors_that_record_nothing() {
         let aggregates = Outputs::new(device, W, H, N, Output::Aggregates).unwrap();
         invalid(record(&inputs, &aggregates, Mode::ssaa(N).with_output(Output::Aggregates)), "SSAA aggregates");
         invalid(agaa.prepare(device, Mode::ssaa(N).with_output(Output::Aggregates)), "preparing SSAA aggregates");
+        invalid(record(&inputs, &outputs, Mode::default_agaa(N).with_rate(f32::NAN)), "a NaN rate threshold");
+        invalid(record(&inputs, &outputs, Mode::default_agaa(N).with_rate(-1.0)), "a negative rate threshold");
+        invalid(agaa.prepare(device, Mode::ssaa(N).with_rate(1.0)), "SSAA at a per-pixel rate");
+        let resolved = Mode::default_agaa(N).with_output(Output::Resolved).with_rate(1.0);
+        invalid(agaa.prepare(device, resolved), "a per-pixel rate resolved in the lighting pass");
         // Too little room for the frame's passes (SSAA: light and resolve;
         // AGAA's aggregates: light, merge and resolve): refused before
         // any pass takes a timestamp.

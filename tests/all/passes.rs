@@ -10,7 +10,7 @@ use agaa_bench::scene::Scene;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
 use agaa_tests::gpu_harnesses;
-use agaa_wgpu::{Mode, Output, Resolve, Split};
+use agaa_wgpu::{Mode, Output, Rate, Resolve, Split};
 use glam::Vec2;
 
 const W: u32 = 160;
@@ -37,6 +37,7 @@ fn every_pass_matches_its_twin() {
         Mode::default_agaa(8).with_resolve(Resolve::Linear),
         Mode::agaa(8, NdfMode::None, Split::Distance),
         Mode::ssaa(8),
+        Mode::default_agaa(8).with_rate(0.0),
     ];
     for h in gpu_harnesses() {
         let gpu = h.gpu();
@@ -59,6 +60,9 @@ fn matches_its_twin(gpu: &agaa_bench::gpu::Gpu, pipeline: &Renderer, mode: Mode)
     let name = format!("{} {} k {}", gpu.target, mode.name(), inputs.spread_scale);
     eprintln!("{name}: {}", check.summary());
     assert!(check.pass(), "{name}: {}", check.failures.join("\n"));
+    if let Rate::Above(_) = mode.rate {
+        assert!(check.pixels_per_sample > 0, "{name}: no pixel lit sample by sample");
+    }
     // Every per-sample or per-aggregate color is compared, unless the
     // lighting pass resolved (then the resolve is what is compared).
     let written = if mode.output == Output::Resolved { 0 } else { (W * H) as usize };
@@ -69,6 +73,39 @@ fn matches_its_twin(gpu: &agaa_bench::gpu::Gpu, pipeline: &Renderer, mode: Mode)
         / (3 * W * H) as f64;
     eprintln!("{name}: against the Rust pipeline worst {worst:.2e}, mean {mean:.2e}");
     assert!(worst <= FRAME_TOL && mean <= 1.0e-5, "{name}: worst {worst}, mean {mean}");
+}
+
+/// A per-pixel rate lights its pixels as SSAA does and the others as AGAA
+/// does, bit for bit, each against its own pipeline's frame: at a
+/// threshold of 0 every pixel whose aggregates have any predicted error
+/// (the twin's decision, `per_sample_pixels`) has SSAA 8×'s eight colors,
+/// every other pixel default AGAA 8×'s.
+#[test]
+fn a_pixel_lit_sample_by_sample_is_ssaa_and_the_rest_agaa() {
+    let scene = Scene::default_scene(16, agaa_bench::scene::DEFAULT_SEED);
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let pipeline = Renderer::new(gpu, &scene, W, H).unwrap();
+        let inputs = TwinInputs::of(&pipeline);
+        let render = |mode| pipeline.render_buffers(gpu, mode, Prefilter::TALK, Vec2::ZERO).unwrap().1;
+        let rated = Mode::default_agaa(8).with_rate(0.0);
+        let (mixed, ssaa, agaa) = (render(rated), render(Mode::ssaa(8)), render(Mode::default_agaa(8)));
+        let per_sample = agaa_bench::pipeline::check::per_sample_pixels(rated, &mixed, &inputs);
+        let count = per_sample.iter().filter(|&&p| p).count();
+        assert!(count > 0 && count < per_sample.len() / 2, "{}: {count} pixels per sample", gpu.target);
+        for (p, &flagged) in per_sample.iter().enumerate() {
+            let want = if flagged { &ssaa } else { &agaa };
+            let slots = p * 8..p * 8 + 8;
+            assert_eq!(
+                mixed.samples[slots.clone()],
+                want.samples[slots],
+                "{}: pixel {p} ({}) against {}",
+                gpu.target,
+                p as u32 % W,
+                if flagged { "SSAA" } else { "AGAA" }
+            );
+        }
+    }
 }
 
 /// A G-buffer whose N layers are the same sample (every layer at the pixel

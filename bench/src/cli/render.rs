@@ -10,13 +10,14 @@ use crate::gpu::Gpu;
 use crate::measure::{display, flicker, flip, psnr, temporal_std, truth};
 use crate::output::font::HEIGHT;
 use crate::output::{Image, OutputDir};
+use crate::pipeline::check::{TwinInputs, per_sample_pixels};
 use crate::pipeline::frame::{Frame, Renderer};
 use crate::pipeline::reference::TRUTH_SIDE;
 use crate::scene::camera::subpixel_path;
 use crate::scene::raycast::Prefilter;
 use crate::scene::{DEFAULT_LIGHTS, DEFAULT_SEED, Scene};
 use agaa_math::aggregate::NdfMode;
-use agaa_wgpu::{Mode, Output, Resolve, Split};
+use agaa_wgpu::{Mode, Output, Rate, Resolve, Split};
 use clap::{Args, ValueEnum};
 use glam::{Vec2, Vec3};
 use std::io::{IsTerminal, Write};
@@ -130,6 +131,9 @@ pub struct RenderArgs {
     /// What the lighting pass writes: the per-sample colors, a resolve pass after; AGAA's two lit colors per pixel, a merge pass and the resolve after (the talk's layout; SSAA writes the per-sample colors); or the resolved image (no per-sample color buffer, for pipelines with no sample-rate post-processing).
     #[arg(long, value_enum, default_value_t = OutputArg::Samples)]
     output: OutputArg,
+    /// AGAA also at each of these per-pixel rate thresholds (comma-separated, each finite and ≥ 0): the pixels with an aggregate whose predicted aggregation error is above it lit sample by sample, the rest as their aggregates; writes each one's rate map (white: lit sample by sample). Needs --output samples.
+    #[arg(long, value_delimiter = ',')]
+    rates: Vec<f32>,
     /// Point lights (at most 256).
     #[arg(long, default_value_t = DEFAULT_LIGHTS)]
     lights: usize,
@@ -169,6 +173,8 @@ pub(super) struct Rendered {
     pub(super) flip: f64,
     pub(super) psnr: f64,
     pub(super) temporal: Option<f64>,
+    /// A rate mode's share of pixels lit sample by sample.
+    pub(super) per_sample: Option<f64>,
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -199,6 +205,14 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     if args.frames > 64 {
         return Err(bad(format!("--frames {}: at most 64 frames along the sub-pixel path", args.frames)));
     }
+    if let Some(t) = args.rates.iter().find(|t| !t.is_finite() || **t < 0.0) {
+        return Err(bad(format!("--rates {t}: a threshold is finite and at least 0")));
+    }
+    if !args.rates.is_empty() && args.output != OutputArg::Samples {
+        return Err(bad(
+            "--rates lights pixels sample by sample into the per-sample colors: it needs --output samples",
+        ));
+    }
     let dir = OutputDir::create(&args.out, args.force).map_err(bad)?;
     let start = Instant::now();
     let gpu = Gpu::open(args.target.target()).map_err(|e| environment(e.to_string()))?;
@@ -213,6 +227,10 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
                 MethodArg::Ssaa => Mode::ssaa(n).with_output(args.output.ssaa()),
                 MethodArg::Agaa => Mode::agaa(n, args.ndf.mode(), args.split.split()).with_output(args.output.agaa()),
             });
+            if m == MethodArg::Agaa {
+                let base = *modes.last().expect("just pushed");
+                modes.extend(args.rates.iter().map(|&t| base.with_rate(t)));
+            }
         }
     }
     let steps = (1 + modes.len() as u64 * (1 + args.runs as u64)) + args.frames as u64 * (1 + modes.len() as u64);
@@ -246,14 +264,25 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
         flip: 0.0,
         psnr: f64::INFINITY,
         temporal: None,
+        per_sample: None,
     }];
     // A warm-up run per mode (its pipelines are built on first use), then
     // the timed runs interleaved across modes (ABAB…), so the machine's
     // drift spreads evenly.
+    // A rate mode's warm-up keeps its buffers: the twin's decision per
+    // pixel is its rate map.
     let mut frames = Vec::with_capacity(modes.len());
+    let mut per_sample = Vec::with_capacity(modes.len());
     for &mode in &modes {
         bar.set_message(format!("warm-up {}", mode.name()));
-        frames.push(pipeline.render(&gpu, mode, prefilter, Vec2::ZERO)?);
+        if mode.rate == Rate::Aggregated {
+            frames.push(pipeline.render(&gpu, mode, prefilter, Vec2::ZERO)?);
+            per_sample.push(None);
+        } else {
+            let (frame, buffers) = pipeline.render_buffers(&gpu, mode, prefilter, Vec2::ZERO)?;
+            frames.push(frame);
+            per_sample.push(Some(per_sample_pixels(mode, &buffers, &TwinInputs::of(&pipeline))));
+        }
         bar.inc(1);
     }
     let mut times: Vec<(Vec<f64>, Vec<f64>)> = vec![(Vec::new(), Vec::new()); modes.len()];
@@ -266,11 +295,21 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
             bar.inc(1);
         }
     }
-    for ((mode, f), (shading, light)) in modes.iter().zip(frames).zip(times) {
+    for (((mode, f), (shading, light)), rate) in modes.iter().zip(frames).zip(times).zip(per_sample) {
         let d = display(&f.image);
         let (fl, map) = flip(&reference_display, &d, w, h);
         map.write_png(&dir.path(&format!("{}_flip.png", mode.name()))).map_err(environment)?;
+        if let Some(rate) = &rate {
+            // White where lit sample by sample, the image at a quarter elsewhere.
+            Image::from_display(w, h, |x, y| {
+                let p = (y * w + x) as usize;
+                if rate[p] { Vec3::ONE } else { d[p] * 0.25 }
+            })
+            .write_png(&dir.path(&format!("{}_rate.png", mode.name())))
+            .map_err(environment)?;
+        }
         rendered.push(Rendered {
+            per_sample: rate.map(|r| r.iter().filter(|&&p| p).count() as f64 / r.len().max(1) as f64),
             name: mode.name(),
             mode: Some(*mode),
             psnr: psnr(&reference_display, &d),

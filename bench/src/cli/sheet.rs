@@ -62,16 +62,18 @@ pub(super) fn table(rendered: &[Rendered]) -> String {
             .map(|r| r.shading_ms)
     };
     let temporal = rendered.iter().any(|r| r.temporal.is_some());
+    let rates = rendered.iter().any(|r| r.per_sample.is_some());
     let mut s = String::from(
         "| mode | shading ms | light pass ms | vs SSAA same N | lit once | FLIP | PSNR dB | extra B/px | talk B/px |",
     );
+    if rates {
+        s.push_str(" lit per sample |");
+    }
     if temporal {
         s.push_str(" flicker vs truth |");
     }
     s.push_str("\n|---|---:|---:|---:|---:|---:|---:|---:|---:|");
-    if temporal {
-        s.push_str("---:|");
-    }
+    s.push_str(&"---:|".repeat(rates as usize + temporal as usize));
     s.push('\n');
     for r in rendered {
         let pixels = (r.frame.width * r.frame.height) as f64;
@@ -91,6 +93,9 @@ pub(super) fn table(rendered: &[Rendered]) -> String {
             "| {} | {:.1} | {:.1} | {ratio} | {once} | {:.4} | {psnr} | {extra} | {seed} |",
             r.name, r.shading_ms, r.light_ms, r.flip
         ));
+        if rates {
+            s.push_str(&r.per_sample.map_or(" - |".into(), |p| format!(" {:.1}% |", 100.0 * p)));
+        }
         if temporal {
             s.push_str(&r.temporal.map_or(" - |".into(), |t| format!(" {t:.5} |")));
         }

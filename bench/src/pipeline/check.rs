@@ -16,9 +16,10 @@ use agaa_math::cluster::{assign_clusters_with_margin, meta_aggregate, meta_model
 use agaa_math::gbuffer::{GSample, gbuffer_encode};
 use agaa_math::packing::{pack_r11g11b10, unpack_r11g11b10};
 use agaa_math::stages::{
-    StageSample, StageSun, aggregate_samples, resolve_colors, resolve_colors_linear, sample_point, shade,
+    MODEL_UNLIT, ShadePoint, StageSample, StageSun, aggregate_samples, resolve_colors, resolve_colors_linear,
+    sample_point, shade,
 };
-use agaa_wgpu::{Method, Mode, Output, Resolve, Split};
+use agaa_wgpu::{Method, Mode, Output, Rate, Resolve, Split};
 use glam::{Vec2, Vec3};
 
 /// Relative decision margin below which GPU and twin may cluster a pixel
@@ -75,6 +76,12 @@ pub struct PassCheck {
     pub merged_exact: usize,
     /// Largest |Δ| of a resolved channel against the twin's resolve.
     pub resolve_worst: f32,
+    /// Pixels the twin lights sample by sample ([`Rate::Above`]).
+    pub pixels_per_sample: usize,
+    /// Pixels whose predicted error is within [`RATE_TIE`] of the
+    /// threshold, compared with the twin's decision the GPU's colors are
+    /// nearer.
+    pub rate_ties: usize,
     /// Failures, each a replayable case.
     pub failures: Vec<String>,
 }
@@ -88,9 +95,11 @@ impl PassCheck {
     /// A one-paragraph summary.
     pub fn summary(&self) -> String {
         format!(
-            "clustering: {} pixels, {} accepted ties; lit: {}/{} bit-exact, worst {} codes; merged: {}/{} bit-exact; resolve: worst {:.2e}; {} failures{}",
+            "clustering: {} pixels, {} accepted ties; per sample: {} pixels, {} rate ties; lit: {}/{} bit-exact, worst {} codes; merged: {}/{} bit-exact; resolve: worst {:.2e}; {} failures{}",
             self.pixels,
             self.accepted_ties,
+            self.pixels_per_sample,
+            self.rate_ties,
             self.lit_exact,
             self.lit_compared,
             self.lit_worst_codes,
@@ -171,12 +180,70 @@ fn resolve(mode: Mode, colors: &[Vec3]) -> Vec3 {
     }
 }
 
+/// Relative distance from a [`Rate::Above`] threshold within which a
+/// pixel's predicted aggregation error decides either way: the error is a
+/// length, Toksvig's ratio and a division of f32 values, each correctly
+/// rounded on the CPU and within a few ULP on the GPU (lavapipe's sqrt and
+/// division); 2⁻¹⁶ is 128 ULP of f32.
+pub const RATE_TIE: f32 = 1.0 / 65536.0;
+
+/// Whether a pixel of `mode` with the aggregates `points` is lit sample by
+/// sample, and whether its largest predicted error is within [`RATE_TIE`]
+/// (relative) of the threshold (then the GPU may have decided the other
+/// way).
+fn rate_decision(mode: Mode, points: &[Option<ShadePoint>; 2]) -> (bool, bool) {
+    let Rate::Above(t) = mode.rate else { return (false, false) };
+    let t = t.get();
+    let error = points.iter().flatten().filter(|p| p.model != MODEL_UNLIT).map(|p| p.error).fold(0.0f32, f32::max);
+    // Strict, so that an error of exactly 0 against a threshold of 0 (both
+    // sides compute it exactly) is no tie.
+    (error > t, (error - t).abs() < RATE_TIE * error.max(t))
+}
+
+/// The two aggregates of one AGAA pixel of `mode` clustered as `meta`, at
+/// `at = (w, h, x, y)` (`None` when empty); none for SSAA.
+fn aggregate_points(
+    mode: Mode,
+    stage: &[StageSample],
+    meta: u32,
+    at: (u32, u32, u32, u32),
+    inputs: &TwinInputs<'_>,
+) -> [Option<ShadePoint>; 2] {
+    let Method::Agaa { ndf, .. } = mode.method else { return [None, None] };
+    let (w, h, x, y) = at;
+    let n = stage.len() as u32;
+    let mask = meta & if n > 8 { 0xffff } else { 0xff };
+    [0u32, 1].map(|which| {
+        let model = meta_model(meta, n, which);
+        let centre = ndc(w, h, x, y, Vec2::ZERO);
+        aggregate_samples(stage, mask, which, model, ndf, inputs.spread_scale, centre, inputs.tan_half_fov)
+    })
+}
+
+/// Which pixels of a frame of `mode` (row-major) its [`Rate`] lights
+/// sample by sample, as the twin decides from the GPU's clustering.
+pub fn per_sample_pixels(mode: Mode, buffers: &FrameBuffers, inputs: &TwinInputs<'_>) -> Vec<bool> {
+    let g = &buffers.gbuffer;
+    let mut out = Vec::with_capacity((g.width * g.height) as usize);
+    for y in 0..g.height {
+        for x in 0..g.width {
+            let stage: Vec<StageSample> = g.pixel(x, y).iter().map(StageSample::from).collect();
+            let meta = if mode.is_agaa() { buffers.meta_of(x, y) } else { 0 };
+            let points = aggregate_points(mode, &stage, meta, (g.width, g.height, x, y), inputs);
+            out.push(rate_decision(mode, &points).0);
+        }
+    }
+    out
+}
+
 /// The lit color of each sample of one pixel, unrounded, as the twins
 /// compute it: SSAA shades the sample and adds its emissive; AGAA shades
 /// the aggregates of `mask` (the GPU's own clustering) and each sample
 /// takes its aggregate's color, plus its emissive unless `emissive` is
-/// false (the seed's merge adds it to the rounded color later). Also the
-/// AGAA aggregates' own colors (`None` when empty).
+/// false (the seed's merge adds it to the rounded color later), or, for a
+/// pixel its [`Rate`] lights sample by sample, SSAA's colors (`per_sample`
+/// overrides that decision). Also the AGAA aggregates' own colors (`None`
+/// when empty) and the rate's decision and tie ([`rate_decision`]).
 fn pixel_colors(
     mode: Mode,
     px: &[GSample],
@@ -184,30 +251,30 @@ fn pixel_colors(
     at: (u32, u32, u32, u32),
     buffers: &FrameBuffers,
     inputs: &TwinInputs<'_>,
-) -> (Vec<Vec3>, [Option<Vec3>; 2]) {
+    per_sample: Option<bool>,
+) -> (Vec<Vec3>, [Option<Vec3>; 2], (bool, bool)) {
     let (w, h, x, y) = at;
     let n = px.len() as u32;
     let sun = StageSun { direction: inputs.lights.sun_direction, illuminance: inputs.lights.sun_illuminance };
     let lights = &inputs.lights.points;
     let stage: Vec<StageSample> = px.iter().map(StageSample::from).collect();
+    let samples = || {
+        (0..n as usize)
+            .map(|i| {
+                let point = sample_point(&stage[i], ndc(w, h, x, y, buffers.offsets[i]), inputs.tan_half_fov);
+                shade(&point, sun, lights) + px[i].emissive
+            })
+            .collect()
+    };
     match mode.method {
-        Method::Ssaa => {
-            let colors = (0..n as usize)
-                .map(|i| {
-                    let point = sample_point(&stage[i], ndc(w, h, x, y, buffers.offsets[i]), inputs.tan_half_fov);
-                    shade(&point, sun, lights) + px[i].emissive
-                })
-                .collect();
-            (colors, [None, None])
-        }
-        Method::Agaa { ndf, .. } => {
-            let mask = meta & if n > 8 { 0xffff } else { 0xff };
-            let agg = [0u32, 1].map(|which| {
-                let model = meta_model(meta, n, which);
-                let centre = ndc(w, h, x, y, Vec2::ZERO);
-                aggregate_samples(&stage, mask, which, model, ndf, inputs.spread_scale, centre, inputs.tan_half_fov)
-                    .map(|point| shade(&point, sun, lights))
-            });
+        Method::Ssaa => (samples(), [None, None], (false, false)),
+        Method::Agaa { .. } => {
+            let points = aggregate_points(mode, &stage, meta, at, inputs);
+            let rate = rate_decision(mode, &points);
+            let agg = points.map(|p| p.map(|point| shade(&point, sun, lights)));
+            if per_sample.unwrap_or(rate.0) {
+                return (samples(), agg, rate);
+            }
             let emissive = mode.output != Output::Aggregates;
             let colors = (0..n as usize)
                 .map(|i| {
@@ -215,7 +282,7 @@ fn pixel_colors(
                     if emissive { c + px[i].emissive } else { c }
                 })
                 .collect();
-            (colors, agg)
+            (colors, agg, rate)
         }
     }
 }
@@ -249,7 +316,25 @@ pub fn check_frame(mode: Mode, frame: &Frame, buffers: &FrameBuffers, inputs: &T
                 out.pixels += 1;
                 check_clustering(&mut out, px, meta, split, x, y);
             }
-            let (colors, agg) = pixel_colors(mode, px, meta, (w, h, x, y), buffers, inputs);
+            let (mut colors, agg, (per_sample, tie)) =
+                pixel_colors(mode, px, meta, (w, h, x, y), buffers, inputs, None);
+            if per_sample {
+                out.pixels_per_sample += 1;
+            }
+            if tie && mode.output == Output::Samples {
+                // Either decision: the one the GPU's colors are nearer.
+                let other = pixel_colors(mode, px, meta, (w, h, x, y), buffers, inputs, Some(!per_sample)).0;
+                let off = |c: &[Vec3]| {
+                    c.iter()
+                        .enumerate()
+                        .map(|(i, c)| code_diff(pack_r11g11b10(*c), buffers.samples[p * n as usize + i]))
+                        .sum::<u32>()
+                };
+                if off(&other) < off(&colors) {
+                    colors = other;
+                }
+                out.rate_ties += 1;
+            }
             let resolved_twin = match mode.output {
                 Output::Resolved => resolve(mode, &colors),
                 Output::Samples => {
@@ -351,7 +436,7 @@ pub fn twin_frame(mode: Mode, buffers: &FrameBuffers, inputs: &TwinInputs<'_>) -
                     .map(|(c, _)| c.meta())
                     .unwrap_or_else(|e| panic!("{e}")),
             };
-            let (colors, agg) = pixel_colors(mode, px, meta, (w, h, x, y), buffers, inputs);
+            let (colors, agg, _) = pixel_colors(mode, px, meta, (w, h, x, y), buffers, inputs, None);
             let colors: Vec<Vec3> = match mode.output {
                 Output::Resolved => colors,
                 Output::Samples => colors.into_iter().map(round).collect(),

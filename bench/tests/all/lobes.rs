@@ -2,7 +2,7 @@
 //! one sample, where every aggregate is its sample.
 
 use agaa_bench::gpu::Gpu;
-use agaa_bench::lobes::{AggregateRecord, configurations, markdown, rates, spread_score, study, terms};
+use agaa_bench::lobes::{AggregateRecord, configurations, markdown, rates, study, terms};
 use agaa_bench::scene::Scene;
 use agaa_bench::target::Target;
 use agaa_math::aggregate::NdfMode;
@@ -81,20 +81,6 @@ fn the_rate_table_ranks_pixels_by_score_and_by_error() {
     assert_eq!((at(true, 1.0).shades, at(true, 1.0).kept.clone()), (24.0 / 3.0, vec![0.0, 0.0]));
     // The mean per lit pixel: crop 0 has three, crop 1 one.
     assert_eq!(at(false, 0.5).mse, vec![9.0 / 3.0, 9.0]);
-}
-
-/// The predicted error: zero for identical normals; for two normals ±θ
-/// apart at α², `|N̄| = cos θ`, `σ² = (1 − cos θ)/cos θ`, scaled by the
-/// specular colour's luminance over `π ᾱ² (ᾱ² + σ²)`.
-#[test]
-fn the_spread_score_is_the_peak_difference_of_toksvig_s_widening() {
-    let f0 = Vec3::new(0.9, 0.6, 0.3);
-    let lum = 0.2126 * 0.9 + 0.7152 * 0.6 + 0.0722 * 0.3;
-    assert_eq!(spread_score([Vec3::Z; 4].into_iter(), 0.01, f0), 0.0);
-    let t = 0.3f64;
-    let tilt = |s: f64| Vec3::new(0.0, (s * t.sin()) as f32, t.cos() as f32);
-    let got = spread_score([tilt(1.0), tilt(-1.0)].into_iter(), 0.01, f0);
-    let sigma2 = (1.0 - t.cos()) / t.cos();
-    let want = lum * sigma2 / (std::f64::consts::PI * 0.01 * (0.01 + sigma2));
-    assert!((got / want - 1.0).abs() < 1e-5, "{got} vs {want}");
+    // The least key flagged: pixel 1's score 2; pixel 0's error 4; none.
+    assert_eq!((at(false, 0.5).cut, at(true, 0.5).cut, at(true, 0.0).cut), (2.0, 4.0, f64::INFINITY));
 }

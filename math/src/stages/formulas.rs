@@ -76,6 +76,33 @@ pub struct ShadePoint {
     pub shadow: F,
     /// Shading model.
     pub model: u32,
+    /// An aggregate's predicted aggregation error ([`aggregation_error`]
+    /// of its members); 0 for a sample.
+    pub error: F,
+}
+
+/// The predicted aggregation error of an aggregate of mean normal
+/// `mean_normal` (unnormalized: the mean of its members' unit normals),
+/// mean α² `mean_a2` and mean specular colour `mean_f0`: how far a
+/// highlight of its one lobe can be from its members'.
+///
+/// A member's GGX peak is `1/(π ᾱ²)`; the one lobe widened to hold the
+/// members' normals, Toksvig's ([`aggregate_lobe_toksvig`]: α'² = ᾱ² +
+/// (1 − ᾱ²) tan² θ̄, `cos θ̄ = |N̄|`), peaks at `1/(π α'²)`. Their
+/// difference, times the specular colour's luminance (Rec. 709), is
+/// `L(F̄₀) (α'² − ᾱ²) / (π ᾱ² α'²)`: a radiance per unit illuminance, 0
+/// for identical normals (Toksvig's slack snaps a rounded unit length to
+/// 1). Finite for every finite input: ᾱ² is clamped to `[MIN_A2, 1]` and
+/// α'² ≥ ᾱ², so it is at most `L(F̄₀)/(π MIN_A2)`. Where it is above a
+/// threshold the lighting pass lights the pixel sample by sample
+/// (`agaa_wgpu::Rate`); the README's lobe study ranks pixels by it.
+/// WGSL twin: `light_aggregation_error` in
+/// `wgsl/wgpu/src/light_aggregate.wgsl`.
+pub fn aggregation_error(mean_normal: V3, mean_a2: F, mean_f0: V3) -> F {
+    let a2 = clamp_a2(mean_a2);
+    let widened = aggregate_lobe_toksvig(mean_normal, a2).a2_iso;
+    let luminance = mean_f0.dot(V3::new(0.2126, 0.7152, 0.0722));
+    luminance * (widened - a2) / (PI * a2 * widened)
 }
 
 /// The aggregate of the samples whose bit in `mask` is `which`, in the
@@ -129,7 +156,7 @@ pub fn aggregate_samples(
         shadow += m.shadow;
         s = sggx_add(s, sggx_from_normal(m.normal, m.a2), w);
     }
-    let (normal, a2) = (normal * w, a2 * w);
+    let (normal, a2, f0) = (normal * w, a2 * w, f0 * w);
     let mean = aggregate_lobe_mean(normal, a2);
     let mut lobe = match mode {
         NdfMode::None | NdfMode::SggxAniso => mean,
@@ -144,10 +171,11 @@ pub fn aggregate_samples(
         lobe,
         sggx: (mode == NdfMode::SggxAniso).then(|| sggx_widened(s, mean, spread_scale)),
         diffuse_color: diffuse * w,
-        specular_color: f0 * w,
+        specular_color: f0,
         position: view_position(ndc, depth * w, tan_half_fov),
         shadow: shadow * w,
         model,
+        error: aggregation_error(normal, a2, f0),
     })
 }
 
@@ -204,6 +232,7 @@ pub fn sample_point(s: &StageSample, ndc: V2, tan_half_fov: V2) -> ShadePoint {
         position: view_position(ndc, s.depth, tan_half_fov),
         shadow: s.shadow,
         model: s.model,
+        error: 0.0,
     }
 }
 

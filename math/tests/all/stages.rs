@@ -48,6 +48,7 @@ fn wrapped_point(model: u32) -> ShadePoint {
         position: Vec3::new(1.0, 0.0, -4.0),
         shadow: 0.25,
         model,
+        error: 0.0,
     }
 }
 
@@ -173,4 +174,30 @@ fn a_standard_point_is_seen_from_the_camera() {
     for k in 0..3 {
         assert!((got[k] - want[k]).abs() <= 1.0e-6 * want[k].abs(), "{got} vs {want}");
     }
+}
+
+/// The predicted aggregation error against its closed form, in f64: for
+/// two unit normals ±θ apart, `|N̄| = cos θ`, Toksvig's α'² = ᾱ² + (1 − ᾱ²)
+/// tan² θ, and the error `L(F₀) (α'² − ᾱ²) / (π ᾱ² α'²)`; 0 for identical
+/// normals (a rounded unit length included); finite and at most
+/// `L(F₀)/(π MIN_A2)` where the normals cancel and α² is 0.
+#[test]
+fn the_aggregation_error_is_the_difference_of_ggx_peaks() {
+    use agaa_math::brdf::MIN_A2;
+    use agaa_math::stages::aggregation_error;
+    let f0 = Vec3::new(0.9, 0.6, 0.3);
+    let lum = 0.2126 * 0.9 + 0.7152 * 0.6 + 0.0722 * 0.3;
+    for (theta, a2) in [(0.05f64, 0.01f64), (0.3, 0.01), (0.3, 0.2), (0.6, 0.002)] {
+        let got = aggregation_error(Vec3::new(0.0, 0.0, theta.cos() as f32), a2 as f32, f0) as f64;
+        let widened = a2 + (1.0 - a2) * theta.tan() * theta.tan();
+        let want = lum * (widened - a2) / (std::f64::consts::PI * a2 * widened);
+        assert!((got / want - 1.0).abs() < 1e-4, "θ {theta}, α² {a2}: {got} vs {want}");
+    }
+    let unit = Vec3::new(0.3, -0.5, 0.8).normalize();
+    assert_eq!(aggregation_error(unit, 0.001, f0), 0.0, "|n| = {}", unit.length());
+    assert_eq!(aggregation_error(Vec3::Z, MIN_A2, f0), 0.0);
+    let cancelled = aggregation_error(Vec3::ZERO, 0.0, f0);
+    let bound = lum / (std::f64::consts::PI * MIN_A2 as f64);
+    assert!(cancelled.is_finite() && cancelled > 0.0 && cancelled as f64 <= bound * (1.0 + 1e-6), "{cancelled}");
+    assert_eq!(aggregation_error(Vec3::new(0.0, 0.0, 0.5), 0.1, Vec3::ZERO), 0.0, "no specular, no error");
 }

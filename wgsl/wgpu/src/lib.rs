@@ -179,7 +179,7 @@ pub use gbuffer::{BYTES_PER_SAMPLE, GBUFFER_FORMAT, GBUFFER_USAGES, GBuffer, GBu
 pub use lights::{GpuLight, Lights, MAX_LIGHTS, Sun};
 pub use mode::{
     ADAPTIVE_SPLIT_THRESHOLD, AGGREGATE_SPREAD_SCALE, DEFAULT_NDF, DEFAULT_SPLIT, LOBE_SPLIT_KAPPA, Method, Mode,
-    Output, Resolve, Split, metadata_bytes,
+    Output, Rate, Resolve, Split, Threshold, metadata_bytes,
 };
 pub use outputs::{Outputs, frame_bytes, meta_of, meta_word, meta_words};
 #[cfg(feature = "diagnostics")]

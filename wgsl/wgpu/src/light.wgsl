@@ -7,7 +7,10 @@
 // attributes are averaged once, before the tile's barriers, and the
 // aggregates are lit by the sun and the tile's lights; then merged: each
 // sample's color is its aggregate's plus its own emissive. SSAA: every
-// sample is lit at its own sub-pixel position and its emissive added. Both
+// sample is lit at its own sub-pixel position and its emissive added. With
+// RATE, AGAA lights the pixels whose predicted aggregation error is above
+// RATE_THRESHOLD as SSAA does, from a per-tile list that the whole
+// workgroup shares after the barriers (light_rate_samples). Both
 // write the per-sample colors, or resolve them here (OUTPUT); AGAA can
 // also write its two lit colors for the seed's separate merge pass.
 // Rust twins: math/src/cluster.rs assign_clusters_with_margin (the stage
@@ -52,6 +55,11 @@ override OUTPUT: u32 = OUTPUT_SAMPLES;
 // The resolve's samples tone-mapped (Karis, the seed's) or linear (the host
 // tone-maps the mean).
 override TONEMAP: bool = true;
+// AGAA: light the pixels whose predicted aggregation error is above
+// RATE_THRESHOLD sample by sample (OUTPUT_SAMPLES only), the rest as their
+// aggregates.
+override RATE: bool = false;
+override RATE_THRESHOLD: f32 = 0.0;
 // The unlit color's scale: 2⁻¹⁰⁰, so every attribute of a point reaches
 // the output (the compiler cannot drop the work that built it, as it could
 // for a constant black) and the color rounds to black.
@@ -77,6 +85,10 @@ var<workgroup> tile_far: atomic<u32>;
 var<workgroup> tile_lights: array<atomic<u32>, FRAME_MAX_LIGHTS / 32u>;
 // Each pixel's 16-bit metadata (N ≤ 8), paired into words after a barrier.
 var<workgroup> tile_meta: array<u32, TILE * TILE>;
+// RATE: the tile's pixels lit sample by sample, as local invocation
+// indices, and their count.
+var<workgroup> tile_rate_pixels: array<u32, TILE * TILE>;
+var<workgroup> tile_rate_count: atomic<u32>;
 
 // What is shaded: an aggregate or a sample. Rust twin: stages ShadePoint
 struct LightPoint {
@@ -282,6 +294,24 @@ fn light_samples(xy: vec2<u32>, pixel: u32) -> vec3<f32> {
     return sum;
 }
 
+// The tile's pixels lit sample by sample (RATE), shared by the whole
+// workgroup: item j is sample j % SAMPLES of the (j / SAMPLES)-th listed
+// pixel, so the tile spends ⌈items / (TILE·TILE)⌉ iterations with every
+// lane busy, where a per-pixel loop would cost each vector of lanes its
+// busiest pixel's N. Rust twin: the SSAA branch of light_samples' (stages
+// sample_point, shade, plus the sample's emissive)
+fn light_rate_samples(tile: vec2<u32>, lid: u32) {
+    let items = atomicLoad(&tile_rate_count) * SAMPLES;
+    for (var j = lid; j < items; j += TILE * TILE) {
+        let local = tile_rate_pixels[j / SAMPLES];
+        let i = j % SAMPLES;
+        let xy = tile * TILE + vec2<u32>(local % TILE, local / TILE);
+        let s = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
+        let c = light_shade(light_sample_point(s, frame_ndc(frame, xy, frame.offsets[i].xy))) + s.emissive;
+        lit[(xy.y * frame.size.x + xy.x) * SAMPLES + i] = agaa_pack_r11g11b10(c);
+    }
+}
+
 @compute @workgroup_size(TILE, TILE)
 fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invocation_index) lid: u32, @builtin(workgroup_id) wg: vec3<u32>) {
     let inside = gid.x < frame.size.x && gid.y < frame.size.y;
@@ -292,11 +322,12 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
     var second = FIXED;
     var packed = 0u;
     var emissive_mask = 0u;
+    var error = 0.0;
     if inside && AGAA {
         var s = light_load_samples(xy);
         let c = light_assign_clusters(&s);
         packed = agaa_meta_pack(SAMPLES, c.mask, c.models.x, c.models.y);
-        points = light_aggregate_samples(xy, &s, c);
+        points = light_aggregate_samples(xy, &s, c, &error);
         second = FIXED || c.mask != 0u;
         bounds = s.bounds;
         emissive_mask = s.emissive_mask;
@@ -310,19 +341,28 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
     if SAMPLES <= 8u {
         tile_meta[lid] = packed;
     }
+    let per_sample = RATE && inside && AGAA && error > RATE_THRESHOLD;
+    if per_sample {
+        tile_rate_pixels[atomicAdd(&tile_rate_count, 1u)] = lid;
+    }
     workgroupBarrier();
     light_cull(wg.xy, lid);
     if AGAA && inside {
         light_write_meta(xy, lid, packed);
     }
     workgroupBarrier();
+    if RATE {
+        light_rate_samples(wg.xy, lid);
+    }
     if !inside {
         return;
     }
     let pixel = xy.y * frame.size.x + xy.x;
-    var sum: vec3<f32>;
+    var sum = vec3<f32>(0.0);
     if AGAA {
-        sum = light_merge(xy, pixel, points, second, packed, emissive_mask);
+        if !per_sample {
+            sum = light_merge(xy, pixel, points, second, packed, emissive_mask);
+        }
     } else {
         sum = light_samples(xy, pixel);
     }

@@ -107,6 +107,34 @@ pub enum Resolve {
     Linear,
 }
 
+/// Which of an AGAA mode's pixels are lit sample by sample, as SSAA lights
+/// them, rather than as their aggregates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Rate {
+    /// None: every pixel as its aggregates (the seed's AGAA).
+    Aggregated,
+    /// The pixels with an aggregate whose predicted aggregation error
+    /// (`agaa_math::stages::aggregation_error`) is above the threshold.
+    Above(Threshold),
+}
+
+/// A [`Rate::Above`] threshold: an `f32`, kept as its bits so that a mode
+/// can be a key (`Eq`, `Hash`). A frame needs it finite and ≥ 0.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Threshold(u32);
+
+impl Threshold {
+    /// The threshold `t`.
+    pub const fn new(t: f32) -> Threshold {
+        Threshold(t.to_bits())
+    }
+
+    /// Its value.
+    pub const fn get(self) -> f32 {
+        f32::from_bits(self.0)
+    }
+}
+
 /// An anti-aliasing mode: a sample count, a method, what the lighting
 /// pass writes and how the samples are resolved.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -119,6 +147,9 @@ pub struct Mode {
     pub output: Output,
     /// How the samples are resolved.
     pub resolve: Resolve,
+    /// AGAA's pixels lit sample by sample ([`Rate::Above`] needs
+    /// [`Output::Samples`]); SSAA's is [`Rate::Aggregated`].
+    pub rate: Rate,
 }
 
 /// Bytes per pixel of the AGAA metadata at `samples` as allocated: 16 bits
@@ -130,7 +161,13 @@ pub const fn metadata_bytes(samples: u32) -> u32 {
 impl Mode {
     /// SSAA at `samples`.
     pub const fn ssaa(samples: u32) -> Mode {
-        Mode { samples, method: Method::Ssaa, output: Output::Samples, resolve: Resolve::Tonemapped }
+        Mode {
+            samples,
+            method: Method::Ssaa,
+            output: Output::Samples,
+            resolve: Resolve::Tonemapped,
+            rate: Rate::Aggregated,
+        }
     }
 
     /// AGAA at `samples` with the default NDF and split rule.
@@ -140,7 +177,13 @@ impl Mode {
 
     /// AGAA at `samples`.
     pub const fn agaa(samples: u32, ndf: NdfMode, split: Split) -> Mode {
-        Mode { samples, method: Method::Agaa { ndf, split }, output: Output::Samples, resolve: Resolve::Tonemapped }
+        Mode {
+            samples,
+            method: Method::Agaa { ndf, split },
+            output: Output::Samples,
+            resolve: Resolve::Tonemapped,
+            rate: Rate::Aggregated,
+        }
     }
 
     /// Whether this is an AGAA mode.
@@ -158,12 +201,18 @@ impl Mode {
         Mode { resolve, ..self }
     }
 
+    /// The same mode with the pixels whose predicted aggregation error is
+    /// above `threshold` lit sample by sample ([`Rate::Above`]).
+    pub const fn with_rate(self, threshold: f32) -> Mode {
+        Mode { rate: Rate::Above(Threshold::new(threshold)), ..self }
+    }
+
     /// A short name: the method and sample count (`ssaa4`, `agaa8`), then
     /// what differs from the defaults, each part named as the type's
     /// variant: the NDF (`-none`, `-toksvig`, `-sggx-aniso`; [`DEFAULT_NDF`]
     /// is unnamed), the split (`-distance`, `-fixed`; [`DEFAULT_SPLIT`] is
-    /// unnamed), the output (`-aggregates`, `-resolved`) and the resolve
-    /// (`-linear`). So `agaa8` is the default AGAA mode, and
+    /// unnamed), the output (`-aggregates`, `-resolved`), the resolve
+    /// (`-linear`) and the rate (`-ssaa-above4` for [`Rate::Above`] 4). So `agaa8` is the default AGAA mode, and
     /// `agaa8-toksvig-fixed-resolved` Toksvig's lobe, two aggregates
     /// always, resolved in the lighting pass.
     pub fn name(&self) -> String {
@@ -193,6 +242,9 @@ impl Mode {
         });
         if self.resolve == Resolve::Linear {
             name.push_str("-linear");
+        }
+        if let Rate::Above(t) = self.rate {
+            name.push_str(&format!("-ssaa-above{}", t.get()));
         }
         name
     }

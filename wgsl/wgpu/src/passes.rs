@@ -10,7 +10,7 @@
 //! uniform, lavapipe kept them in memory indexed at run time.
 
 use crate::error::{checked, shader_module};
-use crate::mode::{Method, Mode, Output, Resolve, Split};
+use crate::mode::{Method, Mode, Output, Rate, Resolve, Split};
 use crate::shared;
 use crate::{Error, Timestamps};
 use std::collections::HashMap;
@@ -169,6 +169,18 @@ impl Passes {
         if !mode.is_agaa() && mode.output == Output::Aggregates {
             return Err(Error::BadInput(format!("{}: SSAA has no aggregates to write", mode.name())));
         }
+        let threshold = match mode.rate {
+            Rate::Aggregated => None,
+            Rate::Above(t) => Some(t.get()),
+        };
+        if let Some(t) = threshold
+            && (!mode.is_agaa() || mode.output != Output::Samples || !t.is_finite() || t < 0.0)
+        {
+            return Err(Error::BadInput(format!(
+                "{}: a per-pixel rate needs AGAA writing per-sample colors, and a finite threshold ≥ 0",
+                mode.name()
+            )));
+        }
         let key = if light { (entry, mode, variant) } else { (entry, mode.baseline(), Variant::FULL) };
         let module = if light { &self.light } else { &self.resolve };
         let mut cache = self.pipelines.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
@@ -191,6 +203,8 @@ impl Passes {
                 ("OUTPUT", output as f64),
                 ("SHADE", variant.shade as u8 as f64),
                 ("CLUSTER", variant.cluster as u8 as f64),
+                ("RATE", threshold.is_some() as u8 as f64),
+                ("RATE_THRESHOLD", threshold.unwrap_or(0.0) as f64),
             ]);
         }
         let name = entry.name();
