@@ -316,6 +316,7 @@ fn mismatched_inputs_are_errors_that_record_nothing() {
         invalid(record(&inputs, &outputs, Mode::default_agaa(N).with_rate(f32::NAN)), "a NaN rate threshold");
         invalid(record(&inputs, &outputs, Mode::default_agaa(N).with_rate(-1.0)), "a negative rate threshold");
         invalid(agaa.prepare(device, Mode::ssaa(N).with_rate(1.0)), "SSAA at a per-pixel rate");
+        agaa.prepare(device, Mode::default_agaa(N).with_rate(0.0)).expect("a threshold of 0 is valid");
         let resolved = Mode::default_agaa(N).with_output(Output::Resolved).with_rate(1.0);
         invalid(agaa.prepare(device, resolved), "a per-pixel rate resolved in the lighting pass");
         // Too little room for the frame's passes (SSAA: light and resolve;

@@ -260,6 +260,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
             pass_ms: Default::default(),
             points_lit: pixels * (TRUTH_SIDE * TRUTH_SIDE) as u64,
             pixels_lit_once: 0,
+            pixels_per_sample: 0,
         },
         flip: 0.0,
         psnr: f64::INFINITY,

@@ -23,7 +23,7 @@ use agaa_wgpu::{
     Agaa, Camera, Error, FrameInputs, FrameParams, GBuffer, GBufferData, GpuLight, LightBinding, Lights, MAX_LIGHTS,
     Sun, Timestamps, Variant, View, checked, meta_of, read_buffer,
 };
-use agaa_wgpu::{Method, Mode, Output, Resolve, Split};
+use agaa_wgpu::{Method, Mode, Output, Rate, Resolve, Split};
 use glam::{Vec2, Vec3};
 use std::collections::BTreeMap;
 
@@ -47,6 +47,10 @@ pub struct Frame {
     pub points_lit: u64,
     /// Pixels lit exactly once (AGAA adaptive with one aggregate).
     pub pixels_lit_once: u64,
+    /// Pixels an AGAA [`agaa_wgpu::Rate`] lit sample by sample, as its twin
+    /// decides (counted, and their samples in `points_lit`, only when the
+    /// frame's buffers are kept: [`Renderer::render_buffers`]).
+    pub pixels_per_sample: u64,
 }
 
 /// The passes after the G-buffer fill: a mode's shading cost.
@@ -341,6 +345,7 @@ impl Renderer {
             Ok(bytemuck::pod_collect_to_vec(&read_buffer(&gpu.device, &gpu.queue, b, count.max(1) * 4)?))
         };
         let meta_words = if agaa { words(outputs.metadata(), agaa_wgpu::meta_words(w, h, n))? } else { Vec::new() };
+        let fixed = matches!(mode.method, Method::Agaa { split: Split::Fixed, .. });
         let (points_lit, pixels_lit_once) = match mode.method {
             Method::Ssaa => (pixels * n as u64, if n == 1 { pixels } else { 0 }),
             Method::Agaa { split: Split::Fixed, .. } => (pixels * 2, 0),
@@ -357,7 +362,8 @@ impl Renderer {
                 (pixels * 2 - once, once)
             }
         };
-        let frame = Frame { width: w, height: h, image, pass_ms, points_lit, pixels_lit_once };
+        let mut frame =
+            Frame { width: w, height: h, image, pass_ms, points_lit, pixels_lit_once, pixels_per_sample: 0 };
         if !keep {
             return Ok((frame, None));
         }
@@ -376,6 +382,17 @@ impl Renderer {
                 words(outputs.sample_colors(), pixels * n as u64)?
             },
         };
+        if mode.rate != Rate::Aggregated {
+            // Each such pixel lights its N samples instead of its aggregates.
+            let all = (1u32 << n) - 1;
+            let flags = super::check::per_sample_pixels(mode, &buffers, &super::check::TwinInputs::of(self));
+            for (p, _) in flags.iter().enumerate().filter(|(_, f)| **f) {
+                let mask = buffers.meta_of(p as u32 % w, p as u32 / w) & all;
+                let aggregates = if fixed || !(mask == 0 || mask == all) { 2 } else { 1 };
+                frame.points_lit += n as u64 - aggregates;
+                frame.pixels_per_sample += 1;
+            }
+        }
         Ok((frame, Some(buffers)))
     }
 }

@@ -67,7 +67,15 @@ impl Renderer {
             }
         }
         let image = read_image(gpu, outputs.resolved(), pixels, resolve)?;
-        Ok(Frame { width: w, height: h, image, pass_ms, points_lit: pixels * total as u64, pixels_lit_once: 0 })
+        Ok(Frame {
+            width: w,
+            height: h,
+            image,
+            pass_ms,
+            points_lit: pixels * total as u64,
+            pixels_lit_once: 0,
+            pixels_per_sample: 0,
+        })
     }
 
     /// The ground truth: [`Renderer::supersample`] at `side²` samples (the

@@ -4,13 +4,14 @@
 use super::Report;
 use super::plot::{Marker, Plot, Series};
 use crate::output::Image;
-use agaa_wgpu::{Method, Mode, Output, Split};
+use agaa_wgpu::{Method, Mode, Output, Rate, Split};
 
 const RED: [u8; 3] = [200, 50, 40];
 const BLUE: [u8; 3] = [40, 90, 200];
 const GREEN: [u8; 3] = [30, 150, 60];
 const GREY: [u8; 3] = [120, 120, 120];
 const ORANGE: [u8; 3] = [220, 130, 20];
+const PURPLE: [u8; 3] = [130, 50, 170];
 
 impl Report {
     /// FLIP against shading time, every mode with per-sample colors a
@@ -25,8 +26,10 @@ impl Report {
         };
         let (p, l) = pick(&|r| r.prefilter && matches!(r.mode.method, Method::Ssaa));
         series.push(Series { name: "SSAA".into(), color: RED, points: p, line: true, point_labels: l });
-        let (p, l) =
-            pick(&|r| r.prefilter && matches!(r.mode.method, Method::Agaa { split, .. } if split != Split::Fixed));
+        let aggregated = |r: &super::ModeRow| r.mode.rate == Rate::Aggregated;
+        let (p, l) = pick(&|r| {
+            r.prefilter && aggregated(r) && matches!(r.mode.method, Method::Agaa { split, .. } if split != Split::Fixed)
+        });
         series.push(Series {
             name: "AGAA adaptive".into(),
             color: BLUE,
@@ -41,6 +44,14 @@ impl Report {
             points: p,
             line: false,
             point_labels: Vec::new(),
+        });
+        let (p, l) = pick(&|r| !aggregated(r));
+        series.push(Series {
+            name: "AGAA per-pixel rate".into(),
+            color: PURPLE,
+            points: p,
+            line: false,
+            point_labels: l.iter().map(|n| n.trim_start_matches("agaa").replace("-ssaa-above", " >")).collect(),
         });
         let (p, l) = pick(&|r| !r.prefilter);
         series.push(Series {

@@ -4,7 +4,7 @@
 
 use super::{HEADLINE_SAMPLES, ModeRow, Report, Timings, headline};
 use crate::pipeline::frame::SHADING_PASSES;
-use agaa_wgpu::{Method, Mode, Output};
+use agaa_wgpu::{Method, Mode, Output, Rate};
 
 fn ratio_cell(v: Option<f64>) -> String {
     v.map_or("-".into(), |v| format!("{v:.2}x"))
@@ -65,6 +65,45 @@ impl Report {
                 r.mode.talk_bytes().map_or(String::new(), |b| b.to_string()),
             ));
         }
+        s
+    }
+
+    /// The per-pixel rate's curve in Markdown: at each count the default
+    /// AGAA mode aggregated and at each rate threshold, against SSAA at the
+    /// same count.
+    pub fn rate_table(&self) -> String {
+        let mut s = String::from(
+            "The default AGAA mode with the pixels whose predicted aggregation error (`agaa_math::stages::aggregation_error`) \
+             is above a threshold lit sample by sample (`Mode::with_rate`; – is always aggregated), against SSAA at the same \
+             count.\n\n| mode | threshold | lit per sample | shading ms | vs SSAA same N | FLIP | FLIP / SSAA same N | flicker |\n\
+             |---|---:|---:|---:|---:|---:|---:|---:|\n",
+        );
+        let pixels = (self.options.size.0 * self.options.size.1) as f64;
+        for &n in &self.options.samples {
+            let ssaa = self.row(Mode::ssaa(n), true);
+            for r in self.rows.iter().filter(|r| {
+                r.prefilter
+                    && r.mode.samples == n
+                    && (r.mode == super::default_agaa(n) || r.mode.rate != Rate::Aggregated)
+            }) {
+                let (threshold, share) = match r.mode.rate {
+                    Rate::Aggregated => ("–".to_string(), "0.0%".to_string()),
+                    Rate::Above(t) => {
+                        (format!("{}", t.get()), format!("{:.1}%", 100.0 * r.pixels_per_sample as f64 / pixels))
+                    }
+                };
+                s.push_str(&format!(
+                    "| {} | {threshold} | {share} | {:.1} | {} | {:.4} | {} | {:.5} |\n",
+                    r.name(),
+                    r.time.shading_ms[0],
+                    ratio_cell(self.ratio(r)),
+                    r.flip,
+                    ssaa.map_or("–".into(), |q| format!("{:.2}", r.flip / q.flip)),
+                    r.flicker
+                ));
+            }
+        }
+        s.push('\n');
         s
     }
 
@@ -205,6 +244,8 @@ impl Report {
              image minus the ground truth's along the same path: the mode's own instability, the truth's motion taken out.\n\n",
             o.frames
         ));
+        s.push_str("## Per-pixel rate\n\n");
+        s.push_str(&self.rate_table());
         s.push_str("## Lights-heavy scene\n\n");
         s.push_str(&self.heavy_table());
         s.push_str("\n## Error decomposed\n\nMean squared error of the displayed image (sRGB, ×10⁴) against the truth, split so that it adds up: *total* = *sampling* (SSAA N against the truth: what the sample count costs) + *aggregation* (AGAA N against SSAA N: what aggregating costs) + *cross* (2 (A − S)·(S − G): negative where aggregating moves toward the truth); FLIP of the mode beside it.\n\n| mode | region | total | sampling | aggregation | cross | FLIP |\n|---|---|---:|---:|---:|---:|---:|\n");

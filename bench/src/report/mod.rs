@@ -46,7 +46,7 @@ use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
 use agaa_wgpu::Error;
 use agaa_wgpu::Variant;
-use agaa_wgpu::{DEFAULT_NDF, DEFAULT_SPLIT, Mode, Output, Resolve, Split};
+use agaa_wgpu::{DEFAULT_NDF, DEFAULT_SPLIT, Mode, Output, Rate, Resolve, Split};
 use glam::{Vec2, Vec3};
 use plot::fit_line;
 
@@ -86,8 +86,18 @@ pub fn mode_grid(samples: &[u32]) -> Vec<(Mode, bool)> {
         out.push((Mode::ssaa(n), false));
         out.push((default_agaa(n), false));
     }
+    for &n in samples.iter().filter(|&&n| n >= 2) {
+        let thresholds: &[f32] = if n == 8 { &RATE_THRESHOLDS } else { &RATE_THRESHOLDS[..1] };
+        out.extend(thresholds.iter().map(|&t| (default_agaa(n).with_rate(t), true)));
+    }
     out
 }
+
+/// The per-pixel rate thresholds the report measures the default AGAA mode
+/// at: 0 (every pixel with any predicted aggregation error lit sample by
+/// sample) at every count, and at 8× also the cuts that the README's lobe
+/// study finds at 5% and 1% of the pixels, the curve toward aggregated.
+pub const RATE_THRESHOLDS: [f32; 3] = [0.0, 6.0, 22.0];
 
 /// Whether a mode is one of the headline's: SSAA or the default AGAA at a
 /// headline count, per-sample colors.
@@ -124,7 +134,13 @@ fn time_modes(
     let mut first = Vec::with_capacity(modes.len());
     for &(mode, on) in modes {
         progress(&format!("{label}warm-up {}", mode.name()));
-        first.push(pipeline.render(gpu, mode, prefilter(on), Vec2::ZERO)?);
+        // A per-pixel rate's first frame keeps its buffers: its twin counts
+        // the pixels lit sample by sample, and their points.
+        first.push(if mode.rate == Rate::Aggregated {
+            pipeline.render(gpu, mode, prefilter(on), Vec2::ZERO)?
+        } else {
+            pipeline.render_buffers(gpu, mode, prefilter(on), Vec2::ZERO)?.0
+        });
         for v in [Variant::UNLIT, Variant::UNLIT_UNCLUSTERED] {
             pipeline.render_variant(gpu, mode, prefilter(on), v)?;
         }
@@ -215,6 +231,7 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
             time,
             points_lit: f.points_lit,
             pixels_lit_once: f.pixels_lit_once,
+            pixels_per_sample: f.pixels_per_sample,
             flip: flip(&ground, &d, w, h).0,
             psnr: psnr(&ground, &d),
             flicker: mode_flicker(gpu, &pipeline, mode, on, &path, &truth_frames)?,
@@ -241,9 +258,10 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
 }
 
 /// The modes the validation view measures: SSAA and the default AGAA at 4×
-/// and 8×, and every other NDF at 8×.
+/// and 8×, the default at 8× at a per-pixel rate of 0, and every other NDF
+/// at 8×.
 pub fn validation_modes() -> Vec<Mode> {
-    let mut out = vec![Mode::ssaa(4), default_agaa(4), Mode::ssaa(8), default_agaa(8)];
+    let mut out = vec![Mode::ssaa(4), default_agaa(4), Mode::ssaa(8), default_agaa(8), default_agaa(8).with_rate(0.0)];
     for ndf in [NdfMode::None, NdfMode::Toksvig, NdfMode::Sggx, NdfMode::SggxAniso] {
         let m = Mode::agaa(8, ndf, DEFAULT_SPLIT);
         if !out.contains(&m) {

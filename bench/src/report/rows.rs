@@ -118,6 +118,8 @@ pub struct ModeRow {
     pub points_lit: u64,
     /// Pixels lit once.
     pub pixels_lit_once: u64,
+    /// Pixels a per-pixel rate lit sample by sample.
+    pub pixels_per_sample: u64,
     /// FLIP mean against the ground truth.
     pub flip: f64,
     /// PSNR (dB) against the ground truth.

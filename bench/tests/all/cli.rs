@@ -545,6 +545,7 @@ fn report_quick_writes_every_file_well_formed() {
         "## Headline",
         "## Per stage",
         "## Every mode",
+        "## Per-pixel rate",
         "## Lights-heavy",
         "## Error decomposed",
         "## Scaling",
@@ -553,6 +554,14 @@ fn report_quick_writes_every_file_well_formed() {
         "adapter:",
     ] {
         assert!(md.contains(section), "report.md lacks {section}");
+    }
+    // Every rate mode lit some pixels sample by sample, and has its row in
+    // the rate table.
+    let share = |l: &str| l.split('|').nth(3).and_then(|c| c.trim().strip_suffix('%')?.parse::<f64>().ok());
+    let rate_rows: Vec<&str> = md.lines().filter(|l| l.contains("-ssaa-above") && share(l).is_some()).collect();
+    assert_eq!(rate_rows.len(), grid.iter().filter(|(m, _)| m.rate != agaa_wgpu::Rate::Aggregated).count());
+    for l in rate_rows {
+        assert!(share(l).is_some_and(|p| p > 0.0 && p < 50.0), "{l}");
     }
     for png in ["pareto.png", "scaling_samples.png", "scaling_lights.png", "scaling_resolution.png"] {
         let (w, h) = png_size(&dir.join(png));
