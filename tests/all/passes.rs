@@ -37,7 +37,9 @@ fn every_pass_matches_its_twin() {
         Mode::default_agaa(8).with_resolve(Resolve::Linear),
         Mode::agaa(8, NdfMode::None, Split::Distance),
         Mode::ssaa(8),
-        Mode::default_agaa(8).with_rate(0.0),
+        // A threshold inside the scene's predicted errors (at 160×90 with
+        // the talk's pre-filter, 836 pixels have one above 0, 198 above 0.3).
+        Mode::default_agaa(8).with_rate(0.3),
     ];
     for h in gpu_harnesses() {
         let gpu = h.gpu();
@@ -235,3 +237,4 @@ fn crafted_pixels_cluster_light_and_merge_as_the_twins() {
         }
     }
 }
+
