@@ -102,7 +102,7 @@ pub fn terms(p: &ShadePoint) -> [ShadePoint; 2] {
 }
 
 /// One lit aggregate of the default mode (`DEFAULT_NDF` at the default
-/// widening), what a per-pixel shading rate would be chosen from.
+/// widening), what a per-pixel shading rate is chosen from.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AggregateRecord {
     /// Its pixel, `y · width + x`.
@@ -113,9 +113,6 @@ pub struct AggregateRecord {
     pub members: u32,
     /// Its predicted aggregation error (`agaa_math::stages::aggregation_error`).
     pub score: f64,
-    /// The squared difference (luminance, whole shade) between it and the
-    /// mean of its members shaded one by one: what a sample rate removes.
-    pub squared: f64,
     /// Its share of its pixel's displayed error: the luminance of its
     /// members' tone-mapped colours (`T(c + emissive)`, the seed's resolve)
     /// as AGAA lights them less as SSAA does, over the pixel's samples.
@@ -197,13 +194,11 @@ pub fn study(
                         // The merge gives each member the aggregate's colour
                         // plus its own emissive; the resolve weighs it 1/N.
                         let agaa: f64 = members.iter().map(|&i| display(d + s + stage[i].emissive)).sum();
-                        let e = luminance(d + s) - mean[0] - mean[1];
                         records.push(AggregateRecord {
                             pixel: y * w + x,
                             crops: crop_bits,
                             members: members.len() as u32,
                             score: point.error as f64,
-                            squared: e * e,
                             display: (agaa - shown) / stage.len() as f64,
                         });
                     }
@@ -232,7 +227,10 @@ pub struct RatePoint {
     /// Whether the pixels are ranked by their actual error (the best any
     /// predictor could do) rather than by their predicted one (`aggregation_error`).
     pub oracle: bool,
-    /// The share of lit pixels asked for.
+    /// Whether the pixels are those a rate threshold of 0 lights (every one
+    /// with a positive predicted error) rather than a share asked for.
+    pub above_zero: bool,
+    /// The share of lit pixels asked for, or lit at the threshold of 0.
     pub share: f64,
     /// Shades per lit pixel: a sample-rate pixel's lit members, an
     /// aggregated one's lit aggregates.
@@ -275,7 +273,14 @@ pub fn rates(records: &[AggregateRecord], crops: usize) -> Vec<RatePoint> {
         let mut order: Vec<usize> = (0..pixels.len()).collect();
         let key = |i: usize| if oracle { pixels[i].2 } else { pixels[i].1 };
         order.sort_by(|&a, &b| key(b).total_cmp(&key(a)).then(a.cmp(&b)));
-        for share in RATE_SHARES {
+        // The shares asked for, and for the predictor the pixels a rate
+        // threshold of 0 lights (every one with a positive predicted error).
+        let mut points: Vec<(f64, bool)> = RATE_SHARES.iter().map(|&s| (s, false)).collect();
+        if !oracle {
+            let positive = order.iter().take_while(|&&i| key(i) > 0.0).count();
+            points.push((positive as f64 / pixels.len().max(1) as f64, true));
+        }
+        for (share, above_zero) in points {
             let flagged = (share * pixels.len() as f64).round() as usize;
             let mut shades = 0u64;
             let mut kept = vec![0.0; crops];
@@ -295,7 +300,8 @@ pub fn rates(records: &[AggregateRecord], crops: usize) -> Vec<RatePoint> {
             }
             let mse = kept.iter().zip(&count).map(|(e, n)| e / (*n).max(1) as f64).collect();
             let kept = kept.iter().zip(&total).map(|(e, t)| if *t > 0.0 { e / t } else { 0.0 }).collect();
-            out.push(RatePoint { oracle, share, shades: shades as f64 / pixels.len().max(1) as f64, kept, mse, cut });
+            let shades = shades as f64 / pixels.len().max(1) as f64;
+            out.push(RatePoint { oracle, above_zero, share, shades, kept, mse, cut });
         }
     }
     out
@@ -317,8 +323,12 @@ pub fn rates_markdown(points: &[RatePoint], crops: &[String]) -> String {
     s.push_str(&format!("\n|---|---:|---:|---:|{}\n", "---:|".repeat(crops.len())));
     for p in points {
         s.push_str(&format!(
-            "| {} | {:.0}% | {} | {:.2} |",
-            if p.oracle { "oracle" } else { "aggregation_error" },
+            "| {} | {:.1}% | {} | {:.2} |",
+            match (p.oracle, p.above_zero) {
+                (true, _) => "oracle",
+                (false, false) => "aggregation_error",
+                (false, true) => "aggregation_error > 0",
+            },
             100.0 * p.share,
             if p.cut.is_finite() { format!("{:.3e}", p.cut) } else { "–".into() },
             p.shades

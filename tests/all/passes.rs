@@ -237,4 +237,3 @@ fn crafted_pixels_cluster_light_and_merge_as_the_twins() {
         }
     }
 }
-

@@ -64,8 +64,7 @@ fn with_one_sample_every_aggregate_is_its_sample() {
 /// squared: 4, 1 and 9, 14 in all.
 #[test]
 fn the_rate_table_ranks_pixels_by_score_and_by_error() {
-    let r =
-        |pixel, crops, members, score, display| AggregateRecord { pixel, crops, members, score, squared: 0.0, display };
+    let r = |pixel, crops, members, score, display| AggregateRecord { pixel, crops, members, score, display };
     let records = [r(0, 1, 2, 1.0, 3.0), r(0, 1, 6, 3.0, -1.0), r(1, 1, 8, 2.0, -1.0), r(2, 3, 8, 0.0, 3.0)];
     let points = rates(&records, 2);
     let at = |oracle: bool, share: f64| points.iter().find(|p| p.oracle == oracle && p.share == share).unwrap();
@@ -81,6 +80,12 @@ fn the_rate_table_ranks_pixels_by_score_and_by_error() {
     assert_eq!((at(true, 1.0).shades, at(true, 1.0).kept.clone()), (24.0 / 3.0, vec![0.0, 0.0]));
     // The mean per lit pixel: crop 0 has three, crop 1 one.
     assert_eq!(at(false, 0.5).mse, vec![9.0 / 3.0, 9.0]);
+    // A threshold of 0 lights the two pixels of positive score, 0 and 1:
+    // the score's half above.
+    let zero = points.iter().find(|p| p.above_zero).unwrap();
+    assert!(!zero.oracle && (zero.share - 2.0 / 3.0).abs() < 1e-12, "{zero:?}");
+    assert_eq!((zero.shades, zero.kept.clone()), ((8.0 + 8.0 + 1.0) / 3.0, vec![9.0 / 14.0, 1.0]));
+    assert_eq!(points.iter().filter(|p| p.above_zero).count(), 1, "one such row, the predictor's");
     // The least key flagged: pixel 1's score 2; pixel 0's error 4; none.
     assert_eq!((at(false, 0.5).cut, at(true, 0.5).cut, at(true, 0.0).cut), (2.0, 4.0, f64::INFINITY));
 }
