@@ -212,9 +212,9 @@ impl Mode {
     /// variant: the NDF (`-none`, `-toksvig`, `-sggx-aniso`; [`DEFAULT_NDF`]
     /// is unnamed), the split (`-distance`, `-fixed`; [`DEFAULT_SPLIT`] is
     /// unnamed), the output (`-aggregates`, `-resolved`), the resolve
-    /// (`-linear`) and the rate (`-ssaa-above4` for [`Rate::Above`] 4). So `agaa8` is the default AGAA mode, and
-    /// `agaa8-toksvig-fixed-resolved` Toksvig's lobe, two aggregates
-    /// always, resolved in the lighting pass.
+    /// (`-linear`) and the rate (`-ssaa-above4` for [`Rate::Above`] 4). So
+    /// `agaa8` is the default AGAA mode, and `agaa8-toksvig-fixed-resolved`
+    /// Toksvig's lobe, two aggregates always, resolved in the lighting pass.
     pub fn name(&self) -> String {
         let mut name = match self.method {
             Method::Ssaa => format!("ssaa{}", self.samples),
