@@ -51,7 +51,7 @@ impl Report {
             color: PURPLE,
             points: p,
             line: false,
-            point_labels: l.iter().map(|n| n.trim_start_matches("agaa").replace("-ssaa-above", " >")).collect(),
+            point_labels: l.iter().map(|n| n.trim_start_matches("agaa").replace("-ssaa-above", " rate ")).collect(),
         });
         let (p, l) = pick(&|r| !r.prefilter);
         series.push(Series {
