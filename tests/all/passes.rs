@@ -37,8 +37,8 @@ fn every_pass_matches_its_twin() {
         Mode::default_agaa(8).with_resolve(Resolve::Linear),
         Mode::agaa(8, NdfMode::None, Split::Distance),
         Mode::ssaa(8),
-        // A threshold inside the scene's predicted errors (at 160×90 with
-        // the talk's pre-filter, 836 pixels have one above 0, 198 above 0.3).
+        // A threshold inside the scene's predicted errors with the talk's
+        // pre-filter: some pixels above it, and some of positive error below.
         Mode::default_agaa(8).with_rate(0.3),
     ];
     for h in gpu_harnesses() {

@@ -10,7 +10,6 @@ use crate::gpu::Gpu;
 use crate::measure::{display, flicker, flip, psnr, temporal_std, truth};
 use crate::output::font::HEIGHT;
 use crate::output::{Image, OutputDir};
-use crate::pipeline::check::{TwinInputs, per_sample_pixels};
 use crate::pipeline::frame::{Frame, Renderer};
 use crate::pipeline::reference::TRUTH_SIDE;
 use crate::scene::camera::subpixel_path;
@@ -282,7 +281,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
         } else {
             let (frame, buffers) = pipeline.render_buffers(&gpu, mode, prefilter, Vec2::ZERO)?;
             frames.push(frame);
-            per_sample.push(Some(per_sample_pixels(mode, &buffers, &TwinInputs::of(&pipeline))));
+            per_sample.push(Some(buffers.per_sample));
         }
         bar.inc(1);
     }

@@ -187,17 +187,32 @@ fn resolve(mode: Mode, colors: &[Vec3]) -> Vec3 {
 /// division); 2⁻¹⁶ is 128 ULP of f32.
 pub const RATE_TIE: f32 = 1.0 / 65536.0;
 
-/// Whether a pixel of `mode` with the aggregates `points` is lit sample by
-/// sample, and whether its largest predicted error is within [`RATE_TIE`]
-/// (relative) of the threshold (then the GPU may have decided the other
-/// way).
-fn rate_decision(mode: Mode, points: &[Option<ShadePoint>; 2]) -> (bool, bool) {
+/// Distance of an aggregate's mean normal length from Toksvig's snap
+/// (`1 − TOKSVIG_LENGTH_SLACK`, where its predicted error jumps from 0)
+/// within which the GPU's length, a few ULP from the CPU's, may fall on
+/// the other side: 2⁻²¹, 8 ULP of a length near 1.
+pub const RATE_TIE_LENGTH: f32 = 1.0 / 2097152.0;
+
+/// Whether a pixel of `mode` with the aggregates `points` of `stage`
+/// clustered by `mask` is lit sample by sample, and whether the GPU may
+/// have decided the other way: its largest predicted error within
+/// [`RATE_TIE`] (relative) of the threshold, or an aggregate's mean normal
+/// within [`RATE_TIE_LENGTH`] of Toksvig's snap.
+fn rate_decision(mode: Mode, points: &[Option<ShadePoint>; 2], stage: &[StageSample], mask: u32) -> (bool, bool) {
     let Rate::Above(t) = mode.rate else { return (false, false) };
     let t = t.get();
-    let error = points.iter().flatten().filter(|p| p.model != MODEL_UNLIT).map(|p| p.error).fold(0.0f32, f32::max);
+    let lit = |which: usize| points[which].filter(|p| p.model != MODEL_UNLIT);
+    let error = (0..2).filter_map(lit).map(|p| p.error).fold(0.0f32, f32::max);
+    let snap = 1.0 - agaa_math::toksvig::TOKSVIG_LENGTH_SLACK;
+    let near_snap = (0..2).filter(|&k| lit(k).is_some()).any(|which| {
+        // The mean normal as aggregate_samples sums it, in sample order.
+        let members = (0..stage.len()).filter(|&i| (mask >> i) & 1 == which as u32);
+        let (sum, count) = members.fold((Vec3::ZERO, 0u32), |(s, c), i| (s + stage[i].normal, c + 1));
+        ((sum * (1.0 / count as f32)).length() - snap).abs() <= RATE_TIE_LENGTH
+    });
     // Strict, so that an error of exactly 0 against a threshold of 0 (both
     // sides compute it exactly) is no tie.
-    (error > t, (error - t).abs() < RATE_TIE * error.max(t))
+    (error > t, (error - t).abs() < RATE_TIE * error.max(t) || near_snap)
 }
 
 /// The two aggregates of one AGAA pixel of `mode` clustered as `meta`, at
@@ -230,7 +245,7 @@ pub fn per_sample_pixels(mode: Mode, buffers: &FrameBuffers, inputs: &TwinInputs
             let stage: Vec<StageSample> = g.pixel(x, y).iter().map(StageSample::from).collect();
             let meta = if mode.is_agaa() { buffers.meta_of(x, y) } else { 0 };
             let points = aggregate_points(mode, &stage, meta, (g.width, g.height, x, y), inputs);
-            out.push(rate_decision(mode, &points).0);
+            out.push(rate_decision(mode, &points, &stage, meta).0);
         }
     }
     out
@@ -270,7 +285,7 @@ fn pixel_colors(
         Method::Ssaa => (samples(), [None, None], (false, false)),
         Method::Agaa { .. } => {
             let points = aggregate_points(mode, &stage, meta, at, inputs);
-            let rate = rate_decision(mode, &points);
+            let rate = rate_decision(mode, &points, &stage, meta);
             let agg = points.map(|p| p.map(|point| shade(&point, sun, lights)));
             if per_sample.unwrap_or(rate.0) {
                 return (samples(), agg, rate);

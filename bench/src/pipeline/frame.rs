@@ -45,7 +45,8 @@ pub struct Frame {
     pub pass_ms: BTreeMap<&'static str, f64>,
     /// Lighting evaluations (aggregates or samples lit) in the frame.
     pub points_lit: u64,
-    /// Pixels lit exactly once (AGAA adaptive with one aggregate).
+    /// Pixels lit exactly once (AGAA adaptive with one aggregate, not lit
+    /// sample by sample).
     pub pixels_lit_once: u64,
     /// Pixels an AGAA [`agaa_wgpu::Rate`] lit sample by sample, as its twin
     /// decides (counted, and their samples in `points_lit`, only when the
@@ -89,6 +90,10 @@ pub struct FrameBuffers {
     /// The per-sample colors, R11G11B10F, `N` per pixel; empty when the
     /// lighting pass resolved.
     pub samples: Vec<u32>,
+    /// Per pixel (row-major), whether an AGAA [`agaa_wgpu::Rate`] lit it
+    /// sample by sample, as its twin decides
+    /// ([`super::check::per_sample_pixels`]); empty for other modes.
+    pub per_sample: Vec<bool>,
 }
 
 impl FrameBuffers {
@@ -346,20 +351,25 @@ impl Renderer {
         };
         let meta_words = if agaa { words(outputs.metadata(), agaa_wgpu::meta_words(w, h, n))? } else { Vec::new() };
         let fixed = matches!(mode.method, Method::Agaa { split: Split::Fixed, .. });
+        let all = (1u32 << n) - 1;
+        // An AGAA pixel's lit aggregates: two in the fixed split, else one
+        // where its mask (the bits below the shading models) is uniform.
+        let aggregates = |meta: &[u32], x: u32, y: u32| {
+            let mask = meta_of(meta, w, n, x, y) & all;
+            if fixed || !(mask == 0 || mask == all) { 2u64 } else { 1 }
+        };
         let (points_lit, pixels_lit_once) = match mode.method {
             Method::Ssaa => (pixels * n as u64, if n == 1 { pixels } else { 0 }),
-            Method::Agaa { split: Split::Fixed, .. } => (pixels * 2, 0),
             Method::Agaa { .. } => {
-                let all = (1u32 << n) - 1;
-                let mut once = 0;
+                let (mut points, mut once) = (0, 0);
                 for y in 0..h {
                     for x in 0..w {
-                        // The mask's bits, below the shading models.
-                        let mask = meta_of(&meta_words, w, n, x, y) & all;
-                        once += (mask == 0 || mask == all) as u64;
+                        let a = aggregates(&meta_words, x, y);
+                        points += a;
+                        once += (a == 1) as u64;
                     }
                 }
-                (pixels * 2 - once, once)
+                (points, once)
             }
         };
         let mut frame =
@@ -367,7 +377,7 @@ impl Renderer {
         if !keep {
             return Ok((frame, None));
         }
-        let buffers = FrameBuffers {
+        let mut buffers = FrameBuffers {
             gbuffer: gb.read_back(&gpu.device, &gpu.queue)?,
             offsets: offsets.to_vec(),
             meta: meta_words,
@@ -381,17 +391,18 @@ impl Renderer {
             } else {
                 words(outputs.sample_colors(), pixels * n as u64)?
             },
+            per_sample: Vec::new(),
         };
         if mode.rate != Rate::Aggregated {
             // Each such pixel lights its N samples instead of its aggregates.
-            let all = (1u32 << n) - 1;
-            let flags = super::check::per_sample_pixels(mode, &buffers, &super::check::TwinInputs::of(self));
-            for (p, _) in flags.iter().enumerate().filter(|(_, f)| **f) {
-                let mask = buffers.meta_of(p as u32 % w, p as u32 / w) & all;
-                let aggregates = if fixed || !(mask == 0 || mask == all) { 2 } else { 1 };
-                frame.points_lit += n as u64 - aggregates;
+            let per_sample = super::check::per_sample_pixels(mode, &buffers, &super::check::TwinInputs::of(self));
+            for (p, _) in per_sample.iter().enumerate().filter(|(_, f)| **f) {
+                let a = aggregates(&buffers.meta, p as u32 % w, p as u32 / w);
+                frame.points_lit += n as u64 - a;
+                frame.pixels_lit_once -= (a == 1) as u64;
                 frame.pixels_per_sample += 1;
             }
+            buffers.per_sample = per_sample;
         }
         Ok((frame, Some(buffers)))
     }

@@ -26,7 +26,7 @@ impl Report {
     /// The table as CSV (one row per mode).
     pub fn csv(&self) -> String {
         let mut s = String::from(
-            "mode,samples,method,ndf,split,output,prefilter,shading_ms,shading_ms_q1,shading_ms_q3,fill_ms,light_ms,light_ms_q1,light_ms_q3,light_unlit_ms,merge_ms,resolve_ms,frame_ms,ratio_vs_ssaa,ideal_ratio,points_ratio,lit_once,flip,psnr_db,flicker,extra_bytes_per_pixel,talk_bytes_per_pixel\n",
+            "mode,samples,method,ndf,split,output,prefilter,shading_ms,shading_ms_q1,shading_ms_q3,fill_ms,light_ms,light_ms_q1,light_ms_q3,light_unlit_ms,merge_ms,resolve_ms,frame_ms,ratio_vs_ssaa,ideal_ratio,points_ratio,lit_once,flip,psnr_db,flicker,extra_bytes_per_pixel,talk_bytes_per_pixel,rate_threshold,lit_per_sample\n",
         );
         for r in &self.rows {
             let (method, ndf, split) = match r.mode.method {
@@ -38,7 +38,7 @@ impl Report {
             let t = &r.time;
             let pass = |p: &str| t.pass_ms.get(p).copied().unwrap_or(0.0);
             s.push_str(&format!(
-                "{},{},{method},{ndf},{split},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{},{:.4},{:.4},{:.6},{:.3},{:.6},{},{}\n",
+                "{},{},{method},{ndf},{split},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{},{:.4},{:.4},{:.6},{:.3},{:.6},{},{},{},{:.4}\n",
                 r.name(),
                 r.mode.samples,
                 output_name(r.mode.output),
@@ -63,6 +63,11 @@ impl Report {
                 r.flicker,
                 r.mode.extra_bytes(),
                 r.mode.talk_bytes().map_or(String::new(), |b| b.to_string()),
+                match r.mode.rate {
+                    Rate::Aggregated => String::new(),
+                    Rate::Above(t) => t.get().to_string(),
+                },
+                r.pixels_per_sample as f64 / (self.options.size.0 * self.options.size.1) as f64,
             ));
         }
         s

@@ -95,8 +95,9 @@ pub fn mode_grid(samples: &[u32]) -> Vec<(Mode, bool)> {
 
 /// The per-pixel rate thresholds the report measures the default AGAA mode
 /// at: 0 (every pixel with any predicted aggregation error lit sample by
-/// sample) at every count, and at 8× also the cuts that the README's lobe
-/// study finds at 5% and 1% of the pixels, the curve toward aggregated.
+/// sample) at every count, and at 8× two inside the default view's range
+/// of predicted errors (`agaa-bench lobes` lists the errors at each share
+/// of pixels), the curve toward aggregated.
 pub const RATE_THRESHOLDS: [f32; 3] = [0.0, 6.0, 22.0];
 
 /// Whether a mode is one of the headline's: SSAA or the default AGAA at a

@@ -277,14 +277,20 @@ fn light_merge(xy: vec2<u32>, pixel: u32, points: array<LightPoint, 2>, second: 
     return sum;
 }
 
+// Sample i of pixel xy lit on its own at its sub-pixel position, plus its
+// emissive (SSAA's color). Rust twin: stages sample_point, then shade,
+// plus the sample's emissive
+fn light_sample_color(xy: vec2<u32>, i: u32) -> vec3<f32> {
+    let s = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
+    return light_shade(light_sample_point(s, frame_ndc(frame, xy, frame.offsets[i].xy))) + s.emissive;
+}
+
 // SSAA after the barriers: every sample at its own sub-pixel position,
 // plus its emissive. Writes or sums the colors as light_merge does.
-// Rust twin: stages sample_point then shade per sample, plus its emissive
 fn light_samples(xy: vec2<u32>, pixel: u32) -> vec3<f32> {
     var sum = vec3<f32>(0.0);
     for (var i = 0u; i < SAMPLES; i++) {
-        let s = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
-        let c = light_shade(light_sample_point(s, frame_ndc(frame, xy, frame.offsets[i].xy))) + s.emissive;
+        let c = light_sample_color(xy, i);
         if OUTPUT == OUTPUT_RESOLVED {
             sum += frame_resolve_map(c, TONEMAP);
         } else {
@@ -298,17 +304,14 @@ fn light_samples(xy: vec2<u32>, pixel: u32) -> vec3<f32> {
 // workgroup: item j is sample j % SAMPLES of the (j / SAMPLES)-th listed
 // pixel, so the tile spends ⌈items / (TILE·TILE)⌉ iterations with every
 // lane busy, where a per-pixel loop would cost each vector of lanes its
-// busiest pixel's N. Rust twin: the SSAA branch of light_samples' (stages
-// sample_point, shade, plus the sample's emissive)
+// busiest pixel's N. Each sample's color is SSAA's (light_sample_color).
 fn light_rate_samples(tile: vec2<u32>, lid: u32) {
     let items = atomicLoad(&tile_rate_count) * SAMPLES;
     for (var j = lid; j < items; j += TILE * TILE) {
         let local = tile_rate_pixels[j / SAMPLES];
         let i = j % SAMPLES;
         let xy = tile * TILE + vec2<u32>(local % TILE, local / TILE);
-        let s = agaa_gbuffer_decode(textureLoad(g0, xy, i, 0), textureLoad(g1, xy, i, 0));
-        let c = light_shade(light_sample_point(s, frame_ndc(frame, xy, frame.offsets[i].xy))) + s.emissive;
-        lit[(xy.y * frame.size.x + xy.x) * SAMPLES + i] = agaa_pack_r11g11b10(c);
+        lit[(xy.y * frame.size.x + xy.x) * SAMPLES + i] = agaa_pack_r11g11b10(light_sample_color(xy, i));
     }
 }
 
