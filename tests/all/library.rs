@@ -318,7 +318,11 @@ fn mismatched_inputs_are_errors_that_record_nothing() {
         invalid(agaa.prepare(device, Mode::ssaa(N).with_rate(1.0)), "SSAA at a per-pixel rate");
         agaa.prepare(device, Mode::default_agaa(N).with_rate(0.0)).expect("a threshold of 0 is valid");
         let resolved = Mode::default_agaa(N).with_output(Output::Resolved).with_rate(1.0);
-        invalid(agaa.prepare(device, resolved), "a per-pixel rate resolved in the lighting pass");
+        agaa.prepare(device, resolved).expect("a per-pixel rate resolved tone-mapped in the lighting pass is valid");
+        let linear = resolved.with_resolve(agaa_wgpu::Resolve::Linear);
+        invalid(agaa.prepare(device, linear), "a per-pixel rate resolved linearly in the lighting pass");
+        let seed = Mode::default_agaa(N).with_output(Output::Aggregates).with_rate(1.0);
+        invalid(agaa.prepare(device, seed), "a per-pixel rate with the seed's merge pass");
         // Too little room for the frame's passes (SSAA: light and resolve;
         // AGAA's aggregates: light, merge and resolve): refused before
         // any pass takes a timestamp.

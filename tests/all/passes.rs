@@ -40,6 +40,7 @@ fn every_pass_matches_its_twin() {
         // A threshold inside the scene's predicted errors with the talk's
         // pre-filter: some pixels above it, and some of positive error below.
         Mode::default_agaa(8).with_rate(0.3),
+        Mode::default_agaa(8).with_output(Output::Resolved).with_rate(0.3),
     ];
     for h in gpu_harnesses() {
         let gpu = h.gpu();
@@ -106,6 +107,18 @@ fn a_pixel_lit_sample_by_sample_is_ssaa_and_the_rest_agaa() {
                 p as u32 % W,
                 if flagged { "SSAA" } else { "AGAA" }
             );
+        }
+        // Resolved in the lighting pass: the other pixels AGAA's to the bit;
+        // the rate's from its fixed-point sums, each sample within 2⁻²⁵ of
+        // SSAA's float sum (its mean ≤ 2⁻²⁵ off), plus the float sum's own
+        // rounding (2⁻²⁰ for 8 terms below 1).
+        let image = |mode: Mode| pipeline.render(gpu, mode.with_output(Output::Resolved), Prefilter::TALK, Vec2::ZERO);
+        let (mixed, ssaa, agaa) =
+            (image(rated).unwrap(), image(Mode::ssaa(8)).unwrap(), image(Mode::default_agaa(8)).unwrap());
+        for (p, &flagged) in per_sample.iter().enumerate() {
+            let (got, want) = (mixed.image[p], if flagged { ssaa.image[p] } else { agaa.image[p] });
+            let tol = if flagged { 1.0 / 1048576.0 } else { 0.0 };
+            assert!((got - want).abs().max_element() <= tol, "{}: resolved pixel {p}: {got} vs {want}", gpu.target);
         }
     }
 }

@@ -56,8 +56,8 @@ override OUTPUT: u32 = OUTPUT_SAMPLES;
 // tone-maps the mean).
 override TONEMAP: bool = true;
 // AGAA: light the pixels whose predicted aggregation error is above
-// RATE_THRESHOLD sample by sample (OUTPUT_SAMPLES only), the rest as their
-// aggregates.
+// RATE_THRESHOLD sample by sample (OUTPUT_SAMPLES, or OUTPUT_RESOLVED with
+// TONEMAP), the rest as their aggregates.
 override RATE: bool = false;
 override RATE_THRESHOLD: f32 = 0.0;
 // The unlit color's scale: 2⁻¹⁰⁰, so every attribute of a point reaches
@@ -89,6 +89,13 @@ var<workgroup> tile_meta: array<u32, TILE * TILE>;
 // indices, and their count.
 var<workgroup> tile_rate_pixels: array<u32, TILE * TILE>;
 var<workgroup> tile_rate_count: atomic<u32>;
+// RATE with OUTPUT_RESOLVED: each listed pixel's tone-mapped samples (each
+// below 1) summed in LIGHT_RATE_FIXED units, three words per list entry.
+// Integer sums are exact, so the order the workgroup adds them in does not
+// change them; a sample rounds by at most half a unit, 2⁻²⁵, and 16 of
+// them stay below 2²⁸.
+var<workgroup> tile_rate_sums: array<atomic<u32>, TILE * TILE * 3u>;
+const LIGHT_RATE_FIXED: f32 = 16777216.0; // 2²⁴
 
 // What is shaded: an aggregate or a sample. Rust twin: stages ShadePoint
 struct LightPoint {
@@ -305,13 +312,24 @@ fn light_samples(xy: vec2<u32>, pixel: u32) -> vec3<f32> {
 // pixel, so the tile spends ⌈items / (TILE·TILE)⌉ iterations with every
 // lane busy, where a per-pixel loop would cost each vector of lanes its
 // busiest pixel's N. Each sample's color is SSAA's (light_sample_color).
+// With OUTPUT_RESOLVED the colors are tone-mapped and summed per entry
+// into tile_rate_sums instead.
 fn light_rate_samples(tile: vec2<u32>, lid: u32) {
     let items = atomicLoad(&tile_rate_count) * SAMPLES;
     for (var j = lid; j < items; j += TILE * TILE) {
-        let local = tile_rate_pixels[j / SAMPLES];
+        let entry = j / SAMPLES;
+        let local = tile_rate_pixels[entry];
         let i = j % SAMPLES;
         let xy = tile * TILE + vec2<u32>(local % TILE, local / TILE);
-        lit[(xy.y * frame.size.x + xy.x) * SAMPLES + i] = agaa_pack_r11g11b10(light_sample_color(xy, i));
+        let c = light_sample_color(xy, i);
+        if OUTPUT == OUTPUT_RESOLVED {
+            let q = vec3<u32>(frame_resolve_map(c, TONEMAP) * LIGHT_RATE_FIXED + 0.5);
+            atomicAdd(&tile_rate_sums[entry * 3u], q.x);
+            atomicAdd(&tile_rate_sums[entry * 3u + 1u], q.y);
+            atomicAdd(&tile_rate_sums[entry * 3u + 2u], q.z);
+        } else {
+            lit[(xy.y * frame.size.x + xy.x) * SAMPLES + i] = agaa_pack_r11g11b10(c);
+        }
     }
 }
 
@@ -345,8 +363,10 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
         tile_meta[lid] = packed;
     }
     let per_sample = RATE && inside && AGAA && error > RATE_THRESHOLD;
+    var entry = 0u;
     if per_sample {
-        tile_rate_pixels[atomicAdd(&tile_rate_count, 1u)] = lid;
+        entry = atomicAdd(&tile_rate_count, 1u);
+        tile_rate_pixels[entry] = lid;
     }
     workgroupBarrier();
     light_cull(wg.xy, lid);
@@ -356,6 +376,9 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
     workgroupBarrier();
     if RATE {
         light_rate_samples(wg.xy, lid);
+        if OUTPUT == OUTPUT_RESOLVED {
+            workgroupBarrier();
+        }
     }
     if !inside {
         return;
@@ -365,6 +388,10 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
     if AGAA {
         if !per_sample {
             sum = light_merge(xy, pixel, points, second, packed, emissive_mask);
+        } else if OUTPUT == OUTPUT_RESOLVED {
+            let k = entry * 3u;
+            let q = vec3<u32>(atomicLoad(&tile_rate_sums[k]), atomicLoad(&tile_rate_sums[k + 1u]), atomicLoad(&tile_rate_sums[k + 2u]));
+            sum = vec3<f32>(q) * (1.0 / LIGHT_RATE_FIXED);
         }
     } else {
         sum = light_samples(xy, pixel);

@@ -148,7 +148,8 @@ pub struct Mode {
     /// How the samples are resolved.
     pub resolve: Resolve,
     /// AGAA's pixels lit sample by sample ([`Rate::Above`] needs
-    /// [`Output::Samples`]); SSAA's is [`Rate::Aggregated`].
+    /// [`Output::Samples`], or [`Output::Resolved`] with
+    /// [`Resolve::Tonemapped`]); SSAA's is [`Rate::Aggregated`].
     pub rate: Rate,
 }
 

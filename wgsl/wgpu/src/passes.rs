@@ -173,11 +173,13 @@ impl Passes {
             Rate::Aggregated => None,
             Rate::Above(t) => Some(t.get()),
         };
+        let resolved_linear = mode.output == Output::Resolved && mode.resolve != Resolve::Tonemapped;
         if let Some(t) = threshold
-            && (!mode.is_agaa() || mode.output != Output::Samples || !t.is_finite() || t < 0.0)
+            && (!mode.is_agaa() || mode.output == Output::Aggregates || resolved_linear || !t.is_finite() || t < 0.0)
         {
             return Err(Error::BadInput(format!(
-                "{}: a per-pixel rate needs AGAA writing per-sample colors, and a finite threshold ≥ 0",
+                "{}: a per-pixel rate needs AGAA writing per-sample colors or resolving them tone-mapped, and a \
+                 finite threshold ≥ 0",
                 mode.name()
             )));
         }
