@@ -130,7 +130,7 @@ pub struct RenderArgs {
     /// What the lighting pass writes: the per-sample colors, a resolve pass after; AGAA's two lit colors per pixel, a merge pass and the resolve after (the talk's layout; SSAA writes the per-sample colors); or the resolved image (no per-sample color buffer, for pipelines with no sample-rate post-processing).
     #[arg(long, value_enum, default_value_t = OutputArg::Samples)]
     output: OutputArg,
-    /// AGAA also at each of these per-pixel rate thresholds (comma-separated, each finite and ≥ 0): the pixels with an aggregate whose predicted aggregation error is above it lit sample by sample, the rest as their aggregates; writes each one's rate map (white: lit sample by sample). Needs --output samples.
+    /// AGAA also at each of these per-pixel rate thresholds (comma-separated, each finite and ≥ 0): the pixels with an aggregate whose predicted aggregation error is above it lit sample by sample, the rest as their aggregates; writes each one's rate map (white: lit sample by sample). Needs --output samples or resolved.
     #[arg(long, value_delimiter = ',')]
     rates: Vec<f32>,
     /// Point lights (at most 256).
@@ -207,9 +207,10 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     if let Some(t) = args.rates.iter().find(|t| !t.is_finite() || **t < 0.0) {
         return Err(bad(format!("--rates {t}: a threshold is finite and at least 0")));
     }
-    if !args.rates.is_empty() && args.output != OutputArg::Samples {
+    if !args.rates.is_empty() && args.output == OutputArg::Aggregates {
         return Err(bad(
-            "--rates lights pixels sample by sample into the per-sample colors: it needs --output samples",
+            "--rates lights pixels sample by sample, which the seed's two colors per pixel cannot hold: it needs \
+             --output samples or resolved",
         ));
     }
     let dir = OutputDir::create(&args.out, args.force).map_err(bad)?;

@@ -181,6 +181,8 @@ fn bad_input_gets_a_clear_error_and_exit_code_2() {
     fails_with(&["fuzz", "--cases", "0"], "", "--cases 0 leaves nothing to fuzz");
     fails_with(&["fuzz", "--functions", "nope"], "", "unknown function `nope`");
     fails_with(&["fuzz", "--seed", "0xzz"], "", "`0xzz` is not a seed");
+    fails_with(&["render", "--rates=-1"], "", "--rates -1: a threshold is finite and at least 0");
+    fails_with(&["render", "--rates", "1", "--output", "aggregates"], "", "needs --output samples or resolved");
 }
 
 #[test]
