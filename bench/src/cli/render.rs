@@ -172,8 +172,6 @@ pub(super) struct Rendered {
     pub(super) flip: f64,
     pub(super) psnr: f64,
     pub(super) temporal: Option<f64>,
-    /// A rate mode's share of pixels lit sample by sample.
-    pub(super) per_sample: Option<f64>,
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -265,7 +263,6 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
         flip: 0.0,
         psnr: f64::INFINITY,
         temporal: None,
-        per_sample: None,
     }];
     // A warm-up run per mode (its pipelines are built on first use), then
     // the timed runs interleaved across modes (ABAB…), so the machine's
@@ -310,7 +307,6 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
             .map_err(environment)?;
         }
         rendered.push(Rendered {
-            per_sample: rate.map(|r| r.iter().filter(|&&p| p).count() as f64 / r.len().max(1) as f64),
             name: mode.name(),
             mode: Some(*mode),
             psnr: psnr(&reference_display, &d),

@@ -5,7 +5,7 @@ use super::render::Rendered;
 use crate::output::Image;
 use crate::output::font::{HEIGHT, text_width};
 use crate::scene::Scene;
-use agaa_wgpu::{Method, Mode};
+use agaa_wgpu::{Method, Mode, Rate};
 
 /// Crops of the seed's problem cases (rows) in every mode (columns),
 /// nearest-neighbour ×4, labelled.
@@ -62,7 +62,12 @@ pub(super) fn table(rendered: &[Rendered]) -> String {
             .map(|r| r.shading_ms)
     };
     let temporal = rendered.iter().any(|r| r.temporal.is_some());
-    let rates = rendered.iter().any(|r| r.per_sample.is_some());
+    // A rate mode's share of pixels lit sample by sample.
+    let per_sample = |r: &Rendered| {
+        let pixels = (r.frame.width * r.frame.height) as f64;
+        r.mode.filter(|m| m.rate != Rate::Aggregated).map(|_| r.frame.pixels_per_sample as f64 / pixels)
+    };
+    let rates = rendered.iter().any(|r| per_sample(r).is_some());
     let mut s = String::from(
         "| mode | shading ms | light pass ms | vs SSAA same N | lit once | FLIP | PSNR dB | extra B/px | talk B/px |",
     );
@@ -94,7 +99,7 @@ pub(super) fn table(rendered: &[Rendered]) -> String {
             r.name, r.shading_ms, r.light_ms, r.flip
         ));
         if rates {
-            s.push_str(&r.per_sample.map_or(" - |".into(), |p| format!(" {:.1}% |", 100.0 * p)));
+            s.push_str(&per_sample(r).map_or(" - |".into(), |p| format!(" {:.1}% |", 100.0 * p)));
         }
         if temporal {
             s.push_str(&r.temporal.map_or(" - |".into(), |t| format!(" {t:.5} |")));
