@@ -7,7 +7,7 @@
 
 use super::{Failure, GpuTarget, PrefilterArg, bad, check_samples, environment, parse_size};
 use crate::gpu::Gpu;
-use crate::measure::{display, flicker, flip, psnr, temporal_std, truth};
+use crate::measure::{display, flicker, flip, flip_unrounded, psnr, temporal_std, truth};
 use crate::output::font::HEIGHT;
 use crate::output::{Image, OutputDir};
 use crate::pipeline::frame::{Frame, Renderer};
@@ -170,6 +170,8 @@ pub(super) struct Rendered {
     /// Median lighting-pass ms.
     pub(super) light_ms: f64,
     pub(super) flip: f64,
+    /// FLIP before 8-bit rounding.
+    pub(super) flip_float: f64,
     pub(super) psnr: f64,
     pub(super) temporal: Option<f64>,
 }
@@ -261,6 +263,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
             pixels_per_sample: 0,
         },
         flip: 0.0,
+        flip_float: 0.0,
         psnr: f64::INFINITY,
         temporal: None,
     }];
@@ -310,6 +313,7 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
             name: mode.name(),
             mode: Some(*mode),
             psnr: psnr(&reference_display, &d),
+            flip_float: flip_unrounded(&reference_display, &d, w, h),
             display: d,
             frame: f,
             shading_ms: median(shading),

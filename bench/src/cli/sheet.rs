@@ -69,7 +69,7 @@ pub(super) fn table(rendered: &[Rendered]) -> String {
     };
     let rates = rendered.iter().any(|r| per_sample(r).is_some());
     let mut s = String::from(
-        "| mode | shading ms | light pass ms | vs SSAA same N | lit once | FLIP | PSNR dB | extra B/px | talk B/px |",
+        "| mode | shading ms | light pass ms | vs SSAA same N | lit once | FLIP | FLIP float | PSNR dB | extra B/px | talk B/px |",
     );
     if rates {
         s.push_str(" lit per sample |");
@@ -77,7 +77,7 @@ pub(super) fn table(rendered: &[Rendered]) -> String {
     if temporal {
         s.push_str(" flicker vs truth |");
     }
-    s.push_str("\n|---|---:|---:|---:|---:|---:|---:|---:|---:|");
+    s.push_str("\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|");
     s.push_str(&"---:|".repeat(rates as usize + temporal as usize));
     s.push('\n');
     for r in rendered {
@@ -95,8 +95,8 @@ pub(super) fn table(rendered: &[Rendered]) -> String {
         };
         let psnr = if r.psnr.is_finite() { format!("{:.2}", r.psnr) } else { "inf".into() };
         s.push_str(&format!(
-            "| {} | {:.1} | {:.1} | {ratio} | {once} | {:.4} | {psnr} | {extra} | {seed} |",
-            r.name, r.shading_ms, r.light_ms, r.flip
+            "| {} | {:.1} | {:.1} | {ratio} | {once} | {:.4} | {:.4} | {psnr} | {extra} | {seed} |",
+            r.name, r.shading_ms, r.light_ms, r.flip, r.flip_float
         ));
         if rates {
             s.push_str(&per_sample(r).map_or(" - |".into(), |p| format!(" {:.1}% |", 100.0 * p)));

@@ -3,9 +3,11 @@
 //! Everything is measured on what a display shows: the resolved,
 //! tone-mapped image encoded to sRGB. FLIP (Andersson et al. 2020, "FLIP: A
 //! Difference Evaluator for Alternating Images", HPG; the `nv-flip` binding
-//! of NVIDIA's implementation) takes it as 8-bit sRGB; PSNR takes the sRGB
-//! values in `[0, 1]`.
+//! of NVIDIA's implementation) takes it as 8-bit sRGB; [`flip_unrounded`]
+//! (this crate's [`flip::flip_float`]) takes the sRGB values before
+//! rounding; PSNR takes the sRGB values in `[0, 1]`.
 
+pub mod flip;
 pub mod truth;
 
 use crate::output::{Image, srgb_encode};
@@ -35,6 +37,14 @@ pub fn flip(reference: &[Vec3], test: &[Vec3], width: u32, height: u32) -> (f64,
     let mean = nv_flip::FlipPool::from_image(&map).mean() as f64;
     let colored = map.apply_color_lut(&nv_flip::magma_lut());
     (mean, Image { width, height, rgb: colored.to_vec() })
+}
+
+/// FLIP's mean of `test` against `reference` (display images) before 8-bit
+/// rounding ([`flip::flip_float`]): the error without the quantization
+/// floor that [`flip`]'s bytes carry.
+pub fn flip_unrounded(reference: &[Vec3], test: &[Vec3], width: u32, height: u32) -> f64 {
+    let map = flip::flip_float(reference, test, width, height, PIXELS_PER_DEGREE);
+    map.iter().map(|v| *v as f64).sum::<f64>() / map.len().max(1) as f64
 }
 
 /// PSNR in dB of `test` against `reference` (display images, peak 1);

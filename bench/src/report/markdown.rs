@@ -26,7 +26,7 @@ impl Report {
     /// The table as CSV (one row per mode).
     pub fn csv(&self) -> String {
         let mut s = String::from(
-            "mode,samples,method,ndf,split,output,prefilter,shading_ms,shading_ms_q1,shading_ms_q3,fill_ms,light_ms,light_ms_q1,light_ms_q3,light_unlit_ms,merge_ms,resolve_ms,frame_ms,ratio_vs_ssaa,ideal_ratio,points_ratio,lit_once,flip,psnr_db,flicker,extra_bytes_per_pixel,talk_bytes_per_pixel,rate_threshold,lit_per_sample\n",
+            "mode,samples,method,ndf,split,output,prefilter,shading_ms,shading_ms_q1,shading_ms_q3,fill_ms,light_ms,light_ms_q1,light_ms_q3,light_unlit_ms,merge_ms,resolve_ms,frame_ms,ratio_vs_ssaa,ideal_ratio,points_ratio,lit_once,flip,flip_float,psnr_db,flicker,extra_bytes_per_pixel,talk_bytes_per_pixel,rate_threshold,lit_per_sample\n",
         );
         for r in &self.rows {
             let (method, ndf, split) = match r.mode.method {
@@ -38,7 +38,7 @@ impl Report {
             let t = &r.time;
             let pass = |p: &str| t.pass_ms.get(p).copied().unwrap_or(0.0);
             s.push_str(&format!(
-                "{},{},{method},{ndf},{split},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{},{:.4},{:.4},{:.6},{:.3},{:.6},{},{},{},{:.4}\n",
+                "{},{},{method},{ndf},{split},{},{},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{:.4},{},{},{:.4},{:.4},{:.6},{:.6},{:.3},{:.6},{},{},{},{:.4}\n",
                 r.name(),
                 r.mode.samples,
                 output_name(r.mode.output),
@@ -59,6 +59,7 @@ impl Report {
                 self.points_ratio(r),
                 self.lit_once(r) / 100.0,
                 r.flip,
+                r.flip_float,
                 r.psnr,
                 r.flicker,
                 r.mode.extra_bytes(),
@@ -80,8 +81,8 @@ impl Report {
         let mut s = String::from(
             "The default AGAA mode with the pixels whose predicted aggregation error (`agaa_math::stages::aggregation_error`) \
              is above a threshold lit sample by sample (`Mode::with_rate`; – is always aggregated), against SSAA at the same \
-             count.\n\n| mode | threshold | lit per sample | shading ms | vs SSAA same N | FLIP | FLIP / SSAA same N | flicker |\n\
-             |---|---:|---:|---:|---:|---:|---:|---:|\n",
+             count.\n\n| mode | threshold | lit per sample | shading ms | vs SSAA same N | FLIP | FLIP / SSAA same N | FLIP float | float / SSAA same N | flicker |\n\
+             |---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
         );
         let pixels = (self.options.size.0 * self.options.size.1) as f64;
         for &n in &self.options.samples {
@@ -98,12 +99,14 @@ impl Report {
                     }
                 };
                 s.push_str(&format!(
-                    "| {} | {threshold} | {share} | {:.1} | {} | {:.4} | {} | {:.5} |\n",
+                    "| {} | {threshold} | {share} | {:.1} | {} | {:.4} | {} | {:.4} | {} | {:.5} |\n",
                     r.name(),
                     r.time.shading_ms[0],
                     ratio_cell(self.ratio(r)),
                     r.flip,
                     ssaa.map_or("–".into(), |q| format!("{:.2}", r.flip / q.flip)),
+                    r.flip_float,
+                    ssaa.map_or("–".into(), |q| format!("{:.2}", r.flip_float / q.flip_float)),
                     r.flicker
                 ));
             }
@@ -221,11 +224,11 @@ impl Report {
             s.push_str("\n## Second target\n\nThe headline modes' stages and roofline on the second adapter, in the same run.\n\n");
             s.push_str(&second.markdown(o.size));
         }
-        s.push_str("\n## Every mode\n\n| mode | shading ms (IQR) | light pass ms | light unlit | frame ms | vs SSAA | ideal | points | lit once | FLIP | PSNR dB | flicker | extra B/px |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+        s.push_str("\n## Every mode\n\n| mode | shading ms (IQR) | light pass ms | light unlit | frame ms | vs SSAA | ideal | points | lit once | FLIP | FLIP float | PSNR dB | flicker | extra B/px |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n");
         for r in &self.rows {
             let t = &r.time;
             s.push_str(&format!(
-                "| {} | {:.1} ({:.1}–{:.1}) | {:.1} | {:.1} | {:.1} | {} | {} | {:.2}x | {:.1}% | {:.4} | {:.2} | {:.5} | {} |\n",
+                "| {} | {:.1} ({:.1}–{:.1}) | {:.1} | {:.1} | {:.1} | {} | {} | {:.2}x | {:.1}% | {:.4} | {:.4} | {:.2} | {:.5} | {} |\n",
                 r.name(),
                 t.shading_ms[0],
                 t.shading_ms[1],
@@ -238,6 +241,7 @@ impl Report {
                 self.points_ratio(r),
                 self.lit_once(r),
                 r.flip,
+                r.flip_float,
                 r.psnr,
                 r.flicker,
                 r.mode.extra_bytes()
@@ -266,15 +270,16 @@ impl Report {
                 ));
             }
         }
-        s.push_str("\n## Validation view\n\nThe same measurements on `Scene::validation` (another seed's lights and bumps, another camera) against its own ground truth: nothing here was tuned on it.\n\n| mode | shading ms | FLIP | door | pipe | flicker |\n|---|---:|---:|---:|---:|---:|\n");
+        s.push_str("\n## Validation view\n\nThe same measurements on `Scene::validation` (another seed's lights and bumps, another camera) against its own ground truth: nothing here was tuned on it.\n\n| mode | shading ms | FLIP | door | pipe | FLIP float | flicker |\n|---|---:|---:|---:|---:|---:|---:|\n");
         for v in &self.validation {
             s.push_str(&format!(
-                "| {} | {:.1} | {:.4} | {:.4} | {:.4} | {:.5} |\n",
+                "| {} | {:.1} | {:.4} | {:.4} | {:.4} | {:.4} | {:.5} |\n",
                 v.mode.name(),
                 v.shading_ms,
                 v.flip[0],
                 v.flip[1],
                 v.flip[2],
+                v.flip_float,
                 v.flicker
             ));
         }

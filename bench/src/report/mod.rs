@@ -35,7 +35,7 @@ pub use rows::*;
 
 use crate::gpu::Gpu;
 use crate::measure::truth::truth;
-use crate::measure::{display, flicker, flip, psnr};
+use crate::measure::{display, flicker, flip, flip_unrounded, psnr};
 use crate::pipeline::check::TwinInputs;
 use crate::pipeline::frame::{Frame, Renderer};
 use crate::pipeline::reference::{CONVERGENCE_SIDE, TRUTH_SIDE};
@@ -234,6 +234,7 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
             pixels_lit_once: f.pixels_lit_once,
             pixels_per_sample: f.pixels_per_sample,
             flip: flip(&ground, &d, w, h).0,
+            flip_float: flip_unrounded(&ground, &d, w, h),
             psnr: psnr(&ground, &d),
             flicker: mode_flicker(gpu, &pipeline, mode, on, &path, &truth_frames)?,
             display: d,
@@ -301,6 +302,7 @@ fn validate(
             mode,
             shading_ms: t.shading_ms[0],
             flip: [mean_over(&map, w, None), region("door"), region("pipe")],
+            flip_float: flip_unrounded(&ground, &d, w, h),
             flicker: mode_flicker(gpu, &pipeline, mode, on, path, &frames)?,
         });
     }

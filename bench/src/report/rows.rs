@@ -122,6 +122,9 @@ pub struct ModeRow {
     pub pixels_per_sample: u64,
     /// FLIP mean against the ground truth.
     pub flip: f64,
+    /// FLIP mean against the ground truth before 8-bit rounding
+    /// ([`crate::measure::flip_unrounded`]).
+    pub flip_float: f64,
     /// PSNR (dB) against the ground truth.
     pub psnr: f64,
     /// Flicker against the ground truth along the sub-pixel path ([`flicker`]).
@@ -156,6 +159,8 @@ pub struct ValidationRow {
     pub shading_ms: f64,
     /// FLIP against the validation view's truth: the whole image, the door, the pipe.
     pub flip: [f64; 3],
+    /// FLIP of the whole image before 8-bit rounding.
+    pub flip_float: f64,
     /// Flicker against its truth along the sub-pixel path.
     pub flicker: f64,
 }
