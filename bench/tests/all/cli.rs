@@ -539,8 +539,10 @@ fn report_quick_writes_every_file_well_formed() {
         for (k, cell) in row.iter().enumerate().skip(7) {
             assert!(cell.is_empty() || cell.parse::<f64>().is_ok(), "{}: {} = `{cell}`", row[0], header[k]);
         }
-        let flip: f64 = row[header.iter().position(|h| *h == "flip").unwrap()].parse().unwrap();
-        assert!(flip > 0.0 && flip < 0.5, "{}: FLIP {flip}", row[0]);
+        for column in ["flip", "flip_float"] {
+            let flip: f64 = row[header.iter().position(|h| *h == column).unwrap()].parse().unwrap();
+            assert!(flip > 0.0 && flip < 0.5, "{}: {column} {flip}", row[0]);
+        }
     }
     let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
     for section in [
