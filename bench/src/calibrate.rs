@@ -109,7 +109,9 @@ pub fn calibrate(
         View::new(gpu, Scene::default_scene(lights, crate::scene::DEFAULT_SEED), size, resolve)?,
         View::new(gpu, Scene::validation(lights), size, resolve)?,
     ];
-    let sample_modes = [Mode::ssaa(4), default_agaa(4), Mode::ssaa(8), default_agaa(8)];
+    // AGAA aggregated: the pre-filter is calibrated for what aggregating
+    // does, which the per-pixel rate would hide.
+    let sample_modes = [Mode::ssaa(4), default_agaa(4).aggregated(), Mode::ssaa(8), default_agaa(8).aggregated()];
     let mut measure = |views: &mut [View; 2], setting: String, mode: Mode, prefilter: Prefilter, spread: f32| {
         progress(&format!("{setting} {}", mode.name()));
         for v in views.iter_mut() {

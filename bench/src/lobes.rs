@@ -129,7 +129,9 @@ pub fn study(
 ) -> Result<(Vec<LobeRow>, Vec<AggregateRecord>), Error> {
     let (w, h) = size;
     let renderer = Renderer::new(gpu, scene, w, h)?;
-    let mode = Mode::default_agaa(samples);
+    // Aggregated: the study measures every aggregate, the ones the rate
+    // lights sample by sample too.
+    let mode = Mode::default_agaa(samples).aggregated();
     let (_, buffers) = renderer.render_buffers(gpu, mode, Prefilter::DEFAULT, Vec2::ZERO)?;
     let inputs = TwinInputs::of(&renderer);
     let sun = StageSun { direction: inputs.lights.sun_direction, illuminance: inputs.lights.sun_illuminance };

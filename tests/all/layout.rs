@@ -96,22 +96,25 @@ fn modes_account_their_bytes_as_the_seed_does() {
         assert!(Mode::ssaa(n).with_output(Output::Resolved).allocation().is_empty(), "{n}: fused SSAA");
         assert_eq!((Mode::ssaa(n).talk_bytes(), Mode::ssaa(n).extra_bytes()), (None, 0), "{n}");
     }
-    let fused_linear = Mode::default_agaa(8).with_output(Output::Resolved).with_resolve(Resolve::Linear);
+    let fused_linear = Mode::default_agaa(8).aggregated().with_output(Output::Resolved).with_resolve(Resolve::Linear);
     assert_eq!(fused_linear.baseline(), Mode::ssaa(8).with_output(Output::Resolved).with_resolve(Resolve::Linear));
-    assert_eq!(Mode::default_agaa(8).with_output(Output::Aggregates).baseline(), Mode::ssaa(8));
+    assert_eq!(Mode::default_agaa(8).aggregated().with_output(Output::Aggregates).baseline(), Mode::ssaa(8));
 }
 
 #[test]
 fn mode_names_read_as_documented() {
     let names = [
         (Mode::ssaa(4), "ssaa4"),
-        // The defaults (the SGGX lobe, the lobe split) go unnamed.
-        (Mode::default_agaa(8), "agaa8"),
+        // The default NDF and split (the SGGX lobe, the lobe split) go
+        // unnamed; a rate, the default's too, is named.
+        (Mode::default_agaa(8).aggregated(), "agaa8"),
+        (Mode::default_agaa(8), "agaa8-ssaa-above0"),
+        (Mode::default_agaa(8).with_rate(2.5).with_output(Output::Resolved), "agaa8-resolved-ssaa-above2.5"),
         (Mode::agaa(4, NdfMode::Sggx, Split::Distance), "agaa4-distance"),
         (Mode::agaa(8, NdfMode::Toksvig, Split::Fixed), "agaa8-toksvig-fixed"),
         (Mode::agaa(8, NdfMode::None, Split::Lobe), "agaa8-none"),
         (Mode::agaa(16, NdfMode::SggxAniso, Split::Lobe), "agaa16-sggx-aniso"),
-        (Mode::default_agaa(4).with_output(Output::Aggregates), "agaa4-aggregates"),
+        (Mode::default_agaa(4).aggregated().with_output(Output::Aggregates), "agaa4-aggregates"),
         (Mode::ssaa(8).with_output(Output::Resolved), "ssaa8-resolved"),
         (
             Mode::agaa(2, NdfMode::Toksvig, Split::Fixed).with_output(Output::Resolved).with_resolve(Resolve::Linear),

@@ -83,7 +83,7 @@ fn render(gpu: &agaa_bench::gpu::Gpu, gbuffer: &GBuffer, lights: &Lights, mode: 
 fn modes() -> Vec<Mode> {
     let agaa = Mode::default_agaa(N);
     let mut out = vec![Mode::ssaa(N), Mode::ssaa(N).with_output(Output::Resolved)];
-    out.extend([Output::Samples, Output::Aggregates, Output::Resolved].map(|o| agaa.with_output(o)));
+    out.extend([agaa, agaa.aggregated().with_output(Output::Aggregates), agaa.with_output(Output::Resolved)]);
     out
 }
 
@@ -293,7 +293,8 @@ fn mismatched_inputs_are_errors_that_record_nothing() {
             agaa.record(device, &mut encoder, inputs, outputs, mode, None)
         };
         invalid(record(&inputs, &outputs, Mode::default_agaa(8)), "8 samples on outputs of 4");
-        invalid(record(&inputs, &outputs, Mode::default_agaa(N).with_output(Output::Aggregates)), "no aggregates");
+        let merged = Mode::default_agaa(N).aggregated().with_output(Output::Aggregates);
+        invalid(record(&inputs, &outputs, merged), "no aggregates");
         let three = &offsets[..3];
         invalid(record(&FrameInputs { offsets: three, ..inputs }, &outputs, Mode::ssaa(N)), "3 offsets");
         let small = Outputs::new(device, W / 2, H, N, Output::Samples).unwrap();
@@ -323,10 +324,14 @@ fn mismatched_inputs_are_errors_that_record_nothing() {
         invalid(agaa.prepare(device, linear), "a per-pixel rate resolved linearly in the lighting pass");
         let seed = Mode::default_agaa(N).with_output(Output::Aggregates).with_rate(1.0);
         invalid(agaa.prepare(device, seed), "a per-pixel rate with the seed's merge pass");
+        // The default's rate too: the refusal names the way out.
+        match agaa.prepare(device, Mode::default_agaa(N).with_output(Output::Aggregates)) {
+            Err(agaa_wgpu::Error::BadInput(m)) => assert!(m.contains("Mode::aggregated"), "{m}"),
+            other => panic!("the default rate with the seed's merge pass: {other:?}"),
+        }
         // Too little room for the frame's passes (SSAA: light and resolve;
         // AGAA's aggregates: light, merge and resolve): refused before
         // any pass takes a timestamp.
-        let merged = Mode::default_agaa(N).with_output(Output::Aggregates);
         for (room, outputs, mode) in [(1, &outputs, Mode::ssaa(N)), (2, &aggregates, merged)] {
             let mut t = Timestamps::new(device, room, true);
             if t.is_timed() {
@@ -386,7 +391,7 @@ fn timestamps_time_each_pass_a_frame_records() {
         let inputs = FrameInputs::new(&g, &lights, Camera::perspective(1.0, W, H), &offsets);
         let cases: [(Mode, bool, &[&str]); 4] = [
             (Mode::ssaa(N), true, &["light", "resolve"]),
-            (Mode::default_agaa(N).with_output(Output::Aggregates), true, &["light", "merge", "resolve"]),
+            (Mode::default_agaa(N).aggregated().with_output(Output::Aggregates), true, &["light", "merge", "resolve"]),
             (Mode::default_agaa(N).with_output(Output::Resolved), true, &["light"]),
             (Mode::default_agaa(N), false, &[]),
         ];

@@ -91,8 +91,8 @@ fn a_pixel_lit_sample_by_sample_is_ssaa_and_the_rest_agaa() {
         let pipeline = Renderer::new(gpu, &scene, W, H).unwrap();
         let inputs = TwinInputs::of(&pipeline);
         let render = |mode| pipeline.render_buffers(gpu, mode, Prefilter::TALK, Vec2::ZERO).unwrap().1;
-        let rated = Mode::default_agaa(8).with_rate(0.0);
-        let (mixed, ssaa, agaa) = (render(rated), render(Mode::ssaa(8)), render(Mode::default_agaa(8)));
+        let (rated, aggregated) = (Mode::default_agaa(8).with_rate(0.0), Mode::default_agaa(8).aggregated());
+        let (mixed, ssaa, agaa) = (render(rated), render(Mode::ssaa(8)), render(aggregated));
         let per_sample = agaa_bench::pipeline::check::per_sample_pixels(rated, &mixed, &inputs);
         let count = per_sample.iter().filter(|&&p| p).count();
         assert!(count > 0 && count < per_sample.len() / 2, "{}: {count} pixels per sample", gpu.target);
@@ -113,8 +113,7 @@ fn a_pixel_lit_sample_by_sample_is_ssaa_and_the_rest_agaa() {
         // SSAA's float sum (its mean ≤ 2⁻²⁵ off), plus the float sum's own
         // rounding (2⁻²⁰ for 8 terms below 1).
         let image = |mode: Mode| pipeline.render(gpu, mode.with_output(Output::Resolved), Prefilter::TALK, Vec2::ZERO);
-        let (mixed, ssaa, agaa) =
-            (image(rated).unwrap(), image(Mode::ssaa(8)).unwrap(), image(Mode::default_agaa(8)).unwrap());
+        let (mixed, ssaa, agaa) = (image(rated).unwrap(), image(Mode::ssaa(8)).unwrap(), image(aggregated).unwrap());
         for (p, &flagged) in per_sample.iter().enumerate() {
             let (got, want) = (mixed.image[p], if flagged { ssaa.image[p] } else { agaa.image[p] });
             let tol = if flagged { 1.0 / 1048576.0 } else { 0.0 };
@@ -238,7 +237,7 @@ fn crafted_pixels_cluster_light_and_merge_as_the_twins() {
             let data = crafted(w, h, n);
             for mode in [
                 Mode::default_agaa(n),
-                Mode::default_agaa(n).with_output(Output::Aggregates),
+                Mode::default_agaa(n).aggregated().with_output(Output::Aggregates),
                 Mode::default_agaa(n).with_output(Output::Resolved),
             ] {
                 let (frame, buffers) = pipeline.render_gbuffer(gpu, mode, &data).unwrap();

@@ -30,8 +30,10 @@ use super::sheet::{contact_sheet, table};
 pub enum MethodArg {
     /// Supersampling: every sample lit.
     Ssaa,
-    /// Aggregate G-buffer anti-aliasing: at most two aggregates lit per pixel.
+    /// Aggregate G-buffer anti-aliasing at the default per-pixel rate: at most two aggregates lit per pixel, the pixels of any predicted aggregation error lit sample by sample (with --output aggregates, whose two colors per pixel cannot hold those, as agaa-aggregated).
     Agaa,
+    /// Aggregate G-buffer anti-aliasing as the seed builds it: every pixel lit as its aggregates (at most two).
+    AgaaAggregated,
 }
 
 /// How AGAA builds each aggregate's normal distribution.
@@ -119,7 +121,7 @@ pub struct RenderArgs {
     #[arg(long, value_delimiter = ',', default_values_t = [4, 8])]
     samples: Vec<u32>,
     /// Methods (comma-separated).
-    #[arg(long, value_enum, value_delimiter = ',', default_values_t = [MethodArg::Ssaa, MethodArg::Agaa])]
+    #[arg(long, value_enum, value_delimiter = ',', default_values_t = [MethodArg::Ssaa, MethodArg::AgaaAggregated, MethodArg::Agaa])]
     modes: Vec<MethodArg>,
     /// AGAA's normal distribution per aggregate.
     #[arg(long, value_enum, default_value_t = NdfArg::Sggx)]
@@ -220,16 +222,27 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     let scene = Scene::default_scene(args.lights, args.seed);
     let prefilter = args.prefilter.prefilter();
     let pipeline = Renderer::new(&gpu, &scene, w, h)?;
-    let mut modes = Vec::new();
+    let mut modes: Vec<Mode> = Vec::new();
     for &n in &args.samples {
+        let aggregated = Mode::agaa(n, args.ndf.mode(), args.split.split()).with_output(args.output.agaa());
+        let rated = if args.output == OutputArg::Aggregates {
+            aggregated
+        } else {
+            Mode { rate: agaa_wgpu::DEFAULT_RATE, ..aggregated }
+        };
         for &m in &args.modes {
-            modes.push(match m {
+            let mode = match m {
                 MethodArg::Ssaa => Mode::ssaa(n).with_output(args.output.ssaa()),
-                MethodArg::Agaa => Mode::agaa(n, args.ndf.mode(), args.split.split()).with_output(args.output.agaa()),
-            });
-            if m == MethodArg::Agaa {
-                let base = *modes.last().expect("just pushed");
-                modes.extend(args.rates.iter().map(|&t| base.with_rate(t)));
+                MethodArg::Agaa => rated,
+                MethodArg::AgaaAggregated => aggregated,
+            };
+            let rates = args.rates.iter().map(|&t| aggregated.with_rate(t));
+            let with_rates =
+                if m == MethodArg::Ssaa { vec![mode] } else { std::iter::once(mode).chain(rates).collect() };
+            for mode in with_rates {
+                if !modes.contains(&mode) {
+                    modes.push(mode);
+                }
             }
         }
     }

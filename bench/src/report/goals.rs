@@ -39,13 +39,15 @@ impl Report {
     pub fn goals(&self) -> Vec<(String, bool)> {
         let mut out = Vec::new();
         let mut claim = |text: String, holds: Option<bool>| out.push((text, holds.unwrap_or(false)));
+        // The aggregated mode's speed (issue 26: the passes' own floor, no
+        // pixel lit sample by sample).
         for (n, goal) in [(4u32, 1.9), (8, 3.5), (16, 6.0)] {
-            let r = self.main(default_agaa(n));
+            let r = self.main(default_agaa(n).aggregated());
             let ratio = r.and_then(|r| self.ratio(r));
             claim(
                 format!(
                     "{} shading is ≥ {goal}× faster than SSAA {n}×, counted whole (measured {})",
-                    default_agaa(n).name(),
+                    default_agaa(n).aggregated().name(),
                     ratio.map_or("-".into(), |v| format!("{v:.2}×"))
                 ),
                 ratio.map(|v| v >= goal),
@@ -103,6 +105,44 @@ impl Report {
                 format!("{}: flicker ≤ SSAA 8×'s ({:.5} vs {:.5})", a.name(), a.flicker, s8.flicker),
                 Some(a.flicker <= s8.flicker),
             );
+            // Issue 24's.
+            claim(
+                format!(
+                    "{}: FLIP ≤ 1.2 × SSAA 8×'s ({:.4} vs {:.4}; before 8-bit rounding {:.4} vs {:.4})",
+                    a.name(),
+                    a.flip,
+                    s8.flip,
+                    a.flip_float,
+                    s8.flip_float
+                ),
+                Some(a.flip <= 1.2 * s8.flip),
+            );
+            claim(
+                format!(
+                    "{}: shading ≤ 0.75 × SSAA 4×'s ({:.1} vs {:.1} ms)",
+                    a.name(),
+                    a.time.shading_ms[0],
+                    s4.time.shading_ms[0]
+                ),
+                Some(a.time.shading_ms[0] <= 0.75 * s4.time.shading_ms[0]),
+            );
+            claim(
+                format!("{}: flicker ≤ 1.2 × SSAA 8×'s ({:.5} vs {:.5})", a.name(), a.flicker, s8.flicker),
+                Some(a.flicker <= 1.2 * s8.flicker),
+            );
+        }
+        if let (Some(a), Some(s)) = (self.main(default_agaa(16)), self.main(Mode::ssaa(16))) {
+            claim(
+                format!(
+                    "{}: FLIP ≤ 1.2 × SSAA 16×'s ({:.4} vs {:.4}; before 8-bit rounding {:.4} vs {:.4})",
+                    a.name(),
+                    a.flip,
+                    s.flip,
+                    a.flip_float,
+                    s.flip_float
+                ),
+                Some(a.flip <= 1.2 * s.flip),
+            );
         }
         // NDF filtering against none on the door and the pipe, at 8×.
         let region = |mode: Mode, name: &str| {
@@ -128,7 +168,8 @@ impl Report {
                 );
             }
         }
-        // Every default-NDF AGAA point below SSAA's line.
+        // Every default AGAA point below SSAA's line, and at N ≥ 4 at least
+        // 25% below it (issue 24).
         let mut ssaa: Vec<(f64, f64)> = self
             .rows
             .iter()
@@ -148,6 +189,16 @@ impl Report {
                 ),
                 line.map(|v| r.flip < v),
             );
+            if r.mode.samples >= 4 {
+                claim(
+                    format!(
+                        "{} lies ≥ 25% below SSAA's line ({})",
+                        r.name(),
+                        line.map_or("out of its range".into(), |v| format!("{:.0}% below", 100.0 * (1.0 - r.flip / v)))
+                    ),
+                    line.map(|v| r.flip <= 0.75 * v),
+                );
+            }
         }
         if let Some(best) = self.best_agaa(8) {
             claim(
@@ -178,6 +229,22 @@ impl Report {
         out.push((
             format!("validation: {name} flicker ≤ SSAA 8×'s ({:.5} vs {:.5})", a.flicker, s8.flicker),
             a.flicker <= s8.flicker,
+        ));
+        out.push((
+            format!("validation: {name} FLIP ≤ 1.2 × SSAA 8×'s ({:.4} vs {:.4})", a.flip[0], s8.flip[0]),
+            a.flip[0] <= 1.2 * s8.flip[0],
+        ));
+        out.push((
+            format!("validation: {name} flicker ≤ 1.2 × SSAA 8×'s ({:.5} vs {:.5})", a.flicker, s8.flicker),
+            a.flicker <= 1.2 * s8.flicker,
+        ));
+        let door_pipe = |r: &super::ValidationRow| [r.flip[1], r.flip[2]];
+        let ([ad, ap], [sd, sp]) = (door_pipe(a), door_pipe(s8));
+        out.push((
+            format!(
+                "validation: {name} door and pipe FLIP ≤ 1.25 × SSAA 8×'s ({ad:.4} vs {sd:.4}, {ap:.4} vs {sp:.4})"
+            ),
+            ad <= 1.25 * sd && ap <= 1.25 * sp,
         ));
         if let Some(none) = v(Mode::agaa(8, NdfMode::None, DEFAULT_SPLIT)) {
             for r in self.validation.iter().filter(|r| {

@@ -90,7 +90,7 @@ impl Report {
             for r in self.rows.iter().filter(|r| {
                 r.prefilter
                     && r.mode.samples == n
-                    && (r.mode == super::default_agaa(n) || r.mode.rate != Rate::Aggregated)
+                    && (r.mode == super::default_agaa(n).aggregated() || r.mode.rate != Rate::Aggregated)
             }) {
                 let (threshold, share) = match r.mode.rate {
                     Rate::Aggregated => ("–".to_string(), "0.0%".to_string()),
@@ -151,8 +151,9 @@ impl Report {
             let modes = [
                 Mode::ssaa(n),
                 Mode::ssaa(n).with_output(Output::Resolved),
+                super::default_agaa(n).aggregated(),
+                super::default_agaa(n).aggregated().with_output(Output::Aggregates),
                 super::default_agaa(n),
-                super::default_agaa(n).with_output(Output::Aggregates),
                 super::default_agaa(n).with_output(Output::Resolved),
             ];
             for r in modes.iter().filter_map(|m| self.row(*m, true)) {

@@ -56,7 +56,9 @@ pub const HEADLINE_SAMPLES: [u32; 3] = [4, 8, 16];
 
 /// The report's default AGAA mode at `n` samples ([`Mode::default_agaa`]):
 /// the SGGX aggregate read back as an isotropic lobe ([`DEFAULT_NDF`]),
-/// split by lobe width, per-sample colors.
+/// split by lobe width, the pixels of any predicted aggregation error lit
+/// sample by sample ([`agaa_wgpu::DEFAULT_RATE`]), per-sample colors. Its
+/// [`Mode::aggregated`] twin is AGAA as the seed builds it.
 pub fn default_agaa(n: u32) -> Mode {
     Mode::default_agaa(n)
 }
@@ -66,7 +68,8 @@ pub fn default_agaa(n: u32) -> Mode {
 /// default NDF); at the headline counts, SSAA resolved in its lighting pass
 /// and the default AGAA with the seed's merge pass and resolved in its
 /// lighting pass; then the 4× and 8× SSAA and default AGAA with the seed's
-/// sample-level pre-filter instead of the calibrated one.
+/// sample-level pre-filter instead of the calibrated one; then the default
+/// AGAA at every count ≥ 2 and its other rate thresholds.
 pub fn mode_grid(samples: &[u32]) -> Vec<(Mode, bool)> {
     let mut out: Vec<(Mode, bool)> = samples.iter().map(|&n| (Mode::ssaa(n), true)).collect();
     for &n in samples.iter().filter(|&&n| n >= 2) {
@@ -79,7 +82,7 @@ pub fn mode_grid(samples: &[u32]) -> Vec<(Mode, bool)> {
     }
     for n in HEADLINE_SAMPLES.into_iter().filter(|n| samples.contains(n)) {
         out.push((Mode::ssaa(n).with_output(Output::Resolved), true));
-        out.push((default_agaa(n).with_output(Output::Aggregates), true));
+        out.push((default_agaa(n).aggregated().with_output(Output::Aggregates), true));
         out.push((default_agaa(n).with_output(Output::Resolved), true));
     }
     for n in [4, 8].into_iter().filter(|n| samples.contains(n)) {
@@ -100,11 +103,12 @@ pub fn mode_grid(samples: &[u32]) -> Vec<(Mode, bool)> {
 /// of pixels), the curve toward aggregated.
 pub const RATE_THRESHOLDS: [f32; 3] = [0.0, 6.0, 22.0];
 
-/// Whether a mode is one of the headline's: SSAA or the default AGAA at a
-/// headline count, per-sample colors.
+/// Whether a mode is one of the headline's: SSAA, the default AGAA or its
+/// aggregated twin at a headline count, per-sample colors.
 pub fn headline(mode: &Mode) -> bool {
-    HEADLINE_SAMPLES.contains(&mode.samples)
-        && (*mode == Mode::ssaa(mode.samples) || *mode == default_agaa(mode.samples))
+    let n = mode.samples;
+    HEADLINE_SAMPLES.contains(&n)
+        && (*mode == Mode::ssaa(n) || *mode == default_agaa(n) || *mode == default_agaa(n).aggregated())
 }
 
 /// SSAA and the default AGAA at each headline count among `samples`,
@@ -259,11 +263,11 @@ pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str
     })
 }
 
-/// The modes the validation view measures: SSAA and the default AGAA at 4×
-/// and 8×, the default at 8× at a per-pixel rate of 0, and every other NDF
-/// at 8×.
+/// The modes the validation view measures: SSAA, the default AGAA and its
+/// aggregated twin at 4× and 8×, and every other NDF at 8× (aggregated).
 pub fn validation_modes() -> Vec<Mode> {
-    let mut out = vec![Mode::ssaa(4), default_agaa(4), Mode::ssaa(8), default_agaa(8), default_agaa(8).with_rate(0.0)];
+    let (a4, a8) = (default_agaa(4), default_agaa(8));
+    let mut out = vec![Mode::ssaa(4), a4.aggregated(), a4, Mode::ssaa(8), a8.aggregated(), a8];
     for ndf in [NdfMode::None, NdfMode::Toksvig, NdfMode::Sggx, NdfMode::SggxAniso] {
         let m = Mode::agaa(8, ndf, DEFAULT_SPLIT);
         if !out.contains(&m) {

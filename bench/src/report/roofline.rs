@@ -193,11 +193,12 @@ impl Report {
     }
 }
 
-/// SSAA and the default AGAA at the headline counts, with each output.
+/// SSAA, the default AGAA and its aggregated twin at the headline counts,
+/// with each output.
 pub fn is_roofline_mode(mode: &Mode) -> bool {
-    let base = mode.with_output(Output::Samples);
-    super::HEADLINE_SAMPLES.contains(&mode.samples)
-        && (base == Mode::ssaa(mode.samples) || base == super::default_agaa(mode.samples))
+    let (n, base) = (mode.samples, mode.with_output(Output::Samples));
+    let default = super::default_agaa(n);
+    super::HEADLINE_SAMPLES.contains(&n) && (base == Mode::ssaa(n) || base == default || base == default.aggregated())
 }
 
 /// The roofline's text and table for `rows` (name, mode, timings) at

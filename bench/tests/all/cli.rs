@@ -331,9 +331,10 @@ fn render_writes_pictures_and_a_table_that_parses() {
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = String::from_utf8(o.stdout).unwrap();
-    // The truth, then SSAA and the default AGAA at 4× and 8×, named as the
-    // modes name themselves.
-    let names = |n| [agaa_wgpu::Mode::ssaa(n).name(), agaa_bench::report::default_agaa(n).name()];
+    // The truth, then SSAA, AGAA aggregated and the default AGAA at 4× and
+    // 8×, named as the modes name themselves.
+    let default = agaa_bench::report::default_agaa;
+    let names = |n| [agaa_wgpu::Mode::ssaa(n).name(), default(n).aggregated().name(), default(n).name()];
     let modes: Vec<String> = std::iter::once("truth".to_owned()).chain(names(4)).chain(names(8)).collect();
     for m in &modes {
         assert_eq!(png_size(&dir.join(format!("{m}.png"))), (64, 36), "{m}");
@@ -346,7 +347,7 @@ fn render_writes_pictures_and_a_table_that_parses() {
     }
     let (sw, sh) = png_size(&dir.join("contact_sheet.png"));
     assert!(sw > 5 * 32 && sh > 5 * 32, "contact sheet {sw}x{sh}");
-    assert_eq!(png_size(&dir.join("temporal.png")).0, 5 * 64);
+    assert_eq!(png_size(&dir.join("temporal.png")).0, modes.len() as u32 * 64, "a column per mode");
     // The table: one row per mode, every number parses.
     let rows: Vec<&str> = text.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| mode")).collect();
     assert_eq!(rows.len(), modes.len(), "{text}");
@@ -440,6 +441,17 @@ fn render_at_its_limits_succeeds_or_fails_in_one_line() {
             assert_eq!(png_size(&out.join("truth.png")), wh, "{args:?}");
             assert_eq!(png_size(&out.join(format!("{}.png", agaa_bench::report::default_agaa(8).name()))), wh);
         }
+        // The seed's merge pass cannot hold the default rate's pixels: its
+        // AGAA is aggregated, named so, and nothing else is rendered.
+        let out = base.join("ok-aggregates");
+        let args =
+            ["render", "--size", "8x8", "--lights", "1", "--runs", "1", "--samples", "4", "--output", "aggregates"];
+        let o = run(&[&args[..], &["--out", out.to_str().unwrap()]].concat());
+        assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+        let text = String::from_utf8(o.stdout).unwrap();
+        let rows: Vec<&str> = text.lines().filter(|l| l.starts_with("| ") && !l.starts_with("| mode")).collect();
+        let names: Vec<&str> = rows.iter().map(|l| l.split('|').nth(1).unwrap().trim()).collect();
+        assert_eq!(names, ["truth", "ssaa4", "agaa4-aggregates"], "{text}");
     }
     let out = base.join("refused");
     let o = out.to_str().unwrap();
@@ -559,11 +571,11 @@ fn report_quick_writes_every_file_well_formed() {
     ] {
         assert!(md.contains(section), "report.md lacks {section}");
     }
-    // Every rate mode lit some pixels sample by sample, and has its row in
-    // the rate table.
+    // Every rate mode with the calibrated pre-filter lit some pixels sample
+    // by sample, and has its row in the rate table.
     let share = |l: &str| l.split('|').nth(3).and_then(|c| c.trim().strip_suffix('%')?.parse::<f64>().ok());
     let rate_rows: Vec<&str> = md.lines().filter(|l| l.contains("-ssaa-above") && share(l).is_some()).collect();
-    assert_eq!(rate_rows.len(), grid.iter().filter(|(m, _)| m.rate != agaa_wgpu::Rate::Aggregated).count());
+    assert_eq!(rate_rows.len(), grid.iter().filter(|(m, on)| *on && m.rate != agaa_wgpu::Rate::Aggregated).count());
     for l in rate_rows {
         assert!(share(l).is_some_and(|p| p > 0.0 && p < 50.0), "{l}");
     }

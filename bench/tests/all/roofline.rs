@@ -23,7 +23,7 @@ fn each_pass_moves_the_bytes_of_the_layouts_it_reads_and_writes() {
     // The talk's layout: two aggregate colors out of the lighting pass; the
     // merge reads them, the metadata and each sample's material texel.
     assert_eq!(
-        pass_bytes(Mode::default_agaa(4).with_output(Output::Aggregates), 1),
+        pass_bytes(Mode::default_agaa(4).aggregated().with_output(Output::Aggregates), 1),
         [pass("light", 128, 10), pass("merge", 2 + 8 + 64, 16), pass("resolve", 16, 16)]
     );
     // Resolved in the lighting pass: one pass, the pixel out.

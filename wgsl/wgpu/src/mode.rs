@@ -41,6 +41,17 @@ pub const DEFAULT_NDF: NdfMode = NdfMode::Sggx;
 /// AGAA's default split rule: by lobe width ([`LOBE_SPLIT_KAPPA`]).
 pub const DEFAULT_SPLIT: Split = Split::Lobe;
 
+/// AGAA's default per-pixel rate: every pixel with an aggregate whose
+/// predicted aggregation error is above 0 lit sample by sample, the rest as
+/// their aggregates. Of the thresholds the report measures (its "Per-pixel
+/// rate" section, `bench/docs/report.md`), it is the best per whole shading
+/// millisecond at 8× on the default view (the goal "the default AGAA mode
+/// is the best per shading ms at 8×") and on the validation view, where
+/// nothing was tuned. The seed's merge pass ([`Output::Aggregates`]) and a
+/// linear fused resolve cannot hold a pixel lit sample by sample: with
+/// them, [`Mode::aggregated`].
+pub const DEFAULT_RATE: Rate = Rate::Above(Threshold::new(0.0));
+
 /// When AGAA lights a pixel's samples as two aggregates rather than one.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Split {
@@ -171,12 +182,14 @@ impl Mode {
         }
     }
 
-    /// AGAA at `samples` with the default NDF and split rule.
+    /// AGAA at `samples` with the default NDF, split rule and per-pixel
+    /// rate ([`DEFAULT_NDF`], [`DEFAULT_SPLIT`], [`DEFAULT_RATE`]).
     pub const fn default_agaa(samples: u32) -> Mode {
-        Mode::agaa(samples, DEFAULT_NDF, DEFAULT_SPLIT)
+        Mode { rate: DEFAULT_RATE, ..Mode::agaa(samples, DEFAULT_NDF, DEFAULT_SPLIT) }
     }
 
-    /// AGAA at `samples`.
+    /// AGAA at `samples` as the seed builds it: every pixel lit as its
+    /// aggregates ([`Rate::Aggregated`]).
     pub const fn agaa(samples: u32, ndf: NdfMode, split: Split) -> Mode {
         Mode {
             samples,
@@ -208,14 +221,22 @@ impl Mode {
         Mode { rate: Rate::Above(Threshold::new(threshold)), ..self }
     }
 
+    /// The same mode with every pixel lit as its aggregates
+    /// ([`Rate::Aggregated`]), as the seed's merge pass needs.
+    pub const fn aggregated(self) -> Mode {
+        Mode { rate: Rate::Aggregated, ..self }
+    }
+
     /// A short name: the method and sample count (`ssaa4`, `agaa8`), then
     /// what differs from the defaults, each part named as the type's
     /// variant: the NDF (`-none`, `-toksvig`, `-sggx-aniso`; [`DEFAULT_NDF`]
     /// is unnamed), the split (`-distance`, `-fixed`; [`DEFAULT_SPLIT`] is
     /// unnamed), the output (`-aggregates`, `-resolved`), the resolve
-    /// (`-linear`) and the rate (`-ssaa-above4` for [`Rate::Above`] 4). So
-    /// `agaa8` is the default AGAA mode, and `agaa8-toksvig-fixed-resolved`
-    /// Toksvig's lobe, two aggregates always, resolved in the lighting pass.
+    /// (`-linear`) and the rate (`-ssaa-above4` for [`Rate::Above`] 4; a rate
+    /// is always named, [`DEFAULT_RATE`] too). So `agaa8` is AGAA with the
+    /// default NDF and split, every pixel aggregated, the default AGAA mode is
+    /// `agaa8-ssaa-above0`, and `agaa8-toksvig-fixed-resolved` Toksvig's lobe,
+    /// two aggregates always, resolved in the lighting pass.
     pub fn name(&self) -> String {
         let mut name = match self.method {
             Method::Ssaa => format!("ssaa{}", self.samples),

@@ -179,7 +179,7 @@ impl Passes {
         {
             return Err(Error::BadInput(format!(
                 "{}: a per-pixel rate needs AGAA writing per-sample colors or resolving them tone-mapped, and a \
-                 finite threshold ≥ 0",
+                 finite threshold ≥ 0 (`Mode::aggregated` lights every pixel as its aggregates)",
                 mode.name()
             )));
         }
