@@ -231,7 +231,7 @@ impl super::Report {
             ALU_REPEATS, a.load_ns, a.decode_ns, a.distance_ns
         );
         for n in [8u32, 16] {
-            let Some(r) = self.row(super::default_agaa(n), true) else { continue };
+            let Some(r) = self.row(super::default_agaa(n).aggregated(), true) else { continue };
             let samples = n as f64 * pixels;
             s.push_str(&format!(
                 "| {} | {:.0} | {:.1} | {:.1} | {:.1} | {:.1} |\n",

@@ -39,8 +39,8 @@ impl Report {
     pub fn goals(&self) -> Vec<(String, bool)> {
         let mut out = Vec::new();
         let mut claim = |text: String, holds: Option<bool>| out.push((text, holds.unwrap_or(false)));
-        // The aggregated mode's speed (issue 26: the passes' own floor, no
-        // pixel lit sample by sample).
+        // The aggregated mode's speed, clustering and unlit pass (issue 26:
+        // the passes' own floor, no pixel lit sample by sample).
         for (n, goal) in [(4u32, 1.9), (8, 3.5), (16, 6.0)] {
             let r = self.main(default_agaa(n).aggregated());
             let ratio = r.and_then(|r| self.ratio(r));
@@ -54,7 +54,7 @@ impl Report {
             );
         }
         for n in [8u32, 16] {
-            let Some(r) = self.main(default_agaa(n)) else { continue };
+            let Some(r) = self.main(default_agaa(n).aggregated()) else { continue };
             // A difference below zero is the two medians' noise, not a
             // clustering that costs nothing: the claim is then unmeasured,
             // and does not hold.
