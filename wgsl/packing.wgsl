@@ -77,6 +77,39 @@ fn agaa_pack_r11g11b10(c: vec3<f32>) -> u32 {
         | (agaa_pack_ufloat(c.z, 5u, AGAA_B10_MAX) << 22u);
 }
 
+// @private
+// agaa_pack_ufloat's rounding dithered as value rank of count that a mean
+// averages: up when 2·count·rest ≥ (2(count − rank) − 1)·2^drop; count 1
+// and denormal codes round to nearest even.
+// Mirror: math/src/packing/formulas.rs pack_ufloat_dithered
+fn agaa_pack_ufloat_dithered(x: f32, mantissa_bits: u32, max_value: f32, rank: u32, count: u32) -> u32 {
+    let n = clamp(count, 1u, 16u);
+    let j = min(rank, n - 1u);
+    let c = clamp(x, 0.0, max_value);
+    if n == 1u || c < 1.0 / 16384.0 {
+        return agaa_pack_ufloat(x, mantissa_bits, max_value);
+    }
+    let drop = 23u - mantissa_bits;
+    let bits = bitcast<u32>(c);
+    let exponent = (bits >> 23u) + 15u - 127u;
+    let mantissa = bits & 0x007fffffu;
+    let kept = (exponent << mantissa_bits) | (mantissa >> drop);
+    let rest = mantissa & ((1u << drop) - 1u);
+    if 2u * n * rest >= (2u * (n - j) - 1u) << drop {
+        return kept + 1u;
+    }
+    return kept;
+}
+
+// R11G11B10F bits with each channel's rounding dithered as value rank of
+// count that a mean averages (a pixel's samples).
+// Mirror: math/src/packing/formulas.rs pack_r11g11b10_dithered
+fn agaa_pack_r11g11b10_dithered(c: vec3<f32>, rank: u32, count: u32) -> u32 {
+    return agaa_pack_ufloat_dithered(c.x, 6u, AGAA_R11_MAX, rank, count)
+        | (agaa_pack_ufloat_dithered(c.y, 6u, AGAA_R11_MAX, rank, count) << 11u)
+        | (agaa_pack_ufloat_dithered(c.z, 5u, AGAA_B10_MAX, rank, count) << 22u);
+}
+
 // The color of R11G11B10F bits; exact.
 // Mirror: math/src/packing/formulas.rs unpack_r11g11b10
 fn agaa_unpack_r11g11b10(packed: u32) -> vec3<f32> {

@@ -148,6 +148,7 @@ pub const MESA: &[Expectation] = &[
     e("oct_encode", Exact, Exact),
     e("oct_decode", Exact, Ulp(3.0)),
     e("pack_r11g11b10", Exact, Exact),
+    e("pack_r11g11b10_dithered", Exact, Exact),
     e("unpack_r11g11b10", Exact, Exact),
     e("unorm_bits", Exact, Exact),
     e("unorm_value", Exact, Exact),

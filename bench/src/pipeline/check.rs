@@ -14,7 +14,7 @@
 use super::frame::{Frame, FrameBuffers, ViewLights};
 use agaa_math::cluster::{assign_clusters_with_margin, meta_aggregate, meta_model};
 use agaa_math::gbuffer::{GSample, gbuffer_encode};
-use agaa_math::packing::{pack_r11g11b10, unpack_r11g11b10};
+use agaa_math::packing::{pack_r11g11b10, pack_r11g11b10_dithered, unpack_r11g11b10};
 use agaa_math::stages::{
     MODEL_UNLIT, ShadePoint, StageSample, StageSun, aggregate_samples, resolve_colors, resolve_colors_linear,
     sample_point, shade,
@@ -259,6 +259,29 @@ pub fn per_sample_pixels(mode: Mode, buffers: &FrameBuffers, inputs: &TwinInputs
 /// pixel its [`Rate`] lights sample by sample, SSAA's colors (`per_sample`
 /// overrides that decision). Also the AGAA aggregates' own colors (`None`
 /// when empty) and the rate's decision and tie ([`rate_decision`]).
+/// Each sample's rank among the samples whose color is written as one
+/// value, and their count, for the per-sample colors' dithered rounding
+/// ([`pack_r11g11b10_dithered`]): an aggregate's members (`meta`'s bit for
+/// the sample) for AGAA, every sample for SSAA and for a pixel lit sample
+/// by sample. WGSL twin: `light_sample_rank` (`wgsl/wgpu/src/light.wgsl`).
+pub fn sample_ranks(mode: Mode, meta: u32, per_sample: bool, n: u32) -> Vec<(u32, u32)> {
+    if !mode.is_agaa() || per_sample {
+        return (0..n).map(|i| (i, n)).collect();
+    }
+    (0..n)
+        .map(|i| {
+            let members: Vec<u32> = (0..n).filter(|&j| meta_aggregate(meta, j) == meta_aggregate(meta, i)).collect();
+            (members.iter().filter(|&&j| j < i).count() as u32, members.len() as u32)
+        })
+        .collect()
+}
+
+/// The per-sample colors as the lighting pass writes them: each rounded as
+/// its rank of [`sample_ranks`].
+pub fn pack_samples(colors: &[Vec3], ranks: &[(u32, u32)]) -> Vec<u32> {
+    colors.iter().zip(ranks).map(|(c, &(r, k))| pack_r11g11b10_dithered(*c, r, k)).collect()
+}
+
 fn pixel_colors(
     mode: Mode,
     px: &[GSample],
@@ -336,26 +359,30 @@ pub fn check_frame(mode: Mode, frame: &Frame, buffers: &FrameBuffers, inputs: &T
             if per_sample {
                 out.pixels_per_sample += 1;
             }
+            let mut lit_per_sample = per_sample;
             if tie && mode.output == Output::Samples {
                 // Either decision: the one the GPU's colors are nearer.
                 let other = pixel_colors(mode, px, meta, (w, h, x, y), buffers, inputs, Some(!per_sample)).0;
-                let off = |c: &[Vec3]| {
-                    c.iter()
+                let off = |c: &[Vec3], per_sample: bool| {
+                    pack_samples(c, &sample_ranks(mode, meta, per_sample, n))
+                        .iter()
                         .enumerate()
-                        .map(|(i, c)| code_diff(pack_r11g11b10(*c), buffers.samples[p * n as usize + i]))
+                        .map(|(i, code)| code_diff(*code, buffers.samples[p * n as usize + i]))
                         .sum::<u32>()
                 };
-                if off(&other) < off(&colors) {
+                if off(&other, !per_sample) < off(&colors, per_sample) {
                     colors = other;
+                    lit_per_sample = !per_sample;
                 }
                 out.rate_ties += 1;
             }
             let resolved_twin = match mode.output {
                 Output::Resolved => resolve(mode, &colors),
                 Output::Samples => {
-                    for (i, c) in colors.iter().enumerate() {
+                    let codes = pack_samples(&colors, &sample_ranks(mode, meta, lit_per_sample, n));
+                    for (i, code) in codes.into_iter().enumerate() {
                         let slot = p * n as usize + i;
-                        compare_lit(&mut out, slot, pack_r11g11b10(*c), buffers.samples[slot], px, x, y);
+                        compare_lit(&mut out, slot, code, buffers.samples[slot], px, x, y);
                     }
                     let gpu: Vec<Vec3> =
                         (0..n as usize).map(|i| unpack_r11g11b10(buffers.samples[p * n as usize + i])).collect();
@@ -451,10 +478,13 @@ pub fn twin_frame(mode: Mode, buffers: &FrameBuffers, inputs: &TwinInputs<'_>) -
                     .map(|(c, _)| c.meta())
                     .unwrap_or_else(|e| panic!("{e}")),
             };
-            let (colors, agg, _) = pixel_colors(mode, px, meta, (w, h, x, y), buffers, inputs, None);
+            let (colors, agg, (per_sample, _)) = pixel_colors(mode, px, meta, (w, h, x, y), buffers, inputs, None);
             let colors: Vec<Vec3> = match mode.output {
                 Output::Resolved => colors,
-                Output::Samples => colors.into_iter().map(round).collect(),
+                Output::Samples => pack_samples(&colors, &sample_ranks(mode, meta, per_sample, n))
+                    .into_iter()
+                    .map(unpack_r11g11b10)
+                    .collect(),
                 Output::Aggregates => (0..n as usize)
                     .map(|i| {
                         let c = agg[meta_aggregate(meta, i as u32) as usize].unwrap_or(Vec3::ZERO);

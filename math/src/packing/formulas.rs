@@ -117,6 +117,52 @@ pub fn pack_r11g11b10(c: V3) -> u32 {
     pack_ufloat(c.x, 6, R11_MAX) | (pack_ufloat(c.y, 6, R11_MAX) << 11) | (pack_ufloat(c.z, 5, B10_MAX) << 22)
 }
 
+/// [`pack_ufloat`] with its rounding dithered across `count` values that
+/// a mean will average (a pixel's samples). Value `rank` of them rounds up
+/// when the part of a code step its mantissa drops is at least
+/// `1 − (2·rank + 1)/(2·count)`: the thresholds are the midpoints of
+/// `count` equal cells of the step, so of `count` equal values
+/// `⌊count·part + ½⌋` round up, `count` minus that down, and their mean is
+/// within `step/(2·count)` of `x` where each rounded to nearest is up to
+/// half a step off. The comparison is `2·count·rest ≥ (2(count − rank) − 1)·2^drop`
+/// on the dropped bits `rest` (both sides < 2²³): integer and exact on
+/// every target. `count` is clamped to `[1, 16]` and `rank` to
+/// `[0, count − 1]`; one value (`count` 1) and the denormal codes
+/// (`x < 2⁻¹⁴`, at most 6·10⁻⁵ of linear light) round to nearest even as
+/// [`pack_ufloat`] does. Private helper of the twins.
+#[inline]
+pub fn pack_ufloat_dithered(x: F, mantissa_bits: u32, max: F, rank: u32, count: u32) -> u32 {
+    let n = count.clamp(1, 16);
+    let j = rank.min(n - 1);
+    let c = clamp_nan_lo(x, 0.0, max) as f32;
+    if n == 1 || c < 1.0 / 16384.0 {
+        return pack_ufloat(x, mantissa_bits, max);
+    }
+    let drop = 23 - mantissa_bits;
+    let bits = c.to_bits();
+    let exponent = (bits >> 23) + 15 - 127;
+    let mantissa = bits & 0x007f_ffff;
+    let kept = (exponent << mantissa_bits) | (mantissa >> drop);
+    let rest = mantissa & ((1u32 << drop) - 1);
+    if 2 * n * rest >= (2 * (n - j) - 1) << drop { kept + 1 } else { kept }
+}
+
+/// [`pack_r11g11b10`] with each channel's rounding dithered as value
+/// `rank` of `count` that a mean averages ([`pack_ufloat_dithered`]): a
+/// color written to `count` samples of a pixel as ranks `0..count` resolves
+/// to within `1/(2·count)` of a code step of it, where the same code
+/// written `count` times keeps up to half a step. The per-sample colors of
+/// the lighting pass (`wgsl/wgpu/src/light.wgsl`). WGSL twin:
+/// `wgsl/packing.wgsl`.
+///
+/// The registry's error bound holds for `c` in [1e-6, 60000] (log-uniform), `rank` an integer in [0, 15], `count` an integer in [1, 16].
+#[inline]
+pub fn pack_r11g11b10_dithered(c: V3, rank: u32, count: u32) -> u32 {
+    pack_ufloat_dithered(c.x, 6, R11_MAX, rank, count)
+        | (pack_ufloat_dithered(c.y, 6, R11_MAX, rank, count) << 11)
+        | (pack_ufloat_dithered(c.z, 5, B10_MAX, rank, count) << 22)
+}
+
 /// The color of R11G11B10F bits (see [`pack_r11g11b10`]); exact.
 /// WGSL twin: `wgsl/packing.wgsl`.
 ///

@@ -170,6 +170,13 @@ const ORACLES: &[(&str, &[&str])] = &[
         ],
     ),
     (
+        "pack_r11g11b10_dithered",
+        &[
+            "packing_r11g11b10::dithered_codes_average_to_within_a_step_over_twice_the_count",
+            "packing_r11g11b10::dithered_pack_is_the_nearest_pack_where_it_documents_so",
+        ],
+    ),
+    (
         "unpack_r11g11b10",
         &[
             "packing_r11g11b10::unpack_is_the_small_float_definition_on_every_code",

@@ -1,14 +1,16 @@
-//! Oracles for `agaa_math::packing::{pack_r11g11b10, unpack_r11g11b10}`
+//! Oracles for `agaa_math::packing::{pack_r11g11b10, pack_r11g11b10_dithered, unpack_r11g11b10}`
 //! (the seed's lit colors): the unsigned small floats of
 //! `DXGI_FORMAT_R11G11B10_FLOAT` from their definition (5 exponent bits,
 //! bias 15, 6 or 5 mantissa bits, no sign, subnormals), on every one of the
 //! 2048 red/green and 1024 blue codes; channels in their documented bits,
 //! checked on words built by hand; rounding to the nearest code, ties to
-//! even, and the documented clamps. The f64 twins are the same bit
+//! even, and the documented clamps; the dithered pack's codes against the
+//! two codes around the value and its mean over the ranks against the
+//! value. The f64 twins are the same bit
 //! manipulation (`math/src/twin.rs`), so they cannot see a mistake in it.
 
 use super::support::SplitMix;
-use agaa_math::packing::{B10_MAX, R11_MAX, pack_r11g11b10, unpack_r11g11b10};
+use agaa_math::packing::{B10_MAX, R11_MAX, pack_r11g11b10, pack_r11g11b10_dithered, unpack_r11g11b10};
 use glam::Vec3;
 
 /// Red and green: 6 mantissa bits. Blue: 5.
@@ -222,4 +224,80 @@ fn pack_is_the_nearest_code_of_random_colors() {
         }
         assert_eq!(unpack_r11g11b10(word), unpack_r11g11b10(pack_r11g11b10(unpack_r11g11b10(word))), "idempotent");
     }
+}
+
+/// The dithered pack of a value written as ranks `0..n` of `n`: each code is
+/// the value's own code or one of the two around it (by the definition's
+/// spacing `2^(e − k)`), the codes never fall as the rank rises, and their
+/// mean is within `step/(2n)` of the value, where rounding each to nearest
+/// keeps up to half a step.
+#[test]
+fn dithered_codes_average_to_within_a_step_over_twice_the_count() {
+    let mut rng = SplitMix(0xD1_7E);
+    for round in 0..20_000 {
+        let c = Vec3::new(
+            rng.log_range(1.0e-4, 60000.0) as f32,
+            rng.log_range(1.0e-4, 60000.0) as f32,
+            rng.log_range(1.0e-4, 60000.0) as f32,
+        );
+        let n = [2, 3, 4, 5, 7, 8, 16][round % 7];
+        let words: Vec<u32> = (0..n).map(|j| pack_r11g11b10_dithered(c, j, n)).collect();
+        for ch in CHANNELS {
+            let x = ch.get(c) as f64;
+            let k = ch.mantissa_bits as i32;
+            let step = 2f64.powi(x.log2().floor() as i32 - k);
+            let lo = (x / step).floor() * step;
+            let values: Vec<f64> = words.iter().map(|w| ch.value(ch.code_of(*w))).collect();
+            for (j, v) in values.iter().enumerate() {
+                assert!(
+                    *v == lo || *v == lo + step,
+                    "channel {} of {x:e}, rank {j} of {n}: {v:e} not {lo:e} or the next",
+                    ch.index
+                );
+            }
+            assert!(values.windows(2).all(|w| w[0] <= w[1]), "channel {} of {x:e}: {values:?}", ch.index);
+            let mean = values.iter().sum::<f64>() / n as f64;
+            let bound = step / (2 * n) as f64;
+            assert!(
+                (mean - x).abs() <= bound,
+                "channel {} of {x:e} over {n}: mean {mean:e}, off by {:e} > {bound:e}",
+                ch.index,
+                (mean - x).abs()
+            );
+        }
+    }
+}
+
+/// One value, the denormal codes, and the clamps are the nearest-even
+/// pack's; a rank past the count is the last rank.
+#[test]
+fn dithered_pack_is_the_nearest_pack_where_it_documents_so() {
+    let mut rng = SplitMix(0xD1_7F);
+    for _ in 0..20_000 {
+        let c = Vec3::new(
+            rng.log_range(1.0e-8, 65536.0) as f32,
+            rng.log_range(1.0e-8, 65536.0) as f32,
+            rng.log_range(1.0e-8, 65536.0) as f32,
+        );
+        let j = (rng.log_range(1.0, 64.0) as u32).min(40);
+        assert_eq!(pack_r11g11b10_dithered(c, j, 1), pack_r11g11b10(c), "one value: {c:?}");
+        assert_eq!(pack_r11g11b10_dithered(c, j, 0), pack_r11g11b10(c), "count 0 is 1: {c:?}");
+        let tiny = c * 1.0e-5 / 65536.0;
+        assert_eq!(pack_r11g11b10_dithered(tiny, j % 8, 8), pack_r11g11b10(tiny), "denormal codes: {tiny:?}");
+        assert_eq!(pack_r11g11b10_dithered(c, 16 + j, 16), pack_r11g11b10_dithered(c, 15, 16), "rank past 16: {c:?}");
+        assert_eq!(
+            pack_r11g11b10_dithered(c, j, 40),
+            pack_r11g11b10_dithered(c, j.min(15), 16),
+            "count past 16: {c:?}"
+        );
+    }
+    for j in 0..8 {
+        assert_eq!(pack_r11g11b10_dithered(Vec3::new(-1.0, f32::NAN, 0.0), j, 8), 0, "negative and NaN to 0");
+        assert_eq!(pack_r11g11b10_dithered(Vec3::splat(f32::INFINITY), j, 8), 0xf7fd_ffbf, "the top codes, no ∞");
+        assert_eq!(pack_r11g11b10_dithered(Vec3::splat(1.0), j, 8), pack_r11g11b10(Vec3::ONE), "a code itself");
+    }
+    // Half a step above 1 (red and green: 1 + 2⁻⁷): four of eight up.
+    let half = Vec3::new(1.0078125, 1.0078125, 1.015625);
+    let ups = (0..8).filter(|&j| pack_r11g11b10_dithered(half, j, 8) != pack_r11g11b10_dithered(half, 0, 8)).count();
+    assert_eq!(ups, 4, "ranks 4..8 round up");
 }

@@ -231,14 +231,27 @@ fn light_write_meta(xy: vec2<u32>, lid: u32, packed: u32) {
     }
 }
 
+// Sample i's rank among its aggregate's members (the samples of the same
+// bit in the metadata's mask, its low SAMPLES bits) and their count: how
+// its color's R11G11B10F rounding is dithered, so that the members' codes
+// average to within 1/(2·count) of a step of the aggregate's color.
+// Rust twin: bench/src/pipeline/check.rs sample_ranks
+fn light_sample_rank(packed: u32, i: u32) -> vec2<u32> {
+    let all = (1u << SAMPLES) - 1u;
+    let members = select(~packed & all, packed & all, ((packed >> i) & 1u) == 1u);
+    return vec2<u32>(countOneBits(members & ((1u << i) - 1u)), countOneBits(members));
+}
+
 // AGAA after the barriers: the aggregates lit, then merged: each sample's
 // color is its aggregate's plus its own emissive (without emissive one of
-// the aggregates' two packed or tone-mapped values). Writes the samples'
+// the aggregates' two lit or tone-mapped values). Writes the samples'
 // colors (or, OUTPUT_AGGREGATES, the two lit colors) and returns the sum
-// the resolve takes. The per-sample colors are written from the packed
-// aggregates, then rewritten for the samples of emissive_mask only: a loop
-// over its bits costs one sample where a branch per sample would cost
-// every sample on a driver that runs both sides (lavapipe, llvmpipe). The
+// the resolve takes. The per-sample colors are written from the
+// aggregates, each rounded as its rank among the aggregate's members
+// (light_sample_rank), then rewritten for the samples of emissive_mask
+// only: a loop over its bits costs one sample where a branch per sample
+// would cost every sample on a driver that runs both sides (lavapipe,
+// llvmpipe). The
 // resolved sum keeps the samples' order (the twin's), so it branches.
 // Rust twin: stages shade per aggregate, then the merge (the aggregate's
 // color + the sample's emissive)
@@ -257,17 +270,17 @@ fn light_merge(xy: vec2<u32>, pixel: u32, points: array<LightPoint, 2>, second: 
         return sum;
     }
     if OUTPUT == OUTPUT_SAMPLES {
-        let packed0 = agaa_pack_r11g11b10(c0);
-        let packed1 = agaa_pack_r11g11b10(c1);
         for (var i = 0u; i < SAMPLES; i++) {
-            lit[pixel * SAMPLES + i] = select(packed0, packed1, ((packed >> i) & 1u) == 1u);
+            let r = light_sample_rank(packed, i);
+            lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10_dithered(select(c0, c1, ((packed >> i) & 1u) == 1u), r.x, r.y);
         }
         var rest = emissive_mask;
         while rest != 0u {
             let i = firstTrailingBit(rest);
             rest &= rest - 1u;
             let c = select(c0, c1, ((packed >> i) & 1u) == 1u) + agaa_gbuffer_emissive(textureLoad(g1, xy, i, 0));
-            lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
+            let r = light_sample_rank(packed, i);
+            lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10_dithered(c, r.x, r.y);
         }
         return sum;
     }
@@ -293,7 +306,8 @@ fn light_sample_color(xy: vec2<u32>, i: u32) -> vec3<f32> {
 }
 
 // SSAA after the barriers: every sample at its own sub-pixel position,
-// plus its emissive. Writes or sums the colors as light_merge does.
+// plus its emissive. Writes (sample i rounded as rank i of SAMPLES) or
+// sums the colors as light_merge does.
 fn light_samples(xy: vec2<u32>, pixel: u32) -> vec3<f32> {
     var sum = vec3<f32>(0.0);
     for (var i = 0u; i < SAMPLES; i++) {
@@ -301,7 +315,7 @@ fn light_samples(xy: vec2<u32>, pixel: u32) -> vec3<f32> {
         if OUTPUT == OUTPUT_RESOLVED {
             sum += frame_resolve_map(c, TONEMAP);
         } else {
-            lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10(c);
+            lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10_dithered(c, i, SAMPLES);
         }
     }
     return sum;
@@ -328,7 +342,7 @@ fn light_rate_samples(tile: vec2<u32>, lid: u32) {
             atomicAdd(&tile_rate_sums[entry * 3u + 1u], q.y);
             atomicAdd(&tile_rate_sums[entry * 3u + 2u], q.z);
         } else {
-            lit[(xy.y * frame.size.x + xy.x) * SAMPLES + i] = agaa_pack_r11g11b10(c);
+            lit[(xy.y * frame.size.x + xy.x) * SAMPLES + i] = agaa_pack_r11g11b10_dithered(c, i, SAMPLES);
         }
     }
 }
