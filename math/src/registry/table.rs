@@ -253,7 +253,10 @@ pub(super) static REGISTRY: &[Entry] = &[
         bound: Bound::ulp(0.0, 0.0, "bit manipulation of the f32 input and an integer comparison of its dropped bits, both exact"),
         hard: [[0.0, 0.0, 0.0, 0.0, 8.0], [65024.0, 65024.0, 64512.0, 7.0, 8.0], [1.0e6, 1.0e6, 1.0e6, 15.0, 16.0], [-1.0, 0.5, 2.0, 3.0, 4.0],
                [6.103515625e-5, 6.0e-5, 1.0e-9, 1.0, 2.0], [1.0078125, 1.0234375, 1.046875, 0.0, 1.0], [1.0078125, 1.0234375, 1.046875, 0.0, 2.0],
-               [1.0078125, 1.0234375, 1.046875, 1.0, 2.0], [0.3, 0.3, 0.3, 20.0, 0.0], [SUB, 1.0e-7, 65023.0, 2.0, 3.0]]),
+               [1.0078125, 1.0234375, 1.046875, 1.0, 2.0], [0.3, 0.3, 0.3, 20.0, 0.0], [SUB, 1.0e-7, 65023.0, 2.0, 3.0],
+               // On a threshold: 2·count·rest = (2(count − rank) − 1)·2^drop
+               // (¾ and ¼ of a step at count 2, rank 0 and 1), which rounds up.
+               [1.01171875, 1.00390625, 1.0234375, 0.0, 2.0], [1.00390625, 1.01171875, 1.0078125, 1.0, 2.0]]),
     entry!(packing::unpack_r11g11b10(packed: U32 => Integer(0, 4294967295)) -> V3,
         bound: Bound::ulp(0.0, 0.0, "assembling f32 bits and a power-of-two scaling: exact"),
         hard: [[0.0], [4294967295.0], [2047.0], [1.0], [4290772992.0], [4194304.0]]),
