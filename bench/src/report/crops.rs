@@ -54,13 +54,15 @@ pub(super) fn decompose(scene: &Scene, w: u32, h: u32, truth: &[Vec3], rows: &[M
     for row in rows.iter().filter(|r| r.mode.is_agaa() && r.prefilter && r.mode.output == Output::Samples) {
         let Some(ssaa) = rows.iter().find(|r| r.mode == Mode::ssaa(row.mode.samples) && r.prefilter) else { continue };
         let total = flip_map(truth, &row.display, w, h);
+        let sampling = flip_map(truth, &ssaa.display, w, h);
         out.push(Decomposition {
             mode: row.name(),
             regions: regions
                 .iter()
                 .map(|(name, rect)| {
                     let r = rect.map_or((0, 0, w, h), |(x, y, c)| (x, y, c, c));
-                    (name.clone(), error_split(truth, &ssaa.display, &row.display, w, r), mean_over(&total, w, *rect))
+                    let split = error_split(truth, &ssaa.display, &row.display, w, r);
+                    (name.clone(), split, mean_over(&total, w, *rect), mean_over(&sampling, w, *rect))
                 })
                 .collect(),
         });

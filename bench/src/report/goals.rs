@@ -144,13 +144,39 @@ impl Report {
                 Some(a.flip <= 1.2 * s.flip),
             );
         }
-        // NDF filtering against none on the door and the pipe, at 8×.
-        let region = |mode: Mode, name: &str| {
+        // Per crop: the mode's FLIP (.0) and SSAA's at the same N (.1).
+        let crop = |mode: Mode, name: &str| {
             self.decompositions
                 .iter()
                 .find(|d| d.mode == mode.name())
-                .and_then(|d| d.regions.iter().find(|r| r.0 == name).map(|r| r.2))
+                .and_then(|d| d.regions.iter().find(|r| r.0 == name).map(|r| (r.2, r.3)))
         };
+        // Issue 24's per crop: the door and pipe within 1.25 × SSAA 8×, the
+        // thin crop at or below SSAA 4×.
+        if let (Some(door), Some(pipe), Some(thin), Some(thin4)) = (
+            crop(default_agaa(8), "door"),
+            crop(default_agaa(8), "pipe"),
+            crop(default_agaa(8), "thin"),
+            crop(default_agaa(4), "thin"),
+        ) {
+            claim(
+                format!(
+                    "{}: door and pipe FLIP ≤ 1.25 × SSAA 8×'s ({:.4} vs {:.4}, {:.4} vs {:.4})",
+                    default_agaa(8).name(),
+                    door.0,
+                    door.1,
+                    pipe.0,
+                    pipe.1
+                ),
+                Some(door.0 <= 1.25 * door.1 && pipe.0 <= 1.25 * pipe.1),
+            );
+            claim(
+                format!("{}: thin crop FLIP ≤ SSAA 4×'s ({:.4} vs {:.4})", default_agaa(8).name(), thin.0, thin4.1),
+                Some(thin.0 <= thin4.1),
+            );
+        }
+        // NDF filtering against none on the door and the pipe, at 8×.
+        let region = |mode: Mode, name: &str| crop(mode, name).map(|r| r.0);
         let none = Mode::agaa(8, NdfMode::None, DEFAULT_SPLIT);
         for ndf in [NdfMode::Toksvig, NdfMode::Sggx, NdfMode::SggxAniso] {
             let m = Mode::agaa(8, ndf, DEFAULT_SPLIT);

@@ -258,11 +258,11 @@ impl Report {
         s.push_str(&self.rate_table());
         s.push_str("## Lights-heavy scene\n\n");
         s.push_str(&self.heavy_table());
-        s.push_str("\n## Error decomposed\n\nMean squared error of the displayed image (sRGB, ×10⁴) against the truth, split so that it adds up: *total* = *sampling* (SSAA N against the truth: what the sample count costs) + *aggregation* (AGAA N against SSAA N: what aggregating costs) + *cross* (2 (A − S)·(S − G): negative where aggregating moves toward the truth); FLIP of the mode beside it.\n\n| mode | region | total | sampling | aggregation | cross | FLIP |\n|---|---|---:|---:|---:|---:|---:|\n");
+        s.push_str("\n## Error decomposed\n\nMean squared error of the displayed image (sRGB, ×10⁴) against the truth, split so that it adds up: *total* = *sampling* (SSAA N against the truth: what the sample count costs) + *aggregation* (AGAA N against SSAA N: what aggregating costs) + *cross* (2 (A − S)·(S − G): negative where aggregating moves toward the truth); FLIP of the mode and of SSAA at the same N beside it.\n\n| mode | region | total | sampling | aggregation | cross | FLIP | SSAA same N FLIP |\n|---|---|---:|---:|---:|---:|---:|---:|\n");
         for d in &self.decompositions {
-            for (region, e, fl) in &d.regions {
+            for (region, e, fl, ssaa) in &d.regions {
                 s.push_str(&format!(
-                    "| {} | {region} | {:.3} | {:.3} | {:.3} | {:.3} | {fl:.4} |\n",
+                    "| {} | {region} | {:.3} | {:.3} | {:.3} | {:.3} | {fl:.4} | {ssaa:.4} |\n",
                     d.mode,
                     1e4 * e.total,
                     1e4 * e.sampling,

@@ -146,8 +146,9 @@ pub struct Decomposition {
     /// The AGAA mode's name.
     pub mode: String,
     /// Region name (`all`, `door`, ...) → the mean squared error split
-    /// (which adds up) and FLIP of the mode against the truth.
-    pub regions: Vec<(String, ErrorSplit, f64)>,
+    /// (which adds up), FLIP of the mode against the truth and FLIP of SSAA
+    /// at the same N.
+    pub regions: Vec<(String, ErrorSplit, f64, f64)>,
 }
 
 /// A mode measured on the validation view ([`Scene::validation`]).
