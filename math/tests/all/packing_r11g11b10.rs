@@ -19,6 +19,11 @@ const GREEN: Channel = Channel { index: 1, shift: 11, mantissa_bits: 6, max: R11
 const BLUE: Channel = Channel { index: 2, shift: 22, mantissa_bits: 5, max: B10_MAX };
 const CHANNELS: [Channel; 3] = [RED, GREEN, BLUE];
 
+/// A color whose channels are log-uniform in `[lo, hi)`, each drawn apart.
+fn log_color(rng: &mut SplitMix, lo: f64, hi: f64) -> Vec3 {
+    Vec3::new(rng.log_range(lo, hi) as f32, rng.log_range(lo, hi) as f32, rng.log_range(lo, hi) as f32)
+}
+
 #[derive(Clone, Copy)]
 struct Channel {
     index: usize,
@@ -196,11 +201,7 @@ fn channels_sit_in_their_documented_bits() {
 fn pack_is_the_nearest_code_of_random_colors() {
     let mut rng = SplitMix(0x7E1E);
     for _ in 0..100_000 {
-        let c = Vec3::new(
-            rng.log_range(1.0e-8, 65536.0) as f32,
-            rng.log_range(1.0e-8, 65536.0) as f32,
-            rng.log_range(1.0e-8, 65536.0) as f32,
-        );
+        let c = log_color(&mut rng, 1.0e-8, 65536.0);
         let word = pack_r11g11b10(c);
         for ch in CHANNELS {
             let x = (ch.get(c) as f64).min(ch.max as f64);
@@ -235,11 +236,7 @@ fn pack_is_the_nearest_code_of_random_colors() {
 fn dithered_codes_average_to_within_a_step_over_twice_the_count() {
     let mut rng = SplitMix(0xD1_7E);
     for round in 0..20_000 {
-        let c = Vec3::new(
-            rng.log_range(1.0e-4, 60000.0) as f32,
-            rng.log_range(1.0e-4, 60000.0) as f32,
-            rng.log_range(1.0e-4, 60000.0) as f32,
-        );
+        let c = log_color(&mut rng, 1.0e-4, 60000.0);
         let n = [2, 3, 4, 5, 7, 8, 16][round % 7];
         let words: Vec<u32> = (0..n).map(|j| pack_r11g11b10_dithered(c, j, n)).collect();
         for ch in CHANNELS {
@@ -274,11 +271,7 @@ fn dithered_codes_average_to_within_a_step_over_twice_the_count() {
 fn dithered_pack_is_the_nearest_pack_where_it_documents_so() {
     let mut rng = SplitMix(0xD1_7F);
     for _ in 0..20_000 {
-        let c = Vec3::new(
-            rng.log_range(1.0e-8, 65536.0) as f32,
-            rng.log_range(1.0e-8, 65536.0) as f32,
-            rng.log_range(1.0e-8, 65536.0) as f32,
-        );
+        let c = log_color(&mut rng, 1.0e-8, 65536.0);
         let j = (rng.log_range(1.0, 64.0) as u32).min(40);
         assert_eq!(pack_r11g11b10_dithered(c, j, 1), pack_r11g11b10(c), "one value: {c:?}");
         assert_eq!(pack_r11g11b10_dithered(c, j, 0), pack_r11g11b10(c), "count 0 is 1: {c:?}");
