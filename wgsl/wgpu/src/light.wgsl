@@ -251,8 +251,8 @@ fn light_sample_rank(packed: u32, i: u32) -> vec2<u32> {
 // (light_sample_rank), then rewritten for the samples of emissive_mask
 // only: a loop over its bits costs one sample where a branch per sample
 // would cost every sample on a driver that runs both sides (lavapipe,
-// llvmpipe). The
-// resolved sum keeps the samples' order (the twin's), so it branches.
+// llvmpipe). The resolved sum keeps the samples' order (the twin's), so it
+// branches.
 // Rust twin: stages shade per aggregate, then the merge (the aggregate's
 // color + the sample's emissive)
 fn light_merge(xy: vec2<u32>, pixel: u32, points: array<LightPoint, 2>, second: bool, packed: u32, emissive_mask: u32) -> vec3<f32> {
