@@ -251,14 +251,6 @@ pub fn per_sample_pixels(mode: Mode, buffers: &FrameBuffers, inputs: &TwinInputs
     out
 }
 
-/// The lit color of each sample of one pixel, unrounded, as the twins
-/// compute it: SSAA shades the sample and adds its emissive; AGAA shades
-/// the aggregates of `mask` (the GPU's own clustering) and each sample
-/// takes its aggregate's color, plus its emissive unless `emissive` is
-/// false (the seed's merge adds it to the rounded color later), or, for a
-/// pixel its [`Rate`] lights sample by sample, SSAA's colors (`per_sample`
-/// overrides that decision). Also the AGAA aggregates' own colors (`None`
-/// when empty) and the rate's decision and tie ([`rate_decision`]).
 /// Each sample's rank among the samples whose color is written as one
 /// value, and their count, for the per-sample colors' dithered rounding
 /// ([`pack_r11g11b10_dithered`]): an aggregate's members (`meta`'s bit for
@@ -282,6 +274,14 @@ pub fn pack_samples(colors: &[Vec3], ranks: &[(u32, u32)]) -> Vec<u32> {
     colors.iter().zip(ranks).map(|(c, &(r, k))| pack_r11g11b10_dithered(*c, r, k)).collect()
 }
 
+/// The lit color of each sample of one pixel, unrounded, as the twins
+/// compute it: SSAA shades the sample and adds its emissive; AGAA shades
+/// the aggregates of `mask` (the GPU's own clustering) and each sample
+/// takes its aggregate's color, plus its emissive unless `emissive` is
+/// false (the seed's merge adds it to the rounded color later), or, for a
+/// pixel its [`Rate`] lights sample by sample, SSAA's colors (`per_sample`
+/// overrides that decision). Also the AGAA aggregates' own colors (`None`
+/// when empty) and the rate's decision and tie ([`rate_decision`]).
 fn pixel_colors(
     mode: Mode,
     px: &[GSample],
