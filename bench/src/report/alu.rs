@@ -207,11 +207,12 @@ pub fn measure_alu(gpu: &Gpu, runs: u32) -> Result<Alu, Error> {
 }
 
 /// `cluster_distance` evaluations per sample in a pixel of one shading
-/// model: each of the two farthest-point sweeps, the assignment to the
-/// second seed, and the several-model split's third-model loop, whose body
-/// the Mesa targets run once, masked off, for every pixel (they run both
+/// model: each of the two farthest-point sweeps, and one reference's
+/// distances, which serve both the assignment to the second seed and the
+/// several-model split's third-model join (`light_assign_clusters`), whose
+/// loop the Mesa targets run at least once for every pixel (they run both
 /// sides of every branch, and a loop until its last lane is done).
-pub const DISTANCES_PER_SAMPLE: u32 = 4;
+pub const DISTANCES_PER_SAMPLE: u32 = 3;
 
 impl super::Report {
     /// The default AGAA mode's per-sample decode and clustering at 8× and
@@ -223,8 +224,8 @@ impl super::Report {
             "Per sample, measured alone ({} evaluations per invocation on inputs built in registers, a baseline that \
              builds and sums the same inputs taken off): the clustering's load of the fields it reads (depth, normal, α², model, emissive bits) {:.3} ns, \
              the aggregation's decode of the material fields it uses {:.3} ns, a `cluster_distance` {:.3} ns, of which the pass runs \
-             {DISTANCES_PER_SAMPLE} per sample (two farthest-point sweeps, the assignment, and the third-model loop's \
-             body, which the Mesa targets run masked for every pixel). *Clustering* is the pass unlit less unclustered; \
+             {DISTANCES_PER_SAMPLE} per sample (two farthest-point sweeps, and one loop for the assignment and the \
+             third-model join, which the Mesa targets run at least once for every pixel). *Clustering* is the pass unlit less unclustered; \
              *loads and sums* is the unclustered pass, what stays without any clustering.\n\n\
              | mode | samples per frame | decode ms (est.) | distances ms (est.) | clustering ms | loads and sums ms |\n\
              |---|---:|---:|---:|---:|---:|\n",

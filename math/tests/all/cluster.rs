@@ -509,7 +509,8 @@ fn the_lobe_criterion_splits_at_kappa_lobe_widths() {
 
 proptest! {
     /// The lighting pass reuses its second sweep's distances from the first
-    /// seed as the assignment's distances to it (`light_split_by_distance`),
+    /// seed as the assignment's distances to it, and takes the second seed's
+    /// distances to the samples for theirs to it (`light_assign_clusters`),
     /// which is exact only if the metric is symmetric to the bit: |a − b| and
     /// the normals' difference negated round alike, max commutes.
     #[test]

@@ -144,33 +144,26 @@ struct LightClusters {
     models: vec2<u32>,
 }
 
-// One model: two farthest-point sweeps seed the aggregates, split by the
-// distance or the lobe criterion; each sample joins its nearer seed.
-// Rust twin: the one-model branch of cluster.rs assign_clusters_with_margin
-fn light_split_by_distance(s: ptr<function, LightSamples>) -> u32 {
+// One model's seeds: two farthest-point sweeps (`to_a` keeps each sample's
+// distance to the second sweep's seed a), and whether they split by the
+// distance or the lobe criterion.
+struct LightSeeds {
+    b: LightSeed,
+    split: bool,
+}
+
+// Rust twin: the sweeps and the split of the one-model branch of
+// cluster.rs assign_clusters_with_margin
+fn light_seeds(s: ptr<function, LightSamples>, to_a: ptr<function, array<f32, 16>>) -> LightSeeds {
     var to_0: array<f32, 16>;
-    var to_a: array<f32, 16>;
     let a = light_farthest_from(s, LightSeed(0u, 0.0, (*s).depth[0], (*s).normal[0], (*s).a2[0]), &to_0);
-    let b = light_farthest_from(s, a, &to_a);
+    let b = light_farthest_from(s, a, to_a);
     let t = frame.split_threshold;
     var split = b.distance > t;
     if LOBE_SPLIT {
         split = b.distance > 0.0 && (t < 0.0 || light_lobe_split(a.depth, a.normal, a.a2, b.depth, b.normal, b.a2, t));
     }
-    var mask = 0u;
-    if SAMPLES > 1u && split {
-        for (var i = 0u; i < SAMPLES; i++) {
-            let to_b = agaa_cluster_distance((*s).model[0], (*s).depth[i], (*s).normal[i], (*s).model[0], b.depth, b.normal);
-            if to_b < to_a[i] {
-                mask |= 1u << i;
-            }
-        }
-        // Labels: aggregate 0 is the one holding sample 0.
-        if (mask & 1u) == 1u {
-            mask ^= (1u << SAMPLES) - 1u;
-        }
-    }
-    return mask;
+    return LightSeeds(b, SAMPLES > 1u && split);
 }
 
 // The samples whose model is `model`, one bit each.
@@ -183,15 +176,20 @@ fn light_model_mask(s: ptr<function, LightSamples>, model: u32) -> u32 {
 }
 
 // Several models: the two most frequent get the aggregates, the smaller id
-// aggregate 0; a third model joins the aggregate holding its nearest
-// sample. The loops run once per distinct model and once per sample of a
-// third model, so where a driver runs both sides of every branch (lavapipe
-// and llvmpipe mask them) a pixel of one model pays O(N) here, not the
-// O(N²) of a pair loop. Sample k's fields are read by a select over the
-// samples, which keeps them registers (a run-time index would put them in
-// memory).
-// Rust twin: the several-model branch of cluster.rs assign_clusters_with_margin
-fn light_split_by_model(s: ptr<function, LightSamples>) -> LightClusters {
+// aggregate 0 (in0 and in1 their samples). The loop runs once per
+// distinct model, so where a driver runs both sides of every branch
+// (lavapipe and llvmpipe mask them) a pixel of one model pays O(N) here,
+// not the O(N²) of a pair loop. Sample k's model is read by a select over
+// the samples, which keeps them registers (a run-time index would put them
+// in memory).
+// Rust twin: the model ranking of cluster.rs assign_clusters_with_margin
+struct LightModels {
+    pair: vec2<u32>,
+    in0: u32,
+    in1: u32,
+}
+
+fn light_model_pair(s: ptr<function, LightSamples>) -> LightModels {
     let all = (1u << SAMPLES) - 1u;
     var first_id = 0u;
     var first_count = 0u;
@@ -218,41 +216,74 @@ fn light_split_by_model(s: ptr<function, LightSamples>) -> LightClusters {
         }
     }
     let pair = vec2<u32>(min(first_id, second_id), max(first_id, second_id));
-    let in0 = light_model_mask(s, pair.x);
-    let in1 = light_model_mask(s, pair.y);
-    var mask = in1;
-    var third = all & ~(in0 | in1);
-    while third != 0u {
-        let i = firstTrailingBit(third);
-        third &= third - 1u;
-        var depth = 0.0;
-        var normal = vec3<f32>(0.0);
-        for (var j = 0u; j < SAMPLES; j++) {
-            depth = select(depth, (*s).depth[j], j == i);
-            normal = select(normal, (*s).normal[j], j == i);
-        }
-        var near0 = 3.4e38;
-        var near1 = 3.4e38;
-        for (var j = 0u; j < SAMPLES; j++) {
-            let d = agaa_cluster_distance(0u, depth, normal, 0u, (*s).depth[j], (*s).normal[j]);
-            near0 = select(near0, min(near0, d), ((in0 >> j) & 1u) == 1u);
-            near1 = select(near1, min(near1, d), ((in1 >> j) & 1u) == 1u);
-        }
-        if near1 < near0 {
-            mask |= 1u << i;
-        }
-    }
-    return LightClusters(mask, pair);
+    return LightModels(pair, light_model_mask(s, pair.x), light_model_mask(s, pair.y));
 }
 
-// Clustering. Rust twin: math/src/cluster.rs assign_clusters
+// A reference's distances to the samples, as the assignment reads them:
+// the nearest of aggregate 0's and of aggregate 1's samples (several
+// models), and the samples nearer to it than to seed a (one model).
+struct LightNear {
+    to0: f32,
+    to1: f32,
+    closer: u32,
+}
+
+// Samples first .. first + LIGHT_CHUNK of the reference's distances.
+fn light_near_chunk(s: ptr<function, LightSamples>, depth: f32, normal: vec3<f32>, m: LightModels, to_a: ptr<function, array<f32, 16>>, first: u32, near: ptr<function, LightNear>) {
+    for (var k = 0u; k < min(SAMPLES, LIGHT_CHUNK); k++) {
+        let j = first + k;
+        let d = agaa_cluster_distance(0u, depth, normal, 0u, (*s).depth[j], (*s).normal[j]);
+        (*near).to0 = select((*near).to0, min((*near).to0, d), ((m.in0 >> j) & 1u) == 1u);
+        (*near).to1 = select((*near).to1, min((*near).to1, d), ((m.in1 >> j) & 1u) == 1u);
+        (*near).closer |= select(0u, 1u << j, d < (*to_a)[j]);
+    }
+}
+
+// Clustering. One model: each sample joins the nearer of the seeds a and b
+// (where they split); several models: a sample of a third model joins the
+// aggregate holding its nearest sample. Both are a reference's distances
+// to every sample (b's, or each third-model sample's; cluster_distance is
+// symmetric to the bit), so one loop serves both: the Mesa targets run
+// both branches and every loop at least once, and one loop of distances
+// costs a vector of lanes one reference's where two loops cost two.
+// Rust twin: math/src/cluster.rs assign_clusters
 fn light_assign_clusters(s: ptr<function, LightSamples>) -> LightClusters {
     if !CLUSTER {
         // One aggregate whatever the samples (a measurement variant).
         return LightClusters(0u, vec2<u32>((*s).model[0]));
     }
-    if (*s).one_model {
-        return LightClusters(light_split_by_distance(s), vec2<u32>((*s).model[0]));
+    var to_a: array<f32, 16>;
+    let seeds = light_seeds(s, &to_a);
+    let m = light_model_pair(s);
+    let one = (*s).one_model;
+    let all = (1u << SAMPLES) - 1u;
+    var pending = select(all & ~(m.in0 | m.in1), select(0u, 1u, seeds.split), one);
+    var mask = select(m.in1, 0u, one);
+    while pending != 0u {
+        let k = firstTrailingBit(pending);
+        pending &= pending - 1u;
+        var depth = seeds.b.depth;
+        var normal = seeds.b.normal;
+        for (var j = 0u; j < SAMPLES; j++) {
+            let pick = !one && j == k;
+            depth = select(depth, (*s).depth[j], pick);
+            normal = select(normal, (*s).normal[j], pick);
+        }
+        var near = LightNear(3.4e38, 3.4e38, 0u);
+        light_near_chunk(s, depth, normal, m, &to_a, 0u, &near);
+        if SAMPLES > 4u {
+            light_near_chunk(s, depth, normal, m, &to_a, 4u, &near);
+        }
+        if SAMPLES > 8u {
+            light_near_chunk(s, depth, normal, m, &to_a, 8u, &near);
+            light_near_chunk(s, depth, normal, m, &to_a, 12u, &near);
+        }
+        if one {
+            // Labels: aggregate 0 is the one holding sample 0.
+            mask = select(near.closer, near.closer ^ all, (near.closer & 1u) == 1u);
+        } else if near.to1 < near.to0 {
+            mask |= 1u << k;
+        }
     }
-    return light_split_by_model(s);
+    return LightClusters(mask, select(m.pair, vec2<u32>((*s).model[0]), one));
 }
