@@ -145,6 +145,44 @@ fn agaa_of_identical_samples_is_ssaa() {
     }
 }
 
+/// A sample exactly as far from both seeds joins the first sweep's seed a,
+/// as `assign_clusters`' strict `to_b < to_a` decides. The twin check
+/// accepts either side at a tie (its margin is 0), so the mask is checked
+/// against one derived by hand. One normal and depths 1, 2, 4, 1: the
+/// sweep from sample 0 finds a = 2 (relative depth ¾, 75 units), the sweep
+/// from a finds b = 0 (75 units, the tie with 3 to the smaller index), and
+/// sample 1 is ½ relative depth (50 units) from either, exactly on every
+/// target (1/2 and 2/4). Nearer b: 0 and 3, mask 0b1001, relabelled so
+/// that aggregate 0 holds sample 0: 0b0110.
+#[test]
+fn a_sample_equidistant_from_both_seeds_joins_the_first_seed() {
+    use agaa_math::cluster::assign_clusters;
+    use agaa_math::stages::MODEL_STANDARD;
+    let (w, h) = (16, 8);
+    let normal = glam::Vec3::new(0.2, -0.1, 1.0).normalize();
+    let pixel: Vec<_> = [1.0, 2.0, 4.0, 1.0]
+        .map(|depth| agaa_math::gbuffer::GSample::new(normal, depth, 0.04, MODEL_STANDARD))
+        .to_vec();
+    let mode = Mode::default_agaa(4).aggregated();
+    assert_eq!(assign_clusters(&pixel, agaa_wgpu::DEFAULT_SPLIT.params()).unwrap().mask, 0b0110, "the Rust twin");
+    let data = agaa_wgpu::GBufferData {
+        width: w,
+        height: h,
+        layers: 4,
+        samples: pixel.iter().copied().cycle().take((w * h * 4) as usize).collect(),
+        objects: Vec::new(),
+    };
+    let scene = Scene::default_scene(4, agaa_bench::scene::DEFAULT_SEED);
+    for h_ in gpu_harnesses() {
+        let gpu = h_.gpu();
+        let pipeline = Renderer::new(gpu, &scene, w, h).unwrap();
+        let (_, buffers) = pipeline.render_gbuffer(gpu, mode, &data).unwrap();
+        for (x, y) in (0..h).flat_map(|y| (0..w).map(move |x| (x, y))) {
+            assert_eq!(buffers.meta_of(x, y) & 0xf, 0b0110, "{}: pixel ({x}, {y})", gpu.target);
+        }
+    }
+}
+
 /// Relative difference allowed between two views of one point's color:
 /// the fused resolve rounds nothing to R11G11B10F, so what differs is the
 /// point rebuilt from another depth and pixel position (a few ULP each)
