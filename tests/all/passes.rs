@@ -1,6 +1,7 @@
 //! Every AGAA pass against its Rust twin on every GPU target, 160×90 at 4×
 //! and 8×: clustering identical except accepted ties, lit colors within one
-//! R11G11B10F code, merged colors bit for bit, the resolve within 2⁻¹⁸, the
+//! R11G11B10F code and each aggregate's dithered codes averaging to within
+//! step/(2·members) of its color, merged colors bit for bit, the resolve within 2⁻¹⁸, the
 //! whole frame within a stated tolerance of the Rust pipeline; AGAA of
 //! identical samples is SSAA; shading models never mix.
 

@@ -43,6 +43,12 @@ pub const CLUSTER_RANGE: f32 =
 /// to adjacent codes.
 pub const LIT_CODES: u32 = 1;
 
+/// The twins' lit colors differ by at most this much relative to the color
+/// ([`LIT_CODES`]' rounding, ≲ 10⁻⁴): the slack of the dither's bound on a
+/// member mean against the twin's color, a fifth of the smallest bound it
+/// is added to (a step over 32 at 16 members, 2⁻¹¹ relative).
+pub const DITHER_TWIN_REL: f32 = 1.0e-4;
+
 /// Largest |Δ| per channel of a resolved pixel against the twin's resolve
 /// of the same per-sample colors: the tone map's division (2.5 ULP on a GPU)
 /// and the sum of ≤ 16 terms below 1: 2⁻¹⁸.
@@ -76,6 +82,11 @@ pub struct PassCheck {
     pub merged_exact: usize,
     /// Largest |Δ| of a resolved channel against the twin's resolve.
     pub resolve_worst: f32,
+    /// Aggregate channels whose members' dithered codes were averaged
+    /// against the twin's color ([`DITHER_TWIN_REL`]).
+    pub dither_compared: usize,
+    /// Largest |mean of the codes − the twin's color| over its bound.
+    pub dither_worst: f32,
     /// Pixels the twin lights sample by sample ([`Rate::Above`]).
     pub pixels_per_sample: usize,
     /// Pixels whose predicted error is within [`RATE_TIE`] of the
@@ -95,7 +106,7 @@ impl PassCheck {
     /// A one-paragraph summary.
     pub fn summary(&self) -> String {
         format!(
-            "clustering: {} pixels, {} accepted ties; per sample: {} pixels, {} rate ties; lit: {}/{} bit-exact, worst {} codes; merged: {}/{} bit-exact; resolve: worst {:.2e}; {} failures{}",
+            "clustering: {} pixels, {} accepted ties; per sample: {} pixels, {} rate ties; lit: {}/{} bit-exact, worst {} codes; dither: {} channels, worst {:.2} of the bound; merged: {}/{} bit-exact; resolve: worst {:.2e}; {} failures{}",
             self.pixels,
             self.accepted_ties,
             self.pixels_per_sample,
@@ -103,6 +114,8 @@ impl PassCheck {
             self.lit_exact,
             self.lit_compared,
             self.lit_worst_codes,
+            self.dither_compared,
+            self.dither_worst,
             self.merged_exact,
             self.merged_compared,
             self.resolve_worst,
@@ -325,6 +338,53 @@ fn pixel_colors(
     }
 }
 
+/// The dither's promise on the GPU's per-sample codes, against an oracle
+/// the pass did not compute (the twin's aggregate colors): per channel, the
+/// members of an aggregate average to within step/(2·members) of its color
+/// (`pack_r11g11b10_dithered`; half a step for one member), plus
+/// [`DITHER_TWIN_REL`] of it. The per-code comparison allows a code either
+/// way, so this is what sees a member's rounding decided for the wrong
+/// count or rank. Aggregates with an emissive member (its color is its
+/// own) and channels in the denormal codes (rounded to nearest) or at the
+/// format's largest finite value are left out.
+fn check_dither(
+    out: &mut PassCheck,
+    agg: &[Option<Vec3>; 2],
+    px: &[GSample],
+    meta: u32,
+    codes: &[u32],
+    at: (u32, u32),
+) {
+    for (k, c) in agg.iter().enumerate() {
+        let Some(c) = c else { continue };
+        let members: Vec<usize> = (0..codes.len()).filter(|&i| meta_aggregate(meta, i as u32) as usize == k).collect();
+        if members.is_empty() || members.iter().any(|&i| px[i].emissive != Vec3::ZERO) {
+            continue;
+        }
+        let count = members.len() as f32;
+        let mean = members.iter().map(|&i| unpack_r11g11b10(codes[i])).sum::<Vec3>() / count;
+        for (ch, mantissa_bits, max) in [(0, 6, 65024.0), (1, 6, 65024.0), (2, 5, 64512.0)] {
+            let x = c[ch];
+            if !(1.0 / 16384.0..max).contains(&x) {
+                continue;
+            }
+            let step = 2f32.powi(x.log2().floor() as i32 - mantissa_bits);
+            let cells = if members.len() == 1 { 2.0 } else { 2.0 * count };
+            let bound = step / cells + DITHER_TWIN_REL * x;
+            let off = (mean[ch] - x).abs();
+            out.dither_compared += 1;
+            out.dither_worst = out.dither_worst.max(off / bound);
+            if off > bound {
+                out.fail(format!(
+                    "pixel {at:?} aggregate {k} channel {ch}: its {} members' codes average {} against the twin's {x} (bound {bound:e})",
+                    members.len(),
+                    mean[ch]
+                ));
+            }
+        }
+    }
+}
+
 /// Checks every pass of a frame rendered in `mode` against the twins.
 pub fn check_frame(mode: Mode, frame: &Frame, buffers: &FrameBuffers, inputs: &TwinInputs<'_>) -> PassCheck {
     let g = &buffers.gbuffer;
@@ -383,6 +443,10 @@ pub fn check_frame(mode: Mode, frame: &Frame, buffers: &FrameBuffers, inputs: &T
                     for (i, code) in codes.into_iter().enumerate() {
                         let slot = p * n as usize + i;
                         compare_lit(&mut out, slot, code, buffers.samples[slot], px, x, y);
+                    }
+                    if mode.is_agaa() && !lit_per_sample {
+                        let gpu = &buffers.samples[p * n as usize..(p + 1) * n as usize];
+                        check_dither(&mut out, &agg, px, meta, gpu, (x, y));
                     }
                     let gpu: Vec<Vec3> =
                         (0..n as usize).map(|i| unpack_r11g11b10(buffers.samples[p * n as usize + i])).collect();
