@@ -242,13 +242,61 @@ fn light_sample_rank(packed: u32, i: u32) -> vec2<u32> {
     return vec2<u32>(countOneBits(members & ((1u << i) - 1u)), countOneBits(members));
 }
 
+// One aggregate's color as its members' R11G11B10F codes: each channel's
+// code rounded down, or to nearest even where agaa_pack_ufloat_dithered
+// does not dither (one member, a denormal code), and how many of the top
+// ranks round up (none where it does not dither). The rounding decision is
+// made once per aggregate, where each member's code would make it again.
+struct LightDither {
+    kept: u32,
+    up: vec3<u32>,
+}
+
+// agaa_pack_ufloat_dithered's decision for every rank of n at once: rank j
+// rounds up iff 2·n·rest ≥ (2(n − j) − 1)·2^drop. The right side is a
+// multiple of 2^drop, so that is q ≥ 2(n − j) − 1 with q = ⌊2·n·rest / 2^drop⌋,
+// and as 2(n − j) − 1 is odd, n − j ≤ ⌊(q + 1)/2⌋ = up: the top `up` ranks
+// round up. `rne` is the channel's code rounded to nearest even.
+fn light_dither_channel(x: f32, mantissa_bits: u32, max_value: f32, n: u32, rne: u32) -> vec2<u32> {
+    let c = clamp(x, 0.0, max_value);
+    if n == 1u || c < 1.0 / 16384.0 {
+        return vec2<u32>(rne, 0u);
+    }
+    let drop = 23u - mantissa_bits;
+    let bits = bitcast<u32>(c);
+    let kept = (((bits >> 23u) + 15u - 127u) << mantissa_bits) | ((bits & 0x007fffffu) >> drop);
+    let rest = bits & ((1u << drop) - 1u);
+    return vec2<u32>(kept, (((2u * n * rest) >> drop) + 1u) / 2u);
+}
+
+// The members' codes of an aggregate of `count` samples and color c.
+fn light_dither(c: vec3<f32>, count: u32) -> LightDither {
+    let n = clamp(count, 1u, 16u);
+    let rne = agaa_pack_r11g11b10(c);
+    let r = light_dither_channel(c.x, 6u, AGAA_R11_MAX, n, rne & 0x7ffu);
+    let g = light_dither_channel(c.y, 6u, AGAA_R11_MAX, n, (rne >> 11u) & 0x7ffu);
+    let b = light_dither_channel(c.z, 5u, AGAA_B10_MAX, n, rne >> 22u);
+    return LightDither(r.x | (g.x << 11u) | (b.x << 22u), vec3<u32>(r.y, g.y, b.y));
+}
+
+// The code of rank `rank` < `count` from its aggregate's LightDither
+// (kept, up): agaa_pack_r11g11b10_dithered(c, rank, count), bit for bit
+// (its clamps change nothing here: a member's rank is below the members'
+// count, at most 16). A rounded-up channel stays inside its field: a
+// channel whose rest is not zero is below the largest finite code.
+fn light_dithered_code(kept: u32, up: vec3<u32>, rank: u32, count: u32) -> u32 {
+    let round_up = vec3<u32>(rank) + up >= vec3<u32>(count);
+    return kept + select(0u, 1u, round_up.x) + select(0u, 1u << 11u, round_up.y) + select(0u, 1u << 22u, round_up.z);
+}
+
 // AGAA after the barriers: the aggregates lit, then merged: each sample's
 // color is its aggregate's plus its own emissive (without emissive one of
 // the aggregates' two lit or tone-mapped values). Writes the samples'
 // colors (or, OUTPUT_AGGREGATES, the two lit colors) and returns the sum
 // the resolve takes. The per-sample colors are written from the
 // aggregates, each rounded as its rank among the aggregate's members
-// (light_sample_rank), then rewritten for the samples of emissive_mask
+// (light_sample_rank; the rounding decided once per aggregate,
+// light_dither), then rewritten for the samples of emissive_mask
 // only: a loop over its bits costs one sample where a branch per sample
 // would cost every sample on a driver that runs both sides (lavapipe,
 // llvmpipe). The resolved sum keeps the samples' order (the twin's), so it
@@ -270,9 +318,13 @@ fn light_merge(xy: vec2<u32>, pixel: u32, points: array<LightPoint, 2>, second: 
         return sum;
     }
     if OUTPUT == OUTPUT_SAMPLES {
+        let in1 = countOneBits(packed & ((1u << SAMPLES) - 1u));
+        let d0 = light_dither(c0, SAMPLES - in1);
+        let d1 = light_dither(c1, in1);
         for (var i = 0u; i < SAMPLES; i++) {
             let r = light_sample_rank(packed, i);
-            lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10_dithered(select(c0, c1, ((packed >> i) & 1u) == 1u), r.x, r.y);
+            let second_i = ((packed >> i) & 1u) == 1u;
+            lit[pixel * SAMPLES + i] = light_dithered_code(select(d0.kept, d1.kept, second_i), select(d0.up, d1.up, second_i), r.x, r.y);
         }
         var rest = emissive_mask;
         while rest != 0u {
