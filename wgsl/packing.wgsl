@@ -84,10 +84,22 @@ fn agaa_pack_r11g11b10(c: vec3<f32>) -> u32 {
 // Mirror: math/src/packing/formulas.rs pack_ufloat_dithered
 fn agaa_pack_ufloat_dithered(x: f32, mantissa_bits: u32, max_value: f32, rank: u32, count: u32) -> u32 {
     let n = clamp(count, 1u, 16u);
-    let j = min(rank, n - 1u);
+    let d = agaa_ufloat_dither(x, mantissa_bits, max_value, n);
+    return d.x + select(0u, 1u, min(rank, n - 1u) + d.y >= n);
+}
+
+// @private
+// agaa_pack_ufloat_dithered's decision for every rank of count at once:
+// (kept, up), the code rounded down (to nearest even where it does not
+// dither) and how many of the top ranks round up: rank j rounds up iff
+// j + up ≥ count (up = ⌊(⌊2·n·rest / 2^drop⌋ + 1)/2⌋, a shift: naga
+// writes an integer division as a helper function).
+// Mirror: math/src/packing/formulas.rs ufloat_dither
+fn agaa_ufloat_dither(x: f32, mantissa_bits: u32, max_value: f32, count: u32) -> vec2<u32> {
+    let n = clamp(count, 1u, 16u);
     let c = clamp(x, 0.0, max_value);
     if n == 1u || c < 1.0 / 16384.0 {
-        return agaa_pack_ufloat(x, mantissa_bits, max_value);
+        return vec2<u32>(agaa_pack_ufloat(x, mantissa_bits, max_value), 0u);
     }
     let drop = 23u - mantissa_bits;
     let bits = bitcast<u32>(c);
@@ -95,10 +107,7 @@ fn agaa_pack_ufloat_dithered(x: f32, mantissa_bits: u32, max_value: f32, rank: u
     let mantissa = bits & 0x007fffffu;
     let kept = (exponent << mantissa_bits) | (mantissa >> drop);
     let rest = mantissa & ((1u << drop) - 1u);
-    if 2u * n * rest >= (2u * (n - j) - 1u) << drop {
-        return kept + 1u;
-    }
-    return kept;
+    return vec2<u32>(kept, (((2u * n * rest) >> drop) + 1u) >> 1u);
 }
 
 // R11G11B10F bits with each channel's rounding dithered as value rank of

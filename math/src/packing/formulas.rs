@@ -133,10 +133,25 @@ pub fn pack_r11g11b10(c: V3) -> u32 {
 #[inline]
 pub fn pack_ufloat_dithered(x: F, mantissa_bits: u32, max: F, rank: u32, count: u32) -> u32 {
     let n = count.clamp(1, 16);
-    let j = rank.min(n - 1);
+    let [kept, up] = ufloat_dither(x, mantissa_bits, max, n);
+    kept + u32::from(rank.min(n - 1) + up >= n)
+}
+
+/// [`pack_ufloat_dithered`]'s rounding decision for every rank of `count`
+/// at once: `[kept, up]`, the code rounded down (to nearest even where it
+/// does not dither) and how many of the top ranks round up, so rank `j`
+/// rounds up iff `j + up ≥ count`. The comparison's right side
+/// `(2(n − j) − 1)·2^drop` is a multiple of `2^drop`, so it is
+/// `q ≥ 2(n − j) − 1` with `q = ⌊2·n·rest / 2^drop⌋`, and as `2(n − j) − 1`
+/// is odd, `n − j ≤ ⌊(q + 1)/2⌋ = up`. The lighting pass decides it once
+/// per aggregate for all its members (`wgsl/wgpu/src/light.wgsl`). Private
+/// helper of the twins.
+#[inline]
+pub fn ufloat_dither(x: F, mantissa_bits: u32, max: F, count: u32) -> [u32; 2] {
+    let n = count.clamp(1, 16);
     let c = clamp_nan_lo(x, 0.0, max) as f32;
     if n == 1 || c < 1.0 / 16384.0 {
-        return pack_ufloat(x, mantissa_bits, max);
+        return [pack_ufloat(x, mantissa_bits, max), 0];
     }
     let drop = 23 - mantissa_bits;
     let bits = c.to_bits();
@@ -144,7 +159,7 @@ pub fn pack_ufloat_dithered(x: F, mantissa_bits: u32, max: F, rank: u32, count: 
     let mantissa = bits & 0x007f_ffff;
     let kept = (exponent << mantissa_bits) | (mantissa >> drop);
     let rest = mantissa & ((1u32 << drop) - 1);
-    if 2 * n * rest >= (2 * (n - j) - 1) << drop { kept + 1 } else { kept }
+    [kept, (((2 * n * rest) >> drop) + 1) >> 1]
 }
 
 /// [`pack_r11g11b10`] with each channel's rounding dithered as value

@@ -242,48 +242,28 @@ fn light_sample_rank(packed: u32, i: u32) -> vec2<u32> {
     return vec2<u32>(countOneBits(members & ((1u << i) - 1u)), countOneBits(members));
 }
 
-// One aggregate's color as its members' R11G11B10F codes: each channel's
-// code rounded down, or to nearest even where agaa_pack_ufloat_dithered
-// does not dither (one member, a denormal code), and how many of the top
-// ranks round up (none where it does not dither). The rounding decision is
-// made once per aggregate, where each member's code would make it again.
+// One aggregate's color as its members' R11G11B10F codes: per channel
+// agaa_ufloat_dither's kept code and how many of the top ranks round up,
+// decided once per aggregate where each member's code would decide it again.
 struct LightDither {
     kept: u32,
     up: vec3<u32>,
 }
 
-// agaa_pack_ufloat_dithered's decision for every rank of n at once: rank j
-// rounds up iff 2·n·rest ≥ (2(n − j) − 1)·2^drop. The right side is a
-// multiple of 2^drop, so that is q ≥ 2(n − j) − 1 with q = ⌊2·n·rest / 2^drop⌋,
-// and as 2(n − j) − 1 is odd, n − j ≤ ⌊(q + 1)/2⌋ = up: the top `up` ranks
-// round up. `rne` is the channel's code rounded to nearest even.
-fn light_dither_channel(x: f32, mantissa_bits: u32, max_value: f32, n: u32, rne: u32) -> vec2<u32> {
-    let c = clamp(x, 0.0, max_value);
-    if n == 1u || c < 1.0 / 16384.0 {
-        return vec2<u32>(rne, 0u);
-    }
-    let drop = 23u - mantissa_bits;
-    let bits = bitcast<u32>(c);
-    let kept = (((bits >> 23u) + 15u - 127u) << mantissa_bits) | ((bits & 0x007fffffu) >> drop);
-    let rest = bits & ((1u << drop) - 1u);
-    return vec2<u32>(kept, (((2u * n * rest) >> drop) + 1u) / 2u);
-}
-
 // The members' codes of an aggregate of `count` samples and color c.
 fn light_dither(c: vec3<f32>, count: u32) -> LightDither {
-    let n = clamp(count, 1u, 16u);
-    let rne = agaa_pack_r11g11b10(c);
-    let r = light_dither_channel(c.x, 6u, AGAA_R11_MAX, n, rne & 0x7ffu);
-    let g = light_dither_channel(c.y, 6u, AGAA_R11_MAX, n, (rne >> 11u) & 0x7ffu);
-    let b = light_dither_channel(c.z, 5u, AGAA_B10_MAX, n, rne >> 22u);
+    let r = agaa_ufloat_dither(c.x, 6u, AGAA_R11_MAX, count);
+    let g = agaa_ufloat_dither(c.y, 6u, AGAA_R11_MAX, count);
+    let b = agaa_ufloat_dither(c.z, 5u, AGAA_B10_MAX, count);
     return LightDither(r.x | (g.x << 11u) | (b.x << 22u), vec3<u32>(r.y, g.y, b.y));
 }
 
 // The code of rank `rank` < `count` from its aggregate's LightDither
-// (kept, up): agaa_pack_r11g11b10_dithered(c, rank, count), bit for bit
-// (its clamps change nothing here: a member's rank is below the members'
-// count, at most 16). A rounded-up channel stays inside its field: a
-// channel whose rest is not zero is below the largest finite code.
+// (kept, up): agaa_pack_ufloat_dithered's `rank + up ≥ count` per channel,
+// so agaa_pack_r11g11b10_dithered(c, rank, count) bit for bit (its clamps
+// change nothing here: a member's rank is below the members' count, at
+// most 16). A rounded-up channel stays inside its field: a channel whose
+// dropped bits are not zero is below the largest finite code.
 fn light_dithered_code(kept: u32, up: vec3<u32>, rank: u32, count: u32) -> u32 {
     let round_up = vec3<u32>(rank) + up >= vec3<u32>(count);
     return kept + select(0u, 1u, round_up.x) + select(0u, 1u << 11u, round_up.y) + select(0u, 1u << 22u, round_up.z);
