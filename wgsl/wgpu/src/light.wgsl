@@ -392,7 +392,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
     var error = 0.0;
     if inside && AGAA {
         var s = light_load_samples(xy);
-        let c = light_assign_clusters(&s);
+        let c = light_assign_clusters(xy, &s);
         packed = agaa_meta_pack(SAMPLES, c.mask, c.models.x, c.models.y);
         points = light_aggregate_samples(xy, &s, c, &error);
         second = FIXED || c.mask != 0u;

@@ -38,8 +38,8 @@ struct LightSamples {
     depth: array<f32, 16>,
     a2: array<f32, 16>,
     model: array<u32, 16>,
-    // Whether every sample has model[0].
-    one_model: bool,
+    // Bit i set when sample i has model[0] (all SAMPLES bits: one model).
+    same0: u32,
     // Bit i set when sample i has an emissive (gbuffer_emissive_bits not
     // 0): the merge reloads only those samples' emissive.
     emissive_mask: u32,
@@ -67,7 +67,7 @@ fn light_load_chunk(xy: vec2<u32>, first: u32, s: ptr<function, LightSamples>) {
         (*s).a2[i] = agaa_gbuffer_a2_widened(surface);
         (*s).model[i] = agaa_gbuffer_shading_model(material);
         (*s).emissive_mask |= select(0u, 1u << i, agaa_gbuffer_emissive_bits(material) != 0u);
-        (*s).one_model = (*s).one_model && (*s).model[i] == (*s).model[0];
+        (*s).same0 |= select(0u, 1u << i, (*s).model[i] == (*s).model[0]);
         (*s).bounds = light_bounds_add((*s).bounds, (*s).depth[i], (*s).model[i]);
     }
 }
@@ -75,7 +75,7 @@ fn light_load_chunk(xy: vec2<u32>, first: u32, s: ptr<function, LightSamples>) {
 // A pixel's samples loaded, decoded, and their bounds and masks.
 fn light_load_samples(xy: vec2<u32>) -> LightSamples {
     var s: LightSamples;
-    s.one_model = true;
+    s.same0 = 0u;
     s.emissive_mask = 0u;
     s.bounds = LightBounds(3.4e38, 0.0);
     light_load_chunk(xy, 0u, &s);
@@ -177,11 +177,15 @@ fn light_model_mask(s: ptr<function, LightSamples>, model: u32) -> u32 {
 
 // Several models: the two most frequent get the aggregates, the smaller id
 // aggregate 0 (in0 and in1 their samples). The loop runs once per
-// distinct model, so where a driver runs both sides of every branch
-// (lavapipe and llvmpipe mask them) a pixel of one model pays O(N) here,
-// not the O(N²) of a pair loop. Sample k's model is read by a select over
-// the samples, which keeps them registers (a run-time index would put them
-// in memory).
+// distinct model after model[0], whose samples the load marked (same0),
+// so where a driver runs both sides of every branch (lavapipe and llvmpipe
+// mask them) a pixel of one model pays one masked pass, O(N), not the
+// O(N²) of a pair loop. Each model's mask is kept with its rank, so the
+// pair's masks are not counted again. Sample k's model is decoded again
+// from its texel (the same function on the same bits as the load's), a
+// fetch that costs less than a select over the samples (a run-time index
+// into them would put them in memory). k is past the samples only on a
+// lane the loop has masked off, whose fetch WGSL bounds and nothing reads.
 // Rust twin: the model ranking of cluster.rs assign_clusters_with_margin
 struct LightModels {
     pair: vec2<u32>,
@@ -189,34 +193,31 @@ struct LightModels {
     in1: u32,
 }
 
-fn light_model_pair(s: ptr<function, LightSamples>) -> LightModels {
+fn light_model_pair(xy: vec2<u32>, s: ptr<function, LightSamples>) -> LightModels {
     let all = (1u << SAMPLES) - 1u;
-    var first_id = 0u;
-    var first_count = 0u;
+    var first_id = (*s).model[0];
+    var first_mask = (*s).same0;
     var second_id = 0u;
-    var second_count = 0u;
-    var rest = all;
+    var second_mask = 0u;
+    var rest = all & ~first_mask;
     while rest != 0u {
         let k = firstTrailingBit(rest);
-        var model = 0u;
-        for (var j = 0u; j < SAMPLES; j++) {
-            model = select(model, (*s).model[j], j == k);
-        }
+        let model = agaa_gbuffer_shading_model(textureLoad(g1, xy, k, 0));
         let same = light_model_mask(s, model);
         rest &= ~same;
         let count = countOneBits(same);
-        if light_ranks_before(count, model, first_count, first_id) {
+        if light_ranks_before(count, model, countOneBits(first_mask), first_id) {
             second_id = first_id;
-            second_count = first_count;
+            second_mask = first_mask;
             first_id = model;
-            first_count = count;
-        } else if second_count == 0u || light_ranks_before(count, model, second_count, second_id) {
+            first_mask = same;
+        } else if second_mask == 0u || light_ranks_before(count, model, countOneBits(second_mask), second_id) {
             second_id = model;
-            second_count = count;
+            second_mask = same;
         }
     }
     let pair = vec2<u32>(min(first_id, second_id), max(first_id, second_id));
-    return LightModels(pair, light_model_mask(s, pair.x), light_model_mask(s, pair.y));
+    return LightModels(pair, select(second_mask, first_mask, pair.x == first_id), select(second_mask, first_mask, pair.y == first_id));
 }
 
 // A reference's distances to the samples, as the assignment reads them:
@@ -245,30 +246,28 @@ fn light_near_chunk(s: ptr<function, LightSamples>, depth: f32, normal: vec3<f32
 // to every sample (b's, or each third-model sample's; cluster_distance is
 // symmetric to the bit), so one loop serves both: the Mesa targets run
 // both branches and every loop at least once, and one loop of distances
-// costs a vector of lanes one reference's where two loops cost two.
+// costs a vector of lanes one reference's where two loops cost two. A
+// third-model reference is decoded again from its texel, as
+// light_model_pair reads a model.
 // Rust twin: math/src/cluster.rs assign_clusters
-fn light_assign_clusters(s: ptr<function, LightSamples>) -> LightClusters {
+fn light_assign_clusters(xy: vec2<u32>, s: ptr<function, LightSamples>) -> LightClusters {
     if !CLUSTER {
         // One aggregate whatever the samples (a measurement variant).
         return LightClusters(0u, vec2<u32>((*s).model[0]));
     }
     var to_a: array<f32, 16>;
     let seeds = light_seeds(s, &to_a);
-    let m = light_model_pair(s);
-    let one = (*s).one_model;
+    let m = light_model_pair(xy, s);
     let all = (1u << SAMPLES) - 1u;
+    let one = (*s).same0 == all;
     var pending = select(all & ~(m.in0 | m.in1), select(0u, 1u, seeds.split), one);
     var mask = select(m.in1, 0u, one);
     while pending != 0u {
         let k = firstTrailingBit(pending);
         pending &= pending - 1u;
-        var depth = seeds.b.depth;
-        var normal = seeds.b.normal;
-        for (var j = 0u; j < SAMPLES; j++) {
-            let pick = !one && j == k;
-            depth = select(depth, (*s).depth[j], pick);
-            normal = select(normal, (*s).normal[j], pick);
-        }
+        let surface = textureLoad(g0, xy, k, 0);
+        let depth = select(agaa_gbuffer_depth(surface), seeds.b.depth, one);
+        let normal = select(agaa_gbuffer_normal(surface), seeds.b.normal, one);
         var near = LightNear(3.4e38, 3.4e38, 0u);
         light_near_chunk(s, depth, normal, m, &to_a, 0u, &near);
         if SAMPLES > 4u {
