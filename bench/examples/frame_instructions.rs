@@ -1,0 +1,74 @@
+//! Renders one mode's lighting-pass variant K times at 160×96, for an
+//! instruction count under valgrind: a measure of a shader change that the
+//! host's load does not move (this machine's timings vary 2× by the hour,
+//! an instruction count by about 0.01%).
+//!
+//! A frame's count is the run with K = 2 less the run with K = 1 (both
+//! compile the same pipelines). Mesa's shader cache is keyed by the CPU's
+//! features, which valgrind reports otherwise, so one run under valgrind
+//! warms it first; `[???]` entries of `callgrind_annotate` are the JIT
+//! code (every pass's; the fill's is the same for every variant):
+//!
+//! ```sh
+//! cargo build --release -p agaa-bench --example frame_instructions
+//! bin=target/release/examples/frame_instructions
+//! export LP_NUM_THREADS=1
+//! valgrind --tool=none $bin 1 16 unlit agaa >/dev/null 2>&1
+//! for k in 1 2; do valgrind --tool=callgrind --cache-sim=no --callgrind-out-file=/tmp/ir.$k $bin $k 16 unlit agaa; done
+//! for k in 1 2; do callgrind_annotate --threshold=100 /tmp/ir.$k | grep '\[???\]' | awk '{gsub(",","",$1); s+=$1} END {print s}'; done
+//! ```
+//!
+//! Arguments: K, the samples (1, 2, 4, 8, 16), `full`, `unlit` or
+//! `unclustered`, and `agaa` (aggregated, the default NDF and split) or
+//! `ssaa`. Exits 2 on bad arguments, 3 when the device fails.
+
+use agaa_bench::gpu::Gpu;
+use agaa_bench::pipeline::frame::Renderer;
+use agaa_bench::scene::raycast::Prefilter;
+use agaa_bench::scene::{DEFAULT_SEED, Scene};
+use agaa_bench::target::Target;
+use agaa_wgpu::{DEFAULT_NDF, DEFAULT_SPLIT, Mode, Variant};
+use std::process::ExitCode;
+
+fn parse(args: &[String]) -> Option<(u32, Mode, Variant)> {
+    let [k, n, variant, method] = args else { return None };
+    let (k, n): (u32, u32) = (k.parse().ok()?, n.parse().ok()?);
+    agaa_wgpu::standard_pattern(n)?;
+    let variant = match variant.as_str() {
+        "full" => Variant::FULL,
+        "unlit" => Variant::UNLIT,
+        "unclustered" => Variant::UNLIT_UNCLUSTERED,
+        _ => return None,
+    };
+    let mode = match method.as_str() {
+        "agaa" => Mode::agaa(n, DEFAULT_NDF, DEFAULT_SPLIT),
+        "ssaa" => Mode::ssaa(n),
+        _ => return None,
+    };
+    Some((k, mode, variant))
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let Some((k, mode, variant)) = parse(&args) else {
+        eprintln!("usage: frame_instructions K SAMPLES full|unlit|unclustered agaa|ssaa");
+        return ExitCode::from(2);
+    };
+    let gpu = match Gpu::open(Target::Vulkan) {
+        Ok(gpu) => gpu,
+        Err(e) => {
+            eprintln!("{e}");
+            return ExitCode::from(3);
+        }
+    };
+    let scene = Scene::default_scene(64, DEFAULT_SEED);
+    let frames = Renderer::new(&gpu, &scene, 160, 96)
+        .and_then(|r| (0..k).try_for_each(|_| r.render_variant(&gpu, mode, Prefilter::DEFAULT, variant).map(drop)));
+    match frames {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("{e}");
+            ExitCode::from(3)
+        }
+    }
+}
