@@ -184,8 +184,7 @@ fn light_model_mask(s: ptr<function, LightSamples>, model: u32) -> u32 {
 // pair's masks are not counted again. Sample k's model is decoded again
 // from its texel (the same function on the same bits as the load's), a
 // fetch that costs less than a select over the samples (a run-time index
-// into them would put them in memory). k is past the samples only on a
-// lane the loop has masked off, whose fetch WGSL bounds and nothing reads.
+// into them would put them in memory).
 // Rust twin: the model ranking of cluster.rs assign_clusters_with_margin
 struct LightModels {
     pair: vec2<u32>,
