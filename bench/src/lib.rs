@@ -23,7 +23,9 @@
 //!
 //! No features. It enables `agaa-math`'s `registry` and `agaa-wgsl`'s
 //! `harness`. `examples/consumer.rs` is a renderer's use of both crates
-//! (its own pass, composed plain, under naga_oil and under WESL).
+//! (its own pass, composed plain, under naga_oil and under WESL);
+//! `examples/frame_instructions.rs` renders one mode's variant for
+//! valgrind's count of a frame's instructions.
 
 pub mod calibrate;
 pub mod cases;
