@@ -19,7 +19,8 @@ fn agaa_cluster_distance(model_a: u32, depth_a: f32, normal_a: vec3<f32>, model_
     let dz = saturate(abs(depth_a - depth_b) / scale);
     let dn_v = normal_a - normal_b;
     let dn = saturate(0.5 * sqrt(dot(dn_v, dn_v)));
-    return dz / AGAA_CLUSTER_DEPTH_TOL + dn / AGAA_CLUSTER_NORMAL_TOL;
+    // The reciprocals fold to constants, as in the mirror.
+    return dz * (1.0 / AGAA_CLUSTER_DEPTH_TOL) + dn * (1.0 / AGAA_CLUSTER_NORMAL_TOL);
 }
 
 // Bits 0..8 one bit per sample, 8..12 and 12..16 the models (N ≤ 8);

@@ -39,7 +39,11 @@ pub fn cluster_distance(model_a: u32, depth_a: F, normal_a: V3, model_b: u32, de
     let scale = depth_a.abs().max(depth_b.abs()).max(MIN_CLUSTER_DEPTH);
     let dz = saturate((depth_a - depth_b).abs() / scale);
     let dn = saturate(0.5 * (normal_a - normal_b).length());
-    dz / CLUSTER_DEPTH_TOL + dn / CLUSTER_NORMAL_TOL
+    // Each term times its tolerance's reciprocal, a constant folded by one
+    // IEEE division (the same in Rust and WGSL): a division by a constant
+    // that is not a power of two stays a divide on the Mesa targets, and
+    // the lighting pass runs three distances per sample.
+    dz * (1.0 / CLUSTER_DEPTH_TOL) + dn * (1.0 / CLUSTER_NORMAL_TOL)
 }
 
 /// Packs the per-sample aggregate bits and the two shading models.
