@@ -28,7 +28,7 @@ pub const MIN_CLUSTER_DEPTH: F = 1.0 / 85070591730234615865843651857942052864.0;
 /// only the goal). Domain: unit normals; the result is in `[0, 104.48]`
 /// for the same shading model, [`CLUSTER_INCOMPATIBLE`] otherwise.
 /// Non-finite depths saturate the depth term (NaN maps to 0). WGSL twin:
-/// `wgsl/cluster.wgsl`.
+/// `wgsl/cluster.wgsl`. Each term is multiplied by its tolerance's folded reciprocal: lavapipe divides by a constant.
 ///
 /// The registry's error bound holds for `model_a` an integer in [0, 1], `depth_a` in ±[0.1, 1000] (log-uniform, either sign), `normal_a` unit, `model_b` an integer in [0, 1], `depth_b` in ±[0.1, 1000] (log-uniform, either sign), `normal_b` unit, half uniform and half at 1 − cos θ in [1e-14, 2] (log-uniform) from `normal_a`.
 #[inline]
@@ -39,10 +39,6 @@ pub fn cluster_distance(model_a: u32, depth_a: F, normal_a: V3, model_b: u32, de
     let scale = depth_a.abs().max(depth_b.abs()).max(MIN_CLUSTER_DEPTH);
     let dz = saturate((depth_a - depth_b).abs() / scale);
     let dn = saturate(0.5 * (normal_a - normal_b).length());
-    // Each term times its tolerance's reciprocal, a constant folded by one
-    // IEEE division (the same in Rust and WGSL): a division by a constant
-    // that is not a power of two stays a divide on the Mesa targets, and
-    // the lighting pass runs three distances per sample.
     dz * (1.0 / CLUSTER_DEPTH_TOL) + dn * (1.0 / CLUSTER_NORMAL_TOL)
 }
 
