@@ -368,9 +368,10 @@ fn check_dither(
             if !(1.0 / 16384.0..max).contains(&x) {
                 continue;
             }
-            let step = 2f32.powi(x.log2().floor() as i32 - mantissa_bits);
-            let cells = if members.len() == 1 { 2.0 } else { 2.0 * count };
-            let bound = step / cells + DITHER_TWIN_REL * x;
+            // The code's step: x's binade (its exponent bits, exact where
+            // log2 could round up to the next one) over the kept mantissa.
+            let step = 2f32.powi(((x.to_bits() >> 23) as i32 - 127) - mantissa_bits);
+            let bound = step / (2.0 * count) + DITHER_TWIN_REL * x;
             let off = (mean[ch] - x).abs();
             out.dither_compared += 1;
             out.dither_worst = out.dither_worst.max(off / bound);
