@@ -1,4 +1,4 @@
-//! Renders one mode's lighting-pass variant K times at 160×96, for an
+//! Renders one mode's lighting-pass variant K times (160×96 unless told), for an
 //! instruction count under valgrind: a measure of a shader change that the
 //! host's load does not move (this machine's timings vary 2× by the hour,
 //! an instruction count by about 0.01%).
@@ -19,8 +19,10 @@
 //! ```
 //!
 //! Arguments: K, the samples (1, 2, 4, 8, 16), `full`, `unlit` or
-//! `unclustered`, and `agaa` (aggregated, the default NDF and split) or
-//! `ssaa`. Exits 2 on bad arguments, 3 when the device fails.
+//! `unclustered`, `agaa` (aggregated, the default NDF and split) or
+//! `ssaa`, and optionally the size `WxH` (a larger frame has fewer edge
+//! pixels per 8-lane vector, as the report's 640×360 has; each side 1 to
+//! 4096). Exits 2 on bad arguments, 3 when the device fails.
 
 use agaa_bench::gpu::Gpu;
 use agaa_bench::pipeline::frame::Renderer;
@@ -30,8 +32,19 @@ use agaa_bench::target::Target;
 use agaa_wgpu::{DEFAULT_NDF, DEFAULT_SPLIT, Mode, Variant};
 use std::process::ExitCode;
 
-fn parse(args: &[String]) -> Option<(u32, Mode, Variant)> {
-    let [k, n, variant, method] = args else { return None };
+fn parse(args: &[String]) -> Option<(u32, Mode, Variant, (u32, u32))> {
+    let (k, n, variant, method, size) = match args {
+        [k, n, v, m] => (k, n, v, m, (160, 96)),
+        [k, n, v, m, size] => {
+            let (w, h) = size.split_once('x')?;
+            let (w, h): (u32, u32) = (w.parse().ok()?, h.parse().ok()?);
+            if !(1..=4096).contains(&w) || !(1..=4096).contains(&h) {
+                return None;
+            }
+            (k, n, v, m, (w, h))
+        }
+        _ => return None,
+    };
     let (k, n): (u32, u32) = (k.parse().ok()?, n.parse().ok()?);
     agaa_wgpu::standard_pattern(n)?;
     let variant = match variant.as_str() {
@@ -45,13 +58,13 @@ fn parse(args: &[String]) -> Option<(u32, Mode, Variant)> {
         "ssaa" => Mode::ssaa(n),
         _ => return None,
     };
-    Some((k, mode, variant))
+    Some((k, mode, variant, size))
 }
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
-    let Some((k, mode, variant)) = parse(&args) else {
-        eprintln!("usage: frame_instructions K SAMPLES full|unlit|unclustered agaa|ssaa");
+    let Some((k, mode, variant, (w, h))) = parse(&args) else {
+        eprintln!("usage: frame_instructions K SAMPLES full|unlit|unclustered agaa|ssaa [WxH]");
         return ExitCode::from(2);
     };
     let gpu = match Gpu::open(Target::Vulkan) {
@@ -62,7 +75,7 @@ fn main() -> ExitCode {
         }
     };
     let scene = Scene::default_scene(64, DEFAULT_SEED);
-    let frames = Renderer::new(&gpu, &scene, 160, 96)
+    let frames = Renderer::new(&gpu, &scene, w, h)
         .and_then(|r| (0..k).try_for_each(|_| r.render_variant(&gpu, mode, Prefilter::DEFAULT, variant).map(drop)));
     match frames {
         Ok(()) => ExitCode::SUCCESS,
