@@ -1,10 +1,12 @@
 // Octahedral unit vectors and R11G11B10F colors, bit-exact with Rust.
 // Mirror: math/src/packing/formulas.rs
 
-// Largest finite 11-bit and 10-bit unsigned floats (R11G11B10F).
-// Mirror: math/src/packing/formulas.rs R11_MAX, B10_MAX
+// Largest finite 11-bit and 10-bit unsigned floats (R11G11B10F), and
+// their smallest normal value, 2⁻¹⁴.
+// Mirror: math/src/packing/formulas.rs R11_MAX, B10_MAX, UFLOAT_MIN_NORMAL
 const AGAA_R11_MAX: f32 = 65024.0;
 const AGAA_B10_MAX: f32 = 64512.0;
+const AGAA_UFLOAT_MIN_NORMAL: f32 = 1.0 / 16384.0;
 
 // @private
 // ±1 by the sign of x, +1 for ±0. Mirror: math/src/packing/formulas.rs sign_not_zero
@@ -42,7 +44,7 @@ fn agaa_oct_decode(e: vec2<f32>) -> vec3<f32> {
 fn agaa_pack_ufloat(x: f32, mantissa_bits: u32, max_value: f32) -> u32 {
     let c = clamp(x, 0.0, max_value);
     let drop = 23u - mantissa_bits;
-    if c < 1.0 / 16384.0 {
+    if c < AGAA_UFLOAT_MIN_NORMAL {
         let scale = f32(1u << (14u + mantissa_bits));
         return u32(round(c * scale));
     }
@@ -98,7 +100,7 @@ fn agaa_pack_ufloat_dithered(x: f32, mantissa_bits: u32, max_value: f32, rank: u
 fn agaa_ufloat_dither(x: f32, mantissa_bits: u32, max_value: f32, count: u32) -> vec2<u32> {
     let n = clamp(count, 1u, 16u);
     let c = clamp(x, 0.0, max_value);
-    if n == 1u || c < 1.0 / 16384.0 {
+    if n == 1u || c < AGAA_UFLOAT_MIN_NORMAL {
         return vec2<u32>(agaa_pack_ufloat(x, mantissa_bits, max_value), 0u);
     }
     let drop = 23u - mantissa_bits;

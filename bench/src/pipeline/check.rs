@@ -14,7 +14,9 @@
 use super::frame::{Frame, FrameBuffers, ViewLights};
 use agaa_math::cluster::{assign_clusters_with_margin, meta_aggregate, meta_model};
 use agaa_math::gbuffer::{GSample, gbuffer_encode};
-use agaa_math::packing::{B10_MAX, R11_MAX, pack_r11g11b10, pack_r11g11b10_dithered, unpack_r11g11b10};
+use agaa_math::packing::{
+    B10_MAX, R11_MAX, UFLOAT_MIN_NORMAL, pack_r11g11b10, pack_r11g11b10_dithered, unpack_r11g11b10,
+};
 use agaa_math::stages::{
     MODEL_UNLIT, ShadePoint, StageSample, StageSun, aggregate_samples, resolve_colors, resolve_colors_linear,
     sample_point, shade,
@@ -365,7 +367,7 @@ fn check_dither(
         let mean = members.iter().map(|&i| unpack_r11g11b10(codes[i])).sum::<Vec3>() / count;
         for (ch, mantissa_bits, max) in [(0, 6, R11_MAX), (1, 6, R11_MAX), (2, 5, B10_MAX)] {
             let x = c[ch];
-            if !(1.0 / 16384.0..max).contains(&x) {
+            if !(UFLOAT_MIN_NORMAL..max).contains(&x) {
                 continue;
             }
             // The code's step: x's binade (its exponent bits, exact where

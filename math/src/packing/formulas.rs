@@ -13,6 +13,10 @@ pub const R11_MAX: F = 65024.0;
 /// 2¹⁵ · (1 + 31/32) = 64512.
 pub const B10_MAX: F = 64512.0;
 
+/// Smallest normal value of both unsigned floats: exponent field 1 of bias
+/// 15, 2¹⁻¹⁵ = 2⁻¹⁴. Below it a code is denormal.
+pub const UFLOAT_MIN_NORMAL: F = 1.0 / 16384.0;
+
 /// `1` or `−1` by the sign of `x`, with `+1` for ±0 (octahedral folding must
 /// not map a zero component to zero). Private helper of the twins.
 #[inline]
@@ -74,7 +78,7 @@ pub fn oct_decode(e: V2) -> V3 {
 pub fn pack_ufloat(x: F, mantissa_bits: u32, max: F) -> u32 {
     let x = clamp_nan_lo(x, 0.0, max) as f32;
     let drop = 23 - mantissa_bits;
-    if x < 1.0 / 16384.0 {
+    if x < UFLOAT_MIN_NORMAL as f32 {
         let scale = (1u32 << (14 + mantissa_bits)) as f32;
         (x * scale).round_ties_even() as u32
     } else {
@@ -150,7 +154,7 @@ pub fn pack_ufloat_dithered(x: F, mantissa_bits: u32, max: F, rank: u32, count: 
 pub fn ufloat_dither(x: F, mantissa_bits: u32, max: F, count: u32) -> [u32; 2] {
     let n = count.clamp(1, 16);
     let c = clamp_nan_lo(x, 0.0, max) as f32;
-    if n == 1 || c < 1.0 / 16384.0 {
+    if n == 1 || c < UFLOAT_MIN_NORMAL as f32 {
         return [pack_ufloat(x, mantissa_bits, max), 0];
     }
     let drop = 23 - mantissa_bits;

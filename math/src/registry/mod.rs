@@ -234,6 +234,7 @@ pub const CONSTANTS: &[(&str, f32)] = &[
     ("MIN_VIS_DENOM", crate::brdf::MIN_VIS_DENOM),
     ("R11_MAX", crate::packing::R11_MAX),
     ("B10_MAX", crate::packing::B10_MAX),
+    ("UFLOAT_MIN_NORMAL", crate::packing::UFLOAT_MIN_NORMAL),
     ("LIGHT_MIN_DIST2", crate::light::LIGHT_MIN_DIST2),
     ("N_DOT_V_BIAS", crate::brdf::N_DOT_V_BIAS),
     ("TOKSVIG_LENGTH_SLACK", crate::toksvig::TOKSVIG_LENGTH_SLACK),

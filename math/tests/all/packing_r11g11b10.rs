@@ -10,7 +10,9 @@
 //! manipulation (`math/src/twin.rs`), so they cannot see a mistake in it.
 
 use super::support::SplitMix;
-use agaa_math::packing::{B10_MAX, R11_MAX, pack_r11g11b10, pack_r11g11b10_dithered, unpack_r11g11b10};
+use agaa_math::packing::{
+    B10_MAX, R11_MAX, UFLOAT_MIN_NORMAL, pack_r11g11b10, pack_r11g11b10_dithered, unpack_r11g11b10,
+};
 use glam::Vec3;
 
 /// Red and green: 6 mantissa bits. Blue: 5.
@@ -102,6 +104,9 @@ fn unpack_is_the_small_float_definition_on_every_code() {
     );
     assert_eq!(unpack_r11g11b10(0xf7fd_ffbf), Vec3::new(R11_MAX, R11_MAX, B10_MAX));
     assert_eq!((R11_MAX as f64, B10_MAX as f64), (RED.value(0x7bf), BLUE.value(0x3df)));
+    // The smallest normal, exponent 1 and mantissa 0, in both formats.
+    assert_eq!(UFLOAT_MIN_NORMAL as f64, RED.value(1 << 6));
+    assert_eq!(UFLOAT_MIN_NORMAL as f64, BLUE.value(1 << 5));
 }
 
 #[test]
