@@ -15,8 +15,14 @@
 //! export LP_NUM_THREADS=1
 //! valgrind --tool=none $bin 1 16 unlit agaa >/dev/null 2>&1
 //! for k in 1 2; do valgrind --tool=callgrind --cache-sim=no --callgrind-out-file=/tmp/ir.$k $bin $k 16 unlit agaa; done
-//! for k in 1 2; do callgrind_annotate --threshold=100 /tmp/ir.$k | grep '\[???\]' | awk '{gsub(",","",$1); s+=$1} END {print s}'; done
+//! for k in 1 2; do callgrind_annotate --threshold=100 /tmp/ir.$k | grep '\[???\]' | awk '{gsub(",","",$1); s+=$1} END {printf "%.0f\n", s}'; done
 //! ```
+//!
+//! (`printf "%.0f"`, not `print`: at 640×360 a sum passes 2³¹, which
+//! mawk's `print` rounds to six digits and its `%d` clamps.) The fill is
+//! the functions whose count (K = 2 less K = 1, the functions paired in
+//! address order) is the same in two variants that share only the fill,
+//! e.g. `full agaa` and `unlit ssaa`.
 //!
 //! Arguments: K, the samples (1, 2, 4, 8, 16), `full`, `unlit` or
 //! `unclustered`, `agaa` (aggregated, the default NDF and split) or
