@@ -71,8 +71,10 @@ const LIGHT_UNLIT_SCALE: f32 = 7.888609052210118e-31;
 @group(0) @binding(2) var g0: texture_2d_array<u32>;
 @group(0) @binding(3) var g1: texture_2d_array<u32>;
 @group(0) @binding(4) var<storage, read_write> meta_words: array<u32>;
-// Per-sample colors (OUTPUT 0) or AGAA's per-aggregate colors (OUTPUT 1).
-@group(0) @binding(5) var<storage, read_write> lit: array<u32>;
+// Per-sample colors (OUTPUT 0) or AGAA's per-aggregate colors (OUTPUT 1):
+// u32 words, four to a vec4 (word k is lit[k / 4][k % 4]), so that a
+// pixel's samples are stored four at a time (light_store_codes).
+@group(0) @binding(5) var<storage, read_write> lit: array<vec4<u32>>;
 @group(0) @binding(6) var<storage, read_write> resolved: array<vec4<f32>>;
 
 // The tile's depth bounds over its lit samples. Workgroup memory starts at
@@ -269,6 +271,28 @@ fn light_dithered_code(kept: u32, up: vec3<u32>, rank: u32, count: u32) -> u32 {
     return kept + select(0u, 1u, round_up.x) + select(0u, 1u << 11u, round_up.y) + select(0u, 1u << 22u, round_up.z);
 }
 
+// Word k of `lit`: a store of one u32, which another invocation's store
+// to another word of the same vec4 does not race with.
+fn light_store_word(k: u32, code: u32) {
+    lit[k >> 2u][k & 3u] = code;
+}
+
+// A pixel's per-sample codes (its first SAMPLES), stored four to a vec4
+// where SAMPLES ≥ 4: on the Mesa targets a store costs each lane about as
+// much whatever its width (they store lane by lane), so four samples a
+// store cost about a quarter of one a sample.
+fn light_store_codes(pixel: u32, codes: array<u32, 16>) {
+    if SAMPLES >= 4u {
+        for (var g = 0u; g < SAMPLES / 4u; g++) {
+            lit[pixel * (SAMPLES / 4u) + g] = vec4<u32>(codes[4u * g], codes[4u * g + 1u], codes[4u * g + 2u], codes[4u * g + 3u]);
+        }
+    } else {
+        for (var i = 0u; i < SAMPLES; i++) {
+            light_store_word(pixel * SAMPLES + i, codes[i]);
+        }
+    }
+}
+
 // AGAA after the barriers: the aggregates lit, then merged: each sample's
 // color is its aggregate's plus its own emissive (without emissive one of
 // the aggregates' two lit or tone-mapped values). Writes the samples'
@@ -291,9 +315,9 @@ fn light_merge(xy: vec2<u32>, pixel: u32, points: array<LightPoint, 2>, second: 
     }
     var sum = vec3<f32>(0.0);
     if OUTPUT == OUTPUT_AGGREGATES {
-        lit[pixel * 2u] = agaa_pack_r11g11b10(c0);
+        light_store_word(pixel * 2u, agaa_pack_r11g11b10(c0));
         if second {
-            lit[pixel * 2u + 1u] = agaa_pack_r11g11b10(c1);
+            light_store_word(pixel * 2u + 1u, agaa_pack_r11g11b10(c1));
         }
         return sum;
     }
@@ -301,18 +325,20 @@ fn light_merge(xy: vec2<u32>, pixel: u32, points: array<LightPoint, 2>, second: 
         let in1 = countOneBits(packed & ((1u << SAMPLES) - 1u));
         let d0 = light_dither(c0, SAMPLES - in1);
         let d1 = light_dither(c1, in1);
+        var codes: array<u32, 16>;
         for (var i = 0u; i < SAMPLES; i++) {
             let r = light_sample_rank(packed, i);
             let second_i = ((packed >> i) & 1u) == 1u;
-            lit[pixel * SAMPLES + i] = light_dithered_code(select(d0.kept, d1.kept, second_i), select(d0.up, d1.up, second_i), r.x, r.y);
+            codes[i] = light_dithered_code(select(d0.kept, d1.kept, second_i), select(d0.up, d1.up, second_i), r.x, r.y);
         }
+        light_store_codes(pixel, codes);
         var rest = emissive_mask;
         while rest != 0u {
             let i = firstTrailingBit(rest);
             rest &= rest - 1u;
             let c = select(c0, c1, ((packed >> i) & 1u) == 1u) + agaa_gbuffer_emissive(textureLoad(g1, xy, i, 0));
             let r = light_sample_rank(packed, i);
-            lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10_dithered(c, r.x, r.y);
+            light_store_word(pixel * SAMPLES + i, agaa_pack_r11g11b10_dithered(c, r.x, r.y));
         }
         return sum;
     }
@@ -342,13 +368,17 @@ fn light_sample_color(xy: vec2<u32>, i: u32) -> vec3<f32> {
 // sums the colors as light_merge does.
 fn light_samples(xy: vec2<u32>, pixel: u32) -> vec3<f32> {
     var sum = vec3<f32>(0.0);
+    var codes: array<u32, 16>;
     for (var i = 0u; i < SAMPLES; i++) {
         let c = light_sample_color(xy, i);
         if OUTPUT == OUTPUT_RESOLVED {
             sum += frame_resolve_map(c, TONEMAP);
         } else {
-            lit[pixel * SAMPLES + i] = agaa_pack_r11g11b10_dithered(c, i, SAMPLES);
+            codes[i] = agaa_pack_r11g11b10_dithered(c, i, SAMPLES);
         }
+    }
+    if OUTPUT != OUTPUT_RESOLVED {
+        light_store_codes(pixel, codes);
     }
     return sum;
 }
@@ -374,7 +404,7 @@ fn light_rate_samples(tile: vec2<u32>, lid: u32) {
             atomicAdd(&tile_rate_sums[entry * 3u + 1u], q.y);
             atomicAdd(&tile_rate_sums[entry * 3u + 2u], q.z);
         } else {
-            lit[(xy.y * frame.size.x + xy.x) * SAMPLES + i] = agaa_pack_r11g11b10_dithered(c, i, SAMPLES);
+            light_store_word((xy.y * frame.size.x + xy.x) * SAMPLES + i, agaa_pack_r11g11b10_dithered(c, i, SAMPLES));
         }
     }
 }

@@ -42,7 +42,12 @@ pub fn frame_bytes(w: u32, h: u32, samples: u32) -> u64 {
     w as u64 * h as u64 * (gbuffer + samples as u64 * 4 + 8 + 16 + 4)
 }
 
-/// A zeroed storage buffer of `words` 32-bit words (at least one), named
+/// Words in a `vec4<u32>`, the unit the passes store per-sample colors in.
+const VEC4_WORDS: u64 = 4;
+
+/// A zeroed storage buffer of `words` 32-bit words, rounded up to whole
+/// 16-byte [`VEC4_WORDS`] groups (the passes bind the per-sample colors as
+/// `array<vec4<u32>>`, which a buffer must hold one of at least), named
 /// `label` for the device's errors. Checked against the device's largest
 /// buffer and storage binding first, so that a frame too large for the
 /// device is an error naming the buffer, its size and the limit, not a
@@ -50,7 +55,7 @@ pub fn frame_bytes(w: u32, h: u32, samples: u32) -> u64 {
 pub(crate) fn storage(device: &wgpu::Device, label: &'static str, words: u64) -> Result<wgpu::Buffer, Error> {
     let limits = device.limits();
     let limit = limits.max_buffer_size.min(limits.max_storage_buffer_binding_size);
-    let bytes = words.max(1).saturating_mul(4);
+    let bytes = words.max(1).div_ceil(VEC4_WORDS).saturating_mul(4 * VEC4_WORDS);
     if bytes > limit {
         return Err(Error::BufferTooLarge { buffer: label, bytes, limit });
     }

@@ -15,7 +15,10 @@ override TONEMAP: bool = true;
 @group(0) @binding(1) var g1: texture_2d_array<u32>;
 @group(0) @binding(2) var<storage, read> meta_words: array<u32>;
 @group(0) @binding(3) var<storage, read> lit: array<u32>;
-@group(0) @binding(4) var<storage, read_write> merged: array<u32>;
+// The per-sample colors, u32 words four to a vec4 (word k is
+// merged[k / 4][k % 4], as the lighting pass stores them), read and
+// written four samples at a time where SAMPLES ≥ 4.
+@group(0) @binding(4) var<storage, read_write> merged: array<vec4<u32>>;
 @group(0) @binding(5) var<storage, read_write> resolved: array<vec4<f32>>;
 
 // Sample i's color of pixel `xy`: its aggregate's lit color plus
@@ -52,8 +55,19 @@ fn merge_main(@builtin(global_invocation_id) gid: vec3<u32>) {
     let pixel = gid.y * frame.size.x + gid.x;
     var colors: array<vec3<f32>, 2>;
     let packed = resolve_aggregates(gid.xy, pixel, &colors);
+    var codes: array<u32, 16>;
     for (var i = 0u; i < SAMPLES; i++) {
-        merged[pixel * SAMPLES + i] = agaa_pack_r11g11b10(resolve_merge(gid.xy, i, colors, packed));
+        codes[i] = agaa_pack_r11g11b10(resolve_merge(gid.xy, i, colors, packed));
+    }
+    if SAMPLES >= 4u {
+        for (var g = 0u; g < SAMPLES / 4u; g++) {
+            merged[pixel * (SAMPLES / 4u) + g] = vec4<u32>(codes[4u * g], codes[4u * g + 1u], codes[4u * g + 2u], codes[4u * g + 3u]);
+        }
+    } else {
+        for (var i = 0u; i < SAMPLES; i++) {
+            let k = pixel * SAMPLES + i;
+            merged[k >> 2u][k & 3u] = codes[i];
+        }
     }
 }
 
@@ -64,8 +78,18 @@ fn resolve_main(@builtin(global_invocation_id) gid: vec3<u32>) {
     }
     let pixel = gid.y * frame.size.x + gid.x;
     var sum = vec3<f32>(0.0);
-    for (var i = 0u; i < SAMPLES; i++) {
-        sum += frame_resolve_map(agaa_unpack_r11g11b10(merged[pixel * SAMPLES + i]), TONEMAP);
+    if SAMPLES >= 4u {
+        for (var g = 0u; g < SAMPLES / 4u; g++) {
+            let q = merged[pixel * (SAMPLES / 4u) + g];
+            for (var j = 0u; j < 4u; j++) {
+                sum += frame_resolve_map(agaa_unpack_r11g11b10(q[j]), TONEMAP);
+            }
+        }
+    } else {
+        for (var i = 0u; i < SAMPLES; i++) {
+            let k = pixel * SAMPLES + i;
+            sum += frame_resolve_map(agaa_unpack_r11g11b10(merged[k >> 2u][k & 3u]), TONEMAP);
+        }
     }
     resolve_store(pixel, sum);
 }
