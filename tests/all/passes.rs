@@ -42,6 +42,11 @@ fn every_pass_matches_its_twin() {
         // pre-filter: some pixels above it, and some of positive error below.
         Mode::default_agaa(8).with_rate(0.3),
         Mode::default_agaa(8).with_output(Output::Resolved).with_rate(0.3),
+        // Below four samples a pixel's colors are stored, merged and
+        // resolved word by word, not four to a vec4.
+        Mode::ssaa(1),
+        Mode::default_agaa(2),
+        Mode::agaa(2, NdfMode::Sggx, Split::Lobe).with_output(Output::Aggregates),
     ];
     for h in gpu_harnesses() {
         let gpu = h.gpu();
