@@ -207,12 +207,13 @@ fn gbuffer_data_pixels_are_pixel_major() {
 fn a_frame_allocates_what_frame_bytes_counts() {
     // frame_bytes is a bound: the G-buffer's textures, the aggregate,
     // per-sample and resolved colors, and the metadata counted at its
-    // largest, 4 B per pixel.
-    let (w, h) = (6, 4);
-    let pixels = (w * h) as u64;
+    // largest, 4 B per pixel, each buffer in whole 16-byte vec4s (5×3
+    // rounds every one of them up; 6×4 none).
     for hs in gpu_harnesses() {
         let gpu = hs.gpu();
-        for n in STANDARD_COUNTS {
+        for ((w, h), n) in [(6, 4), (5, 3)].into_iter().flat_map(|size| STANDARD_COUNTS.map(|n| (size, n))) {
+            let pixels = (w * h) as u64;
+            let padded = |bytes: u64| bytes.div_ceil(16) * 16;
             let g = GBuffer::new(&gpu.device, w, h, n).unwrap();
             let o = Outputs::new(&gpu.device, w, h, n, Output::Aggregates).unwrap();
             assert_eq!((o.size(), o.samples()), ((w, h), n));
@@ -221,8 +222,10 @@ fn a_frame_allocates_what_frame_bytes_counts() {
                 .map(|t| t.width() as u64 * t.height() as u64 * t.depth_or_array_layers() as u64 * 16)
                 .sum();
             assert_eq!(g.surface().depth_or_array_layers(), n.max(MIN_LAYERS), "{n}");
-            assert!(o.metadata().size() <= 4 * pixels, "{n}: metadata {} B", o.metadata().size());
-            let counted = texels + o.aggregates().size() + o.sample_colors().size() + o.resolved().size() + 4 * pixels;
+            assert!(o.metadata().size() <= padded(4 * pixels), "{n}: metadata {} B", o.metadata().size());
+            assert_eq!(o.sample_colors().size(), padded(4 * pixels * n as u64), "{n}: sample colors");
+            let counted =
+                texels + o.aggregates().size() + o.sample_colors().size() + o.resolved().size() + padded(4 * pixels);
             assert_eq!(frame_bytes(w, h, n), counted, "{} at {n}", gpu.target);
         }
     }

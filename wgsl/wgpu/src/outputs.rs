@@ -35,11 +35,14 @@ pub fn meta_words(width: u32, height: u32, samples: u32) -> u64 {
 /// Bytes a `w`×`h` frame at `samples` per pixel allocates on the device, at
 /// most: per sample the G-buffer's [`BYTES_PER_SAMPLE`] (at least
 /// [`MIN_LAYERS`] layers of it) and a color (4 B); per pixel two aggregate
-/// colors (8 B), the resolved image (16 B) and the metadata (at most 4 B):
-/// a [`crate::GBuffer`] and [`Outputs`] for [`Output::Aggregates`].
+/// colors (8 B), the resolved image (16 B) and the metadata (at most 4 B),
+/// each buffer rounded up to whole `vec4<u32>`s as [`Outputs`] allocates
+/// it: a [`crate::GBuffer`] and [`Outputs`] for [`Output::Aggregates`].
 pub fn frame_bytes(w: u32, h: u32, samples: u32) -> u64 {
+    let pixels = w as u64 * h as u64;
     let gbuffer = samples.max(MIN_LAYERS) as u64 * BYTES_PER_SAMPLE as u64;
-    w as u64 * h as u64 * (gbuffer + samples as u64 * 4 + 8 + 16 + 4)
+    let padded = |bytes: u64| bytes.div_ceil(4 * VEC4_WORDS) * (4 * VEC4_WORDS);
+    pixels * gbuffer + padded(pixels * samples as u64 * 4) + padded(pixels * 8) + pixels * 16 + padded(pixels * 4)
 }
 
 /// Words in a `vec4<u32>`, the unit the passes store per-sample colors in.
