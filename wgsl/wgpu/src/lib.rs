@@ -114,8 +114,9 @@
 //! | aggregate colors ([`Output::Aggregates`] only) | 8 |
 //! | resolved image | 16 |
 //!
-//! [`frame_bytes`] is the whole: 36 N + 28 at most for N ≥ 2 (1280×720 at 8× is
-//! 291 MB). Each buffer is checked against the device's storage-binding
+//! [`frame_bytes`] is the whole: 36 N + 28 at most for N ≥ 2, and at most 36 B
+//! a frame of rounding each buffer up to whole 16-byte `vec4<u32>`s (1280×720 at
+//! 8× is 291 MB). Each buffer is checked against the device's storage-binding
 //! limit before it is created ([`Error::BufferTooLarge`]).
 //!
 //! ## What is built when
