@@ -41,24 +41,31 @@ pub fn meta_words(width: u32, height: u32, samples: u32) -> u64 {
 pub fn frame_bytes(w: u32, h: u32, samples: u32) -> u64 {
     let pixels = w as u64 * h as u64;
     let gbuffer = samples.max(MIN_LAYERS) as u64 * BYTES_PER_SAMPLE as u64;
-    let padded = |bytes: u64| bytes.div_ceil(4 * VEC4_WORDS) * (4 * VEC4_WORDS);
-    pixels * gbuffer + padded(pixels * samples as u64 * 4) + padded(pixels * 8) + pixels * 16 + padded(pixels * 4)
+    let colors = storage_bytes(pixels * samples as u64) + storage_bytes(pixels * 2);
+    pixels * gbuffer + colors + pixels * 16 + storage_bytes(pixels)
 }
 
 /// Words in a `vec4<u32>`, the unit the passes store per-sample colors in.
 const VEC4_WORDS: u64 = 4;
 
-/// A zeroed storage buffer of `words` 32-bit words, rounded up to whole
-/// 16-byte [`VEC4_WORDS`] groups (the passes bind the per-sample colors as
-/// `array<vec4<u32>>`, which a buffer must hold one of at least), named
-/// `label` for the device's errors. Checked against the device's largest
-/// buffer and storage binding first, so that a frame too large for the
-/// device is an error naming the buffer, its size and the limit, not a
-/// validation failure at the first dispatch that binds it.
+/// The bytes [`storage`] allocates for `words` 32-bit words: at least one,
+/// rounded up to whole 16-byte [`VEC4_WORDS`] groups (the passes bind the
+/// per-sample colors as `array<vec4<u32>>`, which a buffer must hold one of
+/// at least). Saturates rather than wraps, so that a size past `u64` fails
+/// the device's limit check.
+fn storage_bytes(words: u64) -> u64 {
+    words.max(1).div_ceil(VEC4_WORDS).saturating_mul(4 * VEC4_WORDS)
+}
+
+/// A zeroed storage buffer of `words` 32-bit words ([`storage_bytes`] of
+/// them), named `label` for the device's errors. Checked against the
+/// device's largest buffer and storage binding first, so that a frame too
+/// large for the device is an error naming the buffer, its size and the
+/// limit, not a validation failure at the first dispatch that binds it.
 pub(crate) fn storage(device: &wgpu::Device, label: &'static str, words: u64) -> Result<wgpu::Buffer, Error> {
     let limits = device.limits();
     let limit = limits.max_buffer_size.min(limits.max_storage_buffer_binding_size);
-    let bytes = words.max(1).div_ceil(VEC4_WORDS).saturating_mul(4 * VEC4_WORDS);
+    let bytes = storage_bytes(words);
     if bytes > limit {
         return Err(Error::BufferTooLarge { buffer: label, bytes, limit });
     }
@@ -74,7 +81,7 @@ pub(crate) fn storage(device: &wgpu::Device, label: &'static str, words: u64) ->
 
 /// The buffers a frame's passes write, for one size, sample count and
 /// [`Output`]: built once and reused by every frame and mode they serve
-/// ([`Outputs::serves`]). A buffer the output does not use is one word.
+/// ([`Outputs::serves`]). A buffer the output does not use is one `vec4<u32>`.
 #[derive(Debug)]
 pub struct Outputs {
     width: u32,
@@ -145,7 +152,7 @@ impl Outputs {
 
     /// The per-sample colors: each sample's lit color plus its emissive,
     /// linear, `u32` R11G11B10F, `[(y·W + x)·N + i]`: for sample-rate
-    /// post-processing (one word unless the output is per-sample).
+    /// post-processing (one `vec4<u32>` unless the output is per-sample).
     pub fn sample_colors(&self) -> &wgpu::Buffer {
         &self.sample_colors
     }
