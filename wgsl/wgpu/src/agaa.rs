@@ -7,8 +7,9 @@ use crate::mode::{Mode, Output};
 use crate::params::FrameParams;
 #[cfg(feature = "diagnostics")]
 use crate::params::{check, frame_uniform};
-use crate::passes::{Entry, LightBinding, PassPipeline, Passes, Variant};
+use crate::passes::{Entry, PassPipeline, Passes};
 use crate::present::{Present, Presents};
+use crate::variant::{LightBinding, Variant};
 use crate::{Error, GBuffer, Lights, Outputs, Timestamps};
 use std::sync::Arc;
 

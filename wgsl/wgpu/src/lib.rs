@@ -164,6 +164,7 @@ mod present;
 mod read;
 mod shared;
 mod timestamps;
+mod variant;
 mod view;
 
 pub use agaa_math;
@@ -186,8 +187,6 @@ pub use outputs::{Outputs, frame_bytes, meta_of, meta_word, meta_words};
 #[cfg(feature = "diagnostics")]
 pub use params::FrameInputs;
 pub use params::{Camera, FrameParams};
-#[cfg(feature = "diagnostics")]
-pub use passes::{LightBinding, Variant};
 pub use pattern::{STANDARD_COUNTS, standard_pattern};
 pub use present::{TARGET_FORMATS, srgb_encode};
 #[cfg(feature = "diagnostics")]
@@ -195,4 +194,6 @@ pub use read::{map_read, read_buffer};
 #[cfg(feature = "diagnostics")]
 pub use shared::{composed_sources, constants as shared_constants, pass_sources};
 pub use timestamps::Timestamps;
+#[cfg(feature = "diagnostics")]
+pub use variant::{LightBinding, Variant};
 pub use view::{TARGETS_KEPT, View};

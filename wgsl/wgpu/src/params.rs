@@ -2,14 +2,11 @@
 //! parameters, the uniform every pass reads, and the checks that they fit.
 
 use crate::mode::{AGGREGATE_SPREAD_SCALE, Method, Mode};
-use crate::passes::Variant;
+use crate::shared::FLAG_ACCUMULATE;
+use crate::variant::Variant;
 use crate::{Error, GBuffer, Lights, Outputs};
 use bytemuck::{Pod, Zeroable};
 use glam::Vec2;
-
-/// Bit of [`GpuFrame`]'s flags: the resolve adds to the resolved image
-/// instead of replacing it (`FRAME_ACCUMULATE`).
-pub(crate) const FLAG_ACCUMULATE: u32 = 16;
 
 /// The camera the G-buffer was filled with: a symmetric perspective
 /// projection, view space +X right, +Y up, looking down −Z. The passes

@@ -7,11 +7,14 @@
 use crate::TILE;
 use crate::lights::MAX_LIGHTS;
 use crate::mode::Output;
-use crate::params::FLAG_ACCUMULATE;
-use crate::passes::LightBinding;
+use crate::variant::LightBinding;
 use agaa_math::aggregate::NdfMode;
 use agaa_math::stages::{MODEL_STANDARD, MODEL_UNLIT, MODEL_WRAPPED, WRAP};
 use agaa_wgsl::{Composed, Module, compose};
+
+/// Bit of [`GpuFrame`](crate::params::GpuFrame)'s flags: the resolve adds to the resolved image
+/// instead of replacing it (`FRAME_ACCUMULATE`).
+pub(crate) const FLAG_ACCUMULATE: u32 = 16;
 
 /// The lighting pass's `NDF` override for `ndf`.
 pub(crate) const fn ndf_id(ndf: NdfMode) -> u32 {
