@@ -31,7 +31,7 @@
 //! 4096). Exits 2 on bad arguments, 3 when the device fails.
 
 use agaa_bench::gpu::Gpu;
-use agaa_bench::pipeline::frame::Renderer;
+use agaa_bench::pipeline::renderer::Renderer;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_bench::scene::{DEFAULT_SEED, Scene};
 use agaa_bench::target::Target;

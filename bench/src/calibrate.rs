@@ -16,8 +16,8 @@
 use crate::gpu::Gpu;
 use crate::measure::truth::truth;
 use crate::measure::{display, flip};
-use crate::pipeline::frame::Renderer;
 use crate::pipeline::reference::TRUTH_SIDE;
+use crate::pipeline::renderer::Renderer;
 use crate::report::{crop_rect, default_agaa};
 use crate::scene::Scene;
 use crate::scene::raycast::Prefilter;

@@ -3,7 +3,7 @@
 //! nothing reaches wgpu's uncaptured-error handler on the way.
 
 use agaa_bench::gpu::Gpu;
-use agaa_bench::pipeline::frame::Renderer;
+use agaa_bench::pipeline::renderer::Renderer;
 use agaa_bench::scene::Scene;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_tests::{gpu_harnesses, gpu_targets};

@@ -5,8 +5,9 @@
 //! whole frame within a stated tolerance of the Rust pipeline; AGAA of
 //! identical samples is SSAA; shading models never mix.
 
-use agaa_bench::pipeline::check::{TwinInputs, check_frame, twin_frame};
-use agaa_bench::pipeline::frame::Renderer;
+use agaa_bench::pipeline::check::check_frame;
+use agaa_bench::pipeline::renderer::Renderer;
+use agaa_bench::pipeline::twin::twin_frame;
 use agaa_bench::scene::Scene;
 use agaa_bench::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
@@ -63,7 +64,7 @@ fn every_pass_matches_its_twin() {
 
 /// One frame of `mode` against its Rust twin, pass by pass and whole.
 fn matches_its_twin(gpu: &agaa_bench::gpu::Gpu, pipeline: &Renderer, mode: Mode) {
-    let inputs = TwinInputs::of(pipeline);
+    let inputs = pipeline.twin_inputs();
     let (frame, buffers) = pipeline.render_buffers(gpu, mode, Prefilter::TALK, Vec2::ZERO).unwrap();
     let check = check_frame(mode, &frame, &buffers, &inputs);
     let name = format!("{} {} k {}", gpu.target, mode.name(), inputs.spread_scale);
@@ -95,11 +96,11 @@ fn a_pixel_lit_sample_by_sample_is_ssaa_and_the_rest_agaa() {
     for h in gpu_harnesses() {
         let gpu = h.gpu();
         let pipeline = Renderer::new(gpu, &scene, W, H).unwrap();
-        let inputs = TwinInputs::of(&pipeline);
+        let inputs = pipeline.twin_inputs();
         let render = |mode| pipeline.render_buffers(gpu, mode, Prefilter::TALK, Vec2::ZERO).unwrap().1;
         let (rated, aggregated) = (Mode::default_agaa(8).with_rate(0.0), Mode::default_agaa(8).aggregated());
         let (mixed, ssaa, agaa) = (render(rated), render(Mode::ssaa(8)), render(aggregated));
-        let per_sample = agaa_bench::pipeline::check::per_sample_pixels(rated, &mixed, &inputs);
+        let per_sample = agaa_bench::pipeline::twin::per_sample_pixels(rated, &mixed, &inputs);
         let count = per_sample.iter().filter(|&&p| p).count();
         assert!(count > 0 && count < per_sample.len() / 2, "{}: {count} pixels per sample", gpu.target);
         for (p, &flagged) in per_sample.iter().enumerate() {
@@ -274,7 +275,7 @@ fn crafted_pixels_cluster_light_and_merge_as_the_twins() {
     for h_ in gpu_harnesses() {
         let gpu = h_.gpu();
         let pipeline = Renderer::new(gpu, &scene, w, h).unwrap();
-        let inputs = TwinInputs::of(&pipeline);
+        let inputs = pipeline.twin_inputs();
         let wrong = pipeline.render_gbuffer(gpu, Mode::default_agaa(4), &crafted(w, h + 1, 4));
         assert!(matches!(wrong, Err(agaa_wgpu::Error::BadInput(_))), "a G-buffer of another size: {wrong:?}");
         for n in [4, 8, 16] {

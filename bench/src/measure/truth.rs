@@ -7,7 +7,7 @@
 //! written whole or not at all (a temporary renamed into place).
 
 use crate::gpu::Gpu;
-use crate::pipeline::frame::Renderer;
+use crate::pipeline::renderer::Renderer;
 use crate::scene::Scene;
 use agaa_wgpu::Error;
 use agaa_wgpu::Resolve;

@@ -6,8 +6,8 @@
 //! Shaders: `shadow_depth.wgsl`, `gbuffer_fill.wgsl` (beside this file).
 
 use super::normal_map::upload_normal_map;
+use super::raster::{depth_less, vertex_layout};
 use crate::gpu::Gpu;
-use crate::scene::geometry::Vertex;
 use crate::scene::raycast::{Prefilter, SKY, SKY_OBJECT};
 use crate::scene::{SHADOW_MAP_SIZE, Scene, model};
 use agaa_math::gbuffer::{GSample, gbuffer_encode};
@@ -94,25 +94,6 @@ pub struct GBufferFill {
 
 const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x2, 4 => Uint32];
-
-pub(super) fn vertex_layout(attributes: &[wgpu::VertexAttribute]) -> wgpu::VertexBufferLayout<'_> {
-    wgpu::VertexBufferLayout {
-        array_stride: core::mem::size_of::<Vertex>() as u64,
-        step_mode: wgpu::VertexStepMode::Vertex,
-        attributes,
-    }
-}
-
-/// The depth test both of the scene's raster passes use: nearest wins, written.
-pub(super) fn depth_less() -> wgpu::DepthStencilState {
-    wgpu::DepthStencilState {
-        format: wgpu::TextureFormat::Depth32Float,
-        depth_write_enabled: Some(true),
-        depth_compare: Some(wgpu::CompareFunction::Less),
-        stencil: Default::default(),
-        bias: Default::default(),
-    }
-}
 
 impl GBufferFill {
     /// Uploads `scene` and renders its shadow map.

@@ -1,18 +1,21 @@
 //! The bench's frame on the renderer-facing API ([`agaa_wgpu`]): its
 //! scene's G-buffer fill (`gbuffer.rs`) and shadow map (`shadow.rs`), a
-//! [`frame::Renderer`] that fills, records the AGAA passes through
-//! [`agaa_wgpu::Agaa`] and reads the frame back, the supersampled reference
-//! (`reference.rs`) and the pass-level checks against the Rust twins
-//! (`check.rs`).
+//! [`renderer::Renderer`] that fills, records the AGAA passes through
+//! [`agaa_wgpu::Agaa`] and reads the frame back ([`frame`]), the supersampled
+//! reference (`reference.rs`), the frame's Rust twin (`twin.rs`) and the
+//! pass-level checks against it (`check.rs`).
 
 pub mod check;
 pub mod frame;
 pub mod gbuffer;
 pub use gbuffer::fill_source;
 mod normal_map;
+mod raster;
 pub mod reference;
+pub mod renderer;
 mod shadow;
 pub mod tiles;
+pub mod twin;
 mod upload;
 
 use agaa_wgpu::{Error, checked, read_buffer, shader_module};

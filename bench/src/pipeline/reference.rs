@@ -4,7 +4,8 @@
 //! ([`Renderer::ground_truth`]): no sample-level pre-filtering, the normal
 //! map at its finest level, [`TRUTH_SIDE`]² samples per pixel.
 
-use super::frame::{Frame, Renderer, TIMED_PASSES, read_image};
+use super::frame::{Frame, TIMED_PASSES, read_image};
+use super::renderer::Renderer;
 use crate::gpu::Gpu;
 use crate::scene::camera::stratified_pattern;
 use crate::scene::raycast::Prefilter;

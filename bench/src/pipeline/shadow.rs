@@ -2,7 +2,7 @@
 //! the light (`shadow_depth.wgsl`), rendered once per scene and
 //! read by the G-buffer fill's filtered shadow test.
 
-use super::gbuffer::{depth_less, vertex_layout};
+use super::raster::{depth_less, vertex_layout};
 use crate::gpu::Gpu;
 use crate::scene::SHADOW_MAP_SIZE;
 use agaa_wgpu::{Error, checked, shader_module};

@@ -1,6 +1,6 @@
 //! The lighting pass's tiles, counted on the host.
 
-use super::check::{TwinInputs, ndc};
+use super::twin::{TwinInputs, ndc};
 use agaa_math::stages::MODEL_UNLIT;
 use agaa_wgpu::{GBufferData, TILE};
 use glam::Vec2;
