@@ -7,6 +7,7 @@ mod fuzz;
 mod gbuffer;
 mod lobes;
 mod render;
+mod render_args;
 mod report;
 mod sheet;
 mod wgsl;
@@ -34,7 +35,7 @@ pub enum Command {
     /// Fill the supersampled G-buffer of the default scene and write one PNG per attribute.
     Gbuffer(gbuffer::GbufferArgs),
     /// Render the default scene's ground truth, SSAA and AGAA: pictures, FLIP maps, the table.
-    Render(render::RenderArgs),
+    Render(render_args::RenderArgs),
     /// Speed against error for every mode: report.md, report.csv and plots.
     Report(report::ReportArgs),
     /// The pre-filters' parameters against the ground truth, on a calibration and a validation view.

@@ -1,11 +1,29 @@
 //! What `render` shows beside its images: the contact sheet of the seed's
 //! problem cases and the table it prints.
 
-use super::render::Rendered;
 use crate::output::Image;
 use crate::output::font::{HEIGHT, text_width};
+use crate::pipeline::frame::Frame;
 use crate::scene::Scene;
 use agaa_wgpu::{Method, Mode, Rate};
+use glam::Vec3;
+
+/// One rendered mode and its measurements.
+pub(super) struct Rendered {
+    pub(super) name: String,
+    pub(super) mode: Option<Mode>,
+    pub(super) frame: Frame,
+    pub(super) display: Vec<Vec3>,
+    /// Median shading ms (every pass after the fill).
+    pub(super) shading_ms: f64,
+    /// Median lighting-pass ms.
+    pub(super) light_ms: f64,
+    pub(super) flip: f64,
+    /// FLIP before 8-bit rounding.
+    pub(super) flip_float: f64,
+    pub(super) psnr: f64,
+    pub(super) temporal: Option<f64>,
+}
 
 /// Crops of the seed's problem cases (rows) in every mode (columns),
 /// nearest-neighbour ×4, labelled.

@@ -178,7 +178,7 @@ pub fn measure_alu(gpu: &Gpu, runs: u32) -> Result<Alu, Error> {
             layout: &pipeline.get_bind_group_layout(0),
             entries: &[wgpu::BindGroupEntry { binding: 0, resource: out.as_entire_binding() }],
         });
-        let ms = super::roofline::after_warm_up(runs, || {
+        let ms = super::timings::after_warm_up(runs, || {
             let mut encoder = device.create_command_encoder(&Default::default());
             {
                 let mut pass = encoder.begin_compute_pass(&Default::default());
@@ -213,37 +213,3 @@ pub fn measure_alu(gpu: &Gpu, runs: u32) -> Result<Alu, Error> {
 /// loop the Mesa targets run at least once for every pixel (they run both
 /// sides of every branch, and a loop until its last lane is done).
 pub const DISTANCES_PER_SAMPLE: u32 = 3;
-
-impl super::Report {
-    /// The default AGAA mode's per-sample decode and clustering at 8× and
-    /// 16× priced by [`Alu`], beside the measured stages.
-    pub fn alu_table(&self) -> String {
-        let a = &self.alu;
-        let pixels = self.options.size.0 as f64 * self.options.size.1 as f64;
-        let mut s = format!(
-            "Per sample, measured alone ({} evaluations per invocation on inputs built in registers, a baseline that \
-             builds and sums the same inputs taken off): the clustering's load of the fields it reads (depth, normal, α², model, emissive bits) {:.3} ns, \
-             the aggregation's decode of the material fields it uses {:.3} ns, a `cluster_distance` {:.3} ns, of which the pass runs \
-             {DISTANCES_PER_SAMPLE} per sample (two farthest-point sweeps, and one loop for the assignment and the \
-             third-model join, which the Mesa targets run at least once for every pixel). *Clustering* is the pass unlit less unclustered; \
-             *loads and sums* is the unclustered pass, what stays without any clustering.\n\n\
-             | mode | samples per frame | decode ms (est.) | distances ms (est.) | clustering ms | loads and sums ms |\n\
-             |---|---:|---:|---:|---:|---:|\n",
-            ALU_REPEATS, a.load_ns, a.decode_ns, a.distance_ns
-        );
-        for n in [8u32, 16] {
-            let Some(r) = self.row(super::default_agaa(n).aggregated(), true) else { continue };
-            let samples = n as f64 * pixels;
-            s.push_str(&format!(
-                "| {} | {:.0} | {:.1} | {:.1} | {:.1} | {:.1} |\n",
-                r.name(),
-                samples,
-                samples * (a.load_ns + a.decode_ns) * 1.0e-6,
-                samples * DISTANCES_PER_SAMPLE as f64 * a.distance_ns * 1.0e-6,
-                r.time.unlit_ms - r.time.unclustered_ms,
-                r.time.unclustered_ms
-            ));
-        }
-        s
-    }
-}

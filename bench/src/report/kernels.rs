@@ -10,7 +10,7 @@ use crate::compare::compare;
 use crate::expect::expected;
 use crate::gpu::Gpu;
 use crate::harness::Harness;
-use crate::pipeline::frame::Renderer;
+use crate::pipeline::renderer::Renderer;
 use crate::scene::Scene;
 use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;

@@ -2,6 +2,8 @@
 //! error split, the scaling fits and the lights-heavy variant, in Markdown,
 //! and every mode as CSV.
 
+use super::alu::{ALU_REPEATS, DISTANCES_PER_SAMPLE};
+use super::roofline::{is_roofline_mode, roofline_rows};
 use super::{HEADLINE_SAMPLES, ModeRow, Report, Timings, headline};
 use crate::pipeline::frame::SHADING_PASSES;
 use agaa_wgpu::{Method, Mode, Output, Rate};
@@ -326,4 +328,54 @@ pub(super) fn stage_cells(name: &str, t: &Timings, ratio: Option<f64>) -> String
         t.unlit_ms - t.unclustered_ms,
         ratio_cell(ratio)
     )
+}
+
+impl Report {
+    /// The roofline table of the headline modes with each output: every
+    /// pass's bytes, its floor at the copy kernel's bandwidth, its time and
+    /// the ratio; the lighting pass unlit beside it.
+    pub fn roofline_table(&self) -> String {
+        let pixels = self.options.size.0 as u64 * self.options.size.1 as u64;
+        let rows: Vec<(String, Mode, &Timings)> = self
+            .rows
+            .iter()
+            .filter(|r| r.prefilter && is_roofline_mode(&r.mode))
+            .map(|r| (r.name(), r.mode, &r.time))
+            .collect();
+        roofline_rows(&self.bandwidth, pixels, &rows)
+    }
+}
+
+impl Report {
+    /// The default AGAA mode's per-sample decode and clustering at 8× and
+    /// 16× priced by [`Alu`], beside the measured stages.
+    pub fn alu_table(&self) -> String {
+        let a = &self.alu;
+        let pixels = self.options.size.0 as f64 * self.options.size.1 as f64;
+        let mut s = format!(
+            "Per sample, measured alone ({} evaluations per invocation on inputs built in registers, a baseline that \
+             builds and sums the same inputs taken off): the clustering's load of the fields it reads (depth, normal, α², model, emissive bits) {:.3} ns, \
+             the aggregation's decode of the material fields it uses {:.3} ns, a `cluster_distance` {:.3} ns, of which the pass runs \
+             {DISTANCES_PER_SAMPLE} per sample (two farthest-point sweeps, and one loop for the assignment and the \
+             third-model join, which the Mesa targets run at least once for every pixel). *Clustering* is the pass unlit less unclustered; \
+             *loads and sums* is the unclustered pass, what stays without any clustering.\n\n\
+             | mode | samples per frame | decode ms (est.) | distances ms (est.) | clustering ms | loads and sums ms |\n\
+             |---|---:|---:|---:|---:|---:|\n",
+            ALU_REPEATS, a.load_ns, a.decode_ns, a.distance_ns
+        );
+        for n in [8u32, 16] {
+            let Some(r) = self.row(super::default_agaa(n).aggregated(), true) else { continue };
+            let samples = n as f64 * pixels;
+            s.push_str(&format!(
+                "| {} | {:.0} | {:.1} | {:.1} | {:.1} | {:.1} |\n",
+                r.name(),
+                samples,
+                samples * (a.load_ns + a.decode_ns) * 1.0e-6,
+                samples * DISTANCES_PER_SAMPLE as f64 * a.distance_ns * 1.0e-6,
+                r.time.unlit_ms - r.time.unclustered_ms,
+                r.time.unclustered_ms
+            ));
+        }
+        s
+    }
 }

@@ -28,17 +28,19 @@ pub mod plot;
 pub mod roofline;
 mod rows;
 pub mod second;
+mod timings;
 
 pub use crops::{crop_rect, regions};
 use crops::{decompose, flip_map, mean_over};
 pub use rows::*;
+pub use timings::{Timings, quartiles};
 
 use crate::gpu::Gpu;
 use crate::measure::truth::truth;
 use crate::measure::{display, flicker, flip, flip_unrounded, psnr};
-use crate::pipeline::check::TwinInputs;
-use crate::pipeline::frame::{Frame, Renderer};
+use crate::pipeline::frame::Frame;
 use crate::pipeline::reference::{CONVERGENCE_SIDE, TRUTH_SIDE};
+use crate::pipeline::renderer::Renderer;
 use crate::pipeline::tiles::tile_light_counts;
 use crate::scene::Scene;
 use crate::scene::camera::subpixel_path;
@@ -319,7 +321,7 @@ fn heavy(gpu: &Gpu, o: &ReportOptions, progress: &mut dyn FnMut(&str)) -> Result
     let (w, h) = o.size;
     let pipeline = Renderer::new(gpu, &scene, w, h)?;
     let (_, buffers) = pipeline.render_buffers(gpu, Mode::ssaa(1), Prefilter::TALK, Vec2::ZERO)?;
-    let inputs = TwinInputs::of(&pipeline);
+    let inputs = pipeline.twin_inputs();
     let mut counts = tile_light_counts(&buffers.gbuffer, &inputs);
     counts.sort_unstable();
     let tile_lights = [counts[0], counts[counts.len() / 2], counts[counts.len() - 1]];

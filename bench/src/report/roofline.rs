@@ -13,7 +13,7 @@
 //! counts it once: a second load that misses the
 //! caches is the pass's cost above the floor, not the floor.
 
-use super::Report;
+use super::timings::{Timings, after_warm_up, quartiles};
 use crate::gpu::Gpu;
 use agaa_wgpu::{BYTES_PER_SAMPLE, Error, Mode, Output, wgpu};
 
@@ -126,17 +126,10 @@ pub fn measure_bandwidth(gpu: &Gpu, runs: u32) -> Result<Bandwidth, Error> {
         kernels.push((words, after_warm_up(runs, || timed(&dispatch))?));
     }
     let copy = after_warm_up(runs, || timed(&copy_all))?;
-    let rate = |v: Vec<f64>| 2.0 * COPY_BYTES as f64 / (super::rows::quartiles(v)[0] * 1.0e-3);
+    let rate = |v: Vec<f64>| 2.0 * COPY_BYTES as f64 / (quartiles(v)[0] * 1.0e-3);
     let kernel: Vec<(u32, f64)> = kernels.into_iter().map(|(w, ms)| (w, rate(ms))).collect();
     let best = kernel.iter().copied().fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
     Ok(Bandwidth { kernel: best.1, kernel_words: best.0, kernels: kernel, copy: rate(copy) })
-}
-
-/// `runs` results of `time` after one it throws away (the warm-up: the
-/// first run pays for first touches of its memory).
-pub(super) fn after_warm_up<E>(runs: u32, mut time: impl FnMut() -> Result<f64, E>) -> Result<Vec<f64>, E> {
-    time()?;
-    (0..runs).map(|_| time()).collect()
 }
 
 /// What one pass of a mode moves per frame at `pixels` pixels: bytes read
@@ -177,22 +170,6 @@ pub fn pass_bytes(mode: Mode, pixels: u64) -> Vec<PassBytes> {
     }
 }
 
-impl Report {
-    /// The roofline table of the headline modes with each output: every
-    /// pass's bytes, its floor at the copy kernel's bandwidth, its time and
-    /// the ratio; the lighting pass unlit beside it.
-    pub fn roofline_table(&self) -> String {
-        let pixels = self.options.size.0 as u64 * self.options.size.1 as u64;
-        let rows: Vec<(String, Mode, &super::Timings)> = self
-            .rows
-            .iter()
-            .filter(|r| r.prefilter && is_roofline_mode(&r.mode))
-            .map(|r| (r.name(), r.mode, &r.time))
-            .collect();
-        roofline_rows(&self.bandwidth, pixels, &rows)
-    }
-}
-
 /// SSAA, the default AGAA and its aggregated twin at the headline counts,
 /// with each output.
 pub fn is_roofline_mode(mode: &Mode) -> bool {
@@ -203,7 +180,7 @@ pub fn is_roofline_mode(mode: &Mode) -> bool {
 
 /// The roofline's text and table for `rows` (name, mode, timings) at
 /// `pixels` pixels against bandwidth `b`.
-pub fn roofline_rows(b: &Bandwidth, pixels: u64, rows: &[(String, Mode, &super::Timings)]) -> String {
+pub fn roofline_rows(b: &Bandwidth, pixels: u64, rows: &[(String, Mode, &Timings)]) -> String {
     let tried: Vec<String> = b.kernels.iter().map(|(w, r)| format!("{w}: {:.2}", r / 1.0e9)).collect();
     let mut s = format!(
         "The copy kernel moved {:.2} GB/s at its fastest, {} words of 16 B per invocation (GB/s by words: {}; read plus \

@@ -2,11 +2,10 @@
 //! row, the error split per region, the validation view's rows, the
 //! scaling fits and the lights-heavy variant, and the report they make.
 
+use super::timings::Timings;
 use crate::measure::ErrorSplit;
-use crate::pipeline::frame::Frame;
 use agaa_wgpu::Mode;
 use glam::Vec3;
-use std::collections::BTreeMap;
 
 /// What to measure.
 #[derive(Debug, Clone)]
@@ -55,50 +54,6 @@ impl ReportOptions {
             light_counts: vec![1, 16, 64],
             sizes: vec![(96, 54), (160, 90), (240, 135)],
             seed: crate::scene::DEFAULT_SEED,
-        }
-    }
-}
-
-/// Median, first and third quartile of `v` (zeros when empty).
-pub fn quartiles(mut v: Vec<f64>) -> [f64; 3] {
-    v.sort_by(f64::total_cmp);
-    let at = |q: f64| if v.is_empty() { 0.0 } else { v[((v.len() - 1) as f64 * q).round() as usize] };
-    [at(0.5), at(0.25), at(0.75)]
-}
-
-/// One mode's timings: per pass and whole, over the timed runs.
-#[derive(Debug, Clone, Default)]
-pub struct Timings {
-    /// Median ms per pass (`fill`, `light`, `merge`, `resolve`).
-    pub pass_ms: BTreeMap<&'static str, f64>,
-    /// Shading ms (every pass after the fill): median, first and third quartile.
-    pub shading_ms: [f64; 3],
-    /// The lighting pass alone: median, first and third quartile.
-    pub light_ms: [f64; 3],
-    /// The lighting pass unlit (its lighting compiled out), median ms.
-    pub unlit_ms: f64,
-    /// The lighting pass unlit and unclustered, median ms (AGAA; the same
-    /// as unlit for SSAA): unlit minus this is what the clustering costs.
-    pub unclustered_ms: f64,
-    /// Every pass, fill included, median ms.
-    pub frame_ms: f64,
-}
-
-impl Timings {
-    pub(super) fn of(frames: &[Frame], unlit: &[Frame], unclustered: &[Frame]) -> Timings {
-        let mut per_pass: BTreeMap<&'static str, Vec<f64>> = BTreeMap::new();
-        for f in frames {
-            for (p, ms) in &f.pass_ms {
-                per_pass.entry(p).or_default().push(*ms);
-            }
-        }
-        Timings {
-            pass_ms: per_pass.into_iter().map(|(p, v)| (p, quartiles(v)[0])).collect(),
-            shading_ms: quartiles(frames.iter().map(Frame::shading_ms).collect()),
-            light_ms: quartiles(frames.iter().map(|f| f.ms("light")).collect()),
-            unlit_ms: quartiles(unlit.iter().map(|f| f.ms("light")).collect())[0],
-            unclustered_ms: quartiles(unclustered.iter().map(|f| f.ms("light")).collect())[0],
-            frame_ms: quartiles(frames.iter().map(|f| f.pass_ms.values().sum()).collect())[0],
         }
     }
 }

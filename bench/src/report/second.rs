@@ -9,7 +9,7 @@ use super::markdown::{stage_cells, stage_header};
 use super::roofline::{Bandwidth, measure_bandwidth, roofline_rows};
 use super::{ReportOptions, Timings, headline_modes, time_modes};
 use crate::gpu::Gpu;
-use crate::pipeline::frame::Renderer;
+use crate::pipeline::renderer::Renderer;
 use crate::scene::Scene;
 use agaa_wgpu::{Error, Mode};
 
