@@ -12,55 +12,67 @@ const GREEN: [u8; 3] = [30, 150, 60];
 const GREY: [u8; 3] = [120, 120, 120];
 const ORANGE: [u8; 3] = [220, 130, 20];
 const PURPLE: [u8; 3] = [130, 50, 170];
+const TEAL: [u8; 3] = [60, 175, 185];
+const PINK: [u8; 3] = [225, 110, 185];
 
 impl Report {
     /// FLIP against shading time, every mode with per-sample colors a
     /// point; the seed's ratios and the ideal ratio marked for the default
     /// AGAA modes.
     pub fn pareto(&self) -> Result<Image, String> {
-        let mut series = Vec::new();
-        let pick = |f: &dyn Fn(&super::ModeRow) -> bool| -> (Vec<(f64, f64)>, Vec<String>) {
-            let rows: Vec<&super::ModeRow> =
-                self.rows.iter().filter(|r| r.mode.output == Output::Samples && f(r)).collect();
-            (rows.iter().map(|r| (r.time.shading_ms[0], r.flip)).collect(), rows.iter().map(|r| r.name()).collect())
+        // One series per family, the legend naming it; labels only on the
+        // points the docs discuss (SSAA and the two default AGAA modes at
+        // each count), the sample count alone: the series' colour says which.
+        let rows = |f: &dyn Fn(&super::ModeRow) -> bool| -> Vec<&super::ModeRow> {
+            self.rows.iter().filter(|r| r.mode.output == Output::Samples && f(r)).collect()
         };
-        let (p, l) = pick(&|r| r.prefilter && matches!(r.mode.method, Method::Ssaa));
-        series.push(Series { name: "SSAA".into(), color: RED, points: p, line: true, point_labels: l });
-        let aggregated = |r: &super::ModeRow| r.mode.rate == Rate::Aggregated;
-        let (p, l) = pick(&|r| {
-            r.prefilter && aggregated(r) && matches!(r.mode.method, Method::Agaa { split, .. } if split != Split::Fixed)
-        });
-        series.push(Series {
-            name: "AGAA adaptive".into(),
-            color: BLUE,
-            points: p,
-            line: false,
-            point_labels: l.iter().map(|n| n.trim_start_matches("agaa").to_string()).collect(),
-        });
-        let (p, _) = pick(&|r| r.prefilter && matches!(r.mode.method, Method::Agaa { split: Split::Fixed, .. }));
-        series.push(Series {
-            name: "AGAA fixed".into(),
-            color: GREY,
-            points: p,
-            line: false,
-            point_labels: Vec::new(),
-        });
-        let (p, l) = pick(&|r| !aggregated(r));
-        series.push(Series {
-            name: "AGAA per-pixel rate".into(),
-            color: PURPLE,
-            points: p,
-            line: false,
-            point_labels: l.iter().map(|n| n.trim_start_matches("agaa").replace("-ssaa-above", " rate ")).collect(),
-        });
-        let (p, l) = pick(&|r| !r.prefilter);
-        series.push(Series {
-            name: "pre-filtering off".into(),
-            color: ORANGE,
-            points: p,
-            line: false,
-            point_labels: l,
-        });
+        let family = |name: &str, color: [u8; 3], rows: Vec<&super::ModeRow>, labelled: bool, line: bool| Series {
+            name: name.into(),
+            color,
+            points: rows.iter().map(|r| (r.time.shading_ms[0], r.flip)).collect(),
+            line,
+            point_labels: if labelled {
+                rows.iter().map(|r| format!("{}x", r.mode.samples)).collect()
+            } else {
+                Vec::new()
+            },
+        };
+        let is_default = |r: &super::ModeRow| r.mode == super::default_agaa(r.mode.samples);
+        let is_aggregated_default = |r: &super::ModeRow| r.mode == super::default_agaa(r.mode.samples).aggregated();
+        let fixed = |r: &super::ModeRow| matches!(r.mode.method, Method::Agaa { split: Split::Fixed, .. });
+        let mut series = vec![
+            family("SSAA", RED, rows(&|r| r.prefilter && r.mode.method == Method::Ssaa), true, true),
+            family("AGAA default", PURPLE, rows(&|r| r.prefilter && is_default(r)), true, false),
+            family(
+                "AGAA aggregated, default NDF and split",
+                BLUE,
+                rows(&|r| r.prefilter && is_aggregated_default(r)),
+                true,
+                false,
+            ),
+            family(
+                "AGAA aggregated, other NDFs and splits",
+                TEAL,
+                rows(&|r| {
+                    r.prefilter
+                        && r.mode.is_agaa()
+                        && r.mode.rate == Rate::Aggregated
+                        && !is_aggregated_default(r)
+                        && !fixed(r)
+                }),
+                false,
+                false,
+            ),
+            family("AGAA fixed two aggregates", GREY, rows(&|r| r.prefilter && fixed(r)), false, false),
+            family(
+                "AGAA other rate thresholds",
+                PINK,
+                rows(&|r| r.mode.rate != Rate::Aggregated && !is_default(r)),
+                false,
+                false,
+            ),
+            family("pre-filtering off", ORANGE, rows(&|r| !r.prefilter), false, false),
+        ];
         let mut markers = Vec::new();
         let mut ideal = Vec::new();
         for (n, seed) in [(4u32, 1.65), (8, 2.6)] {

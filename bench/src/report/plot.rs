@@ -178,6 +178,19 @@ impl Plot {
         let xl = text_width(&self.x_label, 1);
         img.text(((W - xl) / 2) as i32, (H - 16) as i32, &self.x_label, 1, grey);
         img.text(4, (TOP - 12) as i32, &self.y_label, 1, grey);
+        // Whatever a point label must not cover: the title, the legend,
+        // the markers' labels (pushed as they are drawn) and the points.
+        let legend_width = self.series.iter().map(|s| text_width(&s.name, 1)).max().unwrap_or(0) as i32;
+        let mut taken = vec![
+            Rect::at(LEFT as i32, 8, text_width(&self.title, 2) as i32, 2 * HEIGHT as i32),
+            Rect::at(
+                W as i32 - RIGHT as i32 - 22 - legend_width,
+                TOP as i32 + 4,
+                legend_width + 22,
+                10 * self.series.len() as i32 + 2,
+            ),
+        ];
+        let (mut anchors, mut points) = (Vec::new(), Vec::new());
         let mut marker_row = 0;
         for (kind, v, (px, py)) in pixel_of {
             match kind {
@@ -191,17 +204,28 @@ impl Plot {
                 }
                 'm' => {
                     if let Some(m) = self.markers.iter().find(|m| m.x == v) {
-                        img.text(px + 3, py + 2 + 9 * marker_row, &m.label, 1, m.color);
+                        let y = py + 2 + 9 * marker_row;
+                        img.text(px + 3, y, &m.label, 1, m.color);
+                        taken.push(Rect::at(px + 3, y, text_width(&m.label, 1) as i32, HEIGHT as i32));
                         marker_row = (marker_row + 1) % 4;
                     }
                 }
                 _ => {
                     let (k, i) = (v as usize / 10_000, v as usize % 10_000);
-                    let s = &self.series[k];
-                    if let Some(l) = s.point_labels.get(i) {
-                        img.text(px + 6, py - 3, l, 1, s.color);
+                    points.push((px, py));
+                    if let Some(l) = self.series[k].point_labels.get(i).filter(|l| !l.is_empty()) {
+                        anchors.push((px, py, l.as_str(), self.series[k].color));
                     }
                 }
+            }
+        }
+        let bounds = Rect::at(0, 0, W as i32, H as i32 - BOTTOM as i32 + 18);
+        let sizes: Vec<(i32, i32)> = anchors.iter().map(|a| (text_width(a.2, 1) as i32, HEIGHT as i32)).collect();
+        let at: Vec<(i32, i32)> = anchors.iter().map(|a| (a.0, a.1)).collect();
+        let dots: Vec<Rect> = points.iter().map(|&(x, y)| Rect::at(x - 4, y - 4, 9, 9)).collect();
+        for (a, r) in anchors.iter().zip(place_labels(&at, &sizes, &taken, &dots, bounds)) {
+            if let Some(r) = r {
+                img.text(r.x0, r.y0, a.2, 1, a.3);
             }
         }
         // Legend, top right.
@@ -217,6 +241,84 @@ impl Plot {
         }
         Ok(img)
     }
+}
+
+/// A label's box in image pixels, `[x0, x1) × [y0, y1)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Rect {
+    pub x0: i32,
+    pub y0: i32,
+    pub x1: i32,
+    pub y1: i32,
+}
+
+impl Rect {
+    /// The box of `w × h` pixels at `(x, y)`.
+    pub fn at(x: i32, y: i32, w: i32, h: i32) -> Rect {
+        Rect { x0: x, y0: y, x1: x + w, y1: y + h }
+    }
+
+    /// Whether the two boxes share a pixel, or come within [`LABEL_GAP`]
+    /// of each other.
+    pub fn touches(&self, o: &Rect) -> bool {
+        self.x0 < o.x1 + LABEL_GAP
+            && o.x0 < self.x1 + LABEL_GAP
+            && self.y0 < o.y1 + LABEL_GAP
+            && o.y0 < self.y1 + LABEL_GAP
+    }
+
+    fn inside(&self, o: &Rect) -> bool {
+        self.x0 >= o.x0 && self.y0 >= o.y0 && self.x1 <= o.x1 && self.y1 <= o.y1
+    }
+}
+
+/// Pixels kept clear around a label: one glyph column of the 5×7 font's
+/// advance, so two labels never read as one word.
+pub const LABEL_GAP: i32 = 1;
+
+/// Where each point's label goes (`at` its point, `sizes` its box), in
+/// order, so that no two labels touch and none touches `taken` (the
+/// title, the legend, the markers' labels); a label first tries to keep off
+/// every point's `dots` too. The candidates are to the right of the point,
+/// left, above, below and the diagonals, then the same farther out; a
+/// label that fits nowhere is `None` (not drawn: its series' legend still
+/// names it).
+pub fn place_labels(
+    at: &[(i32, i32)],
+    sizes: &[(i32, i32)],
+    taken: &[Rect],
+    dots: &[Rect],
+    bounds: Rect,
+) -> Vec<Option<Rect>> {
+    let mut placed: Vec<Rect> = Vec::new();
+    let mut out = Vec::with_capacity(at.len());
+    for (&(x, y), &(w, h)) in at.iter().zip(sizes) {
+        let mut candidates = Vec::new();
+        for reach in [6, 14, 24, 36] {
+            candidates.extend([
+                (x + reach, y - h / 2),
+                (x - reach - w, y - h / 2),
+                (x - w / 2, y - reach - h),
+                (x - w / 2, y + reach),
+                (x + reach, y - reach - h),
+                (x + reach, y + reach),
+                (x - reach - w, y - reach - h),
+                (x - reach - w, y + reach),
+            ]);
+        }
+        let free = |r: &Rect, with_dots: bool| {
+            r.inside(&bounds)
+                && !placed.iter().chain(taken).any(|o| r.touches(o))
+                && !(with_dots && dots.iter().any(|o| r.touches(o)))
+        };
+        let boxes: Vec<Rect> = candidates.iter().map(|&(cx, cy)| Rect::at(cx, cy, w, h)).collect();
+        let chosen = boxes.iter().find(|r| free(r, true)).or_else(|| boxes.iter().find(|r| free(r, false))).copied();
+        if let Some(r) = chosen {
+            placed.push(r);
+        }
+        out.push(chosen);
+    }
+    out
 }
 
 /// The least-squares line `y = a + b x` through `points`: `(a, b)`.

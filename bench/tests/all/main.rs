@@ -4,4 +4,5 @@
 mod cli;
 mod compare;
 mod lobes;
+mod plot;
 mod roofline;
