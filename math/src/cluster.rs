@@ -12,8 +12,9 @@
 //! behind is farther in proportion to its distance); the chord
 //! `|n_a − n_b|/2 = sin(θ/2)` measures how far apart two lobes point. With
 //! the tolerances `d ≤ 1` means "one surface": samples of a plane tilted
-//! 80° at 1080p and 60° fov differ by ~0.6% in depth across a pixel;
-//! normals within 25.8° (cos θ = 0.9).
+//! 80° at 1080p and 60° fov differ by about 0.006 of their depth across a
+//! pixel (tan 80° times the pixel's 2 tan 30°/1080); normals within 25.8°
+//! (cos θ = 0.9).
 //!
 //! `d` is a metric: the truncated relative difference `min(1, |a − b| /
 //! max(|a|, |b|))` satisfies the triangle inequality on the reals (for
@@ -38,15 +39,15 @@
 //! force in `math/tests/all/cluster.rs`). It replaced the farthest pair
 //! over all N(N − 1)/2 pairs, which gives the same guarantee at O(N²):
 //! the clustering is now a phase of the lighting pass, and as its own pass
-//! the quadratic search cost 136 ms against the lighting's 71 at 8× on
-//! lavapipe.
+//! the quadratic search cost more than the lighting it fed
+//! (`bench/docs/performance.md`, the experiments not kept).
 //! When the seeds are within `split_threshold` of each other (`d(a, b)`
 //! lies between half the pixel's diameter and the diameter; default 0:
 //! only when the samples are identical) the pixel gets a single aggregate
 //! and is lit once.
 //!
 //! What it optimizes, measured by `math/tests/all/cluster_study.rs`, which
-//! writes the table below to `math/src/cluster/study.md` (the test fails
+//! writes its table to `math/src/cluster/study.md` (the test fails
 //! when the file is not what the study computes): the shading error of
 //! lighting aggregates instead of samples,
 //! `|Σ_k (n_k/N) T(lit(aggregate_k)) − Σ_i T(lit(sample_i))/N|` (largest
@@ -55,7 +56,7 @@
 //! shading-model boundaries) under a directional and three point lights,
 //! SGGX lobes.
 //!
-#![doc = include_str!("cluster/study.md")]
+//! The study's table, which chose this metric, is in `math/src/cluster/study.md`.
 //!
 //! What the table says (its ratios are the last lines): the threshold, not
 //! the metric's shape, is what costs error. Lighting "one surface" pixels
@@ -133,8 +134,8 @@ pub struct ClusterParams {
 impl Default for ClusterParams {
     /// `split_threshold = 0` by distance: two aggregates whenever the
     /// samples differ, as the seed lights two per pixel. A threshold of 1
-    /// ("one surface") lights creases under 25.8° once and costs 2× to 20×
-    /// their shading error (module docs).
+    /// ("one surface") lights creases under 25.8° once and costs them an
+    /// order of magnitude more shading error (module docs).
     fn default() -> Self {
         ClusterParams { split_threshold: 0.0, criterion: SplitCriterion::Distance }
     }

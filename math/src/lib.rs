@@ -73,8 +73,7 @@
 //! identity across modules, an analytic surface; `oracles.rs` lists them
 //! and checks the list against the `registry`), and mutation testing
 //! measures whether they would notice a mistake: the result, and every
-//! surviving mutant with its disposition, is `math/MUTANTS.md`, rendered
-//! here as [`mutation_testing`].
+//! surviving mutant with its disposition, is `math/MUTANTS.md`.
 //!
 //! ## Sources
 //!
@@ -110,8 +109,8 @@ pub mod tonemap;
 mod twin;
 pub mod view;
 
-/// `math/MUTANTS.md`: cargo-mutants on this crate (documentation only).
-#[doc = include_str!("../MUTANTS.md")]
+/// Documentation only: this crate's mutation-testing record (cargo-mutants' result and
+/// every survivor's argument) is `math/MUTANTS.md`.
 pub mod mutation_testing {}
 
 pub use aggregate::{Aggregate, NdfMode, PixelCentre};

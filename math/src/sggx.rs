@@ -11,7 +11,7 @@
 //! Conditioning: the determinant of a nearly singular S (a smooth lobe, small
 //! α², in a rotated frame) cancels in f32 when it is computed from the
 //! entries: its absolute error is a few ε·|S|³ while its value is about α⁴,
-//! so the direct [`sggx_d_adjugate`] has a relative error of ~ε/α⁴ (10% at
+//! so the direct [`sggx_d_adjugate`] has a relative error of ~ε/α⁴ (~0.1 at
 //! α² = 10⁻³). [`sggx_d`] evaluates the same D in the eigen frame (the
 //! principal axis, then the 2×2 tangent block, whose entries are the small
 //! eigenvalues themselves), which is good to ~ε/α², what rounding S to f32

@@ -17,9 +17,9 @@
 //! ([`crate::aggregate::aggregate_lobe_sggx`]), so Toksvig and SGGX
 //! aggregates estimate the same lobe. To first order it is Toksvig's own
 //! `2σ² = 2(1 − |N̄|)/|N̄|`; UE4's texture-compressor form
-//! `(B − α²)/(B − 1)`, `B = 2σ²(α² − 1)` is 11% low at θ = 16.7°, α² = 0.01
-//! (0.0894 against the mixture's 0.100; ours 0.0992), and 22% low at 25°
-//! (`math/tests/all/toksvig.rs`).
+//! `(B − α²)/(B − 1)`, `B = 2σ²(α² − 1)` is low by 0.11 of the mixture's
+//! value at θ = 16.7°, α² = 0.01 (0.0894 against the mixture's 0.100; ours
+//! 0.0992), and by 0.22 at 25° (`math/tests/all/toksvig.rs` checks both).
 //!
 //! WGSL twin: `wgsl/toksvig.wgsl` (the mip builder is host-side only).
 

@@ -1,6 +1,7 @@
 //! The cross-target integration tests, one binary (each test binary links
 //! wgpu and naga on its own: one link instead of six).
 
+mod docs;
 mod gbuffer;
 mod guards;
 mod layout;

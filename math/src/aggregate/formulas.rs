@@ -50,8 +50,8 @@ pub fn aggregate_lobe_toksvig(mean_normal: V3, mean_a2: F) -> GgxLobe {
 /// moment about N̄ that `math/tests/all/aggregate.rs` fits), and the eigenvector
 /// is discontinuous where λ₂ ≈ λ₃ (normals spread in a plane, such as the
 /// two sides of a thin post): there rounding flipped it between the GPU and
-/// the CPU (one pixel of 14,400 at 160×90, two samples 92° apart), and no
-/// threshold can make a discontinuity agree. It also needs no eigen solver.
+/// the CPU (a pixel of the passes' test view whose two samples are 92° apart),
+/// and no threshold can make a discontinuity agree. It also needs no eigen solver.
 ///
 /// Why the doubling: a surface-like S holds its lobe's α² as tangential
 /// eigenvalue, but the normals' spread enters the mean S as their per-axis

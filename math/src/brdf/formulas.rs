@@ -87,8 +87,10 @@ pub fn d_ggx(a2: F, n_dot_h: F) -> F {
 /// absolute one. The error of D is then ~ε/α relative at its peak (the
 /// conditioning of D in the angle between n and h), against ~ε/α² for
 /// [`d_ggx`] of a computed cosine: at α² = 10⁻⁴ a factor ~10² at the peak.
-/// Cost (`bench/benches/brdf.rs`, one CPU run): 1.4× `d_ggx(a2, n.dot(h))`,
-/// about 1 ns, 5% of [`standard_shading`], which uses it. Domain: unit `n`,
+/// It costs a cross product and its squared length more than
+/// `d_ggx(a2, n.dot(h))`, a small share of [`standard_shading`], which uses
+/// it (`bench/benches/brdf.rs` times both; `bench/docs/performance.md`).
+/// Domain: unit `n`,
 /// `h`; `a2` clamped to `[MIN_A2, 1]`; where n·h ≤ 0 the value is
 /// `d_ggx(a2, 0) = α²/π`, as [`d_ggx`] of the saturated cosine. For unit vectors the denominator
 /// `d = 1 − (n·h)²(1 − α²)` is ≥ α²; it is floored there, which changes
@@ -132,8 +134,8 @@ pub fn vis_smith(a2: F, n_dot_v: F, n_dot_l: F) -> F {
 /// `Vis ≈ 0.5 / (n·l (n·v (1 − α) + α) + n·v (n·l (1 − α) + α))`
 ///
 /// Source: Heitz 2014, "Understanding the Masking-Shadowing Function",
-/// approximated as in UE4 `Vis_SmithJointApprox` (Karis). Measured on a
-/// 201³ grid over α² ∈ [10⁻⁴, 1] and n·v, n·l ∈ [0, 1] (`math/tests/all/brdf.rs`):
+/// approximated as in UE4 `Vis_SmithJointApprox` (Karis). On a 201³ grid
+/// over α² ∈ [10⁻⁴, 1] and n·v, n·l ∈ [0, 1] (`math/tests/all/brdf.rs` asserts each bound):
 /// against the separable [`vis_smith`] the shadowing term `G = 4(n·v)(n·l)Vis`
 /// differs by at most 0.223 (at grazing n·v = n·l ≈ 0.02, smooth α²: the
 /// separable form double-counts correlated masking); against the exact
@@ -157,8 +159,9 @@ pub fn vis_smith_joint_approx(a2: F, n_dot_v: F, n_dot_l: F) -> F {
 ///
 /// `F = sat(50 F0.g) Fc + (1 − Fc) F0`, `Fc = (1 − v·h)⁵`
 ///
-/// Source: Schlick 1994, eq. 15; UE4 `F_Schlick` (anything below 2% F0 is
-/// treated as pre-baked occlusion and darkens the grazing term). Domain:
+/// Source: Schlick 1994, eq. 15; UE4 `F_Schlick` (an F0 below 0.02, where
+/// 50 F0.g falls under 1, is treated as pre-baked occlusion and darkens the
+/// grazing term). Domain:
 /// `v_dot_h` saturated; F(1) = F0, F(0) = sat(50 F0.g). `1 − Fc` is
 /// computed as `x(1 + m + m² + m³ + m⁴)`, `x = v·h`, `m = 1 − x`, a sum of
 /// non-negative terms: `1 − pow5(m)` cancels as `v·h → 0` and turned pow5's

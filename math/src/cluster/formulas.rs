@@ -5,7 +5,7 @@
 
 use super::precision::*;
 
-/// Relative depth difference that counts as one unit of distance: 1%.
+/// Relative depth difference that counts as one unit of distance: 0.01.
 pub const CLUSTER_DEPTH_TOL: F = 0.01;
 /// Normal chord `|n_a − n_b|/2 = sin(θ/2)` that counts as one unit:
 /// √0.05 = 0.2236068, so one unit is θ = 25.84° (cos θ = 0.9).

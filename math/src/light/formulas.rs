@@ -9,7 +9,8 @@ use super::precision::*;
 ///
 /// UE4 writes `1 / (d² + 1)` with distances in its unit, the centimetre;
 /// in metres that `+1` is 10⁻⁴. It keeps the falloff finite at the light
-/// (≤ 10⁴) and changes it by less than 1% beyond 10 cm.
+/// (≤ 10⁴) and changes it by less than a hundredth beyond 10 cm (10⁻⁴ against
+/// d² ≥ 10⁻²).
 pub const LIGHT_MIN_DIST2: F = 1.0e-4;
 
 /// Illuminance factor of a point light at squared distance `dist2`:

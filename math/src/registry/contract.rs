@@ -38,11 +38,10 @@ pub const CONTRACT_MAX: f64 = 4_294_967_296.0;
 /// smallest subnormal 2⁻¹⁴⁹, so it does not underflow to 0 and a 0·∞ in the
 /// f32 function is a 0·∞ in the f64 reference too. Below it (a subnormal,
 /// or 10⁻³⁰ squared) f32 rounds a product to 0 that f64 keeps, and 0·∞ =
-/// NaN meets ∞·tiny = ∞: the fuzz found exactly that in five SGGX functions
-/// (1 to 8 of 2·10⁵ cases each, 21 in all, every one it printed with a
-/// subnormal or tiny input beside the ∞) once ±∞ inputs were checked at
-/// all (before, the magnitude test for [`CONTRACT_MAX`] skipped them as
-/// "past 2³²").
+/// NaN meets ∞·tiny = ∞: the fuzz found exactly that in SGGX functions
+/// (every case it printed had a subnormal or tiny input beside the ∞) once
+/// ±∞ inputs were checked at all (before, the magnitude test for
+/// [`CONTRACT_MAX`] skipped them as "past 2³²").
 pub const CONTRACT_MIN: f64 = 1.0 / CONTRACT_MAX;
 
 /// Functions that decode bit patterns: a NaN or infinite code (an f16 or

@@ -160,14 +160,14 @@ pub fn sggx_sigma(s: Sggx, w: V3) -> F {
 /// relative, which is also what rounding S's entries to f32 costs (the
 /// route is backward stable). The axis' error rotates the frame, which D
 /// does not see; the off-diagonal terms it leaves are kept, not dropped,
-/// so a nearly isotropic S (whose axis is any vector) is exact too. Cost
-/// (`bench/benches/sggx.rs`, one CPU run, both sides): one eigenvector
-/// solve (`acos`, `cos`, two axis passes) and the rotation per call, ~15×
-/// [`sggx_d_adjugate`] (~160 ns against ~11 ns). A pass that lights an
+/// so a nearly isotropic S (whose axis is any vector) is exact too. Cost:
+/// one eigenvector solve (`acos`, `cos`, two axis passes) and the rotation
+/// per call, many times [`sggx_d_adjugate`]'s (`bench/benches/sggx.rs` times
+/// both; `bench/docs/performance.md`). A pass that lights an
 /// aggregate many times builds the frame once (`n = sggx_principal(s, +Z)`,
 /// `t = orthonormal_tangent(n)`, `b = n × t`, `S' = sggx_in_frame(s, t, b, n)`)
 /// and per light evaluates `sggx_d_adjugate(S', (h·t, h·b, h·n))`, which
-/// is this function, at 1.2× the cheap route's cost. Domain and guards as
+/// is this function, at close to the cheap route's cost. Domain and guards as
 /// [`sggx_d_adjugate`]: a singular S or `m = 0` gives a finite value.
 /// WGSL twin: `wgsl/sggx.wgsl`.
 ///
@@ -198,7 +198,7 @@ pub fn sggx_in_frame(s: Sggx, x: V3, y: V3, z: V3) -> Sggx {
 /// `|S|` and the adjugate cancel from O(|S|³) and O(|S|²) entries to α⁴
 /// and α² (a lobe of α², in a frame that is not its own), so the relative
 /// error grows like ~4ε/α⁴ (module docs): within 2⁻¹³ (1024 ULP) on
-/// mixtures of lobes with α² ≥ 1/16 (the registry's domain), and ~10% at
+/// mixtures of lobes with α² ≥ 1/16 (the registry's domain), and ~0.1 at
 /// α² = 10⁻³. Use [`sggx_d`] for anything smoother. Domain: unit `m`;
 /// `|S|` and `q` are floored at [`MIN_SGGX_DET`], and `|S|/q`, which is ≤
 /// λ_max for a unit `m`, is capped at `tr S`, so singular matrices and

@@ -95,7 +95,7 @@ pub struct ShadePoint {
 /// 1). Finite for every finite input: ᾱ² is clamped to `[MIN_A2, 1]` and
 /// α'² ≥ ᾱ², so it is at most `L(F̄₀)/(π MIN_A2)`. Where it is above a
 /// threshold the lighting pass lights the pixel sample by sample
-/// (`agaa_wgpu::Rate`); the README's lobe study ranks pixels by it.
+/// (`agaa_wgpu::Rate`); the lobe study (`bench/docs/accuracy.md`) ranks pixels by it.
 /// WGSL twin: `light_aggregation_error` in
 /// `wgsl/wgpu/src/light_aggregate.wgsl`.
 pub fn aggregation_error(mean_normal: V3, mean_a2: F, mean_f0: V3) -> F {
@@ -198,7 +198,7 @@ pub fn aggregate_samples(
 /// k. The straight line `S₀ + t D` is not: D's entry along n̄ is `−p`,
 /// `p = Σ wᵢ (1 − α²ᵢ)|T nᵢ|²`, so its normal entry `1 − t p` is negative
 /// once the normals' spread p exceeds `1/t` (the default frame has such
-/// aggregates at k = 1, shading fireflies: the README's lobe study). The
+/// aggregates at k = 1, shading fireflies: the lobe study in `bench/docs/accuracy.md`). The
 /// tangent-plane form keeps S's normal entry
 /// `q = 1 − p` and at k = 1 has the tangential ratio `(ᾱ² + p)/(1 − p)`
 /// about n̄, the isotropic [`aggregate_lobe_sggx`] α² (which divides by the

@@ -4,7 +4,7 @@
 //! Rerun and print the table with
 //! `cargo test -p agaa-math --test all cluster_study -- --nocapture`. The
 //! test also checks that `math/src/cluster/study.md`, the table
-//! `math/src/cluster.rs` includes in its docs, is what this run writes;
+//! `math/src/cluster.rs`'s docs point to, is what this run writes;
 //! `AGAA_BLESS=1 cargo test -p agaa-math --test all cluster_study` writes
 //! it after a change.
 //!
@@ -457,10 +457,10 @@ fn p99(x: &[f64]) -> f64 {
     v[((v.len() - 1) as f64 * 0.99) as usize]
 }
 
-/// Where the study's table goes: `math/src/cluster.rs` includes it.
+/// Where the study's table goes: `math/src/cluster.rs`'s docs point to it.
 const STUDY_MD: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/src/cluster/study.md");
 
-/// The study as Markdown, every figure `math/src/cluster.rs` quotes.
+/// The study as Markdown: every figure behind what `math/src/cluster.rs` concludes.
 fn study_markdown(rows: &[Row]) -> String {
     let cell = |e: &[f64]| if e.is_empty() { "–".to_string() } else { format!("{:.5} / {:.4}", mean(e), p99(e)) };
     let mut s = String::from(

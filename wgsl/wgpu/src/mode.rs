@@ -14,7 +14,7 @@ pub const ADAPTIVE_SPLIT_THRESHOLD: f32 = 1.0;
 
 /// The lobe criterion's threshold ([`SplitCriterion::Lobe`]): a pixel
 /// splits where its seeds' normal chord exceeds this many of their lobes'
-/// mean GGX α (or their depths differ by 1%). Chosen by
+/// mean GGX α (or their relative depths differ by more than `CLUSTER_DEPTH_TOL`). Chosen by
 /// `math/tests/all/cluster_study.rs` (module docs of `agaa_math::cluster`)
 /// as the κ that lights about as many pixels once as the distance
 /// threshold 1 with less error.
@@ -26,8 +26,8 @@ pub const LOBE_SPLIT_KAPPA: f32 = 0.5;
 /// 8× under the seed's tone-mapped resolve. Below the filters' own
 /// widening (1) because the tone map compresses the samples' separate
 /// highlights more than one widened lobe; the figures, and the linear
-/// resolve's different optimum, are in the README's "Speed against error"
-/// and `bench/docs/report.md`.
+/// resolve's different optimum, are in `bench/docs/accuracy.md` and
+/// `bench/docs/report.md`.
 pub const AGGREGATE_SPREAD_SCALE: f32 = 0.2;
 
 /// AGAA's default NDF: the mean SGGX matrix read back as an isotropic
@@ -60,8 +60,8 @@ pub enum Split {
     /// When the clustering's seeds are farther apart than
     /// [`ADAPTIVE_SPLIT_THRESHOLD`] in `cluster_distance`.
     Distance,
-    /// When the seeds' depths differ by more than 1% or their normals by
-    /// more than [`LOBE_SPLIT_KAPPA`] lobe widths.
+    /// When the seeds' relative depths differ by more than `CLUSTER_DEPTH_TOL`
+    /// or their normals by more than [`LOBE_SPLIT_KAPPA`] lobe widths.
     Lobe,
 }
 
