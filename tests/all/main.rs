@@ -9,4 +9,5 @@ mod library;
 mod limits;
 mod mirror;
 mod passes;
+mod source_layout;
 mod wrong_twin;
