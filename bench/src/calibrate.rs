@@ -8,7 +8,7 @@
 //! Toksvig's widening, Kaplanyan's boost and largest footprint, and whether
 //! the seed's `sqrt(R² + v)` acts on perceptual roughness R or on α.
 //! Aggregate level (the lighting pass: AGAA only): the share of each NDF
-//! filter's widening ([`crate::pipeline::frame::Renderer::set_spread_scale`]).
+//! filter's widening ([`crate::pipeline::renderer::Renderer::set_spread_scale`]).
 //! The error is FLIP of the displayed image over the whole frame and over
 //! the crops of the door (the normal map, Toksvig's case) and the pipe (the
 //! curvature, Kaplanyan's).

@@ -53,3 +53,13 @@ pub use target::Target;
 #[doc = include_str!("../../README.md")]
 #[cfg(doctest)]
 pub struct ReadmeDoctests;
+
+/// `math/docs/math.md`'s Rust snippets, compiled and run as doctests.
+#[doc = include_str!("../../math/docs/math.md")]
+#[cfg(doctest)]
+pub struct MathDocDoctests;
+
+/// `wgsl/docs/shaders.md`'s Rust snippets, compiled and run as doctests.
+#[doc = include_str!("../../wgsl/docs/shaders.md")]
+#[cfg(doctest)]
+pub struct ShadersDocDoctests;

@@ -104,8 +104,8 @@ fn table(stats: &[FuzzStats]) -> String {
 }
 
 /// The summary in Markdown: what was run and one row per function. No
-/// timings: the file is committed (`bench/docs/fuzz.md`) and quoted by the
-/// README, so it holds only what the same command reproduces on any
+/// timings: the file is committed (`bench/docs/fuzz.md`) and quoted by
+/// `bench/docs/accuracy.md`, so it holds only what the same command reproduces on any
 /// machine (the cases are the same on any number of threads).
 pub fn markdown(stats: &[FuzzStats], cases: u64, seed: u64) -> String {
     let total: u64 = stats.iter().map(|s| s.cases).sum();

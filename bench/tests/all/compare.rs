@@ -105,14 +105,14 @@ fn the_table_shows_the_ill_conditioned_count() {
     assert!(csv.lines().nth(1).unwrap().starts_with("aggregate_lobe_toksvig,cpu,2,1,1,0,"), "{csv}");
 }
 
-/// The README's count of the expectations (`bench/src/expect.rs`): how many
-/// functions each Mesa target returns bit for bit, and how many SGGX routes
-/// lavapipe does not.
+/// `bench/docs/accuracy.md`'s count of the expectations
+/// (`bench/src/expect.rs`): how many functions each Mesa target returns bit
+/// for bit, and how many SGGX routes lavapipe does not.
 #[test]
-fn the_readme_counts_the_expectations_the_table_holds() {
+fn the_accuracy_doc_counts_the_expectations_the_table_holds() {
     use agaa_bench::expect::MESA;
-    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md")).unwrap();
-    let text = readme.split_whitespace().collect::<Vec<_>>().join(" ");
+    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/accuracy.md")).unwrap();
+    let text = doc.split_whitespace().collect::<Vec<_>>().join(" ");
     let vulkan = MESA.iter().filter(|e| e.vulkan == Agreement::Exact).count();
     let gl = MESA.iter().filter(|e| e.gl == Agreement::Exact).count();
     let sggx = MESA.iter().filter(|e| e.vulkan != Agreement::Exact && e.function.starts_with("sggx")).count();
@@ -123,6 +123,6 @@ fn the_readme_counts_the_expectations_the_table_holds() {
         format!("nor on {} SGGX routes", words[sggx]),
         format!("llvmpipe on {gl};"),
     ] {
-        assert!(text.contains(&want), "README.md should say `{want}`");
+        assert!(text.contains(&want), "bench/docs/accuracy.md should say `{want}`");
     }
 }

@@ -237,7 +237,7 @@ fn light_write_meta(xy: vec2<u32>, lid: u32, packed: u32) {
 // bit in the metadata's mask, its low SAMPLES bits) and their count: how
 // its color's R11G11B10F rounding is dithered, so that the members' codes
 // average to within 1/(2·count) of a step of the aggregate's color.
-// Rust twin: bench/src/pipeline/check.rs sample_ranks
+// Rust twin: bench/src/pipeline/twin.rs sample_ranks
 fn light_sample_rank(packed: u32, i: u32) -> vec2<u32> {
     let all = (1u << SAMPLES) - 1u;
     let members = select(~packed & all, packed & all, ((packed >> i) & 1u) == 1u);
