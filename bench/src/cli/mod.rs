@@ -9,6 +9,7 @@ mod lobes;
 mod render;
 mod render_args;
 mod report;
+mod scene_args;
 mod sheet;
 mod wgsl;
 
@@ -125,6 +126,27 @@ pub(crate) fn parse_size(s: &str) -> Result<(u32, u32), String> {
         ));
     }
     Ok((w, h))
+}
+
+/// Parses `X,Y,Z`: three finite numbers.
+pub(crate) fn parse_vec3(s: &str) -> Result<glam::Vec3, String> {
+    let v: Vec<f32> = s
+        .split(',')
+        .map(|c| c.trim().parse::<f32>().ok().filter(|v| v.is_finite()))
+        .collect::<Option<_>>()
+        .ok_or_else(|| format!("`{s}` is not a point: write X,Y,Z, three finite numbers"))?;
+    match v[..] {
+        [x, y, z] => Ok(glam::Vec3::new(x, y, z)),
+        _ => Err(format!("`{s}` is not a point: write X,Y,Z, three numbers")),
+    }
+}
+
+/// Parses a vertical field of view in degrees, in (0, 180).
+pub(crate) fn parse_fov(s: &str) -> Result<f32, String> {
+    match s.trim().parse::<f32>() {
+        Ok(v) if v > 0.0 && v < 180.0 => Ok(v),
+        _ => Err(format!("`{s}` is not a field of view: degrees, more than 0 and less than 180")),
+    }
 }
 
 /// Checks a sample count against the supported set and a frame of it

@@ -33,11 +33,11 @@ fn median(mut v: Vec<f64>) -> f64 {
 pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result<(), Failure> {
     let (w, h) = args.size;
     args.check()?;
+    let scene = args.scene.scene(args.lights, args.seed)?;
     let dir = OutputDir::create(&args.out, args.force).map_err(bad)?;
     let start = Instant::now();
     let gpu = Gpu::open(args.target.target()).map_err(|e| environment(e.to_string()))?;
     let _ = writeln!(log, "adapter {}", gpu.describe());
-    let scene = Scene::default_scene(args.lights, args.seed);
     let prefilter = args.prefilter.prefilter();
     let pipeline = Renderer::new(&gpu, &scene, w, h)?;
     let modes = args.modes();

@@ -1,6 +1,7 @@
 //! `render`'s command line: its arguments, their checks, and the modes
 //! they name.
 
+use super::scene_args::SceneArgs;
 use super::{Failure, GpuTarget, PrefilterArg, bad, check_samples, parse_size};
 use crate::scene::{DEFAULT_LIGHTS, DEFAULT_SEED};
 use agaa_math::aggregate::NdfMode;
@@ -142,6 +143,9 @@ pub struct RenderArgs {
     /// The device.
     #[arg(long, value_enum, default_value_t = GpuTarget::Vulkan)]
     pub(super) target: GpuTarget,
+    /// The scene (`--scene`) and its camera.
+    #[command(flatten)]
+    pub(super) scene: SceneArgs,
 }
 
 impl RenderArgs {

@@ -1,6 +1,7 @@
 //! `agaa-bench report`: speed against error for every mode, written to a
 //! folder as `report.md`, `report.csv` and PNG plots.
 
+use super::scene_args::SceneArgs;
 use super::{Failure, GpuTarget, bad, environment};
 use crate::gpu::Gpu;
 use crate::harness::Harness;
@@ -39,6 +40,9 @@ pub struct ReportArgs {
     /// The device the headline modes' stages and roofline are measured on too, in the same run (default: the other of vulkan and gl).
     #[arg(long, value_enum)]
     second_target: Option<SecondTargetArg>,
+    /// The scene (`--scene`) and its camera, of the main measurements.
+    #[command(flatten)]
+    scene: SceneArgs,
 }
 
 /// The second target, on the command line.
@@ -86,6 +90,9 @@ pub fn run(args: ReportArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
         options.runs = r;
     }
     options.seed = args.seed;
+    if args.scene.is_set() {
+        options.scene = Some(args.scene.scene(options.lights, options.seed)?);
+    }
     let dir = OutputDir::create(&args.out, args.force).map_err(bad)?;
     let start = Instant::now();
     let harness = Harness::open(args.target.target()).map_err(|e| environment(e.to_string()))?;

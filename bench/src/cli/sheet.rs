@@ -49,7 +49,7 @@ pub(super) fn contact_sheet(scene: &Scene, w: u32, h: u32, rendered: &[Rendered]
     }
     for (row, region) in scene.regions.iter().enumerate() {
         let y0 = header + row as u32 * (cell + gap);
-        sheet.text(2, (y0 + cell / 2) as i32, region.name, 1, [255, 255, 255]);
+        sheet.text(2, (y0 + cell / 2) as i32, &region.name, 1, [255, 255, 255]);
         let centre = scene.camera.project(w, h, region.at);
         let cx = (centre.x as i64 - crop as i64 / 2).clamp(0, (w - crop.min(w)) as i64) as u32;
         let cy = (centre.y as i64 - crop as i64 / 2).clamp(0, (h - crop.min(h)) as i64) as u32;

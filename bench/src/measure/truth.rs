@@ -29,7 +29,9 @@ fn fnv1a(bytes: &[u8]) -> u64 {
 /// The cache key of a truth: a hash of everything it depends on.
 pub fn key(gpu: &Gpu, scene: &Scene, pipeline: &Renderer, side: u32, shift: Vec2, resolve: Resolve) -> u64 {
     let passes: Vec<String> = agaa_wgpu::composed_sources().into_iter().map(|(_, source)| source).collect();
-    let sources = format!("{}{}", crate::pipeline::fill_source().source(), passes.concat());
+    let fill =
+        if scene.asset.is_some() { crate::pipeline::asset_fill_source() } else { crate::pipeline::fill_source() };
+    let sources = format!("{}{}", fill.source(), passes.concat());
     let text = format!(
         "{scene:?}|{}x{}|{side}|{:08x},{:08x}|{resolve:?}|{}|{}|{:?}|{}|{sources}",
         pipeline.width,

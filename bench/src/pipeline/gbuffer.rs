@@ -5,7 +5,8 @@
 //! llvmpipe renders nothing at 4×, so every N is N jittered passes).
 //! Shaders: `shadow_depth.wgsl`, `gbuffer_fill.wgsl` (beside this file).
 
-use super::normal_map::upload_normal_map;
+use super::asset_fill::{AssetFill, asset_fill_source};
+use super::procedural::procedural_materials;
 use super::raster::{depth_less, vertex_layout};
 use crate::gpu::Gpu;
 use crate::scene::raycast::{Prefilter, SKY, SKY_OBJECT};
@@ -22,25 +23,12 @@ use wgpu::util::DeviceExt;
 /// G-buffer encoding): `gbuffer_fill.wgsl` beside this file.
 pub fn fill_source() -> Composed {
     compose(&[Module::Kaplanyan, Module::Toksvig, Module::Gbuffer])
+        .with("bench/src/pipeline/fill_common.wgsl", include_str!("fill_common.wgsl"))
         .with("bench/src/pipeline/gbuffer_fill.wgsl", include_str!("gbuffer_fill.wgsl"))
 }
 
 /// Uniform stride per layer (wgpu's minimum uniform offset alignment).
 const UNIFORM_STRIDE: u64 = 256;
-
-/// A material as the fill pass reads it (`FillMaterial`, 48 bytes).
-#[repr(C)]
-#[derive(Debug, Clone, Copy, Pod, Zeroable)]
-struct GpuMaterial {
-    base_color: [f32; 3],
-    metallic: f32,
-    emissive: [f32; 3],
-    specular: f32,
-    roughness: f32,
-    shading_model: u32,
-    normal_mapped: u32,
-    _pad: u32,
-}
 
 /// The fill pass's uniforms (`FillUniforms`, 256 bytes).
 #[repr(C)]
@@ -81,8 +69,10 @@ pub struct GBufferFill {
     vertices: wgpu::Buffer,
     vertex_count: u32,
     materials: wgpu::Buffer,
-    normal_view: wgpu::TextureView,
-    normal_sampler: wgpu::Sampler,
+    /// The procedural scene's normal map (bindings 2 and 3); `None` for an asset.
+    normal: Option<(wgpu::TextureView, wgpu::Sampler)>,
+    /// An asset's textures per material and its draws.
+    asset: Option<AssetFill>,
     shadow_view: wgpu::TextureView,
     shadow_sampler: wgpu::Sampler,
     light_view_proj: Mat4,
@@ -95,6 +85,46 @@ pub struct GBufferFill {
 const VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] =
     wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x2, 4 => Uint32];
 
+/// The fill's group 0: its uniform (0), its materials (1), the procedural
+/// scene's normal map and sampler (2, 3) where `normal_map`, the shadow map
+/// and its comparison sampler (4, 5).
+fn group0_entries(normal_map: bool) -> Vec<wgpu::BindGroupLayoutEntry> {
+    let fragment =
+        |binding, ty| wgpu::BindGroupLayoutEntry { binding, visibility: wgpu::ShaderStages::FRAGMENT, ty, count: None };
+    let texture = |sample_type| wgpu::BindingType::Texture {
+        sample_type,
+        view_dimension: wgpu::TextureViewDimension::D2,
+        multisampled: false,
+    };
+    let mut entries = vec![
+        wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: true,
+                min_binding_size: wgpu::BufferSize::new(core::mem::size_of::<FillUniforms>() as u64),
+            },
+            count: None,
+        },
+        fragment(
+            1,
+            wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Storage { read_only: true },
+                has_dynamic_offset: false,
+                min_binding_size: None,
+            },
+        ),
+        fragment(4, texture(wgpu::TextureSampleType::Depth)),
+        fragment(5, wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison)),
+    ];
+    if normal_map {
+        entries.push(fragment(2, texture(wgpu::TextureSampleType::Float { filterable: true })));
+        entries.push(fragment(3, wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering)));
+    }
+    entries
+}
+
 impl GBufferFill {
     /// Uploads `scene` and renders its shadow map.
     pub fn new(gpu: &Gpu, scene: &Scene) -> Result<GBufferFill, Error> {
@@ -105,38 +135,16 @@ impl GBufferFill {
             contents: bytemuck::cast_slice(&verts),
             usage: wgpu::BufferUsages::VERTEX,
         });
-        let mats: Vec<GpuMaterial> = scene
-            .objects
-            .iter()
-            .map(|o| {
-                let m = o.material;
-                GpuMaterial {
-                    base_color: m.base_color.to_array(),
-                    metallic: m.metallic,
-                    emissive: m.emissive.to_array(),
-                    specular: m.specular,
-                    roughness: m.roughness,
-                    shading_model: m.model,
-                    normal_mapped: m.normal_mapped as u32,
-                    _pad: 0,
-                }
-            })
-            .collect();
-        let materials = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("scene materials"),
-            contents: bytemuck::cast_slice(&mats),
-            usage: wgpu::BufferUsages::STORAGE,
-        });
-        let normal_view = upload_normal_map(gpu, scene);
-        let normal_sampler = device.create_sampler(&wgpu::SamplerDescriptor {
-            label: Some("normal map"),
-            address_mode_u: wgpu::AddressMode::Repeat,
-            address_mode_v: wgpu::AddressMode::Repeat,
-            mag_filter: wgpu::FilterMode::Linear,
-            min_filter: wgpu::FilterMode::Linear,
-            mipmap_filter: wgpu::MipmapFilterMode::Linear,
-            ..Default::default()
-        });
+        let (materials, normal, asset) = match &scene.asset {
+            Some(a) => {
+                let fill = AssetFill::new(gpu, &a.0)?;
+                (fill.materials.clone(), None, Some(fill))
+            }
+            None => {
+                let (materials, normal) = procedural_materials(gpu, scene);
+                (materials, Some(normal), None)
+            }
+        };
         let (light_view_proj, shadow_texel_world) = scene.shadow_view_proj();
         let shadow_view = super::shadow::render_shadow_map(gpu, &vertices, verts.len() as u32, light_view_proj)?;
         let shadow_sampler = device.create_sampler(&wgpu::SamplerDescriptor {
@@ -146,67 +154,16 @@ impl GBufferFill {
             compare: Some(wgpu::CompareFunction::LessEqual),
             ..Default::default()
         });
-        let module = shader_module(device, "gbuffer fill", &fill_source())?;
+        let (source, entry) =
+            if asset.is_some() { (asset_fill_source(), "asset_fs") } else { (fill_source(), "fill_fs") };
+        let module = shader_module(device, "gbuffer fill", &source)?;
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("gbuffer fill"),
-            entries: &[
-                wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: true,
-                        min_binding_size: wgpu::BufferSize::new(core::mem::size_of::<FillUniforms>() as u64),
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 1,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Storage { read_only: true },
-                        has_dynamic_offset: false,
-                        min_binding_size: None,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 2,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 3,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 4,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Depth,
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                    count: None,
-                },
-                wgpu::BindGroupLayoutEntry {
-                    binding: 5,
-                    visibility: wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison),
-                    count: None,
-                },
-            ],
+            entries: &group0_entries(normal.is_some()),
         });
         let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("gbuffer fill"),
-            bind_group_layouts: &[Some(&layout)],
+            bind_group_layouts: &[Some(&layout), asset.as_ref().map(|a| &a.layout)],
             immediate_size: 0,
         });
         let pipeline = checked(device, "gbuffer fill pipeline", || {
@@ -224,7 +181,7 @@ impl GBufferFill {
                 multisample: Default::default(),
                 fragment: Some(wgpu::FragmentState {
                     module: &module,
-                    entry_point: Some("fill_fs"),
+                    entry_point: Some(entry),
                     targets: &[Some(GBUFFER_FORMAT.into()), Some(GBUFFER_FORMAT.into())],
                     compilation_options: Default::default(),
                 }),
@@ -238,8 +195,8 @@ impl GBufferFill {
             vertices,
             vertex_count: verts.len() as u32,
             materials,
-            normal_view,
-            normal_sampler,
+            normal,
+            asset,
             shadow_view,
             shadow_sampler,
             light_view_proj,
@@ -311,11 +268,17 @@ impl GBufferFill {
                     }),
                 },
                 wgpu::BindGroupEntry { binding: 1, resource: self.materials.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(&self.normal_view) },
-                wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::Sampler(&self.normal_sampler) },
                 wgpu::BindGroupEntry { binding: 4, resource: wgpu::BindingResource::TextureView(&self.shadow_view) },
                 wgpu::BindGroupEntry { binding: 5, resource: wgpu::BindingResource::Sampler(&self.shadow_sampler) },
-            ],
+            ]
+            .into_iter()
+            .chain(self.normal.iter().flat_map(|(v, s)| {
+                [
+                    wgpu::BindGroupEntry { binding: 2, resource: wgpu::BindingResource::TextureView(v) },
+                    wgpu::BindGroupEntry { binding: 3, resource: wgpu::BindingResource::Sampler(s) },
+                ]
+            }))
+            .collect::<Vec<_>>(),
         });
         let sky = gbuffer_encode(sky_sample(), SKY_OBJECT);
         let clear = |t: UVec4| wgpu::Color { r: t.x as f64, g: t.y as f64, b: t.z as f64, a: t.w as f64 };
@@ -361,7 +324,15 @@ impl GBufferFill {
             pass.set_pipeline(&self.pipeline);
             pass.set_bind_group(0, &bind, &[(i as u64 * UNIFORM_STRIDE) as u32]);
             pass.set_vertex_buffer(0, self.vertices.slice(..));
-            pass.draw(0..self.vertex_count, 0..1);
+            match &self.asset {
+                None => pass.draw(0..self.vertex_count, 0..1),
+                Some(a) => {
+                    for (group, range) in a.groups.iter().zip(&a.draws).filter(|(_, r)| !r.is_empty()) {
+                        pass.set_bind_group(1, group, &[]);
+                        pass.draw(range.clone(), 0..1);
+                    }
+                }
+            }
         }
         Ok(())
     }

@@ -5,11 +5,13 @@
 //! reference (`reference.rs`), the frame's Rust twin (`twin.rs`) and the
 //! pass-level checks against it (`check.rs`).
 
+mod asset_fill;
 pub mod check;
 pub mod frame;
 pub mod gbuffer;
+pub use asset_fill::asset_fill_source;
 pub use gbuffer::fill_source;
-mod normal_map;
+mod procedural;
 mod raster;
 pub mod reference;
 pub mod renderer;

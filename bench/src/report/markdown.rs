@@ -184,18 +184,27 @@ impl Report {
         s
     }
 
+    /// The main measurements' scene, as the report names it.
+    pub fn scene_name(&self) -> String {
+        match self.options.scene.as_ref().and_then(|s| s.asset.as_ref()) {
+            Some(a) => format!("the glTF scene `{}` (content hash {:016x})", a.0.name, a.0.content_hash),
+            None => "the default scene".into(),
+        }
+    }
+
     /// The whole report in Markdown (plots referenced by file name).
     pub fn markdown(&self, command: &str, machine: &str, commit: &str) -> String {
         let o = &self.options;
         let mut s = format!(
-            "# agaa report\n\n{}×{}, {} point lights and the shadowed sun, {} timed runs per mode (median; IQR in brackets), \
+            "# agaa report\n\n{}, {}×{}, {} point lights and the shadowed sun, {} timed runs per mode (median; IQR in brackets), \
              seed {:#x}.\n\n- command: `{command}`\n- commit: {commit}\n- machine: {machine}\n- adapter: {}\n\n\
              Every error is against the ground truth: {}² samples per pixel, no sample-level pre-filtering, the normal map at its \
              finest level, the seed's tone-mapped resolve (`measure::truth`, cached under `target/agaa/truth/`). Converged: FLIP \
              against {}² samples is {:.4}, {:.2} of the smallest mode error it judges ({:.4}).\n\n",
+            self.scene_name(),
             o.size.0,
             o.size.1,
-            o.lights,
+            o.scene.as_ref().map_or(o.lights, |s| s.lights.len()),
             o.runs,
             o.seed,
             self.adapter,

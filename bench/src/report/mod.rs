@@ -212,7 +212,7 @@ fn mode_flicker(
 /// Runs every measurement. `progress` is told each step's name.
 pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str)) -> Result<Report, Error> {
     let (w, h) = options.size;
-    let scene = Scene::default_scene(options.lights, options.seed);
+    let scene = options.main_scene();
     let pipeline = Renderer::new(gpu, &scene, w, h)?;
     let path = subpixel_path(options.frames, options.seed);
     let mut shifts = vec![Vec2::ZERO];
@@ -356,7 +356,9 @@ fn scale(
     // Lights: a scene with the most lights, lit by its first k.
     let most = o.light_counts.iter().copied().max().unwrap_or(1).min(agaa_wgpu::MAX_LIGHTS);
     let (w, h) = o.size;
-    let mut p = Renderer::new(gpu, &Scene::default_scene(most, o.seed), w, h)?;
+    // (A loaded scene keeps its own lights: it is lit by up to its count.)
+    let lit = if o.scene.is_some() { scene.clone() } else { Scene::default_scene(most, o.seed) };
+    let mut p = Renderer::new(gpu, &lit, w, h)?;
     let (mut sl, mut al) = (Vec::new(), Vec::new());
     for &k in &o.light_counts {
         let k = p.use_lights(k);

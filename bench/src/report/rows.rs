@@ -26,9 +26,18 @@ pub struct ReportOptions {
     pub sizes: Vec<(u32, u32)>,
     /// Scene seed.
     pub seed: u64,
+    /// The scene of the main measurements, the default one where `None`
+    /// (the validation view and the lights-heavy variant are the default
+    /// scene's either way).
+    pub scene: Option<crate::scene::Scene>,
 }
 
 impl ReportOptions {
+    /// The scene of the main measurements.
+    pub fn main_scene(&self) -> crate::scene::Scene {
+        self.scene.clone().unwrap_or_else(|| crate::scene::Scene::default_scene(self.lights, self.seed))
+    }
+
     /// The full report: 640×360, 64 lights, 10 runs, 8 path frames.
     pub fn full() -> ReportOptions {
         ReportOptions {
@@ -40,6 +49,7 @@ impl ReportOptions {
             light_counts: vec![1, 4, 16, 64, 256],
             sizes: vec![(320, 180), (640, 360), (960, 540)],
             seed: crate::scene::DEFAULT_SEED,
+            scene: None,
         }
     }
 
@@ -54,6 +64,7 @@ impl ReportOptions {
             light_counts: vec![1, 16, 64],
             sizes: vec![(96, 54), (160, 90), (240, 135)],
             seed: crate::scene::DEFAULT_SEED,
+            scene: None,
         }
     }
 }

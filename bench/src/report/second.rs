@@ -10,7 +10,6 @@ use super::roofline::{Bandwidth, measure_bandwidth, roofline_rows};
 use super::{ReportOptions, Timings, headline_modes, time_modes};
 use crate::gpu::Gpu;
 use crate::pipeline::renderer::Renderer;
-use crate::scene::Scene;
 use agaa_wgpu::{Error, Mode};
 
 /// What the second target measured.
@@ -28,7 +27,7 @@ pub struct SecondTarget {
 /// its runs (as the report's other side measurements).
 pub fn measure(gpu: &Gpu, options: &ReportOptions, progress: &mut dyn FnMut(&str)) -> Result<SecondTarget, Error> {
     let (w, h) = options.size;
-    let scene = Scene::default_scene(options.lights, options.seed);
+    let scene = options.main_scene();
     let pipeline = Renderer::new(gpu, &scene, w, h)?;
     progress("second target: copy bandwidth");
     let bandwidth = measure_bandwidth(gpu, options.runs)?;

@@ -16,7 +16,10 @@
 
 pub mod agreement;
 pub mod camera;
+pub mod export;
 pub mod geometry;
+pub mod gltf;
+pub mod loaded;
 pub mod normal_map;
 pub mod raycast;
 
@@ -124,8 +127,8 @@ pub struct PointLight {
 /// centred on its projection).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Region {
-    /// `door`, `pipe`, `thin`, `boundary`, `emissive`.
-    pub name: &'static str,
+    /// `door`, `pipe`, `thin`, `boundary`, `emissive`; a loaded asset's material names.
+    pub name: String,
     /// World point.
     pub at: Vec3,
 }
@@ -143,8 +146,11 @@ pub struct Scene {
     pub sun: Sun,
     /// Point lights.
     pub lights: Vec<PointLight>,
-    /// Crop regions of the seed's problem cases.
+    /// Crop regions of the seed's problem cases (of a loaded asset: its
+    /// largest materials).
     pub regions: Vec<Region>,
+    /// The glTF asset the scene was loaded from (`objects` is then empty).
+    pub asset: Option<loaded::SceneAsset>,
 }
 
 /// Default number of point lights.
@@ -213,11 +219,11 @@ impl Scene {
         };
         let sun = Sun { direction: Vec3::new(0.5, 0.8, 0.6).normalize(), illuminance: Vec3::new(1.3, 1.25, 1.15) };
         let regions = vec![
-            Region { name: "door", at: Vec3::new(-1.7, 1.3, -2.95) },
-            Region { name: "pipe", at: Vec3::new(0.7, 1.6, -2.55) },
-            Region { name: "thin", at: Vec3::new(2.9, 0.8, -1.2) },
-            Region { name: "boundary", at: Vec3::new(0.4, 0.0, 0.0) },
-            Region { name: "emissive", at: Vec3::new(-3.0, 2.8, -2.99) },
+            Region { name: "door".into(), at: Vec3::new(-1.7, 1.3, -2.95) },
+            Region { name: "pipe".into(), at: Vec3::new(0.7, 1.6, -2.55) },
+            Region { name: "thin".into(), at: Vec3::new(2.9, 0.8, -1.2) },
+            Region { name: "boundary".into(), at: Vec3::new(0.4, 0.0, 0.0) },
+            Region { name: "emissive".into(), at: Vec3::new(-3.0, 2.8, -2.99) },
         ];
         Scene {
             camera,
@@ -226,6 +232,7 @@ impl Scene {
             sun,
             lights: point_lights(lights, seed),
             regions,
+            asset: None,
         }
     }
 
@@ -274,6 +281,9 @@ impl Scene {
 
     /// The tessellated scene: triangles, three vertices each.
     pub fn vertices(&self) -> Vec<Vertex> {
+        if let Some(a) = &self.asset {
+            return a.0.vertices.clone();
+        }
         let mut out = Vec::new();
         for (i, o) in self.objects.iter().enumerate() {
             o.shape.tessellate(i as u32, &mut out);
@@ -283,6 +293,9 @@ impl Scene {
 
     /// The axis-aligned bounds of every object.
     pub fn bounds(&self) -> (Vec3, Vec3) {
+        if let Some(a) = &self.asset {
+            return a.0.bounds;
+        }
         let mut lo = Vec3::splat(f32::INFINITY);
         let mut hi = Vec3::splat(f32::NEG_INFINITY);
         for o in &self.objects {

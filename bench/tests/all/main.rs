@@ -3,6 +3,8 @@
 
 mod cli;
 mod compare;
+mod gltf;
 mod lobes;
 mod plot;
 mod roofline;
+mod scene_file;
