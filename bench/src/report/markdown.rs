@@ -187,8 +187,8 @@ impl Report {
     /// The main measurements' scene, as the report names it.
     pub fn scene_name(&self) -> String {
         match self.options.scene.as_ref().and_then(|s| s.asset.as_ref()) {
-            Some(a) => format!("the glTF scene `{}` (content hash {:016x})", a.0.name, a.0.content_hash),
-            None => "the default scene".into(),
+            Some(a) => format!("The glTF scene `{}` (content hash {:016x})", a.0.name, a.0.content_hash),
+            None => "The default scene".into(),
         }
     }
 
