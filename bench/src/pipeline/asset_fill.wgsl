@@ -38,17 +38,11 @@ struct AssetMaterial {
 
 @fragment
 fn asset_fs(in: FillVertex, @builtin(front_facing) front: bool) -> FillTexels {
-    let px = u32(in.clip.x);
-    let py = u32(in.clip.y);
     let m = materials[in.object];
     let side = select(-1.0, 1.0, front);
     let n_geo = normalize(in.normal) * side;
     // Derivatives and implicit-LOD samples first, in uniform control flow.
-    let n_x = agaa_quad_mean_step(n_geo, dpdxFine(n_geo), px);
-    let n_q = agaa_quad_mean_step(n_x, dpdyFine(n_x), py);
-    let hpp = agaa_kaplanyan_hpp(n_geo, in.tangent.xyz, n_q);
-    let rect = agaa_kaplanyan_rect(dpdxFine(hpp) * fill.footprint, dpdyFine(hpp) * fill.footprint, fill.kaplanyan_max_footprint);
-    let finest = (fill.flags & 8u) != 0u;
+    let rect = fill_kaplanyan_rect(n_geo, in.tangent.xyz, u32(in.clip.x), u32(in.clip.y));
     let base = textureSampleBias(base_color_map, material_sampler, in.uv, fill.lod_bias) * m.base_color;
     let mr = textureSampleBias(metallic_roughness_map, material_sampler, in.uv, fill.lod_bias);
     let emissive = textureSampleBias(emissive_map, material_sampler, in.uv, fill.lod_bias).rgb * m.emissive;
@@ -57,29 +51,17 @@ fn asset_fs(in: FillVertex, @builtin(front_facing) front: bool) -> FillTexels {
     if (m.alpha_cutoff >= 0.0 && base.a < m.alpha_cutoff) || (!front && (m.flags & 1u) == 0u) {
         discard;
     }
-    let nt = select(filtered, level0, finest) * vec3<f32>(m.normal_scale, m.normal_scale, 1.0);
+    let nt = select(filtered, level0, (fill.flags & 8u) != 0u) * vec3<f32>(m.normal_scale, m.normal_scale, 1.0);
     let roughness = saturate(m.roughness * mr.g);
     let r2 = roughness * roughness;
     var a2 = agaa_clamp_a2(r2 * r2);
     if (fill.flags & 1u) != 0u {
-        let widened = agaa_toksvig_a2(a2, length(nt));
-        a2 = select(a2 + fill.toksvig_scale * (widened - a2), widened, fill.toksvig_scale == 1.0);
+        a2 = fill_toksvig(a2, nt);
     }
-    // glTF's tangent frame: bitangent = cross(normal, tangent) · w.
-    let t = agaa_normalize_or(in.tangent.xyz - n_geo * dot(n_geo, in.tangent.xyz), agaa_orthonormal_tangent(n_geo));
-    let b = cross(n_geo, t) * select(-1.0, 1.0, in.tangent.w >= 0.0) * side;
-    let normal = agaa_normalize_or(t * nt.x + b * nt.y + n_geo * nt.z, n_geo);
-    if (fill.flags & 6u) == 2u {
-        a2 = agaa_kaplanyan_a2(a2, rect, fill.kaplanyan_boost);
-    } else if (fill.flags & 6u) == 6u {
-        let cov = rect * rect * (2.0 * max(fill.kaplanyan_boost, 0.0));
-        let r = sqrt(a2) + max(cov.x, cov.y);
-        a2 = agaa_clamp_a2(r * r);
-    }
-    let depth = -(fill.view * vec4<f32>(in.world, 1.0)).z;
-    let view_normal = agaa_normalize_or((fill.view * vec4<f32>(normal, 0.0)).xyz, normal);
+    // glTF's tangent frame: bitangent = cross(normal, tangent) · w (and
+    // the frame turned with a back face's normal).
+    let normal = fill_tangent_normal(n_geo, in.tangent.xyz, select(-1.0, 1.0, in.tangent.w >= 0.0) * side, nt);
+    a2 = fill_kaplanyan(a2, rect);
     // UE4's default specular 0.5 (F0 = 0.04 for a dielectric).
-    let s = AgaaGSample(view_normal, depth, base.rgb, saturate(m.metallic * mr.b), emissive, 0.5, a2, fill_shadow(in.world, n_geo), m.model, 0u);
-    let texels = agaa_gbuffer_encode(s, in.object);
-    return FillTexels(texels.surface, texels.material);
+    return fill_texels(in.world, n_geo, normal, base.rgb, saturate(m.metallic * mr.b), emissive, 0.5, a2, m.model, in.object);
 }

@@ -84,3 +84,53 @@ fn fill_shadow(world: vec3<f32>, n_geo: vec3<f32>) -> f32 {
     return lit / 9.0;
 }
 
+// The curvature filter's footprint (Kaplanyan): the rectangle the
+// geometric normal's half vector sweeps over one sample's footprint, from
+// fine quad derivatives. Call in uniform control flow.
+fn fill_kaplanyan_rect(n_geo: vec3<f32>, tangent: vec3<f32>, px: u32, py: u32) -> vec2<f32> {
+    let n_x = agaa_quad_mean_step(n_geo, dpdxFine(n_geo), px);
+    let n_q = agaa_quad_mean_step(n_x, dpdyFine(n_x), py);
+    let hpp = agaa_kaplanyan_hpp(n_geo, tangent, n_q);
+    return agaa_kaplanyan_rect(dpdxFine(hpp) * fill.footprint, dpdyFine(hpp) * fill.footprint, fill.kaplanyan_max_footprint);
+}
+
+// Toksvig's widening of a2 by the filtered normal nt's length, applied at
+// fill.toksvig_scale of its full amount.
+fn fill_toksvig(a2: f32, nt: vec3<f32>) -> f32 {
+    let widened = agaa_toksvig_a2(a2, length(nt));
+    return select(a2 + fill.toksvig_scale * (widened - a2), widened, fill.toksvig_scale == 1.0);
+}
+
+// Kaplanyan's widening of a2 over the footprint rect, on α (flags bit 1)
+// or, with bit 2, the listing read literally on R: α' = R'² = R² + v, so
+// α'² = (√α² + v)², v = max(2 b r.x², 2 b r.y²) as kaplanyan_a2's.
+fn fill_kaplanyan(a2: f32, rect: vec2<f32>) -> f32 {
+    if (fill.flags & 6u) == 2u {
+        return agaa_kaplanyan_a2(a2, rect, fill.kaplanyan_boost);
+    }
+    if (fill.flags & 6u) == 6u {
+        let cov = rect * rect * (2.0 * max(fill.kaplanyan_boost, 0.0));
+        let r = sqrt(a2) + max(cov.x, cov.y);
+        return agaa_clamp_a2(r * r);
+    }
+    return a2;
+}
+
+// The shading normal of tangent-space normal nt in the frame of n_geo and
+// tangent (Gram-Schmidt), its bitangent cross(n_geo, t) · sign.
+fn fill_tangent_normal(n_geo: vec3<f32>, tangent: vec3<f32>, sign: f32, nt: vec3<f32>) -> vec3<f32> {
+    let t = agaa_normalize_or(tangent - n_geo * dot(n_geo, tangent), agaa_orthonormal_tangent(n_geo));
+    let b = cross(n_geo, t) * sign;
+    return agaa_normalize_or(t * nt.x + b * nt.y + n_geo * nt.z, n_geo);
+}
+
+// The sample at world position `world` (geometric normal n_geo, shading
+// normal `normal`, both world space) as its two texels: view depth and view
+// normal, the sun's shadow, the material.
+fn fill_texels(world: vec3<f32>, n_geo: vec3<f32>, normal: vec3<f32>, base_color: vec3<f32>, metallic: f32, emissive: vec3<f32>, specular: f32, a2: f32, model: u32, object: u32) -> FillTexels {
+    let depth = -(fill.view * vec4<f32>(world, 1.0)).z;
+    let view_normal = agaa_normalize_or((fill.view * vec4<f32>(normal, 0.0)).xyz, normal);
+    let s = AgaaGSample(view_normal, depth, base_color, metallic, emissive, specular, a2, fill_shadow(world, n_geo), model, 0u);
+    let texels = agaa_gbuffer_encode(s, object);
+    return FillTexels(texels.surface, texels.material);
+}

@@ -25,15 +25,10 @@ struct FillMaterial {
 
 @fragment
 fn fill_fs(in: FillVertex) -> FillTexels {
-    let px = u32(in.clip.x);
-    let py = u32(in.clip.y);
     let m = materials[in.object];
     let n_geo = normalize(in.normal);
     // Derivatives first, in uniform control flow.
-    let n_x = agaa_quad_mean_step(n_geo, dpdxFine(n_geo), px);
-    let n_q = agaa_quad_mean_step(n_x, dpdyFine(n_x), py);
-    let hpp = agaa_kaplanyan_hpp(n_geo, in.tangent.xyz, n_q);
-    let rect = agaa_kaplanyan_rect(dpdxFine(hpp) * fill.footprint, dpdyFine(hpp) * fill.footprint, fill.kaplanyan_max_footprint);
+    let rect = fill_kaplanyan_rect(n_geo, in.tangent.xyz, u32(in.clip.x), u32(in.clip.y));
     let filtered = textureSampleBias(normal_map, normal_sampler, in.uv / fill.normal_tile, fill.lod_bias).xyz;
     let finest = textureSampleLevel(normal_map, normal_sampler, in.uv / fill.normal_tile, 0.0).xyz;
     let nt = select(filtered, finest, (fill.flags & 8u) != 0u);
@@ -42,25 +37,10 @@ fn fill_fs(in: FillVertex) -> FillTexels {
     var normal = n_geo;
     if m.normal_mapped != 0u {
         if (fill.flags & 1u) != 0u {
-            let widened = agaa_toksvig_a2(a2, length(nt));
-            a2 = select(a2 + fill.toksvig_scale * (widened - a2), widened, fill.toksvig_scale == 1.0);
+            a2 = fill_toksvig(a2, nt);
         }
-        let t = agaa_normalize_or(in.tangent.xyz - n_geo * dot(n_geo, in.tangent.xyz), agaa_orthonormal_tangent(n_geo));
-        let b = cross(n_geo, t);
-        normal = agaa_normalize_or(t * nt.x + b * nt.y + n_geo * nt.z, n_geo);
+        normal = fill_tangent_normal(n_geo, in.tangent.xyz, 1.0, nt);
     }
-    if (fill.flags & 6u) == 2u {
-        a2 = agaa_kaplanyan_a2(a2, rect, fill.kaplanyan_boost);
-    } else if (fill.flags & 6u) == 6u {
-        // The listing read literally, on R: α' = R'² = R² + v, so
-        // α'² = (√α² + v)², v = max(2 b r.x², 2 b r.y²) as kaplanyan_a2's.
-        let cov = rect * rect * (2.0 * max(fill.kaplanyan_boost, 0.0));
-        let r = sqrt(a2) + max(cov.x, cov.y);
-        a2 = agaa_clamp_a2(r * r);
-    }
-    let depth = -(fill.view * vec4<f32>(in.world, 1.0)).z;
-    let view_normal = agaa_normalize_or((fill.view * vec4<f32>(normal, 0.0)).xyz, normal);
-    let s = AgaaGSample(view_normal, depth, m.base_color, m.metallic, m.emissive, m.specular, a2, fill_shadow(in.world, n_geo), m.shading_model, 0u);
-    let texels = agaa_gbuffer_encode(s, in.object);
-    return FillTexels(texels.surface, texels.material);
+    a2 = fill_kaplanyan(a2, rect);
+    return fill_texels(in.world, n_geo, normal, m.base_color, m.metallic, m.emissive, m.specular, a2, m.shading_model, in.object);
 }
