@@ -1,6 +1,6 @@
 //! Optional GPU timestamps around passes (pass timestamp writes: no
 //! `TIMESTAMP_QUERY_INSIDE_ENCODERS` needed), summed per label, that a
-//! renderer hands to [`crate::Agaa::record`] and may use for its own
+//! renderer hands to [`crate::View::record`] and may use for its own
 //! passes too.
 //!
 //! On a CPU device (lavapipe, llvmpipe) they measure the CPU time spent in
