@@ -141,7 +141,11 @@ pub const MESA: &[Expectation] = &[
     e("kaplanyan_hpp", Exact, Share(0.5)),
     e("kaplanyan_rect", Exact, Exact),
     e("kaplanyan_a2", Exact, Exact),
-    e("cluster_distance", Exact, Ulp(1.0)),
+    // llvmpipe: 2 ULP, its √ through inverseSqrt (WGSL's 2 ULP, which the
+    // bound's derivation allows); the fixed seed's cases reach 1, and a
+    // random batch of `mirror::batches_shrink_to_a_minimal_failing_input`
+    // found 2 (normals (−0.666, 0.676, −0.316), (−0.393, 0.391, 0.832)).
+    e("cluster_distance", Exact, Ulp(2.0)),
     e("meta_pack", Exact, Exact),
     e("meta_aggregate", Exact, Exact),
     e("meta_model", Exact, Exact),
