@@ -71,7 +71,7 @@ impl Report {
                 false,
                 false,
             ),
-            family("pre-filtering off", ORANGE, rows(&|r| !r.prefilter), false, false),
+            family("the talk's sample-level pre-filter", ORANGE, rows(&|r| !r.prefilter), false, false),
         ];
         let mut markers = Vec::new();
         let mut ideal = Vec::new();
