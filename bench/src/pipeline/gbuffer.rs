@@ -3,7 +3,10 @@
 //! 1-sample render pass per layer into its two `Rgba32Uint` arrays
 //! (measured, wgpu 30, Mesa 22.3: lavapipe offers 1 and 4 samples only and
 //! llvmpipe renders nothing at 4×, so every N is N jittered passes).
-//! Shaders: `shadow_depth.wgsl`, `gbuffer_fill.wgsl` (beside this file).
+//! Shaders (beside this file): `shadow_depth.wgsl`; `fill_common.wgsl`
+//! with `gbuffer_fill.wgsl` for the procedural scene, or with
+//! `asset_fill.wgsl` (materials and textures from `asset_fill.rs`, one
+//! draw per material) for a glTF scene.
 
 use super::asset_fill::{AssetFill, asset_fill_source};
 use super::procedural::procedural_materials;

@@ -71,7 +71,7 @@ impl Report {
                 false,
                 false,
             ),
-            family("the talk's sample-level pre-filter", ORANGE, rows(&|r| !r.prefilter), false, false),
+            family("the sample-level pre-filter of the talk", ORANGE, rows(&|r| !r.prefilter), false, false),
         ];
         let mut markers = Vec::new();
         let mut ideal = Vec::new();
