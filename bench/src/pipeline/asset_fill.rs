@@ -158,9 +158,14 @@ fn levels(image: &AssetImage, role: Role) -> Vec<(u32, u32, Vec<u8>)> {
     out
 }
 
-/// Uploads `levels` as a texture of `format` (8 bytes a texel for
-/// `Rgba16Float`, 4 otherwise).
-fn upload(gpu: &Gpu, label: &str, format: wgpu::TextureFormat, levels: &[(u32, u32, Vec<u8>)]) -> wgpu::TextureView {
+/// Uploads `levels` (`(width, height, bytes)` from level 0 down) as a
+/// texture of `format` (8 bytes a texel for `Rgba16Float`, 4 otherwise).
+pub(super) fn upload(
+    gpu: &Gpu,
+    label: &str,
+    format: wgpu::TextureFormat,
+    levels: &[(u32, u32, Vec<u8>)],
+) -> wgpu::TextureView {
     let texel = if format == wgpu::TextureFormat::Rgba16Float { 8 } else { 4 };
     let (w, h) = (levels[0].0, levels[0].1);
     let tex = gpu.device.create_texture(&wgpu::TextureDescriptor {
