@@ -41,8 +41,8 @@ fn every_pass_matches_its_twin() {
         Mode::ssaa(8),
         // A threshold inside the scene's predicted errors with the talk's
         // pre-filter: some pixels above it, and some of positive error below.
-        Mode::default_agaa(8).with_rate(0.3),
-        Mode::default_agaa(8).with_output(Output::Resolved).with_rate(0.3),
+        Mode::default_agaa(8).with_rate(0.003),
+        Mode::default_agaa(8).with_output(Output::Resolved).with_rate(0.003),
         // Below four samples a pixel's colors are stored, merged and
         // resolved word by word, not four to a vec4.
         Mode::ssaa(1),

@@ -1,6 +1,8 @@
 //! `agaa-bench lobes`: the lobe fidelity study ([`crate::lobes`]) on one
-//! frame of the default scene or the validation view; prints its tables.
+//! frame of the default scene, the validation view or a glTF scene
+//! (`--scene`); prints its tables.
 
+use super::scene_args::SceneArgs;
 use super::{Failure, GpuTarget, bad, check_samples, environment, parse_size};
 use crate::gpu::Gpu;
 use crate::scene::{DEFAULT_LIGHTS, DEFAULT_SEED, Scene};
@@ -24,8 +26,10 @@ pub struct LobesArgs {
     #[arg(long, default_value_t = DEFAULT_SEED)]
     seed: u64,
     /// The validation view (the calibration's second view) instead of the default scene.
-    #[arg(long)]
+    #[arg(long, conflicts_with_all = ["scene", "look_from", "look_at", "fov"])]
     validation: bool,
+    #[command(flatten)]
+    scene: SceneArgs,
     /// The device that fills the G-buffer.
     #[arg(long, value_enum, default_value_t = GpuTarget::Vulkan)]
     target: GpuTarget,
@@ -38,10 +42,10 @@ pub fn run(args: LobesArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result<
     }
     check_samples(args.samples, args.size)?;
     let start = Instant::now();
+    let scene =
+        if args.validation { Scene::validation(args.lights) } else { args.scene.scene(args.lights, args.seed)? };
     let gpu = Gpu::open(args.target.target()).map_err(|e| environment(e.to_string()))?;
     let _ = writeln!(log, "adapter {}", gpu.describe());
-    let scene =
-        if args.validation { Scene::validation(args.lights) } else { Scene::default_scene(args.lights, args.seed) };
     let (rows, records) =
         crate::lobes::study(&gpu, &scene, args.size, args.samples).map_err(|e| environment(e.to_string()))?;
     super::device_ok(&gpu)?;

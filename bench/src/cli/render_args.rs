@@ -14,7 +14,7 @@ use std::path::PathBuf;
 pub enum MethodArg {
     /// Supersampling: every sample lit.
     Ssaa,
-    /// Aggregate G-buffer anti-aliasing at the default per-pixel rate: at most two aggregates lit per pixel, the pixels of any predicted aggregation error lit sample by sample (with --output aggregates, whose two colors per pixel cannot hold those, as agaa-aggregated).
+    /// Aggregate G-buffer anti-aliasing at the default per-pixel rate: at most two aggregates lit per pixel, the pixels whose predicted aggregation error (the specular their normals' spread moves, for the lights that reach them) is above 0.0001 lit sample by sample (with --output aggregates, whose two colors per pixel cannot hold those, as agaa-aggregated).
     Agaa,
     /// Aggregate G-buffer anti-aliasing as the seed builds it: every pixel lit as its aggregates (at most two).
     AgaaAggregated,
@@ -116,7 +116,7 @@ pub struct RenderArgs {
     /// What the lighting pass writes: the per-sample colors, a resolve pass after; AGAA's two lit colors per pixel, a merge pass and the resolve after (the talk's layout; SSAA writes the per-sample colors); or the resolved image (no per-sample color buffer, for pipelines with no sample-rate post-processing).
     #[arg(long, value_enum, default_value_t = OutputArg::Samples)]
     pub(super) output: OutputArg,
-    /// AGAA also at each of these per-pixel rate thresholds (comma-separated, each finite and ≥ 0): the pixels with an aggregate whose predicted aggregation error is above it lit sample by sample, the rest as their aggregates; writes each one's rate map (white: lit sample by sample). Needs --output samples or resolved.
+    /// AGAA also at each of these per-pixel rate thresholds (comma-separated, each finite and ≥ 0): the pixels whose predicted aggregation error is above it lit sample by sample, the rest as their aggregates; writes each one's rate map (white: lit sample by sample). Needs --output samples or resolved.
     #[arg(long, value_delimiter = ',')]
     pub(super) rates: Vec<f32>,
     /// Point lights (at most 256).

@@ -19,7 +19,7 @@ use crate::scene::Scene;
 use crate::scene::raycast::Prefilter;
 use agaa_math::aggregate::NdfMode;
 use agaa_math::cluster::assign_clusters_with_margin;
-use agaa_math::stages::{ShadePoint, StageSample, StageSun, aggregate_samples, sample_point, shade};
+use agaa_math::stages::{ShadePoint, StageSample, StageSun, aggregate_samples, aggregation_error, sample_point, shade};
 use agaa_math::tonemap::tonemap_karis;
 use agaa_wgpu::{Error, Mode};
 use glam::{Vec2, Vec3};
@@ -113,7 +113,9 @@ pub struct AggregateRecord {
     pub crops: u32,
     /// Its lit members (the shades a sample rate costs it).
     pub members: u32,
-    /// Its predicted aggregation error (`agaa_math::stages::aggregation_error`).
+    /// Its predicted aggregation error (`agaa_math::stages::aggregation_error`,
+    /// its share of the pixel's samples included: a pixel's is the sum of
+    /// its aggregates').
     pub score: f64,
     /// Its share of its pixel's displayed error: the luminance of its
     /// members' tone-mapped colours (`T(c + emissive)`, the seed's resolve)
@@ -195,6 +197,7 @@ pub fn study(
                         sums[c][k][1].add(luminance(s), mean[1]);
                     }
                     if (ndf, spread) == default {
+                        let share = members.len() as f32 * (1.0 / stage.len() as f32);
                         // The merge gives each member the aggregate's colour
                         // plus its own emissive; the resolve weighs it 1/N.
                         let agaa: f64 = members.iter().map(|&i| display(d + s + stage[i].emissive)).sum();
@@ -202,7 +205,7 @@ pub fn study(
                             pixel: y * w + x,
                             crops: crop_bits,
                             members: members.len() as u32,
-                            score: point.error as f64,
+                            score: aggregation_error(&point, share, sun, lights) as f64,
                             display: (agaa - shown) / stage.len() as f64,
                         });
                     }

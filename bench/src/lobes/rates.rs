@@ -37,14 +37,15 @@ pub struct RatePoint {
 
 /// The trade of a per-pixel rate over `records` (`crops` named in the rows'
 /// order): at each of [`RATE_SHARES`], the pixels ranked by their largest
-/// aggregate's predicted aggregation error (`aggregation_error`), and by their actual squared displayed error.
+/// aggregates' summed predicted aggregation error (`aggregation_error`, as the
+/// lighting pass sums it), and by their actual squared displayed error.
 pub fn rates(records: &[AggregateRecord], crops: usize) -> Vec<RatePoint> {
     // Per pixel: its score, its displayed error, its shades aggregated and per sample, its crops.
     let mut pixels: Vec<(u32, f64, f64, u32, u32, u32)> = Vec::new();
     for r in records {
         match pixels.last_mut() {
             Some(p) if p.0 == r.pixel => {
-                p.1 = p.1.max(r.score);
+                p.1 += r.score;
                 p.2 += r.display;
                 p.3 += 1;
                 p.4 += r.members;

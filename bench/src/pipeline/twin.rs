@@ -9,8 +9,8 @@ use agaa_math::cluster::{assign_clusters_with_margin, meta_aggregate, meta_model
 use agaa_math::gbuffer::GSample;
 use agaa_math::packing::{pack_r11g11b10, pack_r11g11b10_dithered, unpack_r11g11b10};
 use agaa_math::stages::{
-    MODEL_UNLIT, ShadePoint, StageSample, StageSun, aggregate_samples, resolve_colors, resolve_colors_linear,
-    sample_point, shade,
+    MODEL_UNLIT, ShadePoint, StageSample, StageSun, aggregate_samples, aggregation_error, aggregation_error_scale,
+    resolve_colors, resolve_colors_linear, sample_point, shade,
 };
 use agaa_wgpu::{Method, Mode, Output, Rate, Resolve};
 use glam::{Vec2, Vec3};
@@ -40,28 +40,56 @@ pub(super) fn resolve(mode: Mode, colors: &[Vec3]) -> Vec3 {
 }
 
 /// Relative distance from a [`Rate::Above`] threshold within which a
-/// pixel's predicted aggregation error decides either way: the error is a
-/// length, Toksvig's ratio and a division of f32 values, each correctly
-/// rounded on the CPU and within a few ULP on the GPU (lavapipe's sqrt and
-/// division); 2⁻¹⁶ is 128 ULP of f32.
+/// pixel's predicted aggregation error decides either way, relative to the
+/// larger of the threshold and the error's rounding scale
+/// ([`aggregation_error_scale`]: the difference of two lobes' specular
+/// terms cancels, so it rounds like their sum): each term is products,
+/// a square root and divisions, correctly rounded on the CPU and within a
+/// few ULP on the GPU (lavapipe's sqrt and division); 2⁻¹⁶ is 128 ULP of f32.
 pub const RATE_TIE: f32 = 1.0 / 65536.0;
 
 /// Distance of an aggregate's mean normal length from Toksvig's snap
-/// (`1 − TOKSVIG_LENGTH_SLACK`, where its predicted error jumps from 0)
-/// within which the GPU's length, a few ULP from the CPU's, may fall on
-/// the other side: 2⁻²¹, 8 ULP of a length near 1.
+/// (`1 − TOKSVIG_LENGTH_SLACK`, where its widened lobe, and so its
+/// predicted error, jumps from the unwidened one's) within which the GPU's
+/// length, a few ULP from the CPU's, may fall on the other side: 2⁻²¹, 8
+/// ULP of a length near 1.
 pub const RATE_TIE_LENGTH: f32 = 1.0 / 2097152.0;
 
+/// Each lit aggregate's share of the pixel's `n` samples (its members
+/// over n, as the pass computes it: times 1/n, exact for n a power of two).
+fn shares(mask: u32, n: u32) -> [f32; 2] {
+    let in1 = (mask & ((1u64 << n) - 1) as u32).count_ones() as f32;
+    let n = n as f32;
+    [(n - in1) * (1.0 / n), in1 * (1.0 / n)]
+}
+
 /// Whether a pixel of `mode` with the aggregates `points` of `stage`
-/// clustered by `mask` is lit sample by sample, and whether the GPU may
-/// have decided the other way: its largest predicted error within
-/// [`RATE_TIE`] (relative) of the threshold, or an aggregate's mean normal
-/// within [`RATE_TIE_LENGTH`] of Toksvig's snap.
-fn rate_decision(mode: Mode, points: &[Option<ShadePoint>; 2], stage: &[StageSample], mask: u32) -> (bool, bool) {
+/// clustered by `mask` is lit sample by sample (the sum of its lit
+/// aggregates' [`aggregation_error`] above the threshold), and whether the
+/// GPU may have decided the other way: that sum within [`RATE_TIE`] of the
+/// threshold, or an aggregate's mean normal within [`RATE_TIE_LENGTH`] of
+/// Toksvig's snap.
+fn rate_decision(
+    mode: Mode,
+    points: &[Option<ShadePoint>; 2],
+    stage: &[StageSample],
+    mask: u32,
+    inputs: &TwinInputs<'_>,
+) -> (bool, bool) {
     let Rate::Above(t) = mode.rate else { return (false, false) };
     let t = t.get();
+    let sun = StageSun { direction: inputs.lights.sun_direction, illuminance: inputs.lights.sun_illuminance };
+    let lights = &inputs.lights.points;
+    let share = shares(mask, stage.len() as u32);
     let lit = |which: usize| points[which].filter(|p| p.model != MODEL_UNLIT);
-    let error = (0..2).filter_map(lit).map(|p| p.error).fold(0.0f32, f32::max);
+    let (mut error, mut scale) = (0.0f32, 0.0f32);
+    // The pass adds the two aggregates' errors in this order.
+    for (which, share) in share.into_iter().enumerate() {
+        if let Some(p) = lit(which) {
+            error += aggregation_error(&p, share, sun, lights);
+            scale += aggregation_error_scale(&p, share, sun, lights);
+        }
+    }
     let snap = 1.0 - agaa_math::toksvig::TOKSVIG_LENGTH_SLACK;
     let near_snap = (0..2).filter(|&k| lit(k).is_some()).any(|which| {
         // The mean normal as aggregate_samples sums it, in sample order.
@@ -71,7 +99,7 @@ fn rate_decision(mode: Mode, points: &[Option<ShadePoint>; 2], stage: &[StageSam
     });
     // Strict, so that an error of exactly 0 against a threshold of 0 (both
     // sides compute it exactly) is no tie.
-    (error > t, (error - t).abs() < RATE_TIE * error.max(t) || near_snap)
+    (error > t, (error - t).abs() < RATE_TIE * scale.max(t) || near_snap)
 }
 
 /// The two aggregates of one AGAA pixel of `mode` clustered as `meta`, at
@@ -104,7 +132,7 @@ pub fn per_sample_pixels(mode: Mode, buffers: &FrameBuffers, inputs: &TwinInputs
             let stage: Vec<StageSample> = g.pixel(x, y).iter().map(StageSample::from).collect();
             let meta = if mode.is_agaa() { buffers.meta_of(x, y) } else { 0 };
             let points = aggregate_points(mode, &stage, meta, (g.width, g.height, x, y), inputs);
-            out.push(rate_decision(mode, &points, &stage, meta).0);
+            out.push(rate_decision(mode, &points, &stage, meta, inputs).0);
         }
     }
     out
@@ -167,7 +195,7 @@ pub(super) fn pixel_colors(
         Method::Ssaa => (samples(), [None, None], (false, false)),
         Method::Agaa { .. } => {
             let points = aggregate_points(mode, &stage, meta, at, inputs);
-            let rate = rate_decision(mode, &points, &stage, meta);
+            let rate = rate_decision(mode, &points, &stage, meta, inputs);
             let agg = points.map(|p| p.map(|point| shade(&point, sun, lights)));
             if per_sample.unwrap_or(rate.0) {
                 return (samples(), agg, rate);

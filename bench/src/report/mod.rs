@@ -58,8 +58,9 @@ pub const HEADLINE_SAMPLES: [u32; 3] = [4, 8, 16];
 
 /// The report's default AGAA mode at `n` samples ([`Mode::default_agaa`]):
 /// the SGGX aggregate read back as an isotropic lobe ([`DEFAULT_NDF`]),
-/// split by lobe width, the pixels of any predicted aggregation error lit
-/// sample by sample ([`agaa_wgpu::DEFAULT_RATE`]), per-sample colors. Its
+/// split by lobe width, the pixels whose predicted aggregation error is
+/// above the default threshold lit sample by sample
+/// ([`agaa_wgpu::DEFAULT_RATE`]), per-sample colors. Its
 /// [`Mode::aggregated`] twin is AGAA as the seed builds it.
 pub fn default_agaa(n: u32) -> Mode {
     Mode::default_agaa(n)
@@ -99,11 +100,11 @@ pub fn mode_grid(samples: &[u32]) -> Vec<(Mode, bool)> {
 }
 
 /// The per-pixel rate thresholds the report measures the default AGAA mode
-/// at: 0 (every pixel with any predicted aggregation error lit sample by
-/// sample) at every count, and at 8× two inside the default view's range
-/// of predicted errors (`agaa-bench lobes` lists the errors at each share
-/// of pixels), the curve toward aggregated.
-pub const RATE_THRESHOLDS: [f32; 3] = [0.0, 6.0, 22.0];
+/// at: the default's ([`agaa_wgpu::DEFAULT_RATE_THRESHOLD`]) at every count,
+/// and at 8× two more inside the views' range of predicted errors
+/// (`agaa-bench lobes` lists the errors at each share of pixels), the
+/// curve toward aggregated.
+pub const RATE_THRESHOLDS: [f32; 3] = [agaa_wgpu::DEFAULT_RATE_THRESHOLD, 1.0e-3, 1.0e-2];
 
 /// Whether a mode is one of the headline's: SSAA, the default AGAA or its
 /// aggregated twin at a headline count, per-sample colors.

@@ -692,3 +692,13 @@ fn fuzz_keeps_the_robustness_contract_on_every_function() {
     let csv = std::fs::read_to_string(summary.with_extension("csv")).unwrap();
     assert_eq!(csv.lines().count(), registry().len() + 1, "{csv}");
 }
+
+/// `render --help` states the default per-pixel rate's threshold as the
+/// library defines it, and the default mode's name carries the same value.
+#[test]
+fn the_help_states_the_default_rate_threshold() {
+    let help = String::from_utf8(run(&["render", "--help"]).stdout).unwrap();
+    let threshold = format!("{}", agaa_wgpu::DEFAULT_RATE_THRESHOLD);
+    assert!(help.contains(&format!("is above {threshold} lit sample by sample")), "{help}");
+    assert!(agaa_wgpu::Mode::default_agaa(8).name().ends_with(&format!("-ssaa-above{threshold}")));
+}

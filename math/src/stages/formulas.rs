@@ -76,33 +76,100 @@ pub struct ShadePoint {
     pub shadow: F,
     /// Shading model.
     pub model: u32,
-    /// An aggregate's predicted aggregation error ([`aggregation_error`]
-    /// of its members); 0 for a sample.
-    pub error: F,
+    /// The α² of its members' unwidened lobe (their mean α², clamped) and
+    /// of Toksvig's widening of it by their mean normal's length
+    /// ([`aggregate_lobe_toksvig`]): the two lobes whose specular difference
+    /// [`aggregation_error`] weighs, whatever lobe `lobe` is. A sample has
+    /// its own α² twice, so no predicted error.
+    pub spread_a2: [F; 2],
 }
 
-/// The predicted aggregation error of an aggregate of mean normal
-/// `mean_normal` (unnormalized: the mean of its members' unit normals),
-/// mean α² `mean_a2` and mean specular colour `mean_f0`: how far a
-/// highlight of its one lobe can be from its members'.
+/// How far the spread of an aggregate's normals can move its highlight
+/// toward `v` for a light from `l`: `|D_w(h) − D_n(h)| (n·l)`, the absolute
+/// difference of its two [`ShadePoint::spread_a2`] lobes' GGX
+/// ([`d_ggx_vec`], about the lobe's normal, at the half vector) times the
+/// cosine. 0 for a model with no specular, and for a sample (its two α²
+/// are equal). At most `1/(π MIN_A2)`, so finite.
+/// WGSL twin: `light_specular_spread` in `wgsl/wgpu/src/light.wgsl`.
+pub fn specular_spread(p: &ShadePoint, v: V3, l: V3) -> F {
+    let [narrow, wide] = spread_lobes(p, v, l);
+    (wide - narrow).abs()
+}
+
+/// The two terms [`specular_spread`] subtracts, `D(h) (n·l)` of the
+/// unwidened lobe first; zero for a model with no specular.
+fn spread_lobes(p: &ShadePoint, v: V3, l: V3) -> [F; 2] {
+    if p.model != MODEL_STANDARD {
+        return [0.0; 2];
+    }
+    let n = p.lobe.normal;
+    let h = half_vector(v, l);
+    let n_dot_l = saturate(n.dot(l));
+    p.spread_a2.map(|a2| d_ggx_vec(a2, n, h) * n_dot_l)
+}
+
+/// The predicted aggregation error of an aggregate `p` holding `share` of
+/// its pixel's samples: `share · L(F₀) · Σⱼ L(Eⱼ) sⱼ`, with `sⱼ` the
+/// [`specular_spread`] of light j (the sun then every point light, in
+/// [`shade`]'s order and with its illuminances `Eⱼ`), `F₀` its specular
+/// colour and `L` Rec. 709 luminance. A linear radiance (the specular
+/// term's, with Fresnel at normal incidence and visibility 1), the share
+/// of it the pixel's resolve weighs: how much of the pixel's highlight the
+/// members' normals' spread decides, for the lights that reach it.
 ///
-/// A member's GGX peak is `1/(π ᾱ²)`; the one lobe widened to hold the
-/// members' normals, Toksvig's ([`aggregate_lobe_toksvig`]: α'² = ᾱ² +
-/// (1 − ᾱ²) tan² θ̄, `cos θ̄ = |N̄|`), peaks at `1/(π α'²)`. Their
-/// difference, times the specular colour's luminance (Rec. 709), is
-/// `L(F̄₀) (α'² − ᾱ²) / (π ᾱ² α'²)`: a radiance per unit illuminance, 0
-/// for identical normals (Toksvig's slack snaps a rounded unit length to
-/// 1). Finite for every finite input: ᾱ² is clamped to `[MIN_A2, 1]` and
-/// α'² ≥ ᾱ², so it is at most `L(F̄₀)/(π MIN_A2)`. Where it is above a
-/// threshold the lighting pass lights the pixel sample by sample
-/// (`agaa_wgpu::Rate`); the lobe study (`bench/docs/accuracy.md`) ranks pixels by it.
-/// WGSL twin: `light_aggregation_error` in
-/// `wgsl/wgpu/src/light_aggregate.wgsl`.
-pub fn aggregation_error(mean_normal: V3, mean_a2: F, mean_f0: V3) -> F {
-    let a2 = clamp_a2(mean_a2);
-    let widened = aggregate_lobe_toksvig(mean_normal, a2).a2_iso;
-    let luminance = mean_f0.dot(V3::new(0.2126, 0.7152, 0.0722));
-    luminance * (widened - a2) / (PI * a2 * widened)
+/// Why this measure. Lit one by one, the members' highlights spread over
+/// the directions their normals span, which no single lobe follows; where
+/// the unwidened and the fully widened lobe light the pixel alike, the
+/// spread changes nothing the lights can show and one lobe stands for the
+/// members, whatever their normals. The lobe study (`agaa-bench lobes`,
+/// `bench/docs/accuracy.md`) ranks each aggregate by this and by its
+/// actual displayed error. The earlier predictor, the difference of the
+/// two lobes' GGX peaks with no light in it, put the mirror-smooth pixels
+/// of a normal-mapped asset first whether or not a light's reflection
+/// reaches them. F and Vis are left out: they scale both lobes alike and
+/// vary slowly where D does, and each costs the lighting pass per light.
+///
+/// Non-negative and finite for every finite input: the sum is clamped to
+/// `F::MAX` before the factors (each at most 1 for a share and a colour
+/// in [0, 1]) scale it. Where it is above a threshold the lighting pass
+/// lights the pixel (the sum over its lit aggregates) sample by sample
+/// (`agaa_wgpu::Rate`). WGSL twin: `light_aggregation_error` in
+/// `wgsl/wgpu/src/light.wgsl`, its sum inside `light_shade_rated`'s loop.
+pub fn aggregation_error(p: &ShadePoint, share: F, sun: StageSun, lights: &[StageLight]) -> F {
+    weigh_spread(p, share, sun, lights, specular_spread)
+}
+
+/// The scale of [`aggregation_error`]'s rounding: the same weighing of the
+/// two lobes' terms added rather than subtracted. The difference cancels
+/// where the lobes light the pixel alike, so its rounding error is a few
+/// ULP of this, not of the difference: what a decision against a
+/// threshold computed on two devices can differ by.
+pub fn aggregation_error_scale(p: &ShadePoint, share: F, sun: StageSun, lights: &[StageLight]) -> F {
+    weigh_spread(p, share, sun, lights, |p, v, l| {
+        let [narrow, wide] = spread_lobes(p, v, l);
+        wide + narrow
+    })
+}
+
+/// `share · L(F₀) · Σⱼ L(Eⱼ) term(p, v, lⱼ)` over the sun and the point
+/// lights in [`shade`]'s order, the sum clamped to `F::MAX`.
+fn weigh_spread(
+    p: &ShadePoint,
+    share: F,
+    sun: StageSun,
+    lights: &[StageLight],
+    term: impl Fn(&ShadePoint, V3, V3) -> F,
+) -> F {
+    let luminance = |c: V3| c.dot(V3::new(0.2126, 0.7152, 0.0722));
+    let v = normalize_or(-p.position, V3::new(0.0, 0.0, 1.0));
+    let mut spread = term(p, v, sun.direction) * (luminance(sun.illuminance) * p.shadow);
+    for light in lights {
+        let d = light.position - p.position;
+        let d2 = d.dot(d);
+        let l = normalize_or(d, V3::new(0.0, 0.0, 1.0));
+        spread += term(p, v, l) * (luminance(light.intensity) * light_falloff(d2, light.inv_radius));
+    }
+    (share * luminance(p.specular_color) * spread.min(F::MAX)).min(F::MAX)
 }
 
 /// The aggregate of the samples whose bit in `mask` is `which`, in the
@@ -175,7 +242,7 @@ pub fn aggregate_samples(
         position: view_position(ndc, depth * w, tan_half_fov),
         shadow: shadow * w,
         model,
-        error: aggregation_error(normal, a2, f0),
+        spread_a2: [clamp_a2(a2), aggregate_lobe_toksvig(normal, clamp_a2(a2)).a2_iso],
     })
 }
 
@@ -232,7 +299,7 @@ pub fn sample_point(s: &StageSample, ndc: V2, tan_half_fov: V2) -> ShadePoint {
         position: view_position(ndc, s.depth, tan_half_fov),
         shadow: s.shadow,
         model: s.model,
-        error: 0.0,
+        spread_a2: [clamp_a2(s.a2); 2],
     }
 }
 

@@ -397,6 +397,30 @@ fn at_a_spread_scale_of_one_the_lobe_is_the_filters_bit_for_bit() {
     }
 }
 
+/// An aggregate's spread lobes, what its predicted error compares, are its
+/// members' mean α² and Toksvig's widening of it, worked out in f64 for
+/// two normals ±θ apart (|N̄| = cos θ, α'² = ᾱ² + (1 − ᾱ²) tan² θ), in
+/// every NDF mode and at every spread scale: the prediction does not move
+/// with the lobe it is shaded with.
+#[test]
+fn the_spread_lobes_are_the_mean_and_toksvigs_whatever_the_mode() {
+    use agaa_math::stages::{StageSample, aggregate_samples};
+    for (theta, a2) in [(0.05f32, 0.01f32), (0.3, 0.01), (0.3, 0.2), (0.6, 0.002)] {
+        let tilt = |a: f32| GSample::new(Vec3::new(a.sin(), 0.0, a.cos()), 2.0, a2, 0);
+        let stage: Vec<StageSample> = [tilt(-theta), tilt(theta)].iter().map(StageSample::from).collect();
+        let (t, m) = (theta as f64, a2 as f64);
+        let widened = m + (1.0 - m) * t.tan() * t.tan();
+        for mode in [NdfMode::None, NdfMode::Toksvig, NdfMode::Sggx, NdfMode::SggxAniso] {
+            for k in [0.0, 0.2, 1.0] {
+                let p = aggregate_samples(&stage, 0, 0, 0, mode, k, CENTRE.ndc, CENTRE.tan_half_fov).unwrap();
+                assert_eq!(p.spread_a2[0], a2, "{mode:?} k {k}");
+                let got = p.spread_a2[1] as f64;
+                assert!((got / widened - 1.0).abs() < 1e-4, "{mode:?} k {k}, θ {theta}: {got} vs {widened}");
+            }
+        }
+    }
+}
+
 /// The anisotropic SGGX aggregate: of identical samples its matrix is the
 /// sample's own surface-like one, whatever k, and it shades as UE4's
 /// standard model (the DESIGN identity D_SGGX = D_GGX, σ = Vis_Smith's);

@@ -48,7 +48,7 @@ fn wrapped_point(model: u32) -> ShadePoint {
         position: Vec3::new(1.0, 0.0, -4.0),
         shadow: 0.25,
         model,
-        error: 0.0,
+        spread_a2: [0.09; 2],
     }
 }
 
@@ -176,28 +176,85 @@ fn a_standard_point_is_seen_from_the_camera() {
     }
 }
 
-/// The predicted aggregation error against its closed form, in f64: for
-/// two unit normals ±θ apart, `|N̄| = cos θ`, Toksvig's α'² = ᾱ² + (1 − ᾱ²)
-/// tan² θ, and the error `L(F₀) (α'² − ᾱ²) / (π ᾱ² α'²)`; 0 for identical
-/// normals (a rounded unit length included); finite and at most
-/// `L(F₀)/(π MIN_A2)` where the normals cancel and α² is 0.
+/// A standard-model aggregate facing the camera, its two spread lobes
+/// `narrow` and `wide`: at the mirror direction of the view (v = l = n = +Z)
+/// every factor of the spread has a closed form.
+fn mirror_aggregate(narrow: f32, wide: f32) -> ShadePoint {
+    ShadePoint {
+        lobe: GgxLobe { normal: Vec3::Z, a2_iso: 0.5 * (narrow + wide) },
+        specular_color: Vec3::new(0.9, 0.6, 0.3),
+        position: Vec3::new(0.0, 0.0, -3.0),
+        shadow: 0.5,
+        model: MODEL_STANDARD,
+        spread_a2: [narrow, wide],
+        ..wrapped_point(MODEL_STANDARD)
+    }
+}
+
+/// The predicted aggregation error against its closed form, in f64: at
+/// v = l = n the half vector is n, so D(α²) = 1/(π α²) and n·l = 1; the
+/// error of an aggregate holding `share` of the pixel, of specular colour
+/// F₀, lit by a sun of illuminance E and shadow s, is
+/// `share · L(F₀) · s L(E) · |1/α²_w − 1/α²_n| / π`, and the rounding
+/// scale the same with the two lobes' peaks added.
 #[test]
-fn the_aggregation_error_is_the_difference_of_ggx_peaks() {
+fn the_aggregation_error_is_the_spread_lobes_specular_difference() {
+    use agaa_math::stages::{aggregation_error, aggregation_error_scale};
+    let lum = |c: [f64; 3]| 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+    let sun = StageSun { direction: Vec3::Z, illuminance: Vec3::new(2.0, 3.0, 4.0) };
+    let lit = lum([0.9, 0.6, 0.3]) * 0.5 * lum([2.0, 3.0, 4.0]);
+    for (narrow, wide, share) in [(0.01f32, 0.05f32, 0.5f32), (0.2, 0.21, 1.0), (1e-4, 0.3, 0.125)] {
+        let p = mirror_aggregate(narrow, wide);
+        let (n, w) = (narrow as f64, wide as f64);
+        let pi = std::f64::consts::PI;
+        let want = share as f64 * lit * (1.0 / n - 1.0 / w) / pi;
+        let got = aggregation_error(&p, share, sun, &[]) as f64;
+        assert!((got / want - 1.0).abs() < 1e-5, "α² {narrow}..{wide}: {got} vs {want}");
+        let want = share as f64 * lit * (1.0 / n + 1.0 / w) / pi;
+        let got = aggregation_error_scale(&p, share, sun, &[]) as f64;
+        assert!((got / want - 1.0).abs() < 1e-5, "scale, α² {narrow}..{wide}: {got} vs {want}");
+    }
+    // The lobes' order does not matter: the difference is absolute.
+    let e = aggregation_error(&mirror_aggregate(0.01, 0.05), 0.5, sun, &[]);
+    assert_eq!(aggregation_error(&mirror_aggregate(0.05, 0.01), 0.5, sun, &[]), e);
+}
+
+/// No spread, no error: equal lobes (a sample, or identical normals), a
+/// model with no specular, no light, or no share; a light out of its range
+/// adds exactly nothing, one in range adds its own spread; a sum past
+/// f32's range is clamped to the largest finite value before the share
+/// and F₀'s luminance scale it, so the error is finite, not ∞ or NaN.
+#[test]
+fn the_aggregation_error_is_zero_without_spread_and_finite_past_overflow() {
     use agaa_math::brdf::MIN_A2;
     use agaa_math::stages::aggregation_error;
-    let f0 = Vec3::new(0.9, 0.6, 0.3);
-    let lum = 0.2126 * 0.9 + 0.7152 * 0.6 + 0.0722 * 0.3;
-    for (theta, a2) in [(0.05f64, 0.01f64), (0.3, 0.01), (0.3, 0.2), (0.6, 0.002)] {
-        let got = aggregation_error(Vec3::new(0.0, 0.0, theta.cos() as f32), a2 as f32, f0) as f64;
-        let widened = a2 + (1.0 - a2) * theta.tan() * theta.tan();
-        let want = lum * (widened - a2) / (std::f64::consts::PI * a2 * widened);
-        assert!((got / want - 1.0).abs() < 1e-4, "θ {theta}, α² {a2}: {got} vs {want}");
+    let sun = StageSun { direction: Vec3::Z, illuminance: Vec3::splat(2.0) };
+    let spread = mirror_aggregate(0.01, 0.05);
+    assert!(aggregation_error(&spread, 1.0, sun, &[]) > 0.0);
+    assert_eq!(aggregation_error(&mirror_aggregate(0.03, 0.03), 1.0, sun, &[]), 0.0);
+    let mut s = StageSample::from(&sample());
+    s.model = MODEL_STANDARD;
+    let alone = sample_point(&s, Vec2::new(0.25, -0.5), Vec2::new(1.0, 0.5625));
+    assert_eq!(aggregation_error(&alone, 1.0, sun, &[]), 0.0, "a sample has no spread");
+    for model in [MODEL_WRAPPED, MODEL_UNLIT] {
+        assert_eq!(aggregation_error(&ShadePoint { model, ..spread }, 1.0, sun, &[]), 0.0, "model {model}");
     }
-    let unit = Vec3::new(0.3, -0.5, 0.8).normalize();
-    assert_eq!(aggregation_error(unit, 0.001, f0), 0.0, "|n| = {}", unit.length());
-    assert_eq!(aggregation_error(Vec3::Z, MIN_A2, f0), 0.0);
-    let cancelled = aggregation_error(Vec3::ZERO, 0.0, f0);
-    let bound = lum / (std::f64::consts::PI * MIN_A2 as f64);
-    assert!(cancelled.is_finite() && cancelled > 0.0 && cancelled as f64 <= bound * (1.0 + 1e-6), "{cancelled}");
-    assert_eq!(aggregation_error(Vec3::new(0.0, 0.0, 0.5), 0.1, Vec3::ZERO), 0.0, "no specular, no error");
+    assert_eq!(aggregation_error(&spread, 0.0, sun, &[]), 0.0, "no share");
+    let dark = StageSun { direction: Vec3::Z, illuminance: Vec3::ZERO };
+    assert_eq!(aggregation_error(&spread, 1.0, dark, &[]), 0.0, "no light");
+    // A point light straight above the point, at the mirror direction.
+    let above = |distance: f32| StageLight {
+        position: spread.position + Vec3::new(0.0, 0.0, distance),
+        inv_radius: 1.0 / 2.0,
+        intensity: Vec3::splat(5.0),
+    };
+    let sun_only = aggregation_error(&spread, 1.0, sun, &[]);
+    assert_eq!(aggregation_error(&spread, 1.0, sun, &[above(2.5)]), sun_only, "out of range");
+    assert!(aggregation_error(&spread, 1.0, sun, &[above(1.0)]) > sun_only, "in range");
+    let blinding = StageSun { direction: Vec3::Z, illuminance: Vec3::splat(1.0e30) };
+    let peak = aggregation_error(&mirror_aggregate(MIN_A2, 1.0), 1.0, blinding, &[]);
+    let f0 = 0.2126f32 * 0.9 + 0.7152 * 0.6 + 0.0722 * 0.3;
+    assert_eq!(peak, f0 * f32::MAX);
+    let none = aggregation_error(&mirror_aggregate(MIN_A2, 1.0), 0.0, blinding, &[]);
+    assert_eq!(none, 0.0, "no share, even past the range");
 }

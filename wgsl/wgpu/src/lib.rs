@@ -180,8 +180,8 @@ pub use error::{Error, shader_module};
 pub use gbuffer::{BYTES_PER_SAMPLE, GBUFFER_FORMAT, GBUFFER_USAGES, GBuffer, GBufferData, MIN_LAYERS};
 pub use lights::{GpuLight, Lights, MAX_LIGHTS, Sun};
 pub use mode::{
-    ADAPTIVE_SPLIT_THRESHOLD, AGGREGATE_SPREAD_SCALE, DEFAULT_NDF, DEFAULT_RATE, DEFAULT_SPLIT, LOBE_SPLIT_KAPPA,
-    Method, Mode, Output, Rate, Resolve, Split, Threshold, metadata_bytes,
+    ADAPTIVE_SPLIT_THRESHOLD, AGGREGATE_SPREAD_SCALE, DEFAULT_NDF, DEFAULT_RATE, DEFAULT_RATE_THRESHOLD, DEFAULT_SPLIT,
+    LOBE_SPLIT_KAPPA, Method, Mode, Output, Rate, Resolve, Split, Threshold, metadata_bytes,
 };
 pub use outputs::{Outputs, frame_bytes, meta_of, meta_word, meta_words};
 #[cfg(feature = "diagnostics")]

@@ -8,9 +8,10 @@
 // aggregates are lit by the sun and the tile's lights; then merged: each
 // sample's color is its aggregate's plus its own emissive. SSAA: every
 // sample is lit at its own sub-pixel position and its emissive added. With
-// RATE, AGAA lights the pixels whose predicted aggregation error is above
+// RATE, AGAA lights the pixels whose predicted aggregation error (summed
+// while their aggregates are lit, light_shade_rated) is above
 // RATE_THRESHOLD as SSAA does, from a per-tile list that the whole
-// workgroup shares after the barriers (light_rate_samples). Both
+// workgroup shares after a third barrier (light_rate_samples). Both
 // write the per-sample colors, or resolve them here (OUTPUT); AGAA can
 // also write its two lit colors for the seed's separate merge pass.
 // Rust twins: math/src/cluster.rs assign_clusters_with_margin (the stage
@@ -64,6 +65,9 @@ override RATE_THRESHOLD: f32 = 0.0;
 // the output (the compiler cannot drop the work that built it, as it could
 // for a constant black) and the color rounds to black.
 const LIGHT_UNLIT_SCALE: f32 = 7.888609052210118e-31;
+// The largest finite f32: a predicted aggregation error's ceiling (the
+// twin's F::MAX), where an illuminance times a peak overflows.
+const LIGHT_F32_MAX: f32 = 3.40282347e38;
 
 @group(0) @binding(0) var<uniform> frame: Frame;
 // Binding 1, the lights (a uniform or a read-only storage buffer), is
@@ -111,6 +115,9 @@ struct LightPoint {
     position: vec3<f32>,
     shadow: f32,
     model: u32,
+    // The α² of the unwidened and the fully widened lobe
+    // (light_specular_spread); a sample's own α² twice.
+    spread_a2: vec2<f32>,
 }
 
 // The principal frame of an SGGX matrix and the matrix written in it:
@@ -159,15 +166,59 @@ fn light_model(p: LightPoint, v: vec3<f32>, l: vec3<f32>) -> vec3<f32> {
     return vec3<f32>(0.0);
 }
 
-// The sun, then the tile's lights in index order. Rust twin: stages shade
-fn light_shade(p: LightPoint) -> vec3<f32> {
+// |D_w(h) − D_n(h)| (n·l): the absolute difference of p's two spread_a2
+// lobes' GGX at the half vector (the cross product and n·h are
+// light_model's, computed once), times the cosine; 0 for another model.
+// Rust twin: stages specular_spread
+fn light_specular_spread(p: LightPoint, v: vec3<f32>, l: vec3<f32>) -> f32 {
+    if p.model != MODEL_STANDARD {
+        return 0.0;
+    }
+    let n = p.lobe.normal;
+    let h = agaa_half_vector(v, l);
+    let n_dot_l = saturate(dot(n, l));
+    let narrow = agaa_d_ggx_vec(p.spread_a2.x, n, h) * n_dot_l;
+    let wide = agaa_d_ggx_vec(p.spread_a2.y, n, h) * n_dot_l;
+    return abs(wide - narrow);
+}
+
+// Rec. 709 luminance.
+fn light_luminance(c: vec3<f32>) -> f32 {
+    return dot(c, vec3<f32>(0.2126, 0.7152, 0.0722));
+}
+
+// An aggregate's predicted aggregation error from its lights' summed
+// spreads (light_shade_rated), its specular color and its share of the
+// pixel's samples. Rust twin: stages aggregation_error
+fn light_aggregation_error(spread: f32, specular_color: vec3<f32>, share: f32) -> f32 {
+    return min(share * light_luminance(specular_color) * min(spread, LIGHT_F32_MAX), LIGHT_F32_MAX);
+}
+
+// A point's lit color and, where `rated`, its lights' summed spreads
+// (light_specular_spread times each light's illuminance's luminance),
+// which light_aggregation_error turns into its predicted aggregation error.
+struct LightShaded {
+    color: vec3<f32>,
+    spread: f32,
+}
+
+// The sun, then the tile's lights in index order; with `rated` (a constant
+// at each call, so the spreads fold away where it is false) also the
+// spreads, summed in the same order. Without SHADE, no spread: no pixel is
+// lit sample by sample. Rust twin: stages shade (and aggregation_error)
+fn light_shade_rated(p: LightPoint, rated: bool) -> LightShaded {
     if !SHADE {
         let sum = p.lobe.normal + p.diffuse_color + p.specular_color + p.position + vec3<f32>(p.lobe.a2_iso + p.shadow + f32(p.model))
-            + p.sg.diag + p.sg.off + p.frame.n + p.frame.local.diag + p.frame.local.off;
-        return sum * LIGHT_UNLIT_SCALE;
+            + p.sg.diag + p.sg.off + p.frame.n + p.frame.local.diag + p.frame.local.off + vec3<f32>(p.spread_a2, 0.0);
+        return LightShaded(sum * LIGHT_UNLIT_SCALE, 0.0);
     }
     let v = agaa_normalize_or(-p.position, vec3<f32>(0.0, 0.0, 1.0));
-    var c = light_model(p, v, frame.sun_direction) * (frame.sun_illuminance * p.shadow);
+    let sun = frame.sun_illuminance * p.shadow;
+    var c = light_model(p, v, frame.sun_direction) * sun;
+    var spread = 0.0;
+    if rated {
+        spread = light_specular_spread(p, v, frame.sun_direction) * (light_luminance(frame.sun_illuminance) * p.shadow);
+    }
     for (var word = 0u; word < FRAME_MAX_LIGHTS / 32u; word++) {
         var bits = atomicLoad(&tile_lights[word]);
         while bits != 0u {
@@ -176,10 +227,19 @@ fn light_shade(p: LightPoint) -> vec3<f32> {
             let light = lights.items[k];
             let d = light.position - p.position;
             let l = agaa_normalize_or(d, vec3<f32>(0.0, 0.0, 1.0));
-            c += light_model(p, v, l) * (light.intensity * agaa_light_falloff(dot(d, d), light.inv_radius));
+            let e = light.intensity * agaa_light_falloff(dot(d, d), light.inv_radius);
+            c += light_model(p, v, l) * e;
+            if rated {
+                spread += light_specular_spread(p, v, l) * (light_luminance(light.intensity) * agaa_light_falloff(dot(d, d), light.inv_radius));
+            }
         }
     }
-    return c;
+    return LightShaded(c, spread);
+}
+
+// A point's lit color. Rust twin: stages shade
+fn light_shade(p: LightPoint) -> vec3<f32> {
+    return light_shade_rated(p, false).color;
 }
 
 // Whether a light's sphere meets the tile's view-space box.
@@ -191,10 +251,11 @@ fn light_touches(light: PassLight, lo: vec3<f32>, hi: vec3<f32>) -> bool {
 // One sample shaded on its own. Rust twin: stages sample_point
 fn light_sample_point(s: AgaaGSample, ndc: vec2<f32>) -> LightPoint {
     let zero = AgaaSggx(vec3<f32>(0.0), vec3<f32>(0.0));
-    return LightPoint(AgaaGgxLobe(s.normal, agaa_clamp_a2(s.a2_widened)), zero, LightSggxFrame(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0), zero),
+    let a2 = agaa_clamp_a2(s.a2_widened);
+    return LightPoint(AgaaGgxLobe(s.normal, a2), zero, LightSggxFrame(vec3<f32>(0.0), vec3<f32>(0.0), vec3<f32>(0.0), zero),
         agaa_diffuse_color(s.base_color, s.metallic),
         agaa_specular_color(s.base_color, s.metallic, s.specular), agaa_view_position(ndc, s.depth, frame.tan_half_fov),
-        s.shadow, s.shading_model);
+        s.shadow, s.shading_model, vec2<f32>(a2));
 }
 
 // Culling: every point light whose sphere meets the tile's view-space box
@@ -293,7 +354,8 @@ fn light_store_codes(pixel: u32, codes: array<u32, 16>) {
     }
 }
 
-// AGAA after the barriers: the aggregates lit, then merged: each sample's
+// AGAA after the barriers, the aggregates lit (c0, c1; c1 black unless
+// `second`), merged: each sample's
 // color is its aggregate's plus its own emissive (without emissive one of
 // the aggregates' two lit or tone-mapped values). Writes the samples'
 // colors (or, OUTPUT_AGGREGATES, the two lit colors) and returns the sum
@@ -307,12 +369,7 @@ fn light_store_codes(pixel: u32, codes: array<u32, 16>) {
 // branches.
 // Rust twin: stages shade per aggregate, then the merge (the aggregate's
 // color + the sample's emissive)
-fn light_merge(xy: vec2<u32>, pixel: u32, points: array<LightPoint, 2>, second: bool, packed: u32, emissive_mask: u32) -> vec3<f32> {
-    let c0 = light_shade(points[0]);
-    var c1 = vec3<f32>(0.0);
-    if second {
-        c1 = light_shade(points[1]);
-    }
+fn light_merge(xy: vec2<u32>, pixel: u32, c0: vec3<f32>, c1: vec3<f32>, second: bool, packed: u32, emissive_mask: u32) -> vec3<f32> {
     var sum = vec3<f32>(0.0);
     if OUTPUT == OUTPUT_AGGREGATES {
         light_store_word(pixel * 2u, agaa_pack_r11g11b10(c0));
@@ -419,12 +476,11 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
     var second = FIXED;
     var packed = 0u;
     var emissive_mask = 0u;
-    var error = 0.0;
     if inside && AGAA {
         var s = light_load_samples(xy);
         let c = light_assign_clusters(xy, &s);
         packed = agaa_meta_pack(SAMPLES, c.mask, c.models.x, c.models.y);
-        points = light_aggregate_samples(xy, &s, c, &error);
+        points = light_aggregate_samples(xy, &s, c);
         second = FIXED || c.mask != 0u;
         bounds = s.bounds;
         emissive_mask = s.emissive_mask;
@@ -438,19 +494,44 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
     if SAMPLES <= 8u {
         tile_meta[lid] = packed;
     }
-    let per_sample = RATE && inside && AGAA && error > RATE_THRESHOLD;
-    var entry = 0u;
-    if per_sample {
-        entry = atomicAdd(&tile_rate_count, 1u);
-        tile_rate_pixels[entry] = lid;
-    }
     workgroupBarrier();
     light_cull(wg.xy, lid);
     if AGAA && inside {
         light_write_meta(xy, lid, packed);
     }
     workgroupBarrier();
+    let pixel = xy.y * frame.size.x + xy.x;
+    var sum = vec3<f32>(0.0);
+    // AGAA: the aggregates lit; with RATE, the pixels whose predicted
+    // aggregation error (the sum of its lit aggregates') is above
+    // RATE_THRESHOLD listed for the whole workgroup to light sample by
+    // sample after the next barrier, the others merged.
+    var per_sample = false;
+    var entry = 0u;
+    if AGAA && inside {
+        let a = light_shade_rated(points[0], RATE);
+        var b = LightShaded(vec3<f32>(0.0), 0.0);
+        if second {
+            b = light_shade_rated(points[1], RATE);
+        }
+        if RATE {
+            let in1 = f32(countOneBits(packed & ((1u << SAMPLES) - 1u)));
+            let n = f32(SAMPLES);
+            let error = light_aggregation_error(a.spread, points[0].specular_color, (n - in1) * (1.0 / n))
+                + light_aggregation_error(b.spread, points[1].specular_color, in1 * (1.0 / n));
+            per_sample = error > RATE_THRESHOLD;
+        }
+        if per_sample {
+            entry = atomicAdd(&tile_rate_count, 1u);
+            tile_rate_pixels[entry] = lid;
+        } else {
+            sum = light_merge(xy, pixel, a.color, b.color, second, packed, emissive_mask);
+        }
+    } else if inside {
+        sum = light_samples(xy, pixel);
+    }
     if RATE {
+        workgroupBarrier();
         light_rate_samples(wg.xy, lid);
         if OUTPUT == OUTPUT_RESOLVED {
             workgroupBarrier();
@@ -459,18 +540,10 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
     if !inside {
         return;
     }
-    let pixel = xy.y * frame.size.x + xy.x;
-    var sum = vec3<f32>(0.0);
-    if AGAA {
-        if !per_sample {
-            sum = light_merge(xy, pixel, points, second, packed, emissive_mask);
-        } else if OUTPUT == OUTPUT_RESOLVED {
-            let k = entry * 3u;
-            let q = vec3<u32>(atomicLoad(&tile_rate_sums[k]), atomicLoad(&tile_rate_sums[k + 1u]), atomicLoad(&tile_rate_sums[k + 2u]));
-            sum = vec3<f32>(q) * (1.0 / LIGHT_RATE_FIXED);
-        }
-    } else {
-        sum = light_samples(xy, pixel);
+    if per_sample && OUTPUT == OUTPUT_RESOLVED {
+        let k = entry * 3u;
+        let q = vec3<u32>(atomicLoad(&tile_rate_sums[k]), atomicLoad(&tile_rate_sums[k + 1u]), atomicLoad(&tile_rate_sums[k + 2u]));
+        sum = vec3<f32>(q) * (1.0 / LIGHT_RATE_FIXED);
     }
     if OUTPUT == OUTPUT_RESOLVED {
         var out = sum * frame.resolve_scale;

@@ -49,9 +49,7 @@ fn light_aggregate_chunk(xy: vec2<u32>, s: ptr<function, LightSamples>, mask: u3
 // material is loaded again rather than kept from light_load_samples:
 // measured no slower, and that keeps 6 words per sample instead of 13.
 // Rust twin: stages aggregate_samples, for aggregates 0 and 1
-// `error` is set to the larger of the lit aggregates' predicted
-// aggregation errors where RATE (light_aggregation_error).
-fn light_aggregate_samples(xy: vec2<u32>, s: ptr<function, LightSamples>, c: LightClusters, error: ptr<function, f32>) -> array<LightPoint, 2> {
+fn light_aggregate_samples(xy: vec2<u32>, s: ptr<function, LightSamples>, c: LightClusters) -> array<LightPoint, 2> {
     let count1 = countOneBits(c.mask);
     let w0 = 1.0 / f32(max(SAMPLES - count1, 1u));
     let w1 = 1.0 / f32(max(count1, 1u));
@@ -64,11 +62,6 @@ fn light_aggregate_samples(xy: vec2<u32>, s: ptr<function, LightSamples>, c: Lig
         light_aggregate_chunk(xy, s, c.mask, 8u, w0, w1, &sums);
         light_aggregate_chunk(xy, s, c.mask, 12u, w0, w1, &sums);
     }
-    if RATE {
-        let e0 = light_aggregation_error(sums.normal[0] * w0, sums.a2[0] * w0, sums.f0[0] * w0);
-        let e1 = light_aggregation_error(sums.normal[1] * w1, sums.a2[1] * w1, sums.f0[1] * w1);
-        *error = max(select(0.0, e0, c.models.x != MODEL_UNLIT), select(0.0, e1, c.models.y != MODEL_UNLIT));
-    }
     let ndc = frame_ndc(frame, xy, vec2<f32>(0.0));
     return array<LightPoint, 2>(
         light_aggregate_point(sums.normal[0] * w0, sums.a2[0] * w0, sums.sg[0], sums.diffuse[0] * w0, sums.f0[0] * w0,
@@ -79,8 +72,9 @@ fn light_aggregate_samples(xy: vec2<u32>, s: ptr<function, LightSamples>, c: Lig
 }
 
 // An aggregate from its members' means (the NDF of NDF), the filter's
-// widening scaled by frame.spread_scale. Rust twin: the end of stages
-// aggregate_samples
+// widening scaled by frame.spread_scale, and the α² of its unwidened and
+// fully Toksvig-widened lobes (spread_a2, what its predicted aggregation
+// error compares). Rust twin: the end of stages aggregate_samples
 fn light_aggregate_point(normal: vec3<f32>, a2: f32, sg: AgaaSggx, diffuse: vec3<f32>, f0: vec3<f32>, depth: f32, shadow: f32, model: u32, ndc: vec2<f32>) -> LightPoint {
     var lobe = agaa_aggregate_lobe_mean(normal, a2);
     var widened = sg;
@@ -98,18 +92,9 @@ fn light_aggregate_point(normal: vec3<f32>, a2: f32, sg: AgaaSggx, diffuse: vec3
         let mean = agaa_clamp_a2(a2);
         lobe.a2_iso = agaa_clamp_a2(mean + k * (lobe.a2_iso - mean));
     }
-    return LightPoint(lobe, widened, basis, diffuse, f0, agaa_view_position(ndc, depth, frame.tan_half_fov), shadow, model);
-}
-
-// The predicted aggregation error of an aggregate from its members' mean
-// normal, α² and F0: the difference of GGX peaks between their lobe and
-// Toksvig's widened one, times F0's luminance. Rust twin: stages
-// aggregation_error
-fn light_aggregation_error(normal: vec3<f32>, a2: f32, f0: vec3<f32>) -> f32 {
     let m = agaa_clamp_a2(a2);
-    let widened = agaa_aggregate_lobe_toksvig(normal, m).a2_iso;
-    let luminance = dot(f0, vec3<f32>(0.2126, 0.7152, 0.0722));
-    return luminance * (widened - m) / (AGAA_PI * m * widened);
+    let spread_a2 = vec2<f32>(m, agaa_aggregate_lobe_toksvig(normal, m).a2_iso);
+    return LightPoint(lobe, widened, basis, diffuse, f0, agaa_view_position(ndc, depth, frame.tan_half_fov), shadow, model, spread_a2);
 }
 
 // The aggregate's mean SGGX matrix with its spread over the mean lobe's

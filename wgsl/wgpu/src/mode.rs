@@ -41,16 +41,29 @@ pub const DEFAULT_NDF: NdfMode = NdfMode::Sggx;
 /// AGAA's default split rule: by lobe width ([`LOBE_SPLIT_KAPPA`]).
 pub const DEFAULT_SPLIT: Split = Split::Lobe;
 
-/// AGAA's default per-pixel rate: every pixel with an aggregate whose
-/// predicted aggregation error is above 0 lit sample by sample, the rest as
-/// their aggregates. Of the thresholds the report measures (its "Per-pixel
-/// rate" section, `bench/docs/report.md`), it is the best per whole shading
-/// millisecond at 8× on the default view (the goal "the default AGAA mode
-/// is the best per shading ms at 8×") and on the validation view, where
-/// nothing was tuned. The seed's merge pass ([`Output::Aggregates`]) and a
+/// The default per-pixel rate's threshold on a pixel's predicted
+/// aggregation error (`agaa_math::stages::aggregation_error`, a linear
+/// radiance: the specular the members' normals' spread moves, for the
+/// lights that reach the pixel, times the aggregate's share of it).
+///
+/// An operating point on the rate's trade, chosen as `agaa-bench
+/// calibrate` chooses: the largest threshold of those swept (10⁻⁴, 3·10⁻⁴,
+/// 10⁻³, 3·10⁻³) whose AGAA 8× FLIP stays within SSAA 8×'s plus a fifth on the
+/// calibration views (the default view, and DamagedHelmet seen from its
+/// side), then judged on views nothing was chosen on (DamagedHelmet's own
+/// framing, the default scene's validation view). The sweep and its
+/// figures are in `bench/docs/accuracy.md`. It is a third of the smallest
+/// step an 8-bit sRGB display shows (`1/(255 · 12.92)` in linear light,
+/// at black, where the encoding is steepest): a pixel whose predicted
+/// error is below it could not change a displayed code by itself.
+pub const DEFAULT_RATE_THRESHOLD: f32 = 1.0e-4;
+
+/// AGAA's default per-pixel rate: every pixel whose predicted aggregation
+/// error is above [`DEFAULT_RATE_THRESHOLD`] lit sample by sample, the rest
+/// as their aggregates. The seed's merge pass ([`Output::Aggregates`]) and a
 /// linear fused resolve cannot hold a pixel lit sample by sample: with
 /// them, [`Mode::aggregated`].
-pub const DEFAULT_RATE: Rate = Rate::Above(Threshold::new(0.0));
+pub const DEFAULT_RATE: Rate = Rate::Above(Threshold::new(DEFAULT_RATE_THRESHOLD));
 
 /// When AGAA lights a pixel's samples as two aggregates rather than one.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -124,8 +137,9 @@ pub enum Resolve {
 pub enum Rate {
     /// None: every pixel as its aggregates (the seed's AGAA).
     Aggregated,
-    /// The pixels with an aggregate whose predicted aggregation error
-    /// (`agaa_math::stages::aggregation_error`) is above the threshold.
+    /// The pixels whose predicted aggregation error (the sum of their lit
+    /// aggregates' `agaa_math::stages::aggregation_error`) is above the
+    /// threshold.
     Above(Threshold),
 }
 
@@ -235,7 +249,7 @@ impl Mode {
     /// (`-linear`) and the rate (`-ssaa-above4` for [`Rate::Above`] 4; a rate
     /// is always named, [`DEFAULT_RATE`] too). So `agaa8` is AGAA with the
     /// default NDF and split, every pixel aggregated, the default AGAA mode is
-    /// `agaa8-ssaa-above0`, and `agaa8-toksvig-fixed-resolved` Toksvig's lobe,
+    /// `agaa8-ssaa-above0.0001`, and `agaa8-toksvig-fixed-resolved` Toksvig's lobe,
     /// two aggregates always, resolved in the lighting pass.
     pub fn name(&self) -> String {
         let mut name = match self.method {
