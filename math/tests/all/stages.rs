@@ -214,6 +214,19 @@ fn the_aggregation_error_is_the_spread_lobes_specular_difference() {
         let got = aggregation_error_scale(&p, share, sun, &[]) as f64;
         assert!((got / want - 1.0).abs() < 1e-5, "scale, α² {narrow}..{wide}: {got} vs {want}");
     }
+    // Off the mirror direction: a sun θ from the normal, the view along it,
+    // so n·h = cos(θ/2), D(α²) = α²/(π((n·h)²(α² − 1) + 1)²), n·l = cos θ.
+    let theta = 0.5f64;
+    let tilted = StageSun { direction: Vec3::new(theta.sin() as f32, 0.0, theta.cos() as f32), ..sun };
+    let (narrow, wide) = (0.05f64, 0.2f64);
+    let c = (theta / 2.0).cos();
+    let d = |a: f64| a / (std::f64::consts::PI * (c * c * (a - 1.0) + 1.0).powi(2));
+    let want = lit * (d(wide) - d(narrow)).abs() * theta.cos();
+    let got = aggregation_error(&mirror_aggregate(narrow as f32, wide as f32), 1.0, tilted, &[]) as f64;
+    assert!((got / want - 1.0).abs() < 1e-5, "θ {theta}: {got} vs {want}");
+    let want = lit * (d(wide) + d(narrow)) * theta.cos();
+    let got = aggregation_error_scale(&mirror_aggregate(narrow as f32, wide as f32), 1.0, tilted, &[]) as f64;
+    assert!((got / want - 1.0).abs() < 1e-5, "scale, θ {theta}: {got} vs {want}");
     // The lobes' order does not matter: the difference is absolute.
     let e = aggregation_error(&mirror_aggregate(0.01, 0.05), 0.5, sun, &[]);
     assert_eq!(aggregation_error(&mirror_aggregate(0.05, 0.01), 0.5, sun, &[]), e);
