@@ -227,10 +227,10 @@ fn light_shade_rated(p: LightPoint, rated: bool) -> LightShaded {
             let light = lights.items[k];
             let d = light.position - p.position;
             let l = agaa_normalize_or(d, vec3<f32>(0.0, 0.0, 1.0));
-            let e = light.intensity * agaa_light_falloff(dot(d, d), light.inv_radius);
-            c += light_model(p, v, l) * e;
+            let falloff = agaa_light_falloff(dot(d, d), light.inv_radius);
+            c += light_model(p, v, l) * (light.intensity * falloff);
             if rated {
-                spread += light_specular_spread(p, v, l) * (light_luminance(light.intensity) * agaa_light_falloff(dot(d, d), light.inv_radius));
+                spread += light_specular_spread(p, v, l) * (light_luminance(light.intensity) * falloff);
             }
         }
     }
@@ -354,9 +354,9 @@ fn light_store_codes(pixel: u32, codes: array<u32, 16>) {
     }
 }
 
-// AGAA after the barriers, the aggregates lit (c0, c1; c1 black unless
-// `second`), merged: each sample's
-// color is its aggregate's plus its own emissive (without emissive one of
+// AGAA after the barriers, its aggregates lit (c0, and c1 where `second`,
+// black otherwise), merged: each sample's color is its aggregate's plus
+// its own emissive (without emissive one of
 // the aggregates' two lit or tone-mapped values). Writes the samples'
 // colors (or, OUTPUT_AGGREGATES, the two lit colors) and returns the sum
 // the resolve takes. The per-sample colors are written from the
