@@ -57,7 +57,8 @@ fn with_one_sample_every_aggregate_is_its_sample() {
     }
 }
 
-/// Three pixels worked by hand: pixel 0 two aggregates (scores 1 and 3,
+/// Three pixels worked by hand: pixel 0 two aggregates (scores 1 and 1.5,
+/// 2.5 summed as the lighting pass sums them,
 /// displayed errors +3 and −1, 2 and 6 members), pixel 1 one (score 2,
 /// error −1, 8 members), pixel 2 one (score 0, error 3, 8 members); crop 0
 /// all, crop 1 pixel 2 only. A pixel's error is its aggregates' sum, then
@@ -65,12 +66,12 @@ fn with_one_sample_every_aggregate_is_its_sample() {
 #[test]
 fn the_rate_table_ranks_pixels_by_score_and_by_error() {
     let r = |pixel, crops, members, score, display| AggregateRecord { pixel, crops, members, score, display };
-    let records = [r(0, 1, 2, 1.0, 3.0), r(0, 1, 6, 3.0, -1.0), r(1, 1, 8, 2.0, -1.0), r(2, 3, 8, 0.0, 3.0)];
+    let records = [r(0, 1, 2, 1.0, 3.0), r(0, 1, 6, 1.5, -1.0), r(1, 1, 8, 2.0, -1.0), r(2, 3, 8, 0.0, 3.0)];
     let points = rates(&records, 2);
     let at = |oracle: bool, share: f64| points.iter().find(|p| p.oracle == oracle && p.share == share).unwrap();
     // Nobody at sample rate: 4 aggregates over 3 pixels; all the error kept.
     assert_eq!((at(false, 0.0).shades, at(false, 0.0).kept.clone()), (4.0 / 3.0, vec![1.0, 1.0]));
-    // Half (1.5 pixels round to 2): by score pixels 0 and 1 (3 > 2 > 0),
+    // Half (1.5 pixels round to 2): by score pixels 0 and 1 (2.5 > 2 > 0),
     // 8 + 8 + 1 shades, pixel 2's 9 of 14 left.
     let half = at(false, 0.5);
     assert_eq!((half.shades, half.kept.clone()), ((8.0 + 8.0 + 1.0) / 3.0, vec![9.0 / 14.0, 1.0]));
@@ -86,6 +87,7 @@ fn the_rate_table_ranks_pixels_by_score_and_by_error() {
     assert!(!zero.oracle && (zero.share - 2.0 / 3.0).abs() < 1e-12, "{zero:?}");
     assert_eq!((zero.shades, zero.kept.clone()), ((8.0 + 8.0 + 1.0) / 3.0, vec![9.0 / 14.0, 1.0]));
     assert_eq!(points.iter().filter(|p| p.above_zero).count(), 1, "one such row, the predictor's");
-    // The least key flagged: pixel 1's score 2; pixel 0's error 4; none.
+    // The least key flagged: pixel 1's score 2 (pixel 0's summed 2.5, not
+    // its largest aggregate's 1.5); pixel 0's error 4; none.
     assert_eq!((at(false, 0.5).cut, at(true, 0.5).cut, at(true, 0.0).cut), (2.0, 4.0, f64::INFINITY));
 }
