@@ -108,7 +108,7 @@ fn mode_names_read_as_documented() {
         // The default NDF and split (the SGGX lobe, the lobe split) go
         // unnamed; a rate, the default's too, is named.
         (Mode::default_agaa(8).aggregated(), "agaa8"),
-        (Mode::default_agaa(8), "agaa8-ssaa-above0.0001"),
+        (Mode::default_agaa(8), "agaa8-ssaa-above0.00003"),
         (Mode::default_agaa(8).with_rate(2.5).with_output(Output::Resolved), "agaa8-resolved-ssaa-above2.5"),
         (Mode::agaa(4, NdfMode::Sggx, Split::Distance), "agaa4-distance"),
         (Mode::agaa(8, NdfMode::Toksvig, Split::Fixed), "agaa8-toksvig-fixed"),

@@ -14,7 +14,7 @@ use std::path::PathBuf;
 pub enum MethodArg {
     /// Supersampling: every sample lit.
     Ssaa,
-    /// Aggregate G-buffer anti-aliasing at the default per-pixel rate: at most two aggregates lit per pixel, the pixels whose predicted aggregation error (the specular their normals' spread moves, for the lights that reach them) is above 0.0001 lit sample by sample (with --output aggregates, whose two colors per pixel cannot hold those, as agaa-aggregated).
+    /// Aggregate G-buffer anti-aliasing at the default per-pixel rate: at most two aggregates lit per pixel, the pixels whose predicted aggregation error (the specular their normals' spread moves, for the lights that reach them) is above 0.00003 lit sample by sample (with --output aggregates, whose two colors per pixel cannot hold those, as agaa-aggregated).
     Agaa,
     /// Aggregate G-buffer anti-aliasing as the seed builds it: every pixel lit as its aggregates (at most two).
     AgaaAggregated,

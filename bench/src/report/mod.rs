@@ -104,7 +104,7 @@ pub fn mode_grid(samples: &[u32]) -> Vec<(Mode, bool)> {
 /// and at 8× two more inside the views' range of predicted errors
 /// (`agaa-bench lobes` lists the errors at each share of pixels), the
 /// curve toward aggregated.
-pub const RATE_THRESHOLDS: [f32; 3] = [agaa_wgpu::DEFAULT_RATE_THRESHOLD, 1.0e-3, 1.0e-2];
+pub const RATE_THRESHOLDS: [f32; 3] = [agaa_wgpu::DEFAULT_RATE_THRESHOLD, 1.0e-4, 1.0e-3];
 
 /// Whether a mode is one of the headline's: SSAA, the default AGAA or its
 /// aggregated twin at a headline count, per-sample colors.

@@ -47,16 +47,20 @@ pub const DEFAULT_SPLIT: Split = Split::Lobe;
 /// lights that reach the pixel, times the aggregate's share of it).
 ///
 /// An operating point on the rate's trade, chosen as `agaa-bench
-/// calibrate` chooses: the largest threshold of those swept (10⁻⁴, 3·10⁻⁴,
-/// 10⁻³, 3·10⁻³) whose AGAA 8× FLIP stays within SSAA 8×'s plus a fifth on the
-/// calibration views (the default view, and DamagedHelmet seen from its
-/// side), then judged on views nothing was chosen on (DamagedHelmet's own
-/// framing, the default scene's validation view). The sweep and its
-/// figures are in `bench/docs/accuracy.md`. It is a third of the smallest
-/// step an 8-bit sRGB display shows (`1/(255 · 12.92)` in linear light,
-/// at black, where the encoding is steepest): a pixel whose predicted
-/// error is below it could not change a displayed code by itself.
-pub const DEFAULT_RATE_THRESHOLD: f32 = 1.0e-4;
+/// calibrate` chooses: the largest threshold of those swept (10⁻⁵, 3·10⁻⁵,
+/// 10⁻⁴, 3·10⁻⁴, 10⁻³, 3·10⁻³) whose AGAA 8× FLIP stays within SSAA 8×'s
+/// plus a tenth on the calibration views (the default view, and
+/// DamagedHelmet seen from its side), then judged on views nothing was
+/// chosen on (DamagedHelmet's own framing and two other cameras, the
+/// default scene's validation view). The margin below the goal's fifth is
+/// for views not seen: with a fifth on the calibration views the choice
+/// was 10⁻⁴, and a view from behind, judged after, sat at the fifth
+/// exactly. The sweeps and their figures are in `bench/docs/accuracy.md`.
+/// It is a tenth of the smallest step an 8-bit sRGB display shows
+/// (`1/(255 · 12.92)` in linear light, at black, where the encoding is
+/// steepest): a pixel whose predicted error is below it could not change
+/// a displayed code by itself.
+pub const DEFAULT_RATE_THRESHOLD: f32 = 3.0e-5;
 
 /// AGAA's default per-pixel rate: every pixel whose predicted aggregation
 /// error is above [`DEFAULT_RATE_THRESHOLD`] lit sample by sample, the rest
@@ -249,7 +253,7 @@ impl Mode {
     /// (`-linear`) and the rate (`-ssaa-above4` for [`Rate::Above`] 4; a rate
     /// is always named, [`DEFAULT_RATE`] too). So `agaa8` is AGAA with the
     /// default NDF and split, every pixel aggregated, the default AGAA mode is
-    /// `agaa8-ssaa-above0.0001`, and `agaa8-toksvig-fixed-resolved` Toksvig's lobe,
+    /// `agaa8-ssaa-above0.00003`, and `agaa8-toksvig-fixed-resolved` Toksvig's lobe,
     /// two aggregates always, resolved in the lighting pass.
     pub fn name(&self) -> String {
         let mut name = match self.method {
