@@ -151,6 +151,12 @@ pub fn aggregation_error_scale(p: &ShadePoint, share: F, sun: StageSun, lights: 
     })
 }
 
+/// Rec. 709 luminance. WGSL twin: `light_luminance` in
+/// `wgsl/wgpu/src/light.wgsl`.
+fn luminance(c: V3) -> F {
+    c.dot(V3::new(0.2126, 0.7152, 0.0722))
+}
+
 /// `share · L(F₀) · Σⱼ L(Eⱼ) term(p, v, lⱼ)` over the sun and the point
 /// lights in [`shade`]'s order, the sum clamped to `F::MAX`.
 fn weigh_spread(
@@ -160,7 +166,6 @@ fn weigh_spread(
     lights: &[StageLight],
     term: impl Fn(&ShadePoint, V3, V3) -> F,
 ) -> F {
-    let luminance = |c: V3| c.dot(V3::new(0.2126, 0.7152, 0.0722));
     let v = normalize_or(-p.position, V3::new(0.0, 0.0, 1.0));
     let mut spread = term(p, v, sun.direction) * (luminance(sun.illuminance) * p.shadow);
     for light in lights {
@@ -230,8 +235,10 @@ pub fn aggregate_samples(
         NdfMode::Toksvig => aggregate_lobe_toksvig(normal, a2),
         NdfMode::Sggx => aggregate_lobe_sggx(s, normal, a2),
     };
+    // The members' mean α², clamped: the widening's base and the unwidened
+    // spread lobe.
+    let m = clamp_a2(a2);
     if spread_scale != 1.0 && matches!(mode, NdfMode::Toksvig | NdfMode::Sggx) {
-        let m = clamp_a2(a2);
         lobe.a2_iso = clamp_a2(m + spread_scale * (lobe.a2_iso - m));
     }
     Some(ShadePoint {
@@ -242,7 +249,7 @@ pub fn aggregate_samples(
         position: view_position(ndc, depth * w, tan_half_fov),
         shadow: shadow * w,
         model,
-        spread_a2: [clamp_a2(a2), aggregate_lobe_toksvig(normal, clamp_a2(a2)).a2_iso],
+        spread_a2: [m, aggregate_lobe_toksvig(normal, m).a2_iso],
     })
 }
 

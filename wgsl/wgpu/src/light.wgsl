@@ -182,7 +182,7 @@ fn light_specular_spread(p: LightPoint, v: vec3<f32>, l: vec3<f32>) -> f32 {
     return abs(wide - narrow);
 }
 
-// Rec. 709 luminance.
+// Rec. 709 luminance. Rust twin: stages luminance (private)
 fn light_luminance(c: vec3<f32>) -> f32 {
     return dot(c, vec3<f32>(0.2126, 0.7152, 0.0722));
 }

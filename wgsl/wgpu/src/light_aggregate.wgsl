@@ -87,12 +87,13 @@ fn light_aggregate_point(normal: vec3<f32>, a2: f32, sg: AgaaSggx, diffuse: vec3
         widened = light_sggx_widened(sg, lobe);
         basis = light_sggx_frame(widened);
     }
+    // The members' mean α², clamped: the widening's base and the unwidened
+    // spread lobe.
+    let m = agaa_clamp_a2(a2);
     let k = frame.spread_scale;
     if k != 1.0 && (NDF == NDF_TOKSVIG || NDF == NDF_SGGX) {
-        let mean = agaa_clamp_a2(a2);
-        lobe.a2_iso = agaa_clamp_a2(mean + k * (lobe.a2_iso - mean));
+        lobe.a2_iso = agaa_clamp_a2(m + k * (lobe.a2_iso - m));
     }
-    let m = agaa_clamp_a2(a2);
     let spread_a2 = vec2<f32>(m, agaa_aggregate_lobe_toksvig(normal, m).a2_iso);
     return LightPoint(lobe, widened, basis, diffuse, f0, agaa_view_position(ndc, depth, frame.tan_half_fov), shadow, model, spread_a2);
 }
