@@ -10,7 +10,7 @@ use agaa_tests::gpu_harnesses;
 use agaa_wgpu::wgpu;
 use agaa_wgpu::{
     GBUFFER_FORMAT, GBuffer, GBufferData, MIN_LAYERS, Mode, Output, Outputs, STANDARD_COUNTS, Timestamps, frame_bytes,
-    meta_of, meta_word, meta_words, standard_pattern,
+    meta_of, meta_word, meta_words, rate_bit, rate_of, rate_words, standard_pattern,
 };
 use agaa_wgpu::{Resolve, Split};
 use glam::{UVec4, Vec3};
@@ -77,6 +77,40 @@ fn metadata_words_hold_every_pixel_once() {
         assert_eq!(got, [0xaaaa, 0xbbbb, 0xcccc, 0x5678], "{n} samples");
     }
     assert_eq!([meta_of(&words, 1, 16, 0, 0), meta_of(&words, 1, 16, 0, 2)], [0xbbbb_aaaa, 0x1234_5678]);
+}
+
+#[test]
+fn rate_bits_hold_every_pixel_once_after_the_metadata() {
+    // Documented layout: after the metadata words, two words per 8×8 tile,
+    // tiles row-major, a tile's pixels row-major, 32 to a word.
+    for (w, h) in [(17, 9), (8, 8), (1, 1), (160, 90)] {
+        for n in STANDARD_COUNTS {
+            let (first, words) = (meta_words(w, h, n), rate_words(w, h));
+            assert_eq!(words, (w as u64).div_ceil(8) * (h as u64).div_ceil(8) * 2, "{w}×{h}");
+            let mut seen = BTreeSet::new();
+            for y in 0..h {
+                for x in 0..w {
+                    let (word, bit) = rate_bit(w, h, n, x, y);
+                    assert!((first..first + words).contains(&(word as u64)) && bit < 32, "{w}×{h} at {n}: ({x}, {y})");
+                    assert!(seen.insert((word, bit)), "{w}×{h} at {n}: ({x}, {y}) shares a bit");
+                }
+            }
+        }
+    }
+    // 17×9 at 4×: 9·9 metadata words, 3 tiles a row. (3, 2) is local pixel
+    // 19 of tile 0; (9, 4) local 33, word 1 of tile 1; (16, 8) local 0 of
+    // tile 5 (second row, third column).
+    let base = 81;
+    assert_eq!(
+        [rate_bit(17, 9, 4, 3, 2), rate_bit(17, 9, 4, 9, 4), rate_bit(17, 9, 4, 16, 8)],
+        [(base, 19), (base + 3, 1), (base + 10, 0)]
+    );
+    assert_eq!(rate_bit(17, 9, 16, 0, 0), (17 * 9, 0), "a word per pixel of metadata at 16×");
+    let mut words = vec![0u32; base + 12];
+    words[base + 3] = 1 << 1;
+    let set: Vec<(u32, u32)> =
+        (0..9).flat_map(|y| (0..17).map(move |x| (x, y))).filter(|&(x, y)| rate_of(&words, 17, 9, 4, x, y)).collect();
+    assert_eq!(set, [(9, 4)]);
 }
 
 #[test]
@@ -222,10 +256,15 @@ fn a_frame_allocates_what_frame_bytes_counts() {
                 .map(|t| t.width() as u64 * t.height() as u64 * t.depth_or_array_layers() as u64 * 16)
                 .sum();
             assert_eq!(g.surface().depth_or_array_layers(), n.max(MIN_LAYERS), "{n}");
-            assert!(o.metadata().size() <= padded(4 * pixels), "{n}: metadata {} B", o.metadata().size());
+            // The rate bits: 8 B per started 8×8 tile (6×4 and 5×3 start one).
+            let rate = 8;
+            assert!(o.metadata().size() <= padded(4 * pixels + rate), "{n}: metadata {} B", o.metadata().size());
             assert_eq!(o.sample_colors().size(), padded(4 * pixels * n as u64), "{n}: sample colors");
-            let counted =
-                texels + o.aggregates().size() + o.sample_colors().size() + o.resolved().size() + padded(4 * pixels);
+            let counted = texels
+                + o.aggregates().size()
+                + o.sample_colors().size()
+                + o.resolved().size()
+                + padded(4 * pixels + rate);
             assert_eq!(frame_bytes(w, h, n), counted, "{} at {n}", gpu.target);
         }
     }

@@ -70,6 +70,7 @@ fn matches_its_twin(gpu: &agaa_bench::gpu::Gpu, pipeline: &Renderer, mode: Mode)
     let name = format!("{} {} k {}", gpu.target, mode.name(), inputs.spread_scale);
     eprintln!("{name}: {}", check.summary());
     assert!(check.pass(), "{name}: {}", check.failures.join("\n"));
+    assert_eq!(check.rate_bits_compared, (W * H) as usize, "{name}: every pixel's rate bit");
     if let Rate::Above(_) = mode.rate {
         assert!(check.pixels_per_sample > 0, "{name}: no pixel lit sample by sample");
     }

@@ -78,8 +78,8 @@ pub fn run(args: RenderArgs, out: &mut dyn Write, log: &mut dyn Write) -> Result
     // A warm-up run per mode (its pipelines are built on first use), then
     // the timed runs interleaved across modes (ABAB…), so the machine's
     // drift spreads evenly.
-    // A rate mode's warm-up keeps its buffers: the twin's decision per
-    // pixel is its rate map.
+    // A rate mode's warm-up keeps its buffers: the lighting pass's rate
+    // bits are its rate map.
     let mut frames = Vec::with_capacity(modes.len());
     let mut per_sample = Vec::with_capacity(modes.len());
     for &mode in &modes {

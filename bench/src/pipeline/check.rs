@@ -86,6 +86,10 @@ pub struct PassCheck {
     pub dither_worst: f32,
     /// Pixels the twin lights sample by sample ([`Rate::Above`]).
     pub pixels_per_sample: usize,
+    /// Pixels whose rate bit (the lighting pass's, [`agaa_wgpu::rate_of`])
+    /// was compared with the twin's decision: set under SSAA, the rate's
+    /// decision under AGAA (either on a rate tie).
+    pub rate_bits_compared: usize,
     /// Pixels whose predicted error is within [`RATE_TIE`](super::twin::RATE_TIE) of the
     /// threshold, compared with the twin's decision the GPU's colors are
     /// nearer.
@@ -103,10 +107,11 @@ impl PassCheck {
     /// A one-paragraph summary.
     pub fn summary(&self) -> String {
         format!(
-            "clustering: {} pixels, {} accepted ties; per sample: {} pixels, {} rate ties; lit: {}/{} bit-exact, worst {} codes; dither: {} channels, worst {:.2} of the bound; merged: {}/{} bit-exact; resolve: worst {:.2e}; {} failures{}",
+            "clustering: {} pixels, {} accepted ties; per sample: {} pixels, {} rate bits, {} rate ties; lit: {}/{} bit-exact, worst {} codes; dither: {} channels, worst {:.2} of the bound; merged: {}/{} bit-exact; resolve: worst {:.2e}; {} failures{}",
             self.pixels,
             self.accepted_ties,
             self.pixels_per_sample,
+            self.rate_bits_compared,
             self.rate_ties,
             self.lit_exact,
             self.lit_compared,
@@ -236,6 +241,11 @@ pub fn check_frame(mode: Mode, frame: &Frame, buffers: &FrameBuffers, inputs: &T
                 pixel_colors(mode, px, meta, (w, h, x, y), buffers, inputs, None);
             if per_sample {
                 out.pixels_per_sample += 1;
+            }
+            out.rate_bits_compared += 1;
+            let (bit, twin) = (buffers.per_sample[p], !mode.is_agaa() || per_sample);
+            if bit != twin && !tie {
+                out.fail(format!("rate bit: {} → twin {twin}, GPU {bit}", replay(px, x, y)));
             }
             let mut lit_per_sample = per_sample;
             if tie && mode.output == Output::Samples {

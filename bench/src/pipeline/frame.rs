@@ -65,7 +65,9 @@ pub struct FrameBuffers {
     pub gbuffer: GBufferData,
     /// Offsets the layers were filled at (pixels).
     pub offsets: Vec<Vec2>,
-    /// Packed metadata words ([`agaa_wgpu::meta_word`]); empty for SSAA.
+    /// The metadata buffer's words: the packed metadata
+    /// ([`agaa_wgpu::meta_word`], left over for SSAA), then the rate bits
+    /// ([`agaa_wgpu::rate_bit`]).
     pub meta: Vec<u32>,
     /// AGAA's two lit colors per pixel, R11G11B10F ([`Output::Aggregates`]
     /// only; empty otherwise).
@@ -73,9 +75,9 @@ pub struct FrameBuffers {
     /// The per-sample colors, R11G11B10F, `N` per pixel; empty when the
     /// lighting pass resolved.
     pub samples: Vec<u32>,
-    /// Per pixel (row-major), whether an AGAA [`agaa_wgpu::Rate`] lit it
-    /// sample by sample, as its twin decides
-    /// ([`super::twin::per_sample_pixels`]); empty for other modes.
+    /// Per pixel (row-major), whether the lighting pass lit it sample by
+    /// sample, its rate bit ([`agaa_wgpu::rate_of`]): every pixel under
+    /// SSAA, those above the threshold under an AGAA [`agaa_wgpu::Rate`].
     pub per_sample: Vec<bool>,
 }
 

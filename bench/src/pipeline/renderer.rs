@@ -16,7 +16,7 @@
 
 use super::frame::{Frame, FrameBuffers, TIMED_PASSES, ViewLights, read_image};
 use super::gbuffer::GBufferFill;
-use super::twin::{TwinInputs, per_sample_pixels};
+use super::twin::TwinInputs;
 use super::upload::{Source, upload};
 use crate::gpu::Gpu;
 use crate::scene::Scene;
@@ -214,7 +214,6 @@ impl Renderer {
         let n = mode.samples;
         let (w, h) = (self.width, self.height);
         let pixels = w as u64 * h as u64;
-        let agaa = mode.is_agaa();
         // A view per frame: the bench renders one frame of each mode, through
         // what a renderer draws every frame with.
         let mut view = View::new(&gpu.device, &self.agaa, (w, h), n, mode.output)?;
@@ -244,7 +243,10 @@ impl Renderer {
         let words = |b: &wgpu::Buffer, count: u64| -> Result<Vec<u32>, Error> {
             Ok(bytemuck::pod_collect_to_vec(&read_buffer(&gpu.device, &gpu.queue, b, count.max(1) * 4)?))
         };
-        let meta_words = if agaa { words(outputs.metadata(), agaa_wgpu::meta_words(w, h, n))? } else { Vec::new() };
+        // The metadata words, then every frame's rate bits.
+        let meta_words = words(outputs.metadata(), agaa_wgpu::meta_words(w, h, n) + agaa_wgpu::rate_words(w, h))?;
+        let per_sample: Vec<bool> =
+            (0..pixels as u32).map(|p| agaa_wgpu::rate_of(&meta_words, w, h, n, p % w, p / w)).collect();
         let fixed = matches!(mode.method, Method::Agaa { split: Split::Fixed, .. });
         let all = (1u32 << n) - 1;
         // An AGAA pixel's lit aggregates: two in the fixed split, else one
@@ -269,10 +271,19 @@ impl Renderer {
         };
         let mut frame =
             Frame { width: w, height: h, image, pass_ms, points_lit, pixels_lit_once, pixels_per_sample: 0 };
+        if mode.rate != Rate::Aggregated {
+            // Each such pixel lights its N samples instead of its aggregates.
+            for (p, _) in per_sample.iter().enumerate().filter(|(_, f)| **f) {
+                let a = aggregates(&meta_words, p as u32 % w, p as u32 / w);
+                frame.points_lit += n as u64 - a;
+                frame.pixels_lit_once -= (a == 1) as u64;
+                frame.pixels_per_sample += 1;
+            }
+        }
         if !keep {
             return Ok((frame, None));
         }
-        let mut buffers = FrameBuffers {
+        let buffers = FrameBuffers {
             gbuffer: gb.read_back(&gpu.device, &gpu.queue)?,
             offsets: offsets.to_vec(),
             meta: meta_words,
@@ -286,19 +297,8 @@ impl Renderer {
             } else {
                 words(outputs.sample_colors(), pixels * n as u64)?
             },
-            per_sample: Vec::new(),
+            per_sample,
         };
-        if mode.rate != Rate::Aggregated {
-            // Each such pixel lights its N samples instead of its aggregates.
-            let per_sample = per_sample_pixels(mode, &buffers, &self.twin_inputs());
-            for (p, _) in per_sample.iter().enumerate().filter(|(_, f)| **f) {
-                let a = aggregates(&buffers.meta, p as u32 % w, p as u32 / w);
-                frame.points_lit += n as u64 - a;
-                frame.pixels_lit_once -= (a == 1) as u64;
-                frame.pixels_per_sample += 1;
-            }
-            buffers.per_sample = per_sample;
-        }
         Ok((frame, Some(buffers)))
     }
 }

@@ -60,6 +60,15 @@ fn frame_meta_word(frame: Frame, samples: u32, xy: vec2<u32>) -> vec2<u32> {
     return vec2<u32>(xy.y * ((frame.size.x + 1u) / 2u) + xy.x / 2u, 16u * (xy.x & 1u));
 }
 
+// The first word of tile `tile`'s rate bits (a bit per pixel, set when it
+// is lit sample by sample: local pixel l = (y % TILE)·TILE + x % TILE is
+// bit l % 32 of word l / 32), after the frame's metadata words.
+// Rust twin: wgsl/wgpu/src/outputs.rs rate_bit
+fn frame_rate_word(frame: Frame, samples: u32, tile: vec2<u32>) -> u32 {
+    let words = select((frame.size.x + 1u) / 2u, frame.size.x, samples > 8u) * frame.size.y;
+    return words + (tile.y * ((frame.size.x + TILE - 1u) / TILE) + tile.x) * (TILE * TILE / 32u);
+}
+
 // A sample's color as the resolve sums it: tone-mapped (Karis) or linear.
 // Rust twin: math/src/stages/formulas.rs resolve_colors, resolve_colors_linear
 fn frame_resolve_map(c: vec3<f32>, tonemap: bool) -> vec3<f32> {

@@ -100,9 +100,11 @@
 //!    sample's view-space position from its depth.
 //! 4. **Outputs** ([`Outputs`], [`View::outputs`]): the per-sample colors
 //!    (R11G11B10F, for post-processing at sample rate), the resolved image
-//!    (`vec4<f32>` per pixel), AGAA's metadata; storage buffers the
-//!    renderer may bind next. [`View::present`] writes the resolved image
-//!    into the renderer's texture.
+//!    (`vec4<f32>` per pixel), AGAA's metadata and every frame's rate
+//!    decision (which pixels were lit sample by sample: [`rate_of`], laid
+//!    out by [`rate_bit`]); storage buffers the renderer may bind next.
+//!    [`View::present`] writes the resolved image into the renderer's
+//!    texture.
 //!
 //! ## Memory per pixel
 //!
@@ -110,11 +112,12 @@
 //! |---|---|
 //! | G-buffer | 32 × N (at least 2 layers: [`MIN_LAYERS`]) |
 //! | per-sample colors (unless [`Output::Resolved`]) | 4 × N |
-//! | metadata | 2 (N ≤ 8), 4 (N = 16) |
+//! | metadata | 2 (N ≤ 8), 4 (N = 16), and a rate bit ([`rate_words`]) |
 //! | aggregate colors ([`Output::Aggregates`] only) | 8 |
 //! | resolved image | 16 |
 //!
-//! [`frame_bytes`] is the whole: 36 N + 28 at most for N ≥ 2, and at most 36 B
+//! [`frame_bytes`] is the whole: 36 N + 28 at most for N ≥ 2, the rate bits
+//! (an eighth of a byte per pixel of whole [`TILE`]-sided tiles), and at most 36 B
 //! a frame of rounding each buffer up to whole 16-byte `vec4<u32>`s (1280×720 at
 //! 8× is 291 MB). Each buffer is checked against the device's storage-binding
 //! limit before it is created ([`Error::BufferTooLarge`]).
@@ -183,7 +186,9 @@ pub use mode::{
     ADAPTIVE_SPLIT_THRESHOLD, AGGREGATE_SPREAD_SCALE, DEFAULT_NDF, DEFAULT_RATE, DEFAULT_RATE_THRESHOLD, DEFAULT_SPLIT,
     LOBE_SPLIT_KAPPA, Method, Mode, Output, Rate, Resolve, Split, Threshold, metadata_bytes,
 };
-pub use outputs::{Outputs, frame_bytes, meta_of, meta_word, meta_words};
+pub use outputs::{
+    Outputs, RATE_WORDS_PER_TILE, frame_bytes, meta_of, meta_word, meta_words, rate_bit, rate_of, rate_words,
+};
 #[cfg(feature = "diagnostics")]
 pub use params::FrameInputs;
 pub use params::{Camera, FrameParams};

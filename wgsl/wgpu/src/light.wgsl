@@ -89,6 +89,9 @@ var<workgroup> tile_near_inv: atomic<u32>;
 var<workgroup> tile_far: atomic<u32>;
 // One bit per point light that touches the tile.
 var<workgroup> tile_lights: array<atomic<u32>, FRAME_MAX_LIGHTS / 32u>;
+// The tile's rate bits, a bit per pixel lit sample by sample (lid's bit
+// lid % 32 of word lid / 32), written after the frame's metadata.
+var<workgroup> tile_rate_bits: array<atomic<u32>, TILE * TILE / 32u>;
 // Each pixel's 16-bit metadata (N ≤ 8), paired into words after a barrier.
 var<workgroup> tile_meta: array<u32, TILE * TILE>;
 // RATE: the tile's pixels lit sample by sample, as local invocation
@@ -486,6 +489,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
         emissive_mask = s.emissive_mask;
     } else if inside {
         bounds = light_depth_bounds(xy);
+        atomicOr(&tile_rate_bits[lid / 32u], 1u << (lid % 32u));
     }
     if bounds.near <= bounds.far {
         atomicMax(&tile_near_inv, ~bitcast<u32>(bounds.near));
@@ -524,6 +528,7 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
         if per_sample {
             entry = atomicAdd(&tile_rate_count, 1u);
             tile_rate_pixels[entry] = lid;
+            atomicOr(&tile_rate_bits[lid / 32u], 1u << (lid % 32u));
         } else {
             sum = light_merge(xy, pixel, a.color, b.color, second, packed, emissive_mask);
         }
@@ -536,6 +541,11 @@ fn light_main(@builtin(global_invocation_id) gid: vec3<u32>, @builtin(local_invo
         if OUTPUT == OUTPUT_RESOLVED {
             workgroupBarrier();
         }
+    }
+    // The rate bits: SSAA's set before the first barrier, a rate's before
+    // the last.
+    if lid < TILE * TILE / 32u {
+        meta_words[frame_rate_word(frame, SAMPLES, wg.xy) + lid] = atomicLoad(&tile_rate_bits[lid]);
     }
     if !inside {
         return;

@@ -2,10 +2,10 @@
 //! output: AGAA's metadata, its two lit colors per pixel (the seed's merge
 //! layout), the per-sample colors and the resolved image.
 
-use crate::Error;
 use crate::error::checked;
 use crate::gbuffer::{BYTES_PER_SAMPLE, MIN_LAYERS};
 use crate::mode::{Mode, Output};
+use crate::{Error, TILE};
 
 /// The metadata word of pixel `(x, y)` in a `width`-wide frame and the
 /// shift of its 16 bits: for N ≤ 8 two pixels of a row per `u32` (rows
@@ -32,17 +32,50 @@ pub fn meta_words(width: u32, height: u32, samples: u32) -> u64 {
     if samples > 8 { width as u64 * height as u64 } else { width.div_ceil(2) as u64 * height as u64 }
 }
 
+/// Words of rate bits per [`TILE`]` × TILE` tile: a bit per pixel.
+pub const RATE_WORDS_PER_TILE: u32 = TILE * TILE / 32;
+const _: () = assert!((TILE * TILE).is_multiple_of(32), "a tile's rate bits fill whole words");
+
+/// Words of rate bits a `width × height` frame allocates after its
+/// [`meta_words`]: [`RATE_WORDS_PER_TILE`] per tile of the lighting pass.
+pub fn rate_words(width: u32, height: u32) -> u64 {
+    width.div_ceil(TILE) as u64 * height.div_ceil(TILE) as u64 * RATE_WORDS_PER_TILE as u64
+}
+
+/// The word of [`Outputs::metadata`] holding pixel `(x, y)`'s rate bit, and
+/// the bit: set when the frame's lighting pass lit the pixel sample by
+/// sample (every pixel under SSAA, none under [`crate::Rate::Aggregated`]
+/// AGAA, the pixels above the threshold under [`crate::Rate::Above`]).
+/// Tile-major after the [`meta_words`] words of metadata: tile
+/// `(x / TILE, y / TILE)`, row-major over `⌈width / TILE⌉` tiles a row, owns
+/// [`RATE_WORDS_PER_TILE`] words, and local pixel `l = (y % TILE)·TILE +
+/// x % TILE` is bit `l % 32` of its word `l / 32`. WGSL twin:
+/// `frame_rate_word` in `frame.wgsl`.
+pub fn rate_bit(width: u32, height: u32, samples: u32, x: u32, y: u32) -> (usize, u32) {
+    let tile = (y / TILE) as u64 * width.div_ceil(TILE) as u64 + (x / TILE) as u64;
+    let local = (y % TILE) * TILE + x % TILE;
+    let word = meta_words(width, height, samples) + tile * RATE_WORDS_PER_TILE as u64 + (local / 32) as u64;
+    (word as usize, local % 32)
+}
+
+/// Whether the frame whose [`Outputs::metadata`] read back is `words` lit
+/// pixel `(x, y)` sample by sample ([`rate_bit`]).
+pub fn rate_of(words: &[u32], width: u32, height: u32, samples: u32, x: u32, y: u32) -> bool {
+    let (word, bit) = rate_bit(width, height, samples, x, y);
+    (words[word] >> bit) & 1 == 1
+}
+
 /// Bytes a `w`×`h` frame at `samples` per pixel allocates on the device, at
 /// most: per sample the G-buffer's [`BYTES_PER_SAMPLE`] (at least
 /// [`MIN_LAYERS`] layers of it) and a color (4 B); per pixel two aggregate
-/// colors (8 B), the resolved image (16 B) and the metadata (at most 4 B),
-/// each buffer rounded up to whole `vec4<u32>`s as [`Outputs`] allocates
+/// colors (8 B), the resolved image (16 B) and the metadata (at most 4 B,
+/// and the [`rate_words`] after it), each buffer rounded up to whole `vec4<u32>`s as [`Outputs`] allocates
 /// it: a [`crate::GBuffer`] and [`Outputs`] for [`Output::Aggregates`].
 pub fn frame_bytes(w: u32, h: u32, samples: u32) -> u64 {
     let pixels = w as u64 * h as u64;
     let gbuffer = samples.max(MIN_LAYERS) as u64 * BYTES_PER_SAMPLE as u64;
     let colors = storage_bytes(pixels * samples as u64) + storage_bytes(pixels * 2);
-    pixels * gbuffer + colors + pixels * 16 + storage_bytes(pixels)
+    pixels * gbuffer + colors + pixels * 16 + storage_bytes(pixels + rate_words(w, h))
 }
 
 /// Words in a `vec4<u32>`, the unit the passes store per-sample colors in.
@@ -109,7 +142,7 @@ impl Outputs {
             height,
             samples,
             output,
-            meta: storage(device, "metadata", meta_words(width, height, samples))?,
+            meta: storage(device, "metadata", meta_words(width, height, samples) + rate_words(width, height))?,
             aggregates: storage(device, "aggregate colors", if output == Output::Aggregates { pixels * 2 } else { 1 })?,
             sample_colors: storage(device, "sample colors", per_sample)?,
             resolved: storage(device, "resolved", pixels * 4)?,
@@ -139,7 +172,9 @@ impl Outputs {
         mode.samples == self.samples && output_ok
     }
 
-    /// AGAA's metadata: [`meta_words`] words, laid out by [`meta_word`].
+    /// AGAA's metadata, [`meta_words`] words laid out by [`meta_word`]
+    /// (written by AGAA frames), then every frame's rate decision,
+    /// [`rate_words`] words laid out by [`rate_bit`] (read with [`rate_of`]).
     pub fn metadata(&self) -> &wgpu::Buffer {
         &self.meta
     }
