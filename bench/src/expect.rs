@@ -170,6 +170,9 @@ pub const MESA: &[Expectation] = &[
     e("gbuffer_shading_model", Exact, Exact),
     e("gbuffer_emissive", Exact, Exact),
     e("gbuffer_emissive_bits", Exact, Exact),
+    e("material_normal", Exact, Ulp(4.0)),
+    e("material_a2", Exact, Exact),
+    e("material_sample", Exact, Ulp(4.0)),
 ];
 
 /// Whether `adapter` (wgpu's adapter name) is one the table was measured on.

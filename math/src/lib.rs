@@ -20,6 +20,7 @@
 //! | [`view`] | position rebuilt at the pixel centre | `view.wgsl` |
 //! | [`tonemap`] | Karis' tone map and the tone-mapped resolve | `tonemap.wgsl` |
 //! | [`gbuffer`] | the G-buffer sample, byte-compatible with WGSL, and its texels | `gbuffer.wgsl` |
+//! | [`material`] | a metallic-roughness material's sample: tangent-space normal, α², the sample | `material.wgsl` |
 //! | [`packing`] | octahedral normals, R11G11B10F colors, unorm and f16 written out | `packing.wgsl` |
 //! | [`light`] | point-light falloff | `light.wgsl` |
 //! | [`stages`] | the passes' twins over one pixel: aggregate, shade, resolve | the AGAA passes in `wgsl/wgpu/src/` |
@@ -95,6 +96,7 @@ pub mod gbuffer;
 pub mod guard;
 pub mod kaplanyan;
 pub mod light;
+pub mod material;
 pub mod packing;
 #[cfg(feature = "registry")]
 #[cfg_attr(docsrs, doc(cfg(feature = "registry")))]

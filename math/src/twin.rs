@@ -52,6 +52,7 @@ pub(crate) mod prelude32 {
     pub use crate::guard::single::*;
     pub use crate::kaplanyan::single::*;
     pub use crate::light::single::*;
+    pub use crate::material::single::*;
     pub use crate::packing::single::*;
     pub use crate::sggx::single::*;
     pub use crate::toksvig::single::*;
@@ -77,6 +78,7 @@ pub(crate) mod prelude64 {
     pub use crate::guard::reference::*;
     pub use crate::kaplanyan::reference::*;
     pub use crate::light::reference::*;
+    pub use crate::material::reference::*;
     pub use crate::packing::reference::*;
     pub use crate::sggx::reference::*;
     pub use crate::toksvig::reference::*;

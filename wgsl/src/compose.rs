@@ -27,11 +27,13 @@ pub enum Module {
     Gbuffer,
     /// `wgsl/aggregate.wgsl`: per-aggregate lobes.
     Aggregate,
+    /// `wgsl/material.wgsl`: a metallic-roughness material's sample.
+    Material,
 }
 
 impl Module {
     /// Every module, in dependency order (each after all it needs).
-    pub const ALL: [Module; 12] = [
+    pub const ALL: [Module; 13] = [
         Module::Guard,
         Module::Brdf,
         Module::Toksvig,
@@ -44,6 +46,7 @@ impl Module {
         Module::Light,
         Module::Gbuffer,
         Module::Aggregate,
+        Module::Material,
     ];
 
     /// The module's name, equal to its Rust twin's (`agaa_math::brdf`).
@@ -61,6 +64,7 @@ impl Module {
             Module::Light => "light",
             Module::Gbuffer => "gbuffer",
             Module::Aggregate => "aggregate",
+            Module::Material => "material",
         }
     }
 
@@ -84,6 +88,7 @@ impl Module {
             Module::Light => "wgsl/light.wgsl",
             Module::Gbuffer => "wgsl/gbuffer.wgsl",
             Module::Aggregate => "wgsl/aggregate.wgsl",
+            Module::Material => "wgsl/material.wgsl",
         }
     }
 
@@ -102,6 +107,7 @@ impl Module {
             Module::Light => include_str!("../light.wgsl"),
             Module::Gbuffer => include_str!("../gbuffer.wgsl"),
             Module::Aggregate => include_str!("../aggregate.wgsl"),
+            Module::Material => include_str!("../material.wgsl"),
         }
     }
 
@@ -119,6 +125,7 @@ impl Module {
             Module::Kaplanyan => &[Module::Guard, Module::Brdf],
             Module::Sggx => &[Module::Guard, Module::Brdf],
             Module::Aggregate => &[Module::Guard, Module::Brdf, Module::Toksvig, Module::Sggx],
+            Module::Material => &[Module::Guard, Module::Toksvig, Module::Kaplanyan, Module::Gbuffer],
         }
     }
 }

@@ -22,7 +22,7 @@ use wgpu::util::DeviceExt;
 /// The asset fill composed with the library it calls: `fill_common.wgsl`
 /// and `asset_fill.wgsl` beside this file.
 pub fn asset_fill_source() -> Composed {
-    compose(&[Module::Kaplanyan, Module::Toksvig, Module::Gbuffer])
+    compose(&[Module::Kaplanyan, Module::Toksvig, Module::Gbuffer, Module::Material])
         .with("bench/src/pipeline/fill_common.wgsl", include_str!("fill_common.wgsl"))
         .with("bench/src/pipeline/asset_fill.wgsl", include_str!("asset_fill.wgsl"))
 }

@@ -52,16 +52,10 @@ fn asset_fs(in: FillVertex, @builtin(front_facing) front: bool) -> FillTexels {
         discard;
     }
     let nt = select(filtered, level0, (fill.flags & 8u) != 0u) * vec3<f32>(m.normal_scale, m.normal_scale, 1.0);
-    let roughness = saturate(m.roughness * mr.g);
-    let r2 = roughness * roughness;
-    var a2 = agaa_clamp_a2(r2 * r2);
-    if (fill.flags & 1u) != 0u {
-        a2 = fill_toksvig(a2, nt);
-    }
     // glTF's tangent frame: bitangent = cross(normal, tangent) · w (and
-    // the frame turned with a back face's normal).
-    let normal = fill_tangent_normal(n_geo, in.tangent.xyz, select(-1.0, 1.0, in.tangent.w >= 0.0) * side, nt);
-    a2 = fill_kaplanyan(a2, rect);
-    // UE4's default specular 0.5 (F0 = 0.04 for a dielectric).
-    return fill_texels(in.world, n_geo, normal, base.rgb, saturate(m.metallic * mr.b), emissive, 0.5, a2, m.model, in.object);
+    // the frame turned with a back face's normal). UE4's default specular
+    // 0.5 (F0 = 0.04 for a dielectric).
+    let sign = select(-1.0, 1.0, in.tangent.w >= 0.0) * side;
+    let roughness = saturate(m.roughness * mr.g);
+    return fill_texels(in.world, n_geo, in.tangent.xyz, sign, nt, base.rgb, saturate(m.metallic * mr.b), roughness, emissive, 0.5, m.model, rect, in.object);
 }

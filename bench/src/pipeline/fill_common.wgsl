@@ -116,21 +116,21 @@ fn fill_kaplanyan(a2: f32, rect: vec2<f32>) -> f32 {
     return a2;
 }
 
-// The shading normal of tangent-space normal nt in the frame of n_geo and
-// tangent (Gram-Schmidt), its bitangent cross(n_geo, t) · sign.
-fn fill_tangent_normal(n_geo: vec3<f32>, tangent: vec3<f32>, sign: f32, nt: vec3<f32>) -> vec3<f32> {
-    let t = agaa_normalize_or(tangent - n_geo * dot(n_geo, tangent), agaa_orthonormal_tangent(n_geo));
-    let b = cross(n_geo, t) * sign;
-    return agaa_normalize_or(t * nt.x + b * nt.y + n_geo * nt.z, n_geo);
-}
-
-// The sample at world position `world` (geometric normal n_geo, shading
-// normal `normal`, both world space) as its two texels: view depth and view
-// normal, the sun's shadow, the material.
-fn fill_texels(world: vec3<f32>, n_geo: vec3<f32>, normal: vec3<f32>, base_color: vec3<f32>, metallic: f32, emissive: vec3<f32>, specular: f32, a2: f32, model: u32, object: u32) -> FillTexels {
+// The sample at world position `world` as its two texels: the library's
+// material sample (agaa_material_sample) of the material's values, its
+// tangent-space normal nt in the frame of the geometric normal n_geo and
+// tangent (world space, turned into view space here) with bitangent sign
+// `sign`, its α² then widened by the filters the flags select (Toksvig from
+// nt's length, Kaplanyan over rect); the sun's shadow.
+fn fill_texels(world: vec3<f32>, n_geo: vec3<f32>, tangent: vec3<f32>, sign: f32, nt: vec3<f32>, base_color: vec3<f32>, metallic: f32, roughness: f32, emissive: vec3<f32>, specular: f32, model: u32, rect: vec2<f32>, object: u32) -> FillTexels {
     let depth = -(fill.view * vec4<f32>(world, 1.0)).z;
-    let view_normal = agaa_normalize_or((fill.view * vec4<f32>(normal, 0.0)).xyz, normal);
-    let s = AgaaGSample(view_normal, depth, base_color, metallic, emissive, specular, a2, fill_shadow(world, n_geo), model, 0u);
+    let view_n = (fill.view * vec4<f32>(n_geo, 0.0)).xyz;
+    let view_t = (fill.view * vec4<f32>(tangent, 0.0)).xyz;
+    var s = agaa_material_sample(base_color, metallic, roughness, specular, emissive, nt, view_n, view_t, sign, depth, fill_shadow(world, n_geo), model);
+    if (fill.flags & 1u) != 0u {
+        s.a2_widened = fill_toksvig(s.a2_widened, nt);
+    }
+    s.a2_widened = fill_kaplanyan(s.a2_widened, rect);
     let texels = agaa_gbuffer_encode(s, object);
     return FillTexels(texels.surface, texels.material);
 }

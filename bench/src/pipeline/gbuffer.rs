@@ -25,7 +25,7 @@ use wgpu::util::DeviceExt;
 /// Kaplanyan from the normal map's mips and the fine derivatives, the
 /// G-buffer encoding): `gbuffer_fill.wgsl` beside this file.
 pub fn fill_source() -> Composed {
-    compose(&[Module::Kaplanyan, Module::Toksvig, Module::Gbuffer])
+    compose(&[Module::Kaplanyan, Module::Toksvig, Module::Gbuffer, Module::Material])
         .with("bench/src/pipeline/fill_common.wgsl", include_str!("fill_common.wgsl"))
         .with("bench/src/pipeline/gbuffer_fill.wgsl", include_str!("gbuffer_fill.wgsl"))
 }

@@ -31,16 +31,9 @@ fn fill_fs(in: FillVertex) -> FillTexels {
     let rect = fill_kaplanyan_rect(n_geo, in.tangent.xyz, u32(in.clip.x), u32(in.clip.y));
     let filtered = textureSampleBias(normal_map, normal_sampler, in.uv / fill.normal_tile, fill.lod_bias).xyz;
     let finest = textureSampleLevel(normal_map, normal_sampler, in.uv / fill.normal_tile, 0.0).xyz;
-    let nt = select(filtered, finest, (fill.flags & 8u) != 0u);
-    let r2 = m.roughness * m.roughness;
-    var a2 = agaa_clamp_a2(r2 * r2);
-    var normal = n_geo;
-    if m.normal_mapped != 0u {
-        if (fill.flags & 1u) != 0u {
-            a2 = fill_toksvig(a2, nt);
-        }
-        normal = fill_tangent_normal(n_geo, in.tangent.xyz, 1.0, nt);
-    }
-    a2 = fill_kaplanyan(a2, rect);
-    return fill_texels(in.world, n_geo, normal, m.base_color, m.metallic, m.emissive, m.specular, a2, m.shading_model, in.object);
+    let mapped = select(filtered, finest, (fill.flags & 8u) != 0u);
+    // An unmapped surface's tangent-space normal is +Z: its geometric
+    // normal, and no Toksvig widening (length 1).
+    let nt = select(vec3<f32>(0.0, 0.0, 1.0), mapped, m.normal_mapped != 0u);
+    return fill_texels(in.world, n_geo, in.tangent.xyz, 1.0, nt, m.base_color, m.metallic, m.roughness, m.emissive, m.specular, m.shading_model, rect, in.object);
 }

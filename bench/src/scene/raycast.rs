@@ -21,6 +21,7 @@ use agaa_math::gbuffer::GSample;
 use agaa_math::kaplanyan::{
     KAPLANYAN_BOOST, KAPLANYAN_MAX_FOOTPRINT, kaplanyan_a2, kaplanyan_hpp, kaplanyan_rect, quad_mean_step,
 };
+use agaa_math::material::material_sample;
 use agaa_math::toksvig::toksvig_a2;
 use glam::{UVec2, Vec2, Vec3};
 
@@ -152,11 +153,9 @@ pub fn sample(
     let lane = ((pixel.x & 1) + 2 * (pixel.y & 1)) as usize;
     let mut quad_hits = quad.clone();
     quad_hits[lane] = hit;
-    let mut a2 = clamp_a2(m.roughness.powi(4));
     let n_geo = hit.normal;
-    let tangent =
-        (hit.tangent - n_geo * n_geo.dot(hit.tangent)).normalize_or(agaa_math::guard::orthonormal_tangent(n_geo));
-    let mut normal = n_geo;
+    let mut nt = Vec3::Z;
+    let mut len = 1.0;
     if m.normal_mapped {
         let tile = scene.normal_map.tile;
         let uv = |h: &Hit| h.uv / tile;
@@ -164,25 +163,37 @@ pub fn sample(
         let duv_dx = uv(&quad_hits[1]) - uv(&quad_hits[0]);
         let duv_dy = uv(&quad_hits[2]) - uv(&quad_hits[0]);
         let f = if prefilter.finest { 0.0 } else { prefilter.footprint };
-        let nt = scene.normal_map.trilinear(uv(&hit), duv_dx * f, duv_dy * f);
-        let len = nt.length();
-        if prefilter.toksvig {
-            let widened = toksvig_a2(a2, len);
-            a2 = if prefilter.toksvig_scale == 1.0 { widened } else { a2 + prefilter.toksvig_scale * (widened - a2) };
-        }
-        let bitangent = n_geo.cross(tangent);
-        normal = (tangent * nt.x + bitangent * nt.y + n_geo * nt.z).normalize_or(n_geo);
+        nt = scene.normal_map.trilinear(uv(&hit), duv_dx * f, duv_dy * f);
+        len = nt.length();
+    }
+    let shadow = if sunlit(scene, hit.position, n_geo) { 1.0 } else { 0.0 };
+    // The library's material sample, in view space as the passes shade
+    // (the lights' and positions' space), as the fill computes it.
+    let view = cam.view();
+    let (view_n, view_t) = (view.transform_vector3(n_geo), view.transform_vector3(hit.tangent));
+    let mut s = material_sample(
+        m.base_color,
+        m.metallic,
+        m.roughness,
+        m.specular,
+        m.emissive,
+        nt,
+        view_n,
+        view_t,
+        1.0,
+        cam.view_depth(hit.position),
+        shadow,
+        m.model,
+    );
+    let mut a2 = s.a2_widened;
+    if prefilter.toksvig && m.normal_mapped {
+        let widened = toksvig_a2(a2, len);
+        a2 = if prefilter.toksvig_scale == 1.0 { widened } else { a2 + prefilter.toksvig_scale * (widened - a2) };
     }
     if prefilter.kaplanyan {
         a2 = kaplanyan_lanes(&quad_hits, lane, [x0, y0], a2, prefilter);
     }
-    let shadow = if sunlit(scene, hit.position, n_geo) { 1.0 } else { 0.0 };
-    // View space, as the passes shade (the lights' and positions' space).
-    let view_normal = cam.view().transform_vector3(normal).normalize_or(normal);
-    let s = GSample::new(view_normal, cam.view_depth(hit.position), a2, m.model)
-        .with_material(m.base_color, m.metallic, m.specular)
-        .with_emissive(m.emissive)
-        .with_shadow(shadow);
+    s.a2_widened = a2;
     (s, object as u32)
 }
 

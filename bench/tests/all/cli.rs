@@ -389,7 +389,8 @@ fn render_refuses_bad_input_and_keeps_what_exists() {
 /// --help` states: 36 B per sample (the G-buffer's 32 and a color; the
 /// G-buffer has two layers at one sample) and 28 B per pixel.
 fn frame_mib(w: u64, h: u64, samples: u64) -> u64 {
-    (w * h * (32 * samples.max(2) + 4 * samples + 28)).div_ceil(1 << 20)
+    // 36 N + 28 bytes a pixel, and the rate bits: 8 bytes an 8×8 tile.
+    (w * h * (32 * samples.max(2) + 4 * samples + 28) + w.div_ceil(8) * h.div_ceil(8) * 8).div_ceil(1 << 20)
 }
 
 /// Runs `args` with `env` and checks the failure a user sees: exit `code`,

@@ -372,7 +372,89 @@ pub(super) static REGISTRY: &[Entry] = &[
     field_entry("gbuffer_shading_model", Texel1, U32, field_flat!(gbuffer_shading_model), "a bit field: exact"),
     field_entry("gbuffer_emissive", Texel1, V3, field_flat!(gbuffer_emissive), "f16 codes: exact"),
     field_entry("gbuffer_emissive_bits", Texel1, U32, field_flat!(gbuffer_emissive_bits), "bit operations: exact"),
+    entry!(material::material_normal(normal: V3 => UnitCap(0.8), tangent: V3 => UnitBand(0.2), sign: F32 => Uniform(-1.0, 1.0), tangent_normal: V3 => UnitCap(0.5)) -> V3,
+        bound: Bound::ulp(8.0, 16.0, "the frame: N normalized (3.5 ULP, GPU 8.5), T = t − N(N·t) normalized, B = N × T; with N within 37° of +Z and t within 12° of the xy plane they are at least 41° apart, so the Gram-Schmidt difference keeps ≥ 0.66 of |t| and does not cancel. Its dot products and the cross product are the inputs perturbed by ≤ 4u of their size (backward 4); the combination T m.x + B m.y + N m.z (three products and two sums, ≤ 2.5u of |m|, the frame orthonormal so |result| = |m|) and the last normalization (3.5) make 6 ULP of forward rounding, 8 with the binade rounding of ULP(result) (GPU inverseSqrt and ÷ in three normalizations: 16)").backward(4.0)
+            .gpu_slack("Mesa's ÷ and inverseSqrt round as the CPU's do here (lavapipe returns the CPU's result bit for bit, llvmpipe within 4 ULP of it: agaa_bench::expect::MESA), where WGSL allows the 2.5 and 2 ULP the 16 counts; the CPU uses a third of its 8"),
+        hard: [[0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0], [0.0, 0.0, 1.0, 1.0, 0.0, 0.0, -1.0, 0.0, 1.0, 0.0],
+               // A zero normal (+Z), a tangent along the normal (Duff's tangent), a zero map value (N).
+               [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 0.6, 0.0, 0.8], [0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.6, 0.0, 0.8],
+               [0.0, 0.6, 0.8, 1.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+               // A sign of 0 keeps the bitangent; an interpolated (short) normal and tangent.
+               [0.0, 0.3, 0.5, 0.5, 0.1, 0.0, 0.0, -0.3, 0.4, 0.866]]),
+    entry!(material::material_a2(roughness: F32 => Uniform(0.0, 1.0), normal_length: F32 => OneMinus(1.0e-9, 1.0), rect: V2 => Uniform(0.0, 0.3), boost: F32 => Uniform(0.0, 4.0)) -> F32,
+        bound: Bound::ulp(11.0, 13.0, "R² and R⁴: 2 roundings; toksvig_a2 (6 ULP, GPU 8) and kaplanyan_a2 (3), each of relative condition ≤ 1 in its α² (α'² = α² + (1 − α²) tan² θ̄ and α² + v grow no faster than α² relatively): 11 ULP (GPU 13)"),
+        hard: [[0.0, 1.0, 0.0, 0.0, 0.0], [1.0, 1.0, 0.0, 0.0, 0.0], [0.5, 1.0, 0.0, 0.0, 0.0], [0.5, 0.5, 0.0, 0.0, 0.0],
+               [0.1, 1.0, 0.3, 0.3, 2.0], [2.0, 1.0, 0.0, 0.0, 0.0], [-1.0, NEAR1, 0.0, 0.0, 0.0], [0.3, 0.0, 0.0, 0.0, 0.0]]),
+    Entry {
+        name: "material_sample",
+        module: "material",
+        params: &[
+            Param { name: "base_color", ty: V3, domain: COLOR },
+            Param { name: "metallic", ty: F32, domain: COLOR },
+            Param { name: "roughness", ty: F32, domain: COLOR },
+            Param { name: "specular", ty: F32, domain: COLOR },
+            Param { name: "emissive", ty: V3, domain: Uniform(0.0, 100.0) },
+            Param { name: "tangent_normal", ty: V3, domain: UnitCap(0.5) },
+            Param { name: "normal", ty: V3, domain: UnitCap(0.8) },
+            Param { name: "tangent", ty: V3, domain: UnitBand(0.2) },
+            Param { name: "sign", ty: F32, domain: Uniform(-1.0, 1.0) },
+            Param { name: "depth", ty: F32, domain: LogUniform(0.1, 1000.0) },
+            Param { name: "shadow", ty: F32, domain: COLOR },
+            Param { name: "shading_model", ty: U32, domain: Integer(0, 2) },
+        ],
+        output: GSAMPLE,
+        cpu: material_sample_flat::<false>,
+        reference: material_sample_flat::<true>,
+        bound: Bound::ulp(
+            11.0,
+            16.0,
+            "the normal is material_normal's (8 ULP over inputs ± 4, GPU 16) and α² material_a2's at no filter (R⁴: 2 roundings, then clamp_a2, exact); every other field is copied: 11 and 16 are the larger of the two functions' bounds",
+        )
+        .backward(4.0),
+        hard_cases: &[
+            &[0.5, 0.5, 0.5, 0.0, 0.5, 0.5, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 1.0, 10.0, 1.0, 0.0],
+            &[1.0, 1.0, 1.0, 1.0, 0.0, 1.0, 100.0, 0.0, 0.0, 0.6, 0.0, 0.8, 0.0, 0.6, 0.8, 0.0, 1.0, 0.0, -1.0, 0.1, 0.0, 2.0],
+            &[0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1000.0, 0.5, 1.0],
+        ],
+    },
 ];
+
+/// `material_sample` over a flat row: the f32 function, or (`REFERENCE`)
+/// the same sample with the normal and α² from the f64 `material_normal`
+/// and `material_a2`; every other field is copied, so the two differ only
+/// there.
+fn material_sample_flat<const REFERENCE: bool>(x: &[f64]) -> Vec<f64> {
+    let mut c = Cursor(x);
+    let base_color: glam::Vec3 = FromFlat::read(&mut c);
+    let [metallic, roughness, specular]: [f32; 3] = std::array::from_fn(|_| FromFlat::read(&mut c));
+    let emissive: glam::Vec3 = FromFlat::read(&mut c);
+    let [tangent_normal, normal, tangent]: [glam::Vec3; 3] = std::array::from_fn(|_| FromFlat::read(&mut c));
+    let [sign, depth, shadow]: [f32; 3] = std::array::from_fn(|_| FromFlat::read(&mut c));
+    let model: u32 = FromFlat::read(&mut c);
+    let s = crate::material::material_sample(
+        base_color,
+        metallic,
+        roughness,
+        specular,
+        emissive,
+        tangent_normal,
+        normal,
+        tangent,
+        sign,
+        depth,
+        shadow,
+        model,
+    );
+    let mut out = Vec::new();
+    s.flat(&mut out);
+    if REFERENCE {
+        use crate::material::reference::{material_a2, material_normal};
+        let n = material_normal(normal.as_dvec3(), tangent.as_dvec3(), sign as f64, tangent_normal.as_dvec3());
+        out[..3].copy_from_slice(&n.to_array());
+        out[12] = material_a2(roughness as f64, 1.0, glam::DVec2::ZERO, 0.0);
+    }
+    out
+}
 
 /// The registry entry of an exact G-buffer field accessor of one texel
 /// (`Texel0`: the surface, `Texel1`: the material), with gbuffer_decode's

@@ -27,6 +27,7 @@ mod hard_cases;
 mod kaplanyan;
 mod kaplanyan_surface;
 mod light;
+mod material;
 mod oracles;
 mod packing_f16;
 mod packing_oct;

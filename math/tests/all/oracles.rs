@@ -237,6 +237,15 @@ const ORACLES: &[(&str, &[&str])] = &[
     ("gbuffer_shading_model", &["gbuffer_codec::field_accessors_read_the_documented_words"]),
     ("gbuffer_emissive", &["gbuffer_codec::field_accessors_read_the_documented_words"]),
     ("gbuffer_emissive_bits", &["gbuffer_codec::field_accessors_read_the_documented_words"]),
+    (
+        "material_normal",
+        &[
+            "material::material_normal_is_the_map_value_rotated_into_the_tangent_frame",
+            "material::material_normal_guards_give_the_documented_fallbacks",
+        ],
+    ),
+    ("material_a2", &["material::material_a2_is_r_to_the_fourth_widened_by_the_closed_forms"]),
+    ("material_sample", &["material::material_sample_holds_the_material_the_frames_normal_and_r_to_the_fourth"]),
 ];
 
 /// The source of each test module, to check that a named test exists.
@@ -252,6 +261,7 @@ const SOURCES: &[(&str, &str)] = &[
     ("kaplanyan", include_str!("kaplanyan.rs")),
     ("kaplanyan_surface", include_str!("kaplanyan_surface.rs")),
     ("light", include_str!("light.rs")),
+    ("material", include_str!("material.rs")),
     ("packing_f16", include_str!("packing_f16.rs")),
     ("packing_oct", include_str!("packing_oct.rs")),
     ("packing_r11g11b10", include_str!("packing_r11g11b10.rs")),
