@@ -251,3 +251,39 @@ fn decode_all(@builtin(global_invocation_id) id: vec3<u32>) {
         }
     }
 }
+
+/// A fill pass that draws nothing leaves every sample of each layer as its
+/// backdrop: `layer_attachments` clears layer `i` to `backdrop_clear` of
+/// its own sample, which reads back as the CPU's round trip of it.
+#[test]
+fn a_layer_cleared_to_a_backdrop_reads_back_as_it() {
+    use agaa_wgpu::{backdrop_clear, wgpu};
+    let backdrops = [
+        GSample::new(glam::Vec3::Z, 99.0, 1.0, 2).with_emissive(glam::Vec3::new(0.3, 0.45, 0.8)),
+        GSample::new(glam::Vec3::new(0.6, 0.0, -0.8), 0.5, 1.0e-4, 1).with_material(glam::Vec3::splat(0.25), 1.0, 0.5),
+    ];
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let gb = GBuffer::new(&gpu.device, 5, 3, 2).unwrap();
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        for (i, s) in backdrops.iter().enumerate() {
+            let attachments = gb.layer_attachments(i as u32, backdrop_clear(*s, 7 + i as u32)).unwrap();
+            drop(encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                color_attachments: &attachments,
+                ..Default::default()
+            }));
+        }
+        gpu.queue.submit([encoder.finish()]);
+        let data = gb.read_back(&gpu.device, &gpu.queue).unwrap();
+        for (i, s) in backdrops.iter().enumerate() {
+            let t = gbuffer_encode(*s, 7 + i as u32);
+            let want = (gbuffer_decode(t.surface, t.material), 7 + i as u32);
+            for p in 0..15 {
+                let got = (data.samples[p * 2 + i], data.objects[p * 2 + i]);
+                assert_eq!(got, want, "{}: layer {i}, pixel {p}", gpu.target);
+            }
+        }
+        let past = gb.layer_attachments(2, backdrop_clear(backdrops[0], 0)).map(|_| ()).unwrap_err();
+        assert!(past.is_bad_input() && past.to_string().contains("layer 2"), "{past}");
+    }
+}

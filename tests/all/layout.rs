@@ -461,3 +461,31 @@ fn the_passes_see_rusts_constants_and_write_none_of_their_own() {
         }
     }
 }
+
+#[test]
+fn a_jittered_layer_puts_what_lies_at_its_offset_on_the_pixel_centre() {
+    // The view-space point seen `o` pixels from pixel (x, y)'s centre at
+    // depth z, from the camera's tangents alone (+Y down in pixels, +Y up
+    // in view space); the layer's projection must put it on the centre.
+    let (w, h) = (160u32, 90u32);
+    let camera = agaa_wgpu::Camera::perspective(50f32.to_radians(), w, h);
+    let (near, far) = (0.1, 100.0);
+    let projection = camera.projection(near, far);
+    let ndc = |px: f32, py: f32| glam::Vec2::new(px * 2.0 / w as f32 - 1.0, 1.0 - py * 2.0 / h as f32);
+    for o in standard_pattern(8).unwrap() {
+        let layer = agaa_wgpu::jittered_projection(projection, w, h, o);
+        for (x, y, z) in [(0.0, 0.0, 0.5), (80.0, 45.0, 3.0), (159.0, 7.0, 40.0)] {
+            let seen = ndc(x + 0.5 + o.x, y + 0.5 + o.y);
+            let p = glam::Vec3::new(seen.x * camera.tan_half_fov.x * z, seen.y * camera.tan_half_fov.y * z, -z);
+            let clip = layer * p.extend(1.0);
+            let got = clip.truncate().truncate() / clip.w;
+            assert!((got - ndc(x + 0.5, y + 0.5)).abs().max_element() < 1.0e-5, "offset {o}, pixel ({x}, {y}): {got}");
+        }
+    }
+    // wgpu's depth: near at 0, far at 1.
+    let depth = |z: f32| {
+        let c = projection * glam::Vec4::new(0.0, 0.0, -z, 1.0);
+        c.z / c.w
+    };
+    assert!(depth(near).abs() < 1.0e-6 && (depth(far) - 1.0).abs() < 1.0e-6, "{} {}", depth(near), depth(far));
+}

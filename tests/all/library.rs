@@ -75,8 +75,7 @@ fn render(gpu: &agaa_bench::gpu::Gpu, gbuffer: &GBuffer, lights: &Lights, mode: 
     let mut encoder = gpu.device.create_command_encoder(&Default::default());
     agaa.record(&gpu.device, &mut encoder, &inputs, &outputs, mode, None).unwrap();
     gpu.queue.submit([encoder.finish()]);
-    let bytes = read_buffer(&gpu.device, &gpu.queue, outputs.resolved(), W as u64 * H as u64 * 16).unwrap();
-    bytemuck::pod_collect_to_vec::<u8, [f32; 4]>(&bytes).iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect()
+    outputs.read_resolved(&gpu.device, &gpu.queue).unwrap().iter().map(|p| Vec3::new(p[0], p[1], p[2])).collect()
 }
 
 /// Every mode's writing of the resolved image, and SSAA's.
@@ -190,6 +189,45 @@ fn only_the_always_split_parts_samples_a_third_of_a_unit_apart() {
                 let mask = meta_of(&words, W, N, x, y) & mask_bits;
                 let parted = mask != 0 && mask != mask_bits;
                 assert_eq!(parted, split == Split::Fixed, "{} {}: ({x}, {y}) mask {mask:#b}", gpu.target, mode.name());
+            }
+        }
+        assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);
+    }
+}
+
+#[test]
+fn the_rate_bits_read_back_say_which_pixels_were_lit_sample_by_sample() {
+    // The left half's samples tilt ±0.02 rad about +Z (one lobe: no split,
+    // but Toksvig widens their aggregate, and the sun lights them), the
+    // right half's are identical (no spread, no predicted error): at
+    // threshold 0 the rate lights the left half sample by sample. SSAA
+    // lights every pixel so, the aggregated AGAA none.
+    let tilt =
+        |x: u32, i: u32| -> f32 { if x < W / 2 { 0.02 * if i.is_multiple_of(2) { 1.0 } else { -1.0 } } else { 0.0 } };
+    let sun = Sun { direction: Vec3::new(0.3, 0.4, 0.9).normalize(), illuminance: Vec3::splat(3.0) };
+    for h in gpu_harnesses() {
+        let gpu = h.gpu();
+        let device = &gpu.device;
+        let g = gbuffer(gpu, |x, _, i| {
+            let n = Vec3::new(tilt(x, i).sin(), 0.0, tilt(x, i).cos());
+            GSample::new(n, 4.0, 0.25, 0).with_material(Vec3::splat(0.5), 0.0, 0.5).with_shadow(1.0)
+        });
+        let mut lights = Lights::new(device);
+        lights.set(&gpu.queue, sun, &[]).unwrap();
+        let agaa = Agaa::new(device).unwrap();
+        let outputs = Outputs::new(device, W, H, N, Output::Samples).unwrap();
+        let offsets = standard_pattern(N).unwrap();
+        let inputs = FrameInputs::new(&g, &lights, Camera::perspective(1.0, W, H), &offsets);
+        let rated = Mode::default_agaa(N).with_rate(0.0);
+        for (mode, lit) in [(Mode::ssaa(N), W), (rated.aggregated(), 0), (rated, W / 2)] {
+            let mut encoder = device.create_command_encoder(&Default::default());
+            agaa.record(device, &mut encoder, &inputs, &outputs, mode, None).unwrap();
+            gpu.queue.submit([encoder.finish()]);
+            let rates = outputs.read_rates(device, &gpu.queue).unwrap();
+            assert_eq!(rates.len(), (W * H) as usize);
+            for (p, rate) in rates.iter().enumerate() {
+                let x = p as u32 % W;
+                assert_eq!(*rate, x < lit, "{} {}: pixel ({x}, {})", gpu.target, mode.name(), p as u32 / W);
             }
         }
         assert_eq!(gpu.uncaptured(), None, "{}", gpu.target);

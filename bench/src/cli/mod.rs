@@ -75,6 +75,10 @@ pub enum PrefilterArg {
     Talk,
     /// No Toksvig, no Kaplanyan, the normal map's mips (the seed's "G-buffer NDF pre-filtering OFF").
     Off,
+    /// The talk's Toksvig alone, from the normal map's mips.
+    Toksvig,
+    /// The talk's Kaplanyan alone, the normal map's mips.
+    Kaplanyan,
 }
 
 impl PrefilterArg {
@@ -85,6 +89,8 @@ impl PrefilterArg {
             PrefilterArg::Calibrated => Prefilter::DEFAULT,
             PrefilterArg::Talk => Prefilter::TALK,
             PrefilterArg::Off => Prefilter::OFF,
+            PrefilterArg::Toksvig => Prefilter { kaplanyan: false, ..Prefilter::TALK },
+            PrefilterArg::Kaplanyan => Prefilter { toksvig: false, ..Prefilter::TALK },
         }
     }
 
@@ -94,6 +100,8 @@ impl PrefilterArg {
             PrefilterArg::Calibrated => "sample-level pre-filter as calibrated (none, finest normal-map level)",
             PrefilterArg::Talk => "the seed's Toksvig and Kaplanyan",
             PrefilterArg::Off => "pre-filtering off",
+            PrefilterArg::Toksvig => "the seed's Toksvig alone",
+            PrefilterArg::Kaplanyan => "the seed's Kaplanyan alone",
         }
     }
 }

@@ -10,15 +10,15 @@
 
 use super::asset_fill::{AssetFill, asset_fill_source};
 use super::procedural::procedural_materials;
-use super::raster::{depth_less, vertex_layout};
+use super::raster::vertex_layout;
 use crate::gpu::Gpu;
 use crate::scene::raycast::{Prefilter, SKY, SKY_OBJECT};
 use crate::scene::{SHADOW_MAP_SIZE, Scene, model};
-use agaa_math::gbuffer::{GSample, gbuffer_encode};
-use agaa_wgpu::{Error, GBUFFER_FORMAT, GBuffer, Timestamps, checked, shader_module};
+use agaa_math::gbuffer::GSample;
+use agaa_wgpu::{Error, GBuffer, Timestamps, checked, shader_module};
 use agaa_wgsl::{Composed, Module, compose};
 use bytemuck::{Pod, Zeroable};
-use glam::{Mat4, UVec4, Vec2, Vec3};
+use glam::{Mat4, Vec2, Vec3};
 use wgpu::util::DeviceExt;
 
 /// The fill pass composed with the library it calls (Toksvig and
@@ -169,29 +169,14 @@ impl GBufferFill {
             bind_group_layouts: &[Some(&layout), asset.as_ref().map(|a| &a.layout)],
             immediate_size: 0,
         });
-        let pipeline = checked(device, "gbuffer fill pipeline", || {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some("gbuffer fill"),
-                layout: Some(&pipeline_layout),
-                vertex: wgpu::VertexState {
-                    module: &module,
-                    entry_point: Some("fill_vs"),
-                    buffers: &[Some(vertex_layout(&VERTEX_ATTRIBUTES))],
-                    compilation_options: Default::default(),
-                },
-                primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
-                depth_stencil: Some(depth_less()),
-                multisample: Default::default(),
-                fragment: Some(wgpu::FragmentState {
-                    module: &module,
-                    entry_point: Some(entry),
-                    targets: &[Some(GBUFFER_FORMAT.into()), Some(GBUFFER_FORMAT.into())],
-                    compilation_options: Default::default(),
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
-        })?;
+        let buffers = [Some(vertex_layout(&VERTEX_ATTRIBUTES))];
+        let pipeline = agaa_wgpu::fill_pipeline(
+            device,
+            &module,
+            [Some("fill_vs"), Some(entry)],
+            Some(&pipeline_layout),
+            &buffers,
+        )?;
         Ok(GBufferFill {
             pipeline,
             layout,
@@ -283,8 +268,7 @@ impl GBufferFill {
             }))
             .collect::<Vec<_>>(),
         });
-        let sky = gbuffer_encode(sky_sample(), SKY_OBJECT);
-        let clear = |t: UVec4| wgpu::Color { r: t.x as f64, g: t.y as f64, b: t.z as f64, a: t.w as f64 };
+        let sky = agaa_wgpu::backdrop_clear(sky_sample(), SKY_OBJECT);
         let depth = checked(device, "gbuffer depth", || {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some("gbuffer depth"),
@@ -299,22 +283,13 @@ impl GBufferFill {
         })?;
         let depth_view = depth.create_view(&Default::default());
         for (i, _) in offsets.iter().enumerate() {
-            let (v0, v1) = (target.layer_view(0, i as u32), target.layer_view(1, i as u32));
-            let attach = |view, c| {
-                Some(wgpu::RenderPassColorAttachment {
-                    view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations { load: wgpu::LoadOp::Clear(c), store: wgpu::StoreOp::Store },
-                })
-            };
             let timestamp_writes = match timer.as_deref_mut() {
                 Some(t) => t.render_pass("fill")?,
                 None => None,
             };
             let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                 label: Some("gbuffer fill"),
-                color_attachments: &[attach(&v0, clear(sky.surface)), attach(&v1, clear(sky.material))],
+                color_attachments: &target.layer_attachments(i as u32, sky)?,
                 depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                     view: &depth_view,
                     depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),

@@ -41,15 +41,11 @@ impl Camera {
     /// View → clip with the image shifted so that the rasterizer's sample at
     /// each pixel centre sees the scene point at `offset` pixels from it.
     ///
-    /// A shift of the image by −offset is a translation of NDC by
-    /// `(−2 offset.x / W, +2 offset.y / H)` (NDC +Y is up, pixels +Y down),
-    /// applied in clip space as `xy += Δ · w`.
+    /// The library's: `agaa_wgpu::Camera::projection` jittered by
+    /// `agaa_wgpu::jittered_projection`.
     pub fn projection(&self, width: u32, height: u32, offset: Vec2) -> Mat4 {
-        let aspect = width as f32 / height as f32;
-        let p = glam::camera::rh::proj::directx::perspective(self.fov_y, aspect, self.near, FAR);
-        let shift =
-            Mat4::from_translation(Vec3::new(-2.0 * offset.x / width as f32, 2.0 * offset.y / height as f32, 0.0));
-        shift * p
+        let p = agaa_wgpu::Camera::perspective(self.fov_y, width, height).projection(self.near, FAR);
+        agaa_wgpu::jittered_projection(p, width, height, offset)
     }
 
     /// The world-space ray through pixel position `p` (pixels, top-left

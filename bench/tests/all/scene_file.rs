@@ -169,3 +169,54 @@ fn files_it_cannot_load_fail_in_one_line_with_exit_2() {
         assert!(!out.exists(), "{}: wrote {}", path.display(), out.display());
     }
 }
+
+/// agaa-wgpu's example renderer (`cargo build --release -p agaa-wgpu
+/// --example renderer`, which `cargo test --workspace` builds with the
+/// tests), beside this test's binary.
+fn example_renderer() -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let release = exe.parent().and_then(Path::parent).unwrap();
+    let path = release.join("examples").join(format!("renderer{}", std::env::consts::EXE_SUFFIX));
+    assert!(path.is_file(), "{} is not built: cargo build --release -p agaa-wgpu --example renderer", path.display());
+    path
+}
+
+#[test]
+fn the_library_example_renders_the_exported_scene_near_ssaa() {
+    if vulkan_skipped() {
+        return;
+    }
+    let (_, file) = exported("example");
+    let out = file.parent().unwrap().join("out");
+    let o = Command::new(example_renderer())
+        .args([file.to_str().unwrap(), "--size", "160x90", "--out", out.to_str().unwrap()])
+        .env("WGPU_BACKEND", "vulkan")
+        .output()
+        .unwrap();
+    let (text, err) = (String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
+    assert!(o.status.success(), "{err}\n{text}");
+    eprintln!("{text}");
+    for n in [4, 8] {
+        let agaa = Mode::default_agaa(n).name();
+        let row = text.lines().find(|l| l.starts_with(&format!("| {agaa} |"))).unwrap_or_else(|| panic!("{text}"));
+        // | mode | light ms | lit per sample | mean |Δ| to SSAA |: AGAA within
+        // MAX_EXAMPLE_DIFFERENCE of SSAA, and some pixels lit sample by sample.
+        let cells: Vec<&str> = row.split('|').map(str::trim).collect();
+        let (share, difference): (f32, f32) =
+            (cells[3].trim_end_matches('%').parse().unwrap(), cells[4].parse().unwrap());
+        assert!(difference < MAX_EXAMPLE_DIFFERENCE && share > 0.0 && share < 100.0, "{row}");
+        for png in [format!("{agaa}.png"), format!("{agaa}_rate.png"), format!("{}.png", Mode::ssaa(n).name())] {
+            assert!(out.join(&png).is_file(), "{png}");
+        }
+    }
+    // A file it cannot read: one line, exit 2.
+    let o = Command::new(example_renderer()).arg(file.with_extension("missing.gltf")).output().unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.code() == Some(2) && err.lines().count() == 1 && err.contains("missing.gltf"), "{err}");
+}
+
+/// Largest mean |AGAA − SSAA| per channel (display units) of the example on
+/// the exported room: about ten times what the default AGAA's aggregation
+/// costs there and a twentieth of the image's mean, the distance of a
+/// black or unlit frame.
+const MAX_EXAMPLE_DIFFERENCE: f32 = 0.01;

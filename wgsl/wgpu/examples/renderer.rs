@@ -1,634 +1,398 @@
-//! A small deferred renderer on agaa-wgpu, sharing nothing with the bench:
-//! its own geometry (a normal-mapped floor, a row of boxes), its own fill
-//! pass (Toksvig from its normal map's mips, Kaplanyan from its
-//! derivatives, written with `agaa_gbuffer_encode`), 240 point lights and a
-//! sun; SSAA and AGAA at 4× and 8× lit from the same G-buffer, written as
-//! PNGs presented from the renderer's own texture, with their pass times
-//! and their distance from SSAA.
+//! A deferred renderer of a glTF 2.0 file on agaa-wgpu and its fill
+//! helpers: every triangle mesh under its node transform, metallic-roughness
+//! materials (base color, metallic-roughness, normal and emissive textures
+//! with their factors, alpha MASK), the file's first camera or a framing of
+//! its bounds, a sun and 16 point lights around the bounds; SSAA and the
+//! default AGAA at 4× and 8× from the same G-buffer, written as PNGs with
+//! AGAA's rate map (white: lit sample by sample), and a table of their
+//! light-pass times, share of pixels lit sample by sample and mean |Δ| to
+//! SSAA.
 //!
 //! ```text
-//! cargo run --release -p agaa-wgpu --example renderer -- [--size 640x360] [--out DIR]
+//! cargo run --release -p agaa-wgpu --example renderer -- FILE.gltf|FILE.glb [--size 640x360] [--out DIR]
 //! ```
 //!
-//! Exit 0 when every frame rendered and AGAA stayed close to SSAA; 1
-//! otherwise, saying why; 2 on bad arguments.
+//! Its fill is the library's: `agaa_material_sample` and
+//! `agaa_gbuffer_encode` in the shader (`renderer_fill.wgsl`),
+//! `Camera::projection` jittered per layer by `jittered_projection`, each
+//! layer cleared to a sky by `GBuffer::layer_attachments` and
+//! `backdrop_clear`; what it shows comes from `Outputs::read_resolved` and
+//! `Outputs::read_rates`. Buffers are the GLB's or files beside the
+//! `.gltf`, images PNG or JPEG, sampled at their finest level (the crate
+//! docs' fill: no sample-level filter); a primitive without TANGENT gets
+//! the library's fallback frame. Exit 0 when every frame rendered and is
+//! not black, 1 otherwise, 2 on bad arguments or a file it cannot load;
+//! each failure one line.
 
-use agaa_wgpu::agaa_math::gbuffer::{GSample, gbuffer_encode};
+use agaa_wgpu::agaa_math::gbuffer::GSample;
 use agaa_wgpu::agaa_wgsl::{Module, compose};
-use agaa_wgpu::glam::{Mat4, Vec2, Vec3};
-use agaa_wgpu::wgpu::{self, util::DeviceExt};
-use agaa_wgpu::{
-    Agaa, Camera, Error, FrameParams, GBUFFER_FORMAT, GBuffer, GpuLight, Mode, Output, Sun, Timestamps, View,
-    standard_pattern,
-};
+use agaa_wgpu::glam::{Mat3, Mat4, Vec3, Vec4};
+use agaa_wgpu::wgpu::{self, BindingResource, BufferUsages, Device, Extent3d, Queue};
+use agaa_wgpu::wgpu::{TextureDescriptor, TextureFormat, TextureUsages, util::DeviceExt};
+use agaa_wgpu::{Agaa, Camera, FILL_DEPTH_FORMAT, FrameParams, GpuLight, Mode, Output, Sun, Timestamps, View};
+use agaa_wgpu::{backdrop_clear, fill_pipeline, jittered_projection, srgb_encode, standard_pattern};
 use bytemuck::{Pod, Zeroable};
+use std::error::Error;
 use std::path::{Path, PathBuf};
 
-/// The fill pass: one jittered layer of the G-buffer, in view space.
 const FILL: &str = include_str!("renderer_fill.wgsl");
 
 #[repr(C)]
-#[derive(Debug, Clone, Copy, Pod, Zeroable)]
+#[derive(Clone, Copy, Pod, Zeroable)]
 struct Vertex {
-    position: [f32; 3],
-    normal: [f32; 3],
-    tangent: [f32; 3],
+    p: [f32; 3],
+    n: [f32; 3],
+    t: [f32; 4],
     uv: [f32; 2],
-    material: u32,
 }
 
-#[repr(C)]
-#[derive(Debug, Clone, Copy, Pod, Zeroable)]
-struct Material {
-    base_color: [f32; 3],
-    metallic: f32,
-    emissive: [f32; 3],
-    roughness: f32,
-    specular: f32,
-    model: u32,
-    normal_mapped: u32,
-    pad: u32,
-}
+/// A material's factors as `Material` in `renderer_fill.wgsl` lays them
+/// out: base color (4), emissive (3), normal scale, metallic, roughness,
+/// alpha cutoff (negative: opaque), padding; and its maps' images (base
+/// color, metallic-roughness, normal, emissive).
+type Material = ([f32; 12], [Option<usize>; 4]);
+/// An 8-bit RGBA image: width, height, texels.
+type Image = (u32, u32, Vec<u8>);
+/// World-space triangles of one material: vertices, indices, material.
+type Draw = (Vec<Vertex>, Vec<u32>, usize);
 
-#[repr(C)]
-#[derive(Debug, Clone, Copy, Pod, Zeroable)]
-struct FillUniforms {
-    view_proj: [[f32; 4]; 4],
-    view: [[f32; 4]; 4],
-    footprint: f32,
-    lod_bias: f32,
-    pad: [f32; 2],
+/// What the renderer draws: its triangles, materials, images and camera
+/// (world → view, vertical field of view).
+struct Asset {
+    draws: Vec<Draw>,
+    materials: Vec<Material>,
+    images: Vec<Image>,
+    camera: Option<(Mat4, f32)>,
 }
-
-/// Uniform stride per layer (wgpu's minimum uniform offset alignment).
-const STRIDE: usize = 256;
-/// Side of the normal map; its mips go down to 1×1.
-const NORMAL_MAP_SIZE: u32 = 128;
-/// Largest mean |AGAA − SSAA| per channel (display values) the run accepts:
-/// about eight times what AGAA's aggregation costs on this scene (measured
-/// 0.0009 to 0.0013 at 160×90 and 640×360, lavapipe) and a twenty-sixth of
-/// the image's mean (0.26), the distance of a black or unlit frame.
-const MAX_MEAN_DIFFERENCE: f32 = 0.01;
-/// Smallest mean display value of the SSAA image: a fifth of the measured 0.26.
-const MIN_MEAN: f32 = 0.05;
 
 fn main() {
-    // Headless, Mesa's implicit Vulkan layer VK_LAYER_MESA_device_select
-    // looks for a Wayland display and libwayland prints `error:
-    // XDG_RUNTIME_DIR is invalid ...`, though nothing failed; with no
-    // display there is no display GPU for it to prefer, so it is switched
-    // off by its manifest's variable (as agaa-bench does, bench/src/main.rs).
-    let display = ["WAYLAND_DISPLAY", "DISPLAY"].iter().any(|v| std::env::var_os(v).is_some());
-    if !display && std::env::var_os("NODEVICE_SELECT").is_none() {
+    // Headless, Mesa's device-select layer looks for a display and prints
+    // `error: XDG_RUNTIME_DIR is invalid`: switched off when there is none.
+    if ["WAYLAND_DISPLAY", "DISPLAY"].iter().all(|v| std::env::var_os(v).is_none()) {
         // SAFETY: main's first statement: no other thread reads the environment yet.
         unsafe { std::env::set_var("NODEVICE_SELECT", "1") };
     }
-    match run() {
-        Ok(()) => {}
-        Err(Failure::Usage(m)) => {
-            eprintln!("renderer: {m}\nusage: renderer [--size WIDTHxHEIGHT] [--out DIR]");
-            std::process::exit(2);
-        }
-        Err(Failure::Run(m)) => {
-            eprintln!("renderer: {m}");
-            std::process::exit(1);
-        }
+    let (file, size, out) =
+        parse_args().unwrap_or_else(|m| exit(2, &format!("{m} (usage: renderer FILE [--size WxH] [--out DIR])")));
+    let asset = load(&file).unwrap_or_else(|m| exit(2, &format!("{}: {m}", file.display())));
+    if let Err(e) = render(&asset, size, &out) {
+        exit(1, &e.to_string())
     }
 }
 
-enum Failure {
-    Usage(String),
-    Run(String),
+/// Says `message` on one line and exits with `code`.
+fn exit(code: i32, message: &str) -> ! {
+    eprintln!("renderer: {message}");
+    std::process::exit(code)
 }
 
-impl From<Error> for Failure {
-    fn from(e: Error) -> Failure {
-        Failure::Run(e.to_string())
-    }
-}
-
-fn run() -> Result<(), Failure> {
-    let (size, out) = parse_args()?;
-    let (w, h) = size;
+fn render(asset: &Asset, (w, h): (u32, u32), out: &Path) -> Result<(), Box<dyn Error>> {
     let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle());
-    let adapter = pollster::block_on(instance.request_adapter(&Default::default()))
-        .map_err(|e| Failure::Run(format!("no adapter ({e}): install Mesa's lavapipe (mesa-vulkan-drivers)")))?;
-    let features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
-    let (device, queue) = pollster::block_on(
-        adapter.request_device(&wgpu::DeviceDescriptor { required_features: features, ..Default::default() }),
-    )
-    .map_err(|e| Failure::Run(format!("no device: {e}")))?;
-    println!("{} ({:?}), {w}x{h}", adapter.get_info().name, adapter.get_info().backend);
-
-    let scene = Scene::new(&device, &queue)?;
-    let camera_view =
-        agaa_wgpu::glam::camera::rh::view::look_at_mat4(Vec3::new(0.0, 2.2, 7.5), Vec3::new(0.0, 0.6, 0.0), Vec3::Y);
-    let fov_y = 45f32.to_radians();
-    let sun = Sun {
-        direction: camera_view.transform_vector3(Vec3::new(0.4, 0.8, 0.45).normalize()),
-        illuminance: Vec3::new(0.9, 0.85, 0.8),
-    };
-    let points = point_lights(camera_view);
-    let agaa = Agaa::new(&device)?;
-    // The renderer's own texture, presented into by every frame (8-bit:
-    // the view writes it sRGB-encoded) and copied out as the PNG.
-    let target = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("renderer target"),
-        size: wgpu::Extent3d { width: w, height: h, depth_or_array_layers: 1 },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: wgpu::TextureFormat::Rgba8Unorm,
-        usage: wgpu::TextureUsages::STORAGE_BINDING | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
+    let adapter = pollster::block_on(instance.request_adapter(&Default::default()))?;
+    let required_features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
+    let descriptor = wgpu::DeviceDescriptor { required_features, ..Default::default() };
+    let (device, queue) = pollster::block_on(adapter.request_device(&descriptor))?;
+    // The camera, and the lights around the bounds of what is drawn.
+    let points = asset.draws.iter().flat_map(|d| d.0.iter().map(|v| Vec3::from(v.p)));
+    let (lo, hi) = points.fold((Vec3::MAX, Vec3::MIN), |(lo, hi), p| (lo.min(p), hi.max(p)));
+    let (centre, radius) = ((lo + hi) * 0.5, ((hi - lo).length() * 0.5).max(1.0e-3));
+    let (view_m, fov_y) = asset.camera.unwrap_or_else(|| {
+        let eye = centre + Vec3::new(0.35, 0.25, 1.0).normalize() * 2.4 * radius;
+        (agaa_wgpu::glam::camera::rh::view::look_at_mat4(eye, centre, Vec3::Y), 45f32.to_radians())
     });
-    let target_view = target.create_view(&Default::default());
-    // One query set for every frame, reset before each.
+    let direction = view_m.transform_vector3(Vec3::new(0.4, 0.8, 0.45).normalize());
+    let sun = Sun { direction, illuminance: Vec3::splat(2.0) };
+    let light = |k: u32| {
+        let a = k as f32 * std::f32::consts::FRAC_PI_8;
+        let at = centre + Vec3::new(a.cos() * 1.2, 0.4 * (k % 3) as f32 - 0.2, a.sin() * 1.2) * radius;
+        let color = Vec3::new(a.sin(), (a + 2.1).sin(), (a + 4.2).sin()) * 0.5 + Vec3::splat(0.5);
+        GpuLight::new(view_m.transform_point3(at), color * 3.0 * radius * radius, 2.0 * radius)
+    };
+    let lights: Vec<GpuLight> = (0..16).map(light).collect();
+    let camera = Camera::perspective(fov_y, w, h);
+    let distance = view_m.transform_point3(centre).length();
+    let projection = camera.projection((distance - radius).max(radius * 1.0e-3), distance + 2.0 * radius);
+    let scene = Scene::new(&device, &queue, asset)?;
+    let agaa = Agaa::new(&device)?;
     let mut timestamps = Timestamps::new(&device, 3, true);
-    std::fs::create_dir_all(&out).map_err(|e| Failure::Run(format!("{}: {e}", out.display())))?;
-
-    println!("| mode | light + resolve ms | mean | mean |Δ| to SSAA |");
-    println!("|---|---:|---:|---:|");
+    std::fs::create_dir_all(out).map_err(|e| format!("{}: {e}", out.display()))?;
+    let info = adapter.get_info();
+    println!("{} ({:?}), {w}x{h}", info.name, info.backend);
+    println!("| mode | light ms | lit per sample | mean |Δ| to SSAA |\n|---|---:|---:|---:|");
     for n in [4, 8] {
-        // Per sample count a view: its G-buffer, outputs and lights.
         let mut view = View::new(&device, &agaa, (w, h), n, Output::Samples)?;
-        view.lights_mut().set(&queue, sun, &points)?;
-        let offsets = standard_pattern(n).ok_or_else(|| Failure::Run(format!("no pattern of {n}")))?;
-        let mut ssaa = Vec::new();
+        view.lights_mut().set(&queue, sun, &lights)?;
+        let offsets = standard_pattern(n).ok_or("no sample pattern")?;
+        // The view, then each layer's jittered projection times it.
+        let jittered = offsets.iter().map(|&o| jittered_projection(projection, w, h, o) * view_m);
+        scene.fill(&device, &queue, &view, &[view_m].into_iter().chain(jittered).collect::<Vec<_>>())?;
+        let mut ssaa: Vec<[f32; 4]> = Vec::new();
         for mode in [Mode::ssaa(n), Mode::default_agaa(n)] {
-            let params = FrameParams::new(mode, Camera::perspective(fov_y, w, h), &offsets);
             timestamps.reset();
-            // A frame, one submission: the fill, AGAA's passes, the present.
-            // (With the fill in an earlier submission, llvmpipe timed the
-            // light pass at 0.02–0.3 ms of a 29 ms wall-clock frame.)
             let mut encoder = device.create_command_encoder(&Default::default());
-            scene.fill(&device, &mut encoder, view.gbuffer(), camera_view, fov_y, &offsets);
+            let params = FrameParams::new(mode, camera, &offsets);
             view.record(&device, &queue, &mut encoder, &params, Some(&mut timestamps))?;
-            view.present(&device, &mut encoder, &target_view)?;
             timestamps.resolve(&mut encoder);
             queue.submit([encoder.finish()]);
             let ms: f64 = timestamps.read(&device, &queue)?.values().sum();
-            let bytes = read_back(&device, &queue, view.outputs().resolved())?;
-            let image: Vec<[f32; 4]> = bytemuck::pod_collect_to_vec(&bytes);
-            let difference = if ssaa.is_empty() { 0.0 } else { mean_difference(&image, &ssaa) };
-            let lit = image.iter().map(|p| p[0] + p[1] + p[2]).sum::<f32>() / (3 * image.len()) as f32;
-            println!("| {} | {ms:.1} | {lit:.3} | {difference:.4} |", mode.name());
-            write_png(&out.join(format!("{}.png", mode.name())), &read_target(&device, &queue, &target)?)?;
-            if !mode.is_agaa() {
-                if lit.is_nan() || lit <= MIN_MEAN {
-                    return Err(Failure::Run(format!("{}: the image is black (mean {lit})", mode.name())));
-                }
-                ssaa = image;
-            } else if difference.is_nan() || difference >= MAX_MEAN_DIFFERENCE {
-                return Err(Failure::Run(format!(
-                    "{}: mean |Δ| {difference} to SSAA, above {MAX_MEAN_DIFFERENCE}",
-                    mode.name()
-                )));
+            let image = view.outputs().read_resolved(&device, &queue)?;
+            let rated = view.outputs().read_rates(&device, &queue)?;
+            let mean = |f: &dyn Fn(usize, usize) -> f32| {
+                (0..image.len() * 3).map(|k| f(k / 3, k % 3)).sum::<f32>() / (3 * image.len()) as f32
+            };
+            let lit = mean(&|p, c| image[p][c]);
+            let difference = if ssaa.is_empty() { 0.0 } else { mean(&|p, c| (image[p][c] - ssaa[p][c]).abs()) };
+            let share = 100.0 * rated.iter().filter(|&&r| r).count() as f32 / rated.len() as f32;
+            println!("| {} | {ms:.1} | {share:.1}% | {difference:.4} |", mode.name());
+            write_png(&out.join(format!("{}.png", mode.name())), w, h, |p| image[p])?;
+            if mode.is_agaa() {
+                let rate = |p: usize| if rated[p] { [1.0; 4] } else { image[p].map(|c| 0.25 * c) };
+                write_png(&out.join(format!("{}_rate.png", mode.name())), w, h, rate)?;
             }
+            if lit.is_nan() || lit <= 1.0e-3 {
+                return Err(format!("{}: the image is black (mean {lit})", mode.name()).into());
+            }
+            ssaa = image;
         }
     }
     println!("pictures in {}", out.display());
     Ok(())
 }
 
-fn parse_args() -> Result<((u32, u32), PathBuf), Failure> {
-    let (mut size, mut out) = ((640, 360), PathBuf::from("target/agaa-renderer"));
+fn parse_args() -> Result<(PathBuf, (u32, u32), PathBuf), String> {
+    let (mut file, mut size, mut out) = (None, (640, 360), PathBuf::from("target/agaa-renderer"));
     let mut args = std::env::args().skip(1);
     while let Some(arg) = args.next() {
-        let mut value = || args.next().ok_or_else(|| Failure::Usage(format!("{arg} takes a value")));
+        let mut value = || args.next().ok_or_else(|| format!("{arg} takes a value"));
         match arg.as_str() {
             "--size" => {
                 let v = value()?;
-                size = v
-                    .split_once('x')
-                    .and_then(|(a, b)| Some((a.parse().ok()?, b.parse().ok()?)))
-                    .filter(|&(a, b): &(u32, u32)| (1..=4096).contains(&a) && (1..=4096).contains(&b))
-                    .ok_or_else(|| Failure::Usage(format!("--size {v}: WIDTHxHEIGHT, 1 to 4096 each")))?;
+                let number = |s: &str| s.parse().map_err(|e| format!("--size {v}: {e}"));
+                let (a, b) = v.split_once('x').ok_or("--size takes WIDTHxHEIGHT")?;
+                size = (number(a)?, number(b)?);
             }
             "--out" => out = PathBuf::from(value()?),
-            _ => return Err(Failure::Usage(format!("unknown argument {arg}"))),
+            _ if file.is_none() && !arg.starts_with("--") => file = Some(PathBuf::from(arg)),
+            _ => return Err(format!("unknown argument {arg}")),
         }
     }
-    Ok((size, out))
+    Ok((file.ok_or("no glTF file given")?, size, out))
 }
 
-/// 240 point lights on a 16 × 15 grid just above the floor, view space.
-fn point_lights(view: Mat4) -> Vec<GpuLight> {
-    (0..240)
-        .map(|k| {
-            let (i, j) = ((k % 16) as f32, (k / 16) as f32);
-            let world = Vec3::new(-7.5 + i, 0.35 + 0.25 * ((k * 7) % 3) as f32, -9.0 + 0.9 * j);
-            let hue = k as f32 * 2.4;
-            let color = Vec3::new(hue.sin(), (hue + 2.1).sin(), (hue + 4.2).sin()) * 0.5 + Vec3::splat(0.5);
-            GpuLight::new(view.transform_point3(world), color * 1.5, 1.6)
-        })
-        .collect()
+fn load(path: &Path) -> Result<Asset, String> {
+    let gltf = gltf::Gltf::open(path).map_err(|e| e.to_string())?;
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let read = |uri: &str| match uri.starts_with("data:") {
+        true => Err("a data: URI (not read here)".to_string()),
+        false => std::fs::read(dir.join(uri)).map_err(|e| format!("{uri}: {e}")),
+    };
+    let buffer = |b: gltf::Buffer| match b.source() {
+        gltf::buffer::Source::Bin => gltf.blob.clone().ok_or_else(|| "no binary chunk".to_string()),
+        gltf::buffer::Source::Uri(uri) => read(uri),
+    };
+    let buffers = gltf.buffers().map(buffer).collect::<Result<Vec<_>, _>>()?;
+    let image = |i: gltf::Image| match i.source() {
+        gltf::image::Source::View { view, .. } => {
+            let bytes = buffers[view.buffer().index()].get(view.offset()..view.offset() + view.length());
+            decode(bytes.ok_or_else(|| format!("image {} past its buffer", i.index()))?)
+        }
+        gltf::image::Source::Uri { uri, .. } => decode(&read(uri)?).map_err(|e| format!("{uri}: {e}")),
+    };
+    let images = gltf.images().map(image).collect::<Result<Vec<_>, _>>()?;
+    let map = |t: Option<gltf::Texture>| t.map(|t| t.source().index());
+    let material = |m: gltf::Material| -> Material {
+        let pbr = m.pbr_metallic_roughness();
+        let e = Vec3::from(m.emissive_factor()) * m.emissive_strength().unwrap_or(1.0);
+        let mask = m.alpha_mode() == gltf::material::AlphaMode::Mask;
+        let cutoff = if mask { m.alpha_cutoff().unwrap_or(0.5) } else { -1.0 };
+        let (scale, f) = (m.normal_texture().map_or(1.0, |t| t.scale()), pbr.base_color_factor());
+        let factors =
+            [f[0], f[1], f[2], f[3], e.x, e.y, e.z, scale, pbr.metallic_factor(), pbr.roughness_factor(), cutoff, 0.0];
+        let maps = [
+            map(pbr.base_color_texture().map(|t| t.texture())),
+            map(pbr.metallic_roughness_texture().map(|t| t.texture())),
+            map(m.normal_texture().map(|t| t.texture())),
+            map(m.emissive_texture().map(|t| t.texture())),
+        ];
+        (factors, maps)
+    };
+    let mut materials: Vec<Material> = gltf.materials().map(material).collect();
+    // glTF's default material: white, fully metallic and rough.
+    materials.push(([1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, -1.0, 0.0], [None; 4]));
+    let scene = gltf.default_scene().or_else(|| gltf.scenes().next()).ok_or("no scene")?;
+    let mut asset = Asset { draws: Vec::new(), materials, images, camera: None };
+    let mut stack: Vec<(gltf::Node, Mat4)> = scene.nodes().map(|n| (n, Mat4::IDENTITY)).collect();
+    while let Some((node, parent)) = stack.pop() {
+        let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
+        stack.extend(node.children().map(|c| (c, world)));
+        if let Some(gltf::camera::Projection::Perspective(p)) = node.camera().as_ref().map(gltf::Camera::projection) {
+            asset.camera = asset.camera.or(Some((world.inverse(), p.yfov())));
+        }
+        let normal_m = Mat3::from_mat4(world).inverse().transpose();
+        for prim in node.mesh().iter().flat_map(|m| m.primitives()).filter(|p| p.mode() == gltf::mesh::Mode::Triangles)
+        {
+            let r = prim.reader(|b| buffers.get(b.index()).map(Vec::as_slice));
+            let p: Vec<[f32; 3]> = r.read_positions().ok_or("a primitive without POSITION")?.collect();
+            let n: Vec<[f32; 3]> = r.read_normals().ok_or("a primitive without NORMAL")?.collect();
+            let t: Vec<[f32; 4]> = r.read_tangents().map_or(vec![[0.0, 0.0, 0.0, 1.0]; p.len()], Iterator::collect);
+            let uv: Vec<[f32; 2]> = r.read_tex_coords(0).map_or(vec![[0.0; 2]; p.len()], |c| c.into_f32().collect());
+            let indices: Vec<u32> = r.read_indices().map_or((0..p.len() as u32).collect(), |i| i.into_u32().collect());
+            if [n.len(), t.len(), uv.len()].iter().any(|&l| l != p.len())
+                || indices.iter().any(|&i| i as usize >= p.len())
+            {
+                return Err("a primitive whose attributes or indices do not fit".into());
+            }
+            let vertex = |k: usize| Vertex {
+                p: world.transform_point3(p[k].into()).to_array(),
+                n: (normal_m * Vec3::from(n[k])).normalize_or_zero().to_array(),
+                t: world.transform_vector3(Vec4::from(t[k]).truncate()).extend(t[k][3]).to_array(),
+                uv: uv[k],
+            };
+            let material = prim.material().index().unwrap_or(asset.materials.len() - 1);
+            asset.draws.push(((0..p.len()).map(vertex).collect(), indices, material));
+        }
+    }
+    Ok(asset)
 }
 
-fn mean_difference(a: &[[f32; 4]], b: &[[f32; 4]]) -> f32 {
-    let sum: f32 = a.iter().zip(b).map(|(p, q)| (0..3).map(|c| (p[c] - q[c]).abs()).sum::<f32>()).sum();
-    sum / (3 * a.len()) as f32
+/// An 8-bit RGBA image from a PNG or a JPEG (gray and RGB expanded).
+fn decode(bytes: &[u8]) -> Result<Image, String> {
+    let rgba = |c: &[u8]| match *c {
+        [g] => [g, g, g, 255],
+        [g, a] => [g, g, g, a],
+        [r, g, b] => [r, g, b, 255],
+        _ => [c[0], c[1], c[2], c[3]],
+    };
+    if bytes.starts_with(b"\x89PNG") {
+        let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+        decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
+        let mut reader = decoder.read_info().map_err(|e| e.to_string())?;
+        let mut buf = vec![0; reader.output_buffer_size().ok_or("a PNG too large")?];
+        let info = reader.next_frame(&mut buf).map_err(|e| e.to_string())?;
+        let texels = buf[..info.buffer_size()].chunks(info.color_type.samples()).flat_map(rgba).collect();
+        return Ok((info.width, info.height, texels));
+    }
+    let mut decoder = jpeg_decoder::Decoder::new(bytes);
+    let pixels = decoder.decode().map_err(|e| format!("neither PNG nor JPEG ({e})"))?;
+    let info = decoder.info().ok_or("a JPEG without a header")?;
+    let channels = if info.pixel_format == jpeg_decoder::PixelFormat::RGB24 { 3 } else { 1 };
+    Ok((info.width as u32, info.height as u32, pixels.chunks(channels).flat_map(rgba).collect()))
 }
 
-/// An 8-bit RGBA texture, row by row (each row copied out padded to
-/// wgpu's 256-byte alignment).
-struct Rgba8 {
-    width: u32,
-    height: u32,
-    rgba: Vec<u8>,
-}
-
-/// The bytes of `buffer` (a `COPY_SRC` buffer), copied into a mappable
-/// one and mapped: blocks until the device is done.
-fn read_back(device: &wgpu::Device, queue: &wgpu::Queue, buffer: &wgpu::Buffer) -> Result<Vec<u8>, Failure> {
-    let staging = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("renderer staging"),
-        size: buffer.size(),
-        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
-        mapped_at_creation: false,
-    });
-    let mut encoder = device.create_command_encoder(&Default::default());
-    encoder.copy_buffer_to_buffer(buffer, 0, &staging, 0, buffer.size());
-    queue.submit([encoder.finish()]);
-    let (tx, rx) = std::sync::mpsc::channel();
-    staging.slice(..).map_async(wgpu::MapMode::Read, move |r| drop(tx.send(r)));
-    device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| Failure::Run(format!("read-back: {e}")))?;
-    rx.recv()
-        .map_err(|e| Failure::Run(format!("read-back: {e}")))?
-        .map_err(|e| Failure::Run(format!("read-back: {e}")))?;
-    let bytes = staging.slice(..).get_mapped_range().map_err(|e| Failure::Run(format!("read-back: {e}")))?.to_vec();
-    Ok(bytes)
-}
-
-/// The renderer's target as the view presented it (sRGB-encoded).
-fn read_target(device: &wgpu::Device, queue: &wgpu::Queue, target: &wgpu::Texture) -> Result<Rgba8, Failure> {
-    let (w, h) = (target.width(), target.height());
-    let row = (w * 4).next_multiple_of(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT);
-    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("renderer read-back"),
-        size: (row * h) as u64,
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::COPY_SRC,
-        mapped_at_creation: false,
-    });
-    let mut encoder = device.create_command_encoder(&Default::default());
-    encoder.copy_texture_to_buffer(
-        target.as_image_copy(),
-        wgpu::TexelCopyBufferInfo {
-            buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(row), rows_per_image: Some(h) },
-        },
-        target.size(),
-    );
-    queue.submit([encoder.finish()]);
-    let padded = read_back(device, queue, &buffer)?;
-    let rgba = padded.chunks(row as usize).flat_map(|r| &r[..(w * 4) as usize]).copied().collect();
-    Ok(Rgba8 { width: w, height: h, rgba })
-}
-
-/// Writes `image` as a PNG, whole or not at all (a temporary file renamed
-/// into place).
-fn write_png(path: &Path, image: &Rgba8) -> Result<(), Failure> {
+/// Writes `width × height` display-linear pixels (`pixel(p)`, row-major)
+/// sRGB-encoded as a PNG, whole or not at all (a temporary file renamed).
+fn write_png(path: &Path, width: u32, height: u32, pixel: impl Fn(usize) -> [f32; 4]) -> Result<(), String> {
+    let encode = |c: f32| (srgb_encode(c) * 255.0).round() as u8;
+    let rgba: Vec<u8> = (0..(width * height) as usize).flat_map(|p| pixel(p).map(encode)).collect();
     let tmp = path.with_extension("png.tmp");
-    let fail = |e: &dyn std::fmt::Display| Failure::Run(format!("{}: {e}", path.display()));
-    let file = std::fs::File::create(&tmp).map_err(|e| fail(&e))?;
-    let mut encoder = png::Encoder::new(std::io::BufWriter::new(file), image.width, image.height);
-    encoder.set_color(png::ColorType::Rgba);
-    let mut writer = encoder.write_header().map_err(|e| fail(&e))?;
-    writer.write_image_data(&image.rgba).map_err(|e| fail(&e))?;
-    writer.finish().map_err(|e| fail(&e))?;
-    std::fs::rename(&tmp, path).map_err(|e| fail(&e))
+    let write = || -> Result<(), Box<dyn Error>> {
+        let mut encoder = png::Encoder::new(std::io::BufWriter::new(std::fs::File::create(&tmp)?), width, height);
+        encoder.set_color(png::ColorType::Rgba);
+        encoder.write_header()?.write_image_data(&rgba)?;
+        Ok(std::fs::rename(&tmp, path)?)
+    };
+    write().map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// The scene on the device and its fill pipeline.
+/// The asset on the device: its fill pipeline, each draw's vertex and
+/// index buffers, each material's bind group, the layers' uniform (every
+/// layer's matrix, then the view) and its bind group.
 struct Scene {
     pipeline: wgpu::RenderPipeline,
-    layout: wgpu::BindGroupLayout,
-    vertices: wgpu::Buffer,
-    count: u32,
-    materials: wgpu::Buffer,
-    normal_map: wgpu::TextureView,
-    sampler: wgpu::Sampler,
+    draws: Vec<(wgpu::Buffer, wgpu::Buffer, u32, usize)>,
+    materials: Vec<wgpu::BindGroup>,
+    uniform: wgpu::Buffer,
+    frame: wgpu::BindGroup,
 }
 
 impl Scene {
-    fn new(device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Scene, Error> {
-        let verts = geometry();
-        let vertices = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("vertices"),
-            contents: bytemuck::cast_slice(&verts),
-            usage: wgpu::BufferUsages::VERTEX,
-        });
-        let material = |base: [f32; 3], metallic, roughness, model, normal_mapped, emissive: [f32; 3]| Material {
-            base_color: base,
-            metallic,
-            emissive,
-            roughness,
-            specular: 0.5,
-            model,
-            normal_mapped,
-            pad: 0,
-        };
-        let mats = [
-            material([0.5, 0.47, 0.42], 0.0, 0.3, 0, 1, [0.0; 3]), // tiled floor
-            material([1.0, 0.78, 0.34], 1.0, 0.25, 0, 0, [0.0; 3]), // gold
-            material([0.15, 0.25, 0.6], 0.0, 0.6, 1, 0, [0.0; 3]), // cloth, wrapped diffuse
-            material([0.0; 3], 0.0, 1.0, 0, 0, [6.0, 4.5, 2.5]),   // lamp
-        ];
-        let materials = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("materials"),
-            contents: bytemuck::cast_slice(&mats),
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
-        let source =
-            compose(&[Module::Gbuffer, Module::Toksvig, Module::Kaplanyan]).with("examples/renderer_fill.wgsl", FILL);
+    fn new(device: &Device, queue: &Queue, asset: &Asset) -> Result<Scene, Box<dyn Error>> {
+        let source = compose(&[Module::Material]).with("examples/renderer_fill.wgsl", FILL);
         let module = agaa_wgpu::shader_module(device, "renderer fill", &source)?;
-        let entry = |binding, visibility, ty| wgpu::BindGroupLayoutEntry { binding, visibility, ty, count: None };
-        let uniform = |dynamic| wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Uniform,
-            has_dynamic_offset: dynamic,
-            min_binding_size: None,
+        let attributes = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x4, 3 => Float32x2];
+        let (array_stride, step_mode) = (size_of::<Vertex>() as u64, wgpu::VertexStepMode::Vertex);
+        let buffers = [Some(wgpu::VertexBufferLayout { array_stride, step_mode, attributes: &attributes })];
+        let pipeline = fill_pipeline(device, &module, [None, None], None, &buffers)?;
+        let buffer = |contents: &[u8], usage| {
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: None, contents, usage })
         };
-        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-            label: Some("fill"),
-            entries: &[
-                entry(0, wgpu::ShaderStages::VERTEX_FRAGMENT, uniform(true)),
-                entry(1, wgpu::ShaderStages::FRAGMENT, uniform(false)),
-                entry(
-                    2,
-                    wgpu::ShaderStages::FRAGMENT,
-                    wgpu::BindingType::Texture {
-                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
-                        view_dimension: wgpu::TextureViewDimension::D2,
-                        multisampled: false,
-                    },
-                ),
-                entry(3, wgpu::ShaderStages::FRAGMENT, wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering)),
-            ],
-        });
-        let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-            label: Some("fill"),
-            bind_group_layouts: &[Some(&layout)],
-            immediate_size: 0,
-        });
-        let attributes =
-            wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x2, 4 => Uint32];
-        let scope = device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("fill"),
-            layout: Some(&pipeline_layout),
-            vertex: wgpu::VertexState {
-                module: &module,
-                entry_point: Some("vs"),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: size_of::<Vertex>() as u64,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &attributes,
-                })],
-                compilation_options: Default::default(),
-            },
-            primitive: Default::default(),
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: wgpu::TextureFormat::Depth32Float,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: Default::default(),
-            fragment: Some(wgpu::FragmentState {
-                module: &module,
-                entry_point: Some("fs"),
-                targets: &[Some(GBUFFER_FORMAT.into()), Some(GBUFFER_FORMAT.into())],
-                compilation_options: Default::default(),
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
-        if let Some(e) = pollster::block_on(scope.pop()) {
-            return Err(Error::Device { what: "fill pipeline".into(), message: e.to_string() });
-        }
-        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
-            address_mode_u: wgpu::AddressMode::Repeat,
-            address_mode_v: wgpu::AddressMode::Repeat,
-            mag_filter: wgpu::FilterMode::Linear,
-            min_filter: wgpu::FilterMode::Linear,
-            mipmap_filter: wgpu::MipmapFilterMode::Linear,
-            ..Default::default()
-        });
-        Ok(Scene {
-            pipeline,
-            layout,
-            count: verts.len() as u32,
-            vertices,
-            materials,
-            normal_map: normal_map(device, queue),
-            sampler,
-        })
+        let (repeat, linear) = (wgpu::AddressMode::Repeat, wgpu::FilterMode::Linear);
+        let (address_mode_u, address_mode_v, mag_filter, min_filter) = (repeat, repeat, linear, linear);
+        let sampler =
+            wgpu::SamplerDescriptor { address_mode_u, address_mode_v, mag_filter, min_filter, ..Default::default() };
+        let sampler = device.create_sampler(&sampler);
+        // Each map at its finest level: base color and emissive are sRGB (the
+        // sampler returns linear), the others data; a missing map is white
+        // (the normal map flat).
+        let texture = |map: Option<usize>, k: usize| {
+            let default = (1, 1, if k == 2 { vec![128, 128, 255, 255] } else { vec![255; 4] });
+            let (width, height, texels) = map.and_then(|i| asset.images.get(i)).unwrap_or(&default);
+            let srgb = k == 0 || k == 3;
+            let format = if srgb { TextureFormat::Rgba8UnormSrgb } else { TextureFormat::Rgba8Unorm };
+            let size = Extent3d { width: *width, height: *height, depth_or_array_layers: 1 };
+            let descriptor = texture_descriptor(size, format, TextureUsages::TEXTURE_BINDING);
+            device
+                .create_texture_with_data(queue, &descriptor, Default::default(), texels)
+                .create_view(&Default::default())
+        };
+        let layout = pipeline.get_bind_group_layout(1);
+        let material = |(factors, maps): &Material| {
+            let uniform = buffer(bytemuck::cast_slice(factors), BufferUsages::UNIFORM);
+            let views: Vec<wgpu::TextureView> = maps.iter().enumerate().map(|(k, &map)| texture(map, k)).collect();
+            let mut resources = vec![uniform.as_entire_binding()];
+            resources.extend(views.iter().map(BindingResource::TextureView));
+            resources.push(BindingResource::Sampler(&sampler));
+            bind_group(device, &layout, resources)
+        };
+        let materials = asset.materials.iter().map(material).collect();
+        let draw = |(v, i, m): &Draw| {
+            let vertices = buffer(bytemuck::cast_slice(v), BufferUsages::VERTEX);
+            (vertices, buffer(bytemuck::cast_slice(i), BufferUsages::INDEX), i.len() as u32, *m)
+        };
+        let draws = asset.draws.iter().map(draw).collect();
+        let uniform = buffer(&[0; 17 * 64], BufferUsages::UNIFORM | BufferUsages::COPY_DST);
+        let frame = bind_group(device, &pipeline.get_bind_group_layout(0), vec![uniform.as_entire_binding()]);
+        Ok(Scene { pipeline, draws, materials, uniform, frame })
     }
 
-    /// Records the fill of every layer of `target`, layer `i` jittered by
-    /// `offsets[i]` pixels.
-    fn fill(
-        &self,
-        device: &wgpu::Device,
-        encoder: &mut wgpu::CommandEncoder,
-        target: &GBuffer,
-        view: Mat4,
-        fov_y: f32,
-        offsets: &[Vec2],
-    ) {
-        let (w, h) = (target.width() as f32, target.height() as f32);
-        let projection = agaa_wgpu::glam::camera::rh::proj::directx::perspective(fov_y, w / h, 0.1, 100.0);
-        let footprint = 1.0 / (offsets.len() as f32).sqrt();
-        let mut bytes = vec![0u8; STRIDE * offsets.len()];
-        for (i, o) in offsets.iter().enumerate() {
-            // The layer's sample lands at the pixel centre: shift the image by −offset.
-            let shift = Mat4::from_translation(Vec3::new(-2.0 * o.x / w, 2.0 * o.y / h, 0.0));
-            let u = FillUniforms {
-                view_proj: (shift * projection * view).to_cols_array_2d(),
-                view: view.to_cols_array_2d(),
-                footprint,
-                lod_bias: footprint.log2(),
-                pad: [0.0; 2],
-            };
-            bytes[i * STRIDE..i * STRIDE + size_of::<FillUniforms>()].copy_from_slice(bytemuck::bytes_of(&u));
-        }
-        let uniforms = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("fill uniforms"),
-            contents: &bytes,
-            usage: wgpu::BufferUsages::UNIFORM,
-        });
-        let resource = |binding, resource| wgpu::BindGroupEntry { binding, resource };
-        let bind = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("fill"),
-            layout: &self.layout,
-            entries: &[
-                resource(
-                    0,
-                    wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                        buffer: &uniforms,
-                        offset: 0,
-                        size: wgpu::BufferSize::new(size_of::<FillUniforms>() as u64),
-                    }),
-                ),
-                resource(1, self.materials.as_entire_binding()),
-                resource(2, wgpu::BindingResource::TextureView(&self.normal_map)),
-                resource(3, wgpu::BindingResource::Sampler(&self.sampler)),
-            ],
-        });
-        let depth = device.create_texture(&wgpu::TextureDescriptor {
-            label: Some("fill depth"),
-            size: wgpu::Extent3d { width: target.width(), height: target.height(), depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format: wgpu::TextureFormat::Depth32Float,
-            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
-            view_formats: &[],
-        });
-        let depth = depth.create_view(&Default::default());
-        // Where no geometry is: the sky, unlit, far away.
-        let sky = gbuffer_encode(GSample::new(Vec3::Z, 99.0, 1.0, 2).with_emissive(Vec3::new(0.3, 0.45, 0.8)), 255);
-        let clear =
-            |t: agaa_wgpu::glam::UVec4| wgpu::Color { r: t.x as f64, g: t.y as f64, b: t.z as f64, a: t.w as f64 };
-        for i in 0..offsets.len() as u32 {
-            let (surface, material) = (target.layer_view(0, i), target.layer_view(1, i));
-            let attach = |view, texel| {
-                Some(wgpu::RenderPassColorAttachment {
-                    view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear(texel)), store: wgpu::StoreOp::Store },
-                })
-            };
-            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("fill"),
-                color_attachments: &[attach(&surface, sky.surface), attach(&material, sky.material)],
-                depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                    view: &depth,
-                    depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
-                    stencil_ops: None,
-                }),
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
+    /// Fills every layer of `view`'s G-buffer with `matrices`: the world →
+    /// view matrix, then each layer's jittered projection times it; layer
+    /// `i` drawn as instance `i`.
+    fn fill(&self, device: &Device, queue: &Queue, view: &View, matrices: &[Mat4]) -> Result<(), Box<dyn Error>> {
+        queue.write_buffer(&self.uniform, 0, bytemuck::cast_slice(matrices));
+        let g = view.gbuffer();
+        let size = Extent3d { width: g.width(), height: g.height(), depth_or_array_layers: 1 };
+        let depth = texture_descriptor(size, FILL_DEPTH_FORMAT, TextureUsages::RENDER_ATTACHMENT);
+        let depth = device.create_texture(&depth).create_view(&Default::default());
+        // Where no geometry is: a sky, unlit (model 2), far away.
+        let sky = backdrop_clear(GSample::new(Vec3::Z, 1.0e4, 1.0, 2).with_emissive(Vec3::new(0.3, 0.45, 0.8)), 255);
+        let mut encoder = device.create_command_encoder(&Default::default());
+        for i in 0..matrices.len() as u32 - 1 {
+            let mut pass = g.begin_layer_pass(&mut encoder, i, sky, Some(&depth))?;
             pass.set_pipeline(&self.pipeline);
-            pass.set_bind_group(0, &bind, &[i * STRIDE as u32]);
-            pass.set_vertex_buffer(0, self.vertices.slice(..));
-            pass.draw(0..self.count, 0..1);
+            pass.set_bind_group(0, &self.frame, &[]);
+            for (vertices, indices, count, material) in &self.draws {
+                pass.set_bind_group(1, &self.materials[*material], &[]);
+                pass.set_vertex_buffer(0, vertices.slice(..));
+                pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
+                pass.draw_indexed(0..*count, 0, i..i + 1);
+            }
         }
+        queue.submit([encoder.finish()]);
+        Ok(())
     }
 }
 
-/// A 24 × 24 m floor and seven boxes on it.
-fn geometry() -> Vec<Vertex> {
-    let mut v = Vec::new();
-    quad(&mut v, Vec3::ZERO, Vec3::X * 12.0, Vec3::NEG_Z * 12.0, 12.0, 0);
-    for k in 0..7 {
-        let x = -4.5 + 1.5 * k as f32;
-        let (half, yaw) = (Vec3::new(0.35, 0.3 + 0.15 * k as f32, 0.35), 0.3 * k as f32);
-        cuboid(&mut v, Vec3::new(x, half.y, -1.0 - 0.4 * (k % 2) as f32), half, yaw, [1, 2, 3][k % 3]);
-    }
-    v
+fn texture_descriptor(size: Extent3d, format: TextureFormat, usage: TextureUsages) -> TextureDescriptor<'static> {
+    let (dimension, view_formats) = (wgpu::TextureDimension::D2, &[][..]);
+    TextureDescriptor { label: None, size, mip_level_count: 1, sample_count: 1, dimension, format, usage, view_formats }
 }
 
-/// Two triangles around `centre`, spanned by `u` and `v` (half extents),
-/// facing `u × v`, the normal map tiled `tiles` times across.
-fn quad(out: &mut Vec<Vertex>, centre: Vec3, u: Vec3, v: Vec3, tiles: f32, material: u32) {
-    let n = u.cross(v).normalize();
-    let corner = |a: f32, b: f32| Vertex {
-        position: (centre + u * a + v * b).to_array(),
-        normal: n.to_array(),
-        tangent: u.normalize().to_array(),
-        uv: [(a + 1.0) * 0.5 * tiles, (b + 1.0) * 0.5 * tiles],
-        material,
-    };
-    out.extend([
-        corner(-1.0, -1.0),
-        corner(1.0, -1.0),
-        corner(1.0, 1.0),
-        corner(-1.0, -1.0),
-        corner(1.0, 1.0),
-        corner(-1.0, 1.0),
-    ]);
-}
-
-/// A box of half extents `half` turned by `yaw` about +Y.
-fn cuboid(out: &mut Vec<Vertex>, centre: Vec3, half: Vec3, yaw: f32, material: u32) {
-    let r = Mat4::from_rotation_y(yaw);
-    let axes = [(r.transform_vector3(Vec3::X), half.x), (Vec3::Y, half.y), (r.transform_vector3(Vec3::Z), half.z)];
-    for k in 0..3 {
-        // (a, b, c) cyclic: b × c = a, so each face's quad faces outward.
-        let ((a, ha), (b, hb), (c, hc)) = (axes[k], axes[(k + 1) % 3], axes[(k + 2) % 3]);
-        for s in [1.0, -1.0] {
-            quad(out, centre + a * (s * ha), b * (s * hb), c * hc, 1.0, material);
-        }
-    }
-}
-
-/// The floor's normal map: square tiles with bevelled grooves, as mean
-/// normals per mip (unnormalized below level 0: their length is what
-/// Toksvig reads), `Rgba8Snorm`, a full mip chain.
-fn normal_map(device: &wgpu::Device, queue: &wgpu::Queue) -> wgpu::TextureView {
-    let levels = NORMAL_MAP_SIZE.ilog2() + 1;
-    let texture = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("normal map"),
-        size: wgpu::Extent3d { width: NORMAL_MAP_SIZE, height: NORMAL_MAP_SIZE, depth_or_array_layers: 1 },
-        mip_level_count: levels,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format: wgpu::TextureFormat::Rgba8Snorm,
-        usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-        view_formats: &[],
-    });
-    let side = NORMAL_MAP_SIZE as usize;
-    // Level 0: a groove 6 texels wide around each 64-texel tile, its walls
-    // sloped 45°, with a fine ripple on the tiles.
-    let mut level: Vec<Vec3> = (0..side * side)
-        .map(|k| {
-            let (x, y) = ((k % side) as f32 + 0.5, (k / side) as f32 + 0.5);
-            let slope = |c: f32| {
-                let t = c % 64.0;
-                if t < 3.0 {
-                    -1.0
-                } else if t > 61.0 {
-                    1.0
-                } else {
-                    0.15 * (c * 0.7).sin()
-                }
-            };
-            Vec3::new(slope(x), slope(y), 1.0).normalize()
-        })
+fn bind_group(device: &Device, layout: &wgpu::BindGroupLayout, resources: Vec<BindingResource>) -> wgpu::BindGroup {
+    let entries: Vec<_> = resources
+        .into_iter()
+        .enumerate()
+        .map(|(k, resource)| wgpu::BindGroupEntry { binding: k as u32, resource })
         .collect();
-    let mut s = side;
-    for l in 0..levels {
-        let texels: Vec<i8> = level
-            .iter()
-            .flat_map(|n| [n.x, n.y, n.z, 1.0].map(|c| (c.clamp(-1.0, 1.0) * 127.0).round() as i8))
-            .collect();
-        queue.write_texture(
-            wgpu::TexelCopyTextureInfo {
-                texture: &texture,
-                mip_level: l,
-                origin: Default::default(),
-                aspect: Default::default(),
-            },
-            bytemuck::cast_slice(&texels),
-            wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(4 * s as u32), rows_per_image: None },
-            wgpu::Extent3d { width: s as u32, height: s as u32, depth_or_array_layers: 1 },
-        );
-        if s > 1 {
-            let half = s / 2;
-            level = (0..half * half)
-                .map(|k| {
-                    let (x, y) = (2 * (k % half), 2 * (k / half));
-                    (level[y * s + x] + level[y * s + x + 1] + level[(y + 1) * s + x] + level[(y + 1) * s + x + 1])
-                        * 0.25
-                })
-                .collect();
-            s = half;
-        }
-    }
-    texture.create_view(&Default::default())
+    device.create_bind_group(&wgpu::BindGroupDescriptor { label: None, layout, entries: &entries })
 }

@@ -41,6 +41,8 @@ pub struct GBuffer {
     material: wgpu::Texture,
     surface_view: wgpu::TextureView,
     material_view: wgpu::TextureView,
+    /// Each layer's surface and material views: a fill pass's attachments.
+    layer_views: Vec<[wgpu::TextureView; 2]>,
 }
 
 impl GBuffer {
@@ -114,10 +116,21 @@ impl GBuffer {
                 ..Default::default()
             })
         };
+        let layer = |t: &wgpu::Texture, layer: u32| {
+            t.create_view(&wgpu::TextureViewDescriptor {
+                dimension: Some(wgpu::TextureViewDimension::D2),
+                base_array_layer: layer,
+                array_layer_count: Some(1),
+                ..Default::default()
+            })
+        };
         Ok(GBuffer {
             layers: surface.depth_or_array_layers(),
             surface_view: view(&surface),
             material_view: view(&material),
+            layer_views: (0..surface.depth_or_array_layers())
+                .map(|i| [layer(&surface, i), layer(&material, i)])
+                .collect(),
             surface,
             material,
         })
@@ -171,6 +184,54 @@ impl GBuffer {
             array_layer_count: Some(1),
             ..Default::default()
         })
+    }
+
+    /// The fill's two color attachments of layer `layer` (the surface
+    /// texels, then the material's), cleared to `clear`
+    /// ([`crate::backdrop_clear`]) and stored: a render pass's
+    /// `color_attachments`, written by a fragment shader whose outputs 0 and
+    /// 1 are `agaa_gbuffer_encode`'s `surface` and `material`.
+    pub fn layer_attachments(
+        &self,
+        layer: u32,
+        clear: [wgpu::Color; 2],
+    ) -> Result<[Option<wgpu::RenderPassColorAttachment<'_>>; 2], Error> {
+        let views = self.layer_views.get(layer as usize).filter(|_| layer < self.layers).ok_or_else(|| {
+            Error::BadInput(format!("layer {layer} of a G-buffer of {} samples per pixel", self.layers))
+        })?;
+        Ok([0, 1].map(|k| {
+            Some(wgpu::RenderPassColorAttachment {
+                view: &views[k],
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(clear[k]), store: wgpu::StoreOp::Store },
+            })
+        }))
+    }
+
+    /// Begins layer `layer`'s fill pass on `encoder`: its
+    /// [`GBuffer::layer_attachments`] cleared to `clear`, and `depth` (a
+    /// [`crate::FILL_DEPTH_FORMAT`] view of the G-buffer's size, for
+    /// [`crate::fill_pipeline`]'s depth test) cleared to 1 and discarded.
+    pub fn begin_layer_pass<'e>(
+        &self,
+        encoder: &'e mut wgpu::CommandEncoder,
+        layer: u32,
+        clear: [wgpu::Color; 2],
+        depth: Option<&wgpu::TextureView>,
+    ) -> Result<wgpu::RenderPass<'e>, Error> {
+        let color_attachments = self.layer_attachments(layer, clear)?;
+        let depth_ops = Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard });
+        let depth_stencil_attachment =
+            depth.map(|view| wgpu::RenderPassDepthStencilAttachment { view, depth_ops, stencil_ops: None });
+        Ok(encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("agaa fill layer"),
+            color_attachments: &color_attachments,
+            depth_stencil_attachment,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        }))
     }
 
     /// Reads every sample back (the textures need `COPY_SRC`), decoded:

@@ -84,15 +84,9 @@
 //!    ([`agaa_math::gbuffer::GSample`], `AgaaGSample`) holds: the unit
 //!    shading normal in **view space** (the space of the lights), the
 //!    positive view depth, the linear base color, metallic, UE4 specular,
-//!    HDR emissive, GGX α² already widened at sample level, the shadow of
-//!    the sun in `[0, 1]` and the shading model (0 standard, 1 wrapped
-//!    diffuse, 2 unlit). The sample-level filters are library functions
-//!    its fill shader calls: `agaa_toksvig_a2(a2, length(n̄))` from its
-//!    normal map's filtered mips (`toksvig.wgsl`), and
-//!    `agaa_quad_mean_step`, `agaa_kaplanyan_hpp`, `agaa_kaplanyan_rect`,
-//!    `agaa_kaplanyan_a2` from its fine derivatives (`kaplanyan.wgsl`);
-//!    compose them with [`agaa_wgsl::compose`]`(&[Module::Gbuffer,
-//!    Module::Toksvig, Module::Kaplanyan])` before the fill's own source.
+//!    HDR emissive, GGX α², the shadow of the sun in `[0, 1]` and the
+//!    shading model (0 standard, 1 wrapped diffuse, 2 unlit). [The
+//!    fill](#the-fill) says what each takes and which helpers compute it.
 //! 2. **Lights** ([`Lights`]): the sun and up to [`MAX_LIGHTS`] point lights
 //!    ([`GpuLight`], a documented 32-byte Pod), view space.
 //! 3. **Camera** ([`Camera`]): the fill's symmetric perspective, as
@@ -105,6 +99,101 @@
 //!    out by [`rate_bit`]); storage buffers the renderer may bind next.
 //!    [`View::present`] writes the resolved image into the renderer's
 //!    texture.
+//!
+//! ## The fill
+//!
+//! One render pass per layer `i < N` of [`View::gbuffer`], everything the
+//! renderer draws with its projection jittered by `offsets[i]` (the same
+//! offsets the frame's [`FrameParams`] gets):
+//!
+//! | step | host helper |
+//! |---|---|
+//! | layer `i`'s projection | [`Camera::projection`]`(near, far)` (the [`Camera`] the frame gets), then [`jittered_projection`]`(projection, width, height, offsets[i])` |
+//! | the pipeline | [`fill_pipeline`]: the fragment's outputs 0 and 1 are the two texels, depth test [`FILL_DEPTH_FORMAT`] |
+//! | the pass | [`GBuffer::begin_layer_pass`]`(encoder, i, backdrop_clear(sky, id), Some(&depth))`; [`GBuffer::layer_attachments`] for a pass of the renderer's own |
+//! | where nothing is drawn | [`backdrop_clear`]: a sample to clear to, e.g. `GSample::new(Vec3::Z, far, 1.0, 2)` (unlit) with the sky's radiance as emissive |
+//!
+//! The shader composes [`agaa_wgsl::compose`]`(&[Module::Material])` (it
+//! brings `gbuffer`, `toksvig`, `kaplanyan`, `guard`) before its own source,
+//! and per fragment returns `agaa_gbuffer_encode(s, object)`'s `surface`
+//! and `material` as outputs 0 and 1, `s` from
+//!
+//! ```text
+//! fn agaa_material_sample(base_color: vec3<f32>, metallic: f32, roughness: f32, specular: f32,
+//!     emissive: vec3<f32>, tangent_normal: vec3<f32>, normal: vec3<f32>, tangent: vec3<f32>,
+//!     sign: f32, depth: f32, shadow: f32, shading_model: u32) -> AgaaGSample
+//! fn agaa_gbuffer_encode(s: AgaaGSample, object: u32) -> AgaaGTexels  // .surface, .material
+//! ```
+//!
+//! | argument | what, in what units | stored as |
+//! |---|---|---|
+//! | `base_color` | linear RGB in `[0, 1]`: an sRGB texture read through an `*Srgb` format, times its factor | unorm8 |
+//! | `metallic` | `[0, 1]` | unorm8 |
+//! | `roughness` | perceptual R in `[0, 1]` (glTF's, UE4's): α = R², α² = R⁴ | α² as f32 |
+//! | `specular` | UE4's, `[0, 1]`: 0.5 gives a dielectric F0 of 0.04 (glTF's) | unorm16 |
+//! | `emissive` | linear HDR radiance, ≤ 65504 | f16 |
+//! | `tangent_normal` | the normal map's texel decoded to `2t − 1`, x and y times its scale, any length; `vec3(0, 0, 1)` without a map | the normal, octahedral in 2 × f32 |
+//! | `normal`, `tangent`, `sign` | the interpolated geometric normal and tangent in **view space** (any length), and the bitangent's sign (glTF's `TANGENT.w`: `B = sign · N × T`); a tangent along the normal is replaced (`agaa_orthonormal_tangent`) | |
+//! | `depth` | positive view depth, `−z` in view space | f32 |
+//! | `shadow` | the sun's visibility, `[0, 1]` | unorm16 |
+//! | `shading_model` | 0 standard (Lambert + GGX), 1 wrapped diffuse, 2 unlit | 8 bits |
+//! | `object` | the renderer's id, `[0, 255]`; the passes do not read it | 8 bits |
+//!
+//! Sample every texture at its finest level (`textureSampleLevel(t, s, uv,
+//! 0.0)`): the N samples are the filter. The Rust twins are
+//! [`agaa_math::material`]'s (`material_sample` and the two it calls),
+//! checked against the WGSL on every target.
+//!
+//! **No sample-level filter, by default.** Toksvig (α² widened by the
+//! normal map's filtered length) and Kaplanyan (by the curvature over the
+//! sample's footprint) make SSAA's own image worse against a converged
+//! reference, and buy little flicker for it: on DamagedHelmet at 640×360,
+//! SSAA's FLIP against the 256-sample truth and its flicker along the
+//! sub-pixel camera path, each filter on its own and both
+//! (`bench/docs/accuracy.md`, "The sample-level filters on real content",
+//! gives the command, the commit and the table). A fill that filters
+//! anyway replaces `s.a2_widened` with `agaa_material_a2(roughness,
+//! length(n̄), rect, AGAA_KAPLANYAN_BOOST)`: `n̄` the normal map's
+//! unnormalized mean at the sample's footprint (the mips of [`NormalMips`]
+//! in `Rgba32Float`, whose linear filtering needs wgpu's
+//! `FLOAT32_FILTERABLE`: f16 rounds the length Toksvig reads), sampled with LOD bias `log2(1/√N)`, and `rect` from
+//! `agaa_quad_mean_step`, `agaa_kaplanyan_hpp` and `agaa_kaplanyan_rect` of
+//! the geometric normal's fine derivatives times `1/√N`.
+//!
+//! A complete fill, validated as the doctest runs it:
+//!
+//! ```
+//! use agaa_wgpu::agaa_wgsl::{Module, compose, validate};
+//!
+//! const FILL: &str = r#"
+//! struct Fill { view: mat4x4<f32>, layer: mat4x4<f32> }
+//! @group(0) @binding(0) var<uniform> fill: Fill;
+//! @group(1) @binding(0) var base_map: texture_2d<f32>;
+//! @group(1) @binding(1) var normal_map: texture_2d<f32>;
+//! @group(1) @binding(2) var linear: sampler;
+//! struct V { @builtin(position) clip: vec4<f32>, @location(0) at: vec3<f32>,
+//!     @location(1) n: vec3<f32>, @location(2) t: vec4<f32>, @location(3) uv: vec2<f32> }
+//! struct Texels { @location(0) surface: vec4<u32>, @location(1) material: vec4<u32> }
+//! @vertex
+//! fn vs(@location(0) p: vec3<f32>, @location(1) n: vec3<f32>, @location(2) t: vec4<f32>,
+//!       @location(3) uv: vec2<f32>) -> V {
+//!     let to_view = fill.view * vec4<f32>(t.xyz, 0.0);
+//!     return V(fill.layer * vec4<f32>(p, 1.0), (fill.view * vec4<f32>(p, 1.0)).xyz,
+//!              (fill.view * vec4<f32>(n, 0.0)).xyz, vec4<f32>(to_view.xyz, t.w), uv);
+//! }
+//! @fragment
+//! fn fs(in: V) -> Texels {
+//!     let base = textureSampleLevel(base_map, linear, in.uv, 0.0).rgb;
+//!     let nt = textureSampleLevel(normal_map, linear, in.uv, 0.0).xyz * 2.0 - 1.0;
+//!     let s = agaa_material_sample(base, 0.0, 0.5, 0.5, vec3<f32>(0.0), nt, in.n, in.t.xyz, in.t.w,
+//!                                  -in.at.z, 1.0, 0u);
+//!     let t = agaa_gbuffer_encode(s, 0u);
+//!     return Texels(t.surface, t.material);
+//! }
+//! "#;
+//! let source = compose(&[Module::Material]).with("fill.wgsl", FILL);
+//! validate(&source).expect("the fill validates");
+//! ```
 //!
 //! ## Memory per pixel
 //!
@@ -140,10 +229,10 @@
 //! that change their buffers every call (the bench's reference,
 //! accumulated over batches, with the lighting pass's measuring variants).
 //!
-//! This crate's `examples/renderer.rs` is a complete renderer: its own
-//! geometry, normal-mapped material and fill pass, a few hundred lights,
-//! SSAA and AGAA at 4× and 8× presented into its own texture, written as
-//! PNGs.
+//! This crate's `examples/renderer.rs` is a complete renderer of a glTF
+//! file on these helpers (`cargo run --release -p agaa-wgpu --example
+//! renderer -- FILE.gltf`): its loading, the fill above, SSAA and AGAA at
+//! 4× and 8×, PNGs and the rate map.
 //!
 //! ## Errors
 //!
@@ -156,6 +245,7 @@
 
 mod agaa;
 mod error;
+mod fill;
 mod gbuffer;
 mod lights;
 mod mode;
@@ -177,9 +267,11 @@ pub use wgpu;
 
 pub use agaa::{Agaa, TILE};
 pub use agaa_math::aggregate::NdfMode;
+pub use agaa_math::toksvig::NormalMips;
 #[cfg(feature = "diagnostics")]
 pub use error::checked;
 pub use error::{Error, shader_module};
+pub use fill::{FILL_DEPTH_FORMAT, backdrop_clear, fill_pipeline, jittered_projection};
 pub use gbuffer::{BYTES_PER_SAMPLE, GBUFFER_FORMAT, GBUFFER_USAGES, GBuffer, GBufferData, MIN_LAYERS};
 pub use lights::{GpuLight, Lights, MAX_LIGHTS, Sun};
 pub use mode::{
@@ -194,7 +286,6 @@ pub use params::FrameInputs;
 pub use params::{Camera, FrameParams};
 pub use pattern::{STANDARD_COUNTS, standard_pattern};
 pub use present::{TARGET_FORMATS, srgb_encode};
-#[cfg(feature = "diagnostics")]
 pub use read::{map_read, read_buffer};
 #[cfg(feature = "diagnostics")]
 pub use shared::{composed_sources, constants as shared_constants, pass_sources};

@@ -5,6 +5,7 @@
 use crate::error::checked;
 use crate::gbuffer::{BYTES_PER_SAMPLE, MIN_LAYERS};
 use crate::mode::{Mode, Output};
+use crate::read::read_buffer;
 use crate::{Error, TILE};
 
 /// The metadata word of pixel `(x, y)` in a `width`-wide frame and the
@@ -197,6 +198,24 @@ impl Outputs {
     /// [`crate::mode::Resolve::Linear`] the mean of the linear samples.
     pub fn resolved(&self) -> &wgpu::Buffer {
         &self.resolved
+    }
+
+    /// The resolved image read back ([`Outputs::resolved`]): RGBA per
+    /// pixel, row-major. Submits a copy and blocks until the device is done.
+    pub fn read_resolved(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Vec<[f32; 4]>, Error> {
+        let pixels = self.width as u64 * self.height as u64;
+        Ok(bytemuck::pod_collect_to_vec(&read_buffer(device, queue, &self.resolved, pixels * 16)?))
+    }
+
+    /// The last frame's rate decision read back: per pixel, row-major,
+    /// whether its lighting pass lit it sample by sample ([`rate_bit`]'s
+    /// bits of [`Outputs::metadata`]). Submits a copy and blocks until the
+    /// device is done.
+    pub fn read_rates(&self, device: &wgpu::Device, queue: &wgpu::Queue) -> Result<Vec<bool>, Error> {
+        let (w, h, n) = (self.width, self.height, self.samples);
+        let bytes = 4 * (meta_words(w, h, n) + rate_words(w, h));
+        let words: Vec<u32> = bytemuck::pod_collect_to_vec(&read_buffer(device, queue, &self.meta, bytes)?);
+        Ok((0..h).flat_map(|y| (0..w).map(move |x| (x, y))).map(|(x, y)| rate_of(&words, w, h, n, x, y)).collect())
     }
 
     /// Whether these are [`Output::Aggregates`]'s buffers.

@@ -6,7 +6,7 @@ use crate::shared::FLAG_ACCUMULATE;
 use crate::variant::Variant;
 use crate::{Error, GBuffer, Lights, Outputs};
 use bytemuck::{Pod, Zeroable};
-use glam::Vec2;
+use glam::{Mat4, Vec2};
 
 /// The camera the G-buffer was filled with: a symmetric perspective
 /// projection, view space +X right, +Y up, looking down −Z. The passes
@@ -24,6 +24,15 @@ impl Camera {
     pub fn perspective(fov_y: f32, width: u32, height: u32) -> Camera {
         let ty = (0.5 * fov_y).tan();
         Camera { tan_half_fov: Vec2::new(ty * width as f32 / height as f32, ty) }
+    }
+
+    /// The fill's projection for this camera: right-handed, looking down
+    /// −Z, depth `near` → 0 and `far` → 1 (wgpu's clip space), view-space
+    /// `(±tan_half_fov.x·z, ±tan_half_fov.y·z, −z)` at the image's edges.
+    /// Jitter it per layer with [`crate::jittered_projection`].
+    pub fn projection(&self, near: f32, far: f32) -> Mat4 {
+        let (tx, ty) = (self.tan_half_fov.x, self.tan_half_fov.y);
+        glam::camera::rh::proj::directx::perspective(2.0 * ty.atan(), tx / ty, near, far)
     }
 }
 

@@ -1,11 +1,13 @@
-//! Reading a buffer back to the host: for tests, tools and debugging
-//! views; a frame itself never leaves the device.
+//! Reading a buffer back to the host: the resolved image, the rate bits,
+//! for tests, tools and debugging views; a frame itself never leaves the
+//! device.
 
 use crate::Error;
 
 /// Copies the first `size` bytes of `buffer` (usage `COPY_SRC`) back to the
-/// host: submits a copy, then blocks until the device is done.
-#[cfg(feature = "diagnostics")]
+/// host: submits a copy, then blocks until the device is done. For
+/// [`crate::Outputs::resolved`] (`bytemuck::cast_slice::<u8, [f32; 4]>`)
+/// or the rate bits ([`crate::rate_of`] on [`crate::Outputs::metadata`]).
 pub fn read_buffer(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
