@@ -104,3 +104,15 @@ fn material_normal_guards_give_the_documented_fallbacks() {
     // Past 45° of mean spread Toksvig's lobe is the widest.
     assert_eq!(material_a2(0.1, 0.7, Vec2::ZERO, 0.0), 1.0);
 }
+
+#[test]
+fn the_hard_cases_keep_and_flip_the_bitangent() {
+    // The sign's branch (negative flips B) on both sides in each function's
+    // hard cases, which every target runs: the sign is slot 6 of
+    // material_normal's row and slot 18 of material_sample's.
+    for (name, slot) in [("material_normal", 6), ("material_sample", 18)] {
+        let e = agaa_math::registry::registry().iter().find(|e| e.name == name).unwrap();
+        let signs: Vec<f64> = e.hard_cases.iter().map(|row| row[slot]).collect();
+        assert!(signs.iter().any(|&s| s < 0.0) && signs.iter().any(|&s| s >= 0.0), "{name}: signs {signs:?}");
+    }
+}
