@@ -147,18 +147,20 @@
 //! **No sample-level filter, by default.** Toksvig (α² widened by the
 //! normal map's filtered length) and Kaplanyan (by the curvature over the
 //! sample's footprint) make SSAA's own image worse against a converged
-//! reference, and buy little flicker for it: on DamagedHelmet at 640×360,
-//! SSAA's FLIP against the 256-sample truth and its flicker along the
-//! sub-pixel camera path, each filter on its own and both
-//! (`bench/docs/accuracy.md`, "The sample-level filters on real content",
-//! gives the command, the commit and the table). A fill that filters
-//! anyway replaces `s.a2_widened` with `agaa_material_a2(roughness,
-//! length(n̄), rect, AGAA_KAPLANYAN_BOOST)`: `n̄` the normal map's
-//! unnormalized mean at the sample's footprint (the mips of [`NormalMips`]
-//! in `Rgba32Float`, whose linear filtering needs wgpu's
-//! `FLOAT32_FILTERABLE`: f16 rounds the length Toksvig reads), sampled with LOD bias `log2(1/√N)`, and `rect` from
-//! `agaa_quad_mean_step`, `agaa_kaplanyan_hpp` and `agaa_kaplanyan_rect` of
-//! the geometric normal's fine derivatives times `1/√N`.
+//! reference and do not lower its flicker at 4× and 8×: they widen lobes
+//! for the spread of normals the N samples already resolve. On
+//! DamagedHelmet at 640×360 each filter doubled SSAA 8×'s FLIP against
+//! the 256-sample truth or more, and raised its flicker along the
+//! sub-pixel camera path (`bench/docs/accuracy.md`, "The sample-level
+//! filters on real content", has the command, the commit and the table).
+//! A fill that filters anyway replaces `s.a2_widened` with
+//! `agaa_material_a2(roughness, length(n̄), rect, AGAA_KAPLANYAN_BOOST)`:
+//! `n̄` the normal map's unnormalized mean at the sample's footprint (the
+//! mips of [`NormalMips`] in `Rgba32Float`, whose linear filtering needs
+//! wgpu's `FLOAT32_FILTERABLE`: f16 rounds the length Toksvig reads),
+//! sampled with LOD bias `log2(1/√N)`, and `rect` from
+//! `agaa_quad_mean_step`, `agaa_kaplanyan_hpp` and `agaa_kaplanyan_rect`
+//! of the geometric normal's fine derivatives times `1/√N`.
 //!
 //! A complete fill, validated as the doctest runs it:
 //!
