@@ -285,5 +285,9 @@ fn a_layer_cleared_to_a_backdrop_reads_back_as_it() {
         }
         let past = gb.layer_attachments(2, backdrop_clear(backdrops[0], 0)).map(|_| ()).unwrap_err();
         assert!(past.is_bad_input() && past.to_string().contains("layer 2"), "{past}");
+        // One sample: its textures' second layer (MIN_LAYERS) is no layer to fill.
+        let one = GBuffer::new(&gpu.device, 5, 3, 1).unwrap();
+        assert!(one.layer_attachments(0, backdrop_clear(backdrops[0], 0)).is_ok());
+        assert!(one.layer_attachments(1, backdrop_clear(backdrops[0], 0)).map(|_| ()).unwrap_err().is_bad_input());
     }
 }

@@ -69,7 +69,8 @@ pub fn fill_pipeline(
                 buffers: vertex_buffers,
                 compilation_options: Default::default(),
             },
-            primitive: wgpu::PrimitiveState { cull_mode: None, ..Default::default() },
+            // Triangle lists, counter-clockwise front faces, no culling.
+            primitive: Default::default(),
             depth_stencil: Some(depth_stencil),
             multisample: Default::default(),
             fragment: Some(wgpu::FragmentState {

@@ -116,24 +116,16 @@ impl GBuffer {
                 ..Default::default()
             })
         };
-        let layer = |t: &wgpu::Texture, layer: u32| {
-            t.create_view(&wgpu::TextureViewDescriptor {
-                dimension: Some(wgpu::TextureViewDimension::D2),
-                base_array_layer: layer,
-                array_layer_count: Some(1),
-                ..Default::default()
-            })
-        };
-        Ok(GBuffer {
+        let mut g = GBuffer {
             layers: surface.depth_or_array_layers(),
             surface_view: view(&surface),
             material_view: view(&material),
-            layer_views: (0..surface.depth_or_array_layers())
-                .map(|i| [layer(&surface, i), layer(&material, i)])
-                .collect(),
+            layer_views: Vec::new(),
             surface,
             material,
-        })
+        };
+        g.layer_views = (0..g.layers).map(|i| [g.layer_view(0, i), g.layer_view(1, i)]).collect();
+        Ok(g)
     }
 
     /// The `surface` texels of every sample (normal, depth, roughness,

@@ -158,9 +158,17 @@
 //! `n̄` the normal map's unnormalized mean at the sample's footprint (the
 //! mips of [`NormalMips`] in `Rgba32Float`, whose linear filtering needs
 //! wgpu's `FLOAT32_FILTERABLE`: f16 rounds the length Toksvig reads),
-//! sampled with LOD bias `log2(1/√N)`, and `rect` from
-//! `agaa_quad_mean_step`, `agaa_kaplanyan_hpp` and `agaa_kaplanyan_rect`
-//! of the geometric normal's fine derivatives times `1/√N`.
+//! sampled with LOD bias `log2(1/√N)`, and `rect` from the geometric
+//! normal `n` (view space) and its fine derivatives, in uniform control
+//! flow, the footprint `1/√N` a sample's share of the pixel:
+//!
+//! ```text
+//! fn agaa_material_a2(roughness: f32, normal_length: f32, rect: vec2<f32>, boost: f32) -> f32
+//! let n_x = agaa_quad_mean_step(n, dpdxFine(n), u32(clip.x));
+//! let n_q = agaa_quad_mean_step(n_x, dpdyFine(n_x), u32(clip.y));  // the quad's mean normal
+//! let hpp = agaa_kaplanyan_hpp(n, tangent, n_q);
+//! let rect = agaa_kaplanyan_rect(dpdxFine(hpp) * footprint, dpdyFine(hpp) * footprint, AGAA_KAPLANYAN_MAX_FOOTPRINT);
+//! ```
 //!
 //! A complete fill, validated as the doctest runs it:
 //!
