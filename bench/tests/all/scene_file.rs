@@ -190,7 +190,6 @@ fn the_library_example_renders_the_exported_scene_near_ssaa() {
     let out = file.parent().unwrap().join("out");
     let o = Command::new(example_renderer())
         .args([file.to_str().unwrap(), "--size", "160x90", "--out", out.to_str().unwrap()])
-        .env("WGPU_BACKEND", "vulkan")
         .output()
         .unwrap();
     let (text, err) = (String::from_utf8_lossy(&o.stdout), String::from_utf8_lossy(&o.stderr));
