@@ -32,7 +32,12 @@
 //! of the mirror test found 132 ULP on vulkan, past the default seed's 71:
 //! its GPU route is the trigonometric eigen axis, whose ULP tail no fixed
 //! seed bounds; measured 1.05 (vulkan) and 1.09 (gl) of the CPU's radius,
-//! so 1.5 on both. lavapipe is bit-identical to
+//! so 1.5 on both. `d_ggx_vec` on gl is a share for the same reason: a
+//! random batch (a clean-clone run at 7ca3414) found 9.0 ULP past the default
+//! seed's 8, at α² = 1.8·10⁻⁵ near the peak, where the ULP count follows
+//! the lobe's conditioning (∂ln D/∂(n·h) = 4/α²) and the CPU's radius
+//! measures it: that case is 0.01 of the radius, the default seed's worst
+//! 0.374, so ½. lavapipe is bit-identical to
 //! the Rust function everywhere except where the SGGX eigen axis goes
 //! through the driver's `acos`/`cos` (and the tangent through `atan2`),
 //! whose ε-level difference from libm rotates the frame, and in
@@ -110,7 +115,7 @@ pub const MESA: &[Expectation] = &[
     e("fd_lambert", Exact, Exact),
     e("clamp_a2", Exact, Exact),
     e("d_ggx", Exact, Exact),
-    e("d_ggx_vec", Exact, Ulp(8.0)),
+    e("d_ggx_vec", Exact, Share(0.5)),
     e("vis_smith", Exact, Exact),
     e("vis_smith_joint_approx", Exact, Exact),
     e("f_schlick", Ulp(2.0), Ulp(2.0)),
