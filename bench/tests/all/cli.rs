@@ -703,3 +703,27 @@ fn the_help_states_the_default_rate_threshold() {
     assert!(help.contains(&format!("is above {threshold} lit sample by sample")), "{help}");
     assert!(agaa_wgpu::Mode::default_agaa(8).name().ends_with(&format!("-ssaa-above{threshold}")));
 }
+
+#[test]
+fn each_prefilter_option_is_the_filters_it_names() {
+    // (Toksvig, Kaplanyan, the normal map's finest level) per option; the
+    // filters' parameters are the talk's wherever one is on.
+    use agaa_bench::cli::PrefilterArg;
+    let of = |a: PrefilterArg| {
+        let p = a.prefilter();
+        (p.toksvig, p.kaplanyan, p.finest)
+    };
+    assert_eq!(of(PrefilterArg::Calibrated), (false, false, true));
+    assert_eq!(of(PrefilterArg::Off), (false, false, false));
+    assert_eq!(of(PrefilterArg::Toksvig), (true, false, false));
+    assert_eq!(of(PrefilterArg::Kaplanyan), (false, true, false));
+    assert_eq!(of(PrefilterArg::Talk), (true, true, false));
+    let talk = PrefilterArg::Talk.prefilter();
+    for a in [PrefilterArg::Toksvig, PrefilterArg::Kaplanyan] {
+        let p = a.prefilter();
+        assert_eq!(
+            (p.kaplanyan_boost, p.toksvig_scale, p.footprint),
+            (talk.kaplanyan_boost, talk.toksvig_scale, talk.footprint)
+        );
+    }
+}
