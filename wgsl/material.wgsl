@@ -4,7 +4,8 @@
 
 // normalize(T m.x + B m.y + N m.z) in the frame N = n/|n|, T = t
 // Gram-Schmidt against N, B = s (N × T), s = −1 for a negative sign (glTF's
-// TANGENT.w), +1 otherwise; m at any length.
+// TANGENT.w), +1 otherwise; m at any length. (The Rust twin falls back to
+// N for a non-finite result; WGSL's inputs are finite, so no test here.)
 // Mirror: math/src/material.rs material_normal
 fn agaa_material_normal(normal: vec3<f32>, tangent: vec3<f32>, sign: f32, tangent_normal: vec3<f32>) -> vec3<f32> {
     let frame_n = agaa_normalize_or(normal, vec3<f32>(0.0, 0.0, 1.0));

@@ -65,9 +65,8 @@ pub struct FrameBuffers {
     pub gbuffer: GBufferData,
     /// Offsets the layers were filled at (pixels).
     pub offsets: Vec<Vec2>,
-    /// The metadata buffer's words: the packed metadata
-    /// ([`agaa_wgpu::meta_word`], left over for SSAA), then the rate bits
-    /// ([`agaa_wgpu::rate_bit`]).
+    /// Packed metadata words ([`agaa_wgpu::meta_word`]; left over from an
+    /// earlier frame for SSAA).
     pub meta: Vec<u32>,
     /// AGAA's two lit colors per pixel, R11G11B10F ([`Output::Aggregates`]
     /// only; empty otherwise).
@@ -76,7 +75,7 @@ pub struct FrameBuffers {
     /// lighting pass resolved.
     pub samples: Vec<u32>,
     /// Per pixel (row-major), whether the lighting pass lit it sample by
-    /// sample, its rate bit ([`agaa_wgpu::rate_of`]): every pixel under
+    /// sample, its rate bit ([`agaa_wgpu::Outputs::read_rates`]): every pixel under
     /// SSAA, those above the threshold under an AGAA [`agaa_wgpu::Rate`].
     pub per_sample: Vec<bool>,
 }

@@ -243,10 +243,8 @@ impl Renderer {
         let words = |b: &wgpu::Buffer, count: u64| -> Result<Vec<u32>, Error> {
             Ok(bytemuck::pod_collect_to_vec(&read_buffer(&gpu.device, &gpu.queue, b, count.max(1) * 4)?))
         };
-        // The metadata words, then every frame's rate bits.
-        let meta_words = words(outputs.metadata(), agaa_wgpu::meta_words(w, h, n) + agaa_wgpu::rate_words(w, h))?;
-        let per_sample: Vec<bool> =
-            (0..pixels as u32).map(|p| agaa_wgpu::rate_of(&meta_words, w, h, n, p % w, p / w)).collect();
+        let meta_words = words(outputs.metadata(), agaa_wgpu::meta_words(w, h, n))?;
+        let per_sample = outputs.read_rates(&gpu.device, &gpu.queue)?;
         let fixed = matches!(mode.method, Method::Agaa { split: Split::Fixed, .. });
         let all = (1u32 << n) - 1;
         // An AGAA pixel's lit aggregates: two in the fixed split, else one

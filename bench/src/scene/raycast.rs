@@ -154,8 +154,9 @@ pub fn sample(
     let mut quad_hits = quad.clone();
     quad_hits[lane] = hit;
     let n_geo = hit.normal;
+    // An unmapped surface's tangent-space normal is +Z: its geometric
+    // normal, and no Toksvig widening (length 1), as the fill's.
     let mut nt = Vec3::Z;
-    let mut len = 1.0;
     if m.normal_mapped {
         let tile = scene.normal_map.tile;
         let uv = |h: &Hit| h.uv / tile;
@@ -164,7 +165,6 @@ pub fn sample(
         let duv_dy = uv(&quad_hits[2]) - uv(&quad_hits[0]);
         let f = if prefilter.finest { 0.0 } else { prefilter.footprint };
         nt = scene.normal_map.trilinear(uv(&hit), duv_dx * f, duv_dy * f);
-        len = nt.length();
     }
     let shadow = if sunlit(scene, hit.position, n_geo) { 1.0 } else { 0.0 };
     // The library's material sample, in view space as the passes shade
@@ -186,8 +186,8 @@ pub fn sample(
         m.model,
     );
     let mut a2 = s.a2_widened;
-    if prefilter.toksvig && m.normal_mapped {
-        let widened = toksvig_a2(a2, len);
+    if prefilter.toksvig {
+        let widened = toksvig_a2(a2, nt.length());
         a2 = if prefilter.toksvig_scale == 1.0 { widened } else { a2 + prefilter.toksvig_scale * (widened - a2) };
     }
     if prefilter.kaplanyan {

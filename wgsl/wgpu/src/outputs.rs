@@ -70,8 +70,9 @@ pub fn rate_of(words: &[u32], width: u32, height: u32, samples: u32, x: u32, y: 
 /// most: per sample the G-buffer's [`BYTES_PER_SAMPLE`] (at least
 /// [`MIN_LAYERS`] layers of it) and a color (4 B); per pixel two aggregate
 /// colors (8 B), the resolved image (16 B) and the metadata (at most 4 B,
-/// and the [`rate_words`] after it), each buffer rounded up to whole `vec4<u32>`s as [`Outputs`] allocates
-/// it: a [`crate::GBuffer`] and [`Outputs`] for [`Output::Aggregates`].
+/// and the [`rate_words`] after it), each buffer rounded up to whole
+/// `vec4<u32>`s as [`Outputs`] allocates it: a [`crate::GBuffer`] and
+/// [`Outputs`] for [`Output::Aggregates`].
 pub fn frame_bytes(w: u32, h: u32, samples: u32) -> u64 {
     let pixels = w as u64 * h as u64;
     let gbuffer = samples.max(MIN_LAYERS) as u64 * BYTES_PER_SAMPLE as u64;
